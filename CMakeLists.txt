@@ -1,0 +1,106 @@
+cmake_minimum_required(VERSION 3.25)
+project(armcap VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Reach, torque, payload and actuator sizing for serial robot arms")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ARMCAP_BUILD_TESTS "Build the doctest suite" ON)
+option(ARMCAP_BUILD_BENCH "Build armcap-bench" ON)
+option(ARMCAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+set(ARMCAP_WARNINGS -Wall -Wextra -Werror)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports a false -Wrestrict inside libstdc++ for `"literal" + std::string` at -O2
+  # (GCC bug 105329, fixed in GCC 13); the warning says nothing about this code.
+  list(APPEND ARMCAP_WARNINGS -Wno-restrict)
+endif()
+if(ARMCAP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/armcap/version.hpp @ONLY)
+
+# ---- library -------------------------------------------------------------
+file(GLOB ARMCAP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(armcap ${ARMCAP_LIB_SOURCES})
+add_library(armcap::armcap ALIAS armcap)
+target_include_directories(armcap PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(armcap PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE NLopt::nlopt)
+target_compile_options(armcap PRIVATE ${ARMCAP_WARNINGS})
+set_target_properties(armcap PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---- command-line program ------------------------------------------------
+file(GLOB ARMCAP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(armcap_cli ${ARMCAP_CLI_SOURCES})
+set_target_properties(armcap_cli PROPERTIES OUTPUT_NAME armcap
+                                            RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_libraries(armcap_cli PRIVATE armcap CLI11::CLI11)
+target_compile_options(armcap_cli PRIVATE ${ARMCAP_WARNINGS})
+
+# ---- benchmark program ---------------------------------------------------
+if(ARMCAP_BUILD_BENCH)
+  file(GLOB ARMCAP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/bench/*.cpp)
+  add_executable(armcap-bench ${ARMCAP_BENCH_SOURCES})
+  set_target_properties(armcap-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_link_libraries(armcap-bench PRIVATE armcap)
+  target_compile_options(armcap-bench PRIVATE ${ARMCAP_WARNINGS})
+  find_package(orocos_kdl QUIET)
+  if(orocos_kdl_FOUND)
+    target_compile_definitions(armcap-bench PRIVATE ARMCAP_HAVE_KDL=1)
+    target_include_directories(armcap-bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+    target_link_libraries(armcap-bench PRIVATE ${orocos_kdl_LIBRARIES})
+  endif()
+endif()
+
+# ---- tests ---------------------------------------------------------------
+if(ARMCAP_BUILD_TESTS)
+  enable_testing()
+  find_package(doctest REQUIRED)
+  include(doctest)
+  file(GLOB ARMCAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
+  add_executable(armcap-tests ${ARMCAP_TEST_SOURCES})
+  target_link_libraries(armcap-tests PRIVATE armcap doctest::doctest)
+  target_compile_options(armcap-tests PRIVATE ${ARMCAP_WARNINGS})
+  target_compile_definitions(armcap-tests PRIVATE
+    ARMCAP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    ARMCAP_CLI_PATH="$<TARGET_FILE:armcap_cli>")
+  add_dependencies(armcap-tests armcap_cli)
+  doctest_discover_tests(armcap-tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
+
+# ---- install and CMake package -------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS armcap EXPORT armcapTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS armcap_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/armcap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/armcap/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/armcap)
+install(EXPORT armcapTargets NAMESPACE armcap:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armcap)
+configure_package_config_file(cmake/armcapConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/armcapConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armcap)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/armcapConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/armcapConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/armcapConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armcap)
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/armcap/robots)

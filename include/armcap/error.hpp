@@ -1,0 +1,30 @@
+#pragma once
+// Errors are values with an address: every problem with user input names the file and the
+// JSON Pointer (RFC 6901) of the offending value, so a person can go straight to it.
+
+#include <stdexcept>
+#include <string>
+
+namespace armcap {
+
+/// Bad input: unreadable file, malformed JSON, schema or unit error, value out of range.
+/// The command-line program maps it to exit code 2.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, std::string path, std::string message);
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_, path_, message_;
+};
+
+/// A well-formed question that has no answer (target out of reach, the arm cannot hold even
+/// zero payload). The command-line program maps it to exit code 3.
+class NoAnswerError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace armcap

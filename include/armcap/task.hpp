@@ -1,0 +1,53 @@
+#pragma once
+// A task: the motion the arm must make, the payload it carries and the limits it must keep.
+// All values SI, joint values in rad (revolute) or m (prismatic).
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armcap/robot.hpp"
+
+namespace armcap {
+
+/// Upper bound on the samples of one trajectory, the loader's limit against runaway requests.
+inline constexpr long long kMaxSamples = 10'000'000;
+
+enum class TrajectorySpace { Joint, Cartesian };
+enum class TrajectoryProfile { Cubic, Quintic, Trapezoidal };
+
+struct TrajectorySpec {
+  TrajectorySpace space = TrajectorySpace::Joint;
+  TrajectoryProfile profile = TrajectoryProfile::Quintic;
+  /// Joint-space: one value per joint. Cartesian: tool position x, y, z (m).
+  std::vector<std::vector<double>> waypoints;
+  std::vector<double> durations;         // s, one per segment (empty when limits are given)
+  std::vector<double> max_velocity;      // trapezoidal: one value, or one per joint
+  std::vector<double> max_acceleration;  // trapezoidal: one value, or one per joint
+  std::optional<int> samples_per_segment;
+  std::optional<double> dt;  // s
+};
+
+struct PayloadSpec {
+  RigidBody body;  // in the last link frame
+};
+
+struct SearchSpec {
+  double increment = 0.05;  // kg
+  double max = 5.0;         // kg
+};
+
+struct Task {
+  std::string name;
+  std::string source;
+  std::optional<std::string> robot_file;  // resolved path, when the task names its robot
+  TrajectorySpec trajectory;
+  PayloadSpec payload;
+  std::vector<double> torque_limits;  // N·m (N for prismatic); empty: from the actuators
+  std::vector<int> check_joints;      // 1-based; empty: all joints
+  double safety_factor = 1.0;
+  SearchSpec search;
+};
+
+}  // namespace armcap

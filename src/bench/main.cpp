@@ -1,0 +1,2 @@
+// armcap-bench: per-call and per-analysis times of the library's kernels.
+int main() { return 0; }

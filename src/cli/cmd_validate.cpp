@@ -1,0 +1,75 @@
+// armcap validate FILE... : is each robot / task / catalog file well formed.
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "armcap/robot_io.hpp"
+#include "command.hpp"
+#include "table.hpp"
+
+namespace armcap::cli {
+
+namespace {
+
+struct ValidateOptions {
+  std::vector<std::string> files;
+  std::string catalog;
+  std::string robot;
+};
+
+int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
+  std::unique_ptr<ActuatorCatalog> catalog;
+  if (!options.catalog.empty()) catalog = std::make_unique<ActuatorCatalog>(load_catalog(options.catalog));
+  std::unique_ptr<Robot> robot;
+  if (!options.robot.empty()) robot = std::make_unique<Robot>(load_robot(options.robot, catalog.get()));
+
+  std::vector<ValidationResult> results;
+  for (const auto& f : options.files) results.push_back(validate_file(f, catalog.get(), robot.get()));
+  const bool all_ok = std::all_of(results.begin(), results.end(), [](const auto& r) { return r.ok; });
+
+  if (global.json) {
+    nlohmann::json out = {{"files", nlohmann::json::array()}};
+    for (const auto& r : results)
+      out["files"].push_back({{"file", r.file},
+                              {"kind", file_kind_name(r.kind)},
+                              {"ok", r.ok},
+                              {"errors", r.errors},
+                              {"warnings", r.warnings}});
+    std::cout << out.dump(2) << '\n';
+  } else {
+    Table table({"file", "kind", "result"});
+    for (const auto& r : results) {
+      const std::string result = !r.ok              ? "error"
+                                 : r.warnings.empty() ? "ok"
+                                                      : "ok, " + std::to_string(r.warnings.size()) + " warning(s)";
+      table.add_row({r.file, file_kind_name(r.kind), result});
+    }
+    table.print(std::cout);
+  }
+  for (const auto& r : results) {
+    for (const auto& e : r.errors) std::cerr << "error: " << e << '\n';
+    for (const auto& w : r.warnings) std::cerr << "warning: " << w << '\n';
+  }
+  return all_ok ? 0 : 2;
+}
+
+}  // namespace
+
+void add_validate_command(CLI::App& app, const GlobalOptions& global, Action& run) {
+  auto options = std::make_shared<ValidateOptions>();
+  CLI::App* cmd = app.add_subcommand("validate", "Check robot, task and actuator-catalog files");
+  cmd->footer(
+      "Each file's kind comes from its \"schema\" (armcap.robot/1, armcap.task/1, armcap.catalog/1).\n"
+      "Robots that name catalog actuators use actuators.json beside them unless --catalog is given.\n"
+      "Tasks are checked against --robot, or against the robot they name in \"robot\".\n"
+      "Exit code 0 when every file is well formed, 2 otherwise; errors name the file and the\n"
+      "JSON Pointer of the bad value.\n\n"
+      "Example:\n  armcap validate robots/*.json robots/tasks/*.json");
+  cmd->add_option("files", options->files, "Files to check")->required()->type_name("FILE...");
+  cmd->add_option("--catalog", options->catalog, "Actuator catalog for robot files")->type_name("FILE");
+  cmd->add_option("--robot", options->robot, "Robot to check task files against")->type_name("FILE");
+  cmd->callback([&run, &global, options] { run = [&global, options] { return run_validate(*options, global); }; });
+}
+
+}  // namespace armcap::cli

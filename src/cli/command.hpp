@@ -1,0 +1,18 @@
+#pragma once
+// The command-line program: one file per command. Each add_*_command registers its
+// subcommand and sets `run` to the action to perform once the arguments are parsed.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace armcap::cli {
+
+struct GlobalOptions {
+  bool json = false;  // one JSON object on stdout, SI units, radians
+};
+
+using Action = std::function<int()>;
+
+void add_validate_command(CLI::App& app, const GlobalOptions& global, Action& run);
+
+}  // namespace armcap::cli

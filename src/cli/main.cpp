@@ -1,0 +1,46 @@
+// armcap: what a serial robot arm can really do, from its JSON description.
+
+#include <iostream>
+
+#include "armcap/error.hpp"
+#include "armcap/version.hpp"
+#include "command.hpp"
+
+int main(int argc, char** argv) {
+  using namespace armcap;
+  CLI::App app{
+      "armcap — reach, joint torques, payload limits and actuator choice for serial robot arms,\n"
+      "from a JSON description of the arm (robots/*.json) and of its task (robots/tasks/*.json)."};
+  app.name("armcap");
+  app.set_version_flag("--version", std::string("armcap ") + kVersion);
+  app.fallthrough();
+  app.require_subcommand(1);
+  app.footer(
+      "Quantities in files are SI numbers or \"VALUE UNIT\" strings (\"15 kgf*cm\", \"90 deg\").\n"
+      "Joints are numbered from 1. --json prints one JSON object in SI units and radians.\n"
+      "Exit codes: 0 done, 2 bad input, 3 a well-formed question without an answer.\n"
+      "Run 'armcap COMMAND --help' for a command's options and an example.");
+  cli::GlobalOptions global;
+  app.add_flag("--json", global.json, "Print one JSON object (SI units, radians) instead of tables");
+  cli::Action run;
+  cli::add_validate_command(app, global, run);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    return run();
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const NoAnswerError& e) {
+    std::cerr << "no answer: " << e.what() << '\n';
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  }
+}

@@ -1,0 +1,80 @@
+#include "armcap/robot.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "armcap/error.hpp"
+
+namespace armcap {
+
+namespace {
+
+Eigen::Isometry3d rot_x(double angle) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  return t;
+}
+Eigen::Isometry3d rot_z(double angle) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+Eigen::Isometry3d trans(double x, double y, double z) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(x, y, z);
+  return t;
+}
+
+// Standard DH: A_i = Rz(theta) Tz(d) Tx(a) Rx(alpha); the joint moves along / about z_{i-1},
+// so nothing precedes the motion. Rz and Tz commute, which lets the constant part of either
+// (theta of a prismatic joint, d of a revolute one) move after the motion.
+// Modified DH: A_i = Rx(alpha) Tx(a) Rz(theta) Tz(d); the motion comes after the twist.
+JointPlacement dh_placement(const JointDescription& j, DhConvention convention) {
+  const DhParameters& p = j.dh;
+  const bool revolute = j.type == JointType::Revolute;
+  // The constant remainder of the z-screw: d for a revolute joint, theta for a prismatic one.
+  const Eigen::Isometry3d z_constant = revolute ? trans(0, 0, p.d) : rot_z(p.theta) * trans(0, 0, p.d);
+  if (convention == DhConvention::Standard)
+    return {Eigen::Isometry3d::Identity(), z_constant * trans(p.a, 0, 0) * rot_x(p.alpha)};
+  return {rot_x(p.alpha) * trans(p.a, 0, 0), z_constant};
+}
+
+bool all_finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
+
+void check(bool ok, const std::string& path, const std::string& message) {
+  if (!ok) throw InputError("", path, message);
+}
+
+}  // namespace
+
+Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Robot::Robot(RobotDescription description) : description_(std::move(description)) {
+  const auto& joints = description_.joints;
+  check(!joints.empty() && joints.size() <= static_cast<std::size_t>(kMaxJoints), "/joints",
+        "a robot has 1 to " + std::to_string(kMaxJoints) + " joints, got " +
+            std::to_string(joints.size()));
+  check(all_finite(description_.gravity), "/gravity", "must be finite");
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const auto& j = joints[i];
+    const std::string at = "/joints/" + std::to_string(i);
+    const DhParameters& p = j.dh;
+    check(std::isfinite(p.a) && std::isfinite(p.alpha) && std::isfinite(p.d) &&
+              std::isfinite(p.theta) && std::isfinite(p.offset),
+          at + "/dh", "must be finite");
+    check(j.limits.lower < j.limits.upper, at + "/limits/position", "lower limit must be below upper");
+    check(std::isfinite(j.link.mass) && j.link.mass >= 0.0, at + "/link/mass", "must be a non-negative mass");
+    check(all_finite(j.link.com) && all_finite(j.link.inertia), at + "/link", "must be finite");
+    placements_.push_back(dh_placement(j, description_.convention));
+  }
+  tool_ = Eigen::Isometry3d::Identity();
+  tool_.linear() = rpy_to_rotation(description_.tool.rpy);
+  tool_.translation() = description_.tool.xyz;
+}
+
+}  // namespace armcap
