@@ -25,8 +25,8 @@ double Actuator::peak_torque_at(double speed) const {
 }
 
 const Actuator* ActuatorCatalog::find(std::string_view name) const {
-  const auto it =
-      std::find_if(actuators.begin(), actuators.end(), [&](const Actuator& a) { return a.name == name; });
+  const auto it = std::find_if(actuators.begin(), actuators.end(),
+                               [&](const Actuator& a) { return a.name == name; });
   return it == actuators.end() ? nullptr : &*it;
 }
 

@@ -28,12 +28,18 @@ std::string escape_pointer_token(std::string_view key) {
 
 std::string type_name(const nlohmann::json& v) {
   switch (v.type()) {
-    case nlohmann::json::value_t::null: return "null";
-    case nlohmann::json::value_t::boolean: return "a boolean";
-    case nlohmann::json::value_t::string: return "a string";
-    case nlohmann::json::value_t::array: return "an array";
-    case nlohmann::json::value_t::object: return "an object";
-    default: return "a number";
+    case nlohmann::json::value_t::null:
+      return "null";
+    case nlohmann::json::value_t::boolean:
+      return "a boolean";
+    case nlohmann::json::value_t::string:
+      return "a string";
+    case nlohmann::json::value_t::array:
+      return "an array";
+    case nlohmann::json::value_t::object:
+      return "an object";
+    default:
+      return "a number";
   }
 }
 
@@ -51,12 +57,13 @@ nlohmann::json read_json_file(const std::string& path) {
     // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C: ..."
     std::string what = e.what();
     const auto at = what.find("parse error");
-    throw InputError(path, "", "not valid JSON: " + (at == std::string::npos ? what : what.substr(at)));
+    throw InputError(path, "",
+                     "not valid JSON: " + (at == std::string::npos ? what : what.substr(at)));
   }
 }
 
-void JsonNode::fail(const std::string& message) const {
-  throw InputError(file_, path_.empty() ? "/" : path_, message);
+InputError JsonNode::error(const std::string& message) const {
+  return InputError(file_, path_.empty() ? "/" : path_, message);
 }
 
 void JsonNode::expect_object(std::initializer_list<std::string_view> known) const {
@@ -78,7 +85,8 @@ bool JsonNode::has(std::string_view key) const {
 
 JsonNode JsonNode::at(std::string_view key) const {
   const std::string child = path_ + "/" + escape_pointer_token(key);
-  if (!has(key)) throw InputError(file_, child, "missing required field \"" + std::string(key) + "\"");
+  if (!has(key))
+    throw InputError(file_, child, "missing required field \"" + std::string(key) + "\"");
   return JsonNode((*value_)[std::string(key)], file_, child);
 }
 
@@ -91,8 +99,8 @@ std::size_t JsonNode::expect_array(std::size_t min, std::size_t max) const {
   if (!value_->is_array()) fail("must be an array, got " + type_name(*value_));
   const std::size_t n = value_->size();
   if (n < min || n > max) {
-    const std::string range = min == max ? std::to_string(min)
-                                         : std::to_string(min) + " to " + std::to_string(max);
+    const std::string range =
+        min == max ? std::to_string(min) : std::to_string(min) + " to " + std::to_string(max);
     fail("must have " + range + " elements, got " + std::to_string(n));
   }
   return n;
@@ -135,7 +143,7 @@ namespace {
 std::string expected_text(std::initializer_list<Dimension> dims) {
   std::string out;
   for (const Dimension d : dims) {
-    out += (out.empty() ? "" : " or ") + std::string(dimension_name(d));
+    out += (out.empty() ? "" : " or ") + dimension_phrase(d);
     const auto si = si_unit(d);
     if (!si.empty()) out += " (SI number in " + std::string(si) + ", or \"VALUE UNIT\")";
   }
@@ -148,8 +156,7 @@ std::optional<Dimension> JsonNode::quantity_dimension(std::initializer_list<Dime
     number();
     return std::nullopt;
   }
-  if (!value_->is_string())
-    fail("must be a " + expected_text(dims) + ", got " + type_name(*value_));
+  if (!value_->is_string()) fail("must be " + expected_text(dims) + ", got " + type_name(*value_));
   try {
     return parse_quantity_text(value_->get<std::string>(), dims).dimension;
   } catch (const std::invalid_argument& e) {
@@ -159,8 +166,7 @@ std::optional<Dimension> JsonNode::quantity_dimension(std::initializer_list<Dime
 
 double JsonNode::quantity(std::initializer_list<Dimension> dims) const {
   if (value_->is_number()) return number();
-  if (!value_->is_string())
-    fail("must be a " + expected_text(dims) + ", got " + type_name(*value_));
+  if (!value_->is_string()) fail("must be " + expected_text(dims) + ", got " + type_name(*value_));
   try {
     return parse_quantity_text(value_->get<std::string>(), dims).si_value;
   } catch (const std::invalid_argument& e) {
@@ -175,8 +181,9 @@ Eigen::Vector3d JsonNode::vector3(Dimension dim) const {
 }
 
 std::string JsonNode::shown() const {
-  std::string text = value_->is_string() ? "\"" + value_->get<std::string>() + "\"" : value_->dump();
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  std::string text =
+      value_->is_string() ? "\"" + value_->get<std::string>() + "\"" : value_->dump();
+  if (text.size() > 60) text.replace(57, std::string::npos, "...");
   return text;
 }
 

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "armcap/error.hpp"
 #include "armcap/units.hpp"
 
 namespace armcap::detail {
@@ -27,7 +28,9 @@ class JsonNode {
   const std::string& path() const { return path_; }
   const std::string& file() const { return file_; }
 
-  [[noreturn]] void fail(const std::string& message) const;
+  /// The error for this value; `throw node.error(...)` where a return path must be visible.
+  InputError error(const std::string& message) const;
+  [[noreturn]] void fail(const std::string& message) const { throw error(message); }
 
   /// Checks this is an object whose keys are all in `known` (typos get a did-you-mean).
   void expect_object(std::initializer_list<std::string_view> known) const;

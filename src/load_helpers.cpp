@@ -44,14 +44,14 @@ double mass(const JsonNode& node) {
 double positive(const JsonNode& node, Dimension dim) {
   const double v = node.quantity(dim);
   if (!(v > 0.0))
-    node.fail("must be a positive " + std::string(dimension_name(dim)) + ", got " + node.shown());
+    node.fail("must be positive: " + dimension_phrase(dim) + " above zero, got " + node.shown());
   return v;
 }
 
 double non_negative(const JsonNode& node, Dimension dim) {
   const double v = node.quantity(dim);
   if (v < 0.0)
-    node.fail("must be a non-negative " + std::string(dimension_name(dim)) + ", got " +
+    node.fail("must be non-negative: " + dimension_phrase(dim) + " of zero or more, got " +
               node.shown());
   return v;
 }
@@ -78,7 +78,8 @@ Eigen::Matrix3d inertia_tensor(const JsonNode& node, Warnings* warnings) {
       for (std::size_t c = 0; c < 3; ++c)
         I(static_cast<int>(r), static_cast<int>(c)) = row.at(c).quantity(Dimension::Inertia);
     }
-    if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-12 * std::max(1e-12, I.cwiseAbs().maxCoeff()))
+    if ((I - I.transpose()).cwiseAbs().maxCoeff() >
+        1e-12 * std::max(1e-12, I.cwiseAbs().maxCoeff()))
       node.fail("inertia tensor must be symmetric");
   } else {
     node.expect_array(3, 3);
@@ -113,11 +114,13 @@ Actuator actuator(const JsonNode& node) {
   a.no_load_speed = positive(node.at("no_load_speed"), Dimension::AngularVelocity);
   if (const auto n = node.find("rated_torque")) {
     a.rated_torque = positive(*n, Dimension::Torque);
-    if (*a.rated_torque > a.stall_torque) n->fail("rated (continuous) torque is above the stall torque");
+    if (*a.rated_torque > a.stall_torque)
+      n->fail("rated (continuous) torque is above the stall torque");
   }
   if (const auto n = node.find("mass")) a.mass = mass(*n);
   if (const auto n = node.find("gear_ratio")) a.gear_ratio = positive(*n, Dimension::Dimensionless);
-  if (const auto n = node.find("rotor_inertia")) a.rotor_inertia = non_negative(*n, Dimension::Inertia);
+  if (const auto n = node.find("rotor_inertia"))
+    a.rotor_inertia = non_negative(*n, Dimension::Inertia);
   if (const auto n = node.find("source")) a.source = n->string();
   if (const auto n = node.find("notes")) n->string();
   if (const auto curve = node.find("torque_speed_curve")) {
@@ -146,7 +149,8 @@ std::string choice(const JsonNode& node, const std::vector<std::string>& choices
   if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
   std::string listed;
   for (const auto& c : choices) listed += (listed.empty() ? "\"" : ", \"") + c + "\"";
-  node.fail("must be one of " + listed + ", got \"" + value + "\"" + did_you_mean(value, choices));
+  throw node.error("must be one of " + listed + ", got \"" + value + "\"" +
+                   did_you_mean(value, choices));
 }
 
 }  // namespace armcap::detail

@@ -33,13 +33,16 @@ JointPlacement dh_placement(const JointDescription& j, DhConvention convention) 
   const DhParameters& p = j.dh;
   const bool revolute = j.type == JointType::Revolute;
   // The constant remainder of the z-screw: d for a revolute joint, theta for a prismatic one.
-  const Eigen::Isometry3d z_constant = revolute ? trans(0, 0, p.d) : rot_z(p.theta) * trans(0, 0, p.d);
+  const Eigen::Isometry3d z_constant =
+      revolute ? trans(0, 0, p.d) : rot_z(p.theta) * trans(0, 0, p.d);
   if (convention == DhConvention::Standard)
     return {Eigen::Isometry3d::Identity(), z_constant * trans(p.a, 0, 0) * rot_x(p.alpha)};
   return {rot_x(p.alpha) * trans(p.a, 0, 0), z_constant};
 }
 
-bool all_finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
+bool all_finite(const Eigen::MatrixXd& m) {
+  return m.allFinite();
+}
 
 void check(bool ok, const std::string& path, const std::string& message) {
   if (!ok) throw InputError("", path, message);
@@ -67,8 +70,10 @@ Robot::Robot(RobotDescription description) : description_(std::move(description)
     check(std::isfinite(p.a) && std::isfinite(p.alpha) && std::isfinite(p.d) &&
               std::isfinite(p.theta) && std::isfinite(p.offset),
           at + "/dh", "must be finite");
-    check(j.limits.lower < j.limits.upper, at + "/limits/position", "lower limit must be below upper");
-    check(std::isfinite(j.link.mass) && j.link.mass >= 0.0, at + "/link/mass", "must be a non-negative mass");
+    check(j.limits.lower < j.limits.upper, at + "/limits/position",
+          "lower limit must be below upper");
+    check(std::isfinite(j.link.mass) && j.link.mass >= 0.0, at + "/link/mass",
+          "must be a non-negative mass");
     check(all_finite(j.link.com) && all_finite(j.link.inertia), at + "/link", "must be finite");
     placements_.push_back(dh_placement(j, description_.convention));
   }

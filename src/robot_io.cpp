@@ -27,8 +27,8 @@ class CatalogSource {
     const std::string name = name_node.string();
     const ActuatorCatalog& catalog = get(name_node);
     if (const Actuator* a = catalog.find(name)) return *a;
-    name_node.fail("actuator \"" + name + "\" is not in the catalog " + catalog.file +
-                   detail::did_you_mean(name, catalog.names()));
+    throw name_node.error("actuator \"" + name + "\" is not in the catalog " + catalog.file +
+                          detail::did_you_mean(name, catalog.names()));
   }
 
  private:
@@ -105,7 +105,8 @@ Friction friction(const JsonNode& node, JointType type) {
   const bool revolute = type == JointType::Revolute;
   Friction f;
   if (const auto v = node.find("viscous"))
-    f.viscous = detail::non_negative(*v, revolute ? Dimension::RotaryDamping : Dimension::LinearDamping);
+    f.viscous =
+        detail::non_negative(*v, revolute ? Dimension::RotaryDamping : Dimension::LinearDamping);
   if (const auto c = node.find("coulomb"))
     f.coulomb = detail::non_negative(*c, revolute ? Dimension::Torque : Dimension::Force);
   return f;
@@ -147,12 +148,15 @@ nlohmann::json actuator_to_json(const Actuator& a) {
   if (!a.source.empty()) out["source"] = a.source;
   if (!a.curve.empty()) {
     out["torque_speed_curve"] = nlohmann::json::array();
-    for (const auto& p : a.curve) out["torque_speed_curve"].push_back({{"speed", p.speed}, {"torque", p.torque}});
+    for (const auto& p : a.curve)
+      out["torque_speed_curve"].push_back({{"speed", p.speed}, {"torque", p.torque}});
   }
   return out;
 }
 
-nlohmann::json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json vector_json(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 }  // namespace
 
@@ -166,8 +170,9 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
   d.name = root.at("name").string();
   if (const auto s = root.find("source")) d.source = s->string();
   if (const auto c = root.find("convention"))
-    d.convention = detail::choice(*c, {"standard", "modified"}) == "standard" ? DhConvention::Standard
-                                                                              : DhConvention::Modified;
+    d.convention = detail::choice(*c, {"standard", "modified"}) == "standard"
+                       ? DhConvention::Standard
+                       : DhConvention::Modified;
   if (const auto g = root.find("gravity")) {
     d.gravity = g->vector3(Dimension::LinearAcceleration);
     if (d.gravity.norm() > 100.0) g->fail("gravity above 100 m/s²; check the unit");
@@ -185,11 +190,13 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
     t->expect_object({"xyz", "rpy"});
     if (const auto x = t->find("xyz")) {
       x->expect_array(3, 3);
-      for (std::size_t k = 0; k < 3; ++k) d.tool.xyz(static_cast<int>(k)) = detail::length(x->at(k));
+      for (std::size_t k = 0; k < 3; ++k)
+        d.tool.xyz(static_cast<int>(k)) = detail::length(x->at(k));
     }
     if (const auto r = t->find("rpy")) d.tool.rpy = r->vector3(Dimension::Angle);
   }
-  if (const auto m = root.find("link_masses_include_actuators")) d.link_masses_include_actuators = m->boolean();
+  if (const auto m = root.find("link_masses_include_actuators"))
+    d.link_masses_include_actuators = m->boolean();
   try {
     return Robot(std::move(d));
   } catch (const InputError& e) {  // invariants the loader did not already check
@@ -199,17 +206,19 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
 
 nlohmann::json robot_to_json(const Robot& robot) {
   const RobotDescription& d = robot.description();
-  nlohmann::json out = {{"schema", kRobotSchema},
-                        {"name", d.name},
-                        {"source", d.source},
-                        {"convention", d.convention == DhConvention::Standard ? "standard" : "modified"},
-                        {"gravity", vector_json(d.gravity)},
-                        {"link_masses_include_actuators", d.link_masses_include_actuators},
-                        {"tool", {{"xyz", vector_json(d.tool.xyz)}, {"rpy", vector_json(d.tool.rpy)}}}};
+  nlohmann::json out = {
+      {"schema", kRobotSchema},
+      {"name", d.name},
+      {"source", d.source},
+      {"convention", d.convention == DhConvention::Standard ? "standard" : "modified"},
+      {"gravity", vector_json(d.gravity)},
+      {"link_masses_include_actuators", d.link_masses_include_actuators},
+      {"tool", {{"xyz", vector_json(d.tool.xyz)}, {"rpy", vector_json(d.tool.rpy)}}}};
   out["joints"] = nlohmann::json::array();
   for (const auto& j : d.joints) {
     const Eigen::Matrix3d& I = j.link.inertia;
-    nlohmann::json dh = {{"a", j.dh.a}, {"alpha", j.dh.alpha}, {"d", j.dh.d}, {"offset", j.dh.offset}};
+    nlohmann::json dh = {
+        {"a", j.dh.a}, {"alpha", j.dh.alpha}, {"d", j.dh.d}, {"offset", j.dh.offset}};
     if (j.type == JointType::Prismatic) dh["theta"] = j.dh.theta;
     nlohmann::json limits = {{"position", {j.limits.lower, j.limits.upper}}};
     if (j.limits.velocity) limits["velocity"] = *j.limits.velocity;
@@ -222,9 +231,16 @@ nlohmann::json robot_to_json(const Robot& robot) {
          {{"mass", j.link.mass},
           {"com", vector_json(j.link.com)},
           {"inertia",
-           {{"xx", I(0, 0)}, {"yy", I(1, 1)}, {"zz", I(2, 2)}, {"xy", I(0, 1)}, {"xz", I(0, 2)}, {"yz", I(1, 2)}}}}},
+           {{"xx", I(0, 0)},
+            {"yy", I(1, 1)},
+            {"zz", I(2, 2)},
+            {"xy", I(0, 1)},
+            {"xz", I(0, 2)},
+            {"yz", I(1, 2)}}}}},
         {"friction", {{"viscous", j.friction.viscous}, {"coulomb", j.friction.coulomb}}}};
-    if (j.actuator) js["actuator"] = j.actuator_inline ? actuator_to_json(*j.actuator) : nlohmann::json(j.actuator->name);
+    if (j.actuator)
+      js["actuator"] =
+          j.actuator_inline ? actuator_to_json(*j.actuator) : nlohmann::json(j.actuator->name);
     out["joints"].push_back(js);
   }
   return out;

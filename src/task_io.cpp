@@ -20,8 +20,9 @@ struct JointContext {
   std::size_t joints;  // joint count the lists must have (0: not known yet)
 
   Dimension position(std::size_t i) const {
-    return robot && robot->joint(static_cast<int>(i)).type == JointType::Prismatic ? Dimension::Length
-                                                                                    : Dimension::Angle;
+    return robot && robot->joint(static_cast<int>(i)).type == JointType::Prismatic
+               ? Dimension::Length
+               : Dimension::Angle;
   }
   std::string joint_count_text() const {
     return robot ? "robot \"" + robot->name() + "\" has " + std::to_string(joints) + " joints"
@@ -76,12 +77,16 @@ TrajectorySpec trajectory(const JsonNode& node, JointContext& ctx) {
     const std::size_t n = wp.expect_array(1, kMaxJoints);
     std::vector<double> values;
     if (t.space == TrajectorySpace::Cartesian) {
-      if (n != 3) wp.fail("a Cartesian waypoint is a tool position [x, y, z], got " + std::to_string(n) + " values");
+      if (n != 3)
+        wp.fail("a Cartesian waypoint is a tool position [x, y, z], got " + std::to_string(n) +
+                " values");
       for (std::size_t k = 0; k < 3; ++k) values.push_back(detail::length(wp.at(k)));
     } else {
       if (ctx.joints == 0) ctx.joints = n;
-      if (n != ctx.joints) wp.fail("has " + std::to_string(n) + " values, but " + ctx.joint_count_text());
-      for (std::size_t i = 0; i < n; ++i) values.push_back(joint_quantity(wp.at(i), ctx, i, Dimension::Angle, Dimension::Length));
+      if (n != ctx.joints)
+        wp.fail("has " + std::to_string(n) + " values, but " + ctx.joint_count_text());
+      for (std::size_t i = 0; i < n; ++i)
+        values.push_back(joint_quantity(wp.at(i), ctx, i, Dimension::Angle, Dimension::Length));
     }
     t.waypoints.push_back(std::move(values));
   }
@@ -93,22 +98,28 @@ TrajectorySpec trajectory(const JsonNode& node, JointContext& ctx) {
     const JsonNode& given = vmax ? *vmax : *amax;
     if (t.profile != TrajectoryProfile::Trapezoidal)
       given.fail("velocity and acceleration limits time a \"trapezoidal\" profile only");
-    if (durations) durations->fail("give either durations or max_velocity and max_acceleration, not both");
+    if (durations)
+      durations->fail("give either durations or max_velocity and max_acceleration, not both");
     if (!vmax || !amax) node.at(vmax ? "max_acceleration" : "max_velocity");
-    t.max_velocity = per_joint_list(*vmax, ctx, Dimension::AngularVelocity, Dimension::LinearVelocity, true);
-    t.max_acceleration = per_joint_list(*amax, ctx, Dimension::AngularAcceleration, Dimension::LinearAcceleration, true);
+    t.max_velocity =
+        per_joint_list(*vmax, ctx, Dimension::AngularVelocity, Dimension::LinearVelocity, true);
+    t.max_acceleration = per_joint_list(*amax, ctx, Dimension::AngularAcceleration,
+                                        Dimension::LinearAcceleration, true);
   } else {
     const JsonNode d = node.at("durations");
     d.expect_array(segments, segments);
-    for (std::size_t s = 0; s < segments; ++s) t.durations.push_back(detail::positive(d.at(s), Dimension::Time));
+    for (std::size_t s = 0; s < segments; ++s)
+      t.durations.push_back(detail::positive(d.at(s), Dimension::Time));
   }
   const auto samples = node.find("samples_per_segment");
   const auto dt = node.find("dt");
   if (samples && dt) dt->fail("give either samples_per_segment or dt, not both");
   if (samples) {
     t.samples_per_segment = static_cast<int>(samples->integer(2, kMaxSamples));
-    if (static_cast<long long>(*t.samples_per_segment) * static_cast<long long>(segments) > kMaxSamples)
-      samples->fail(std::to_string(segments) + " segments of " + std::to_string(*t.samples_per_segment) +
+    if (static_cast<long long>(*t.samples_per_segment) * static_cast<long long>(segments) >
+        kMaxSamples)
+      samples->fail(std::to_string(segments) + " segments of " +
+                    std::to_string(*t.samples_per_segment) +
                     " samples is more than the limit of 10^7 samples");
   } else if (dt) {
     t.dt = detail::positive(*dt, Dimension::Time);
@@ -150,9 +161,11 @@ Task load_task(const std::string& path, const Robot* robot) {
     task.payload.body.mass = detail::mass(p->at("mass"));
     if (const auto c = p->find("com")) {
       c->expect_array(3, 3);
-      for (std::size_t k = 0; k < 3; ++k) task.payload.body.com(static_cast<int>(k)) = detail::length(c->at(k));
+      for (std::size_t k = 0; k < 3; ++k)
+        task.payload.body.com(static_cast<int>(k)) = detail::length(c->at(k));
     }
-    if (const auto i = p->find("inertia")) task.payload.body.inertia = detail::inertia_tensor(*i, nullptr);
+    if (const auto i = p->find("inertia"))
+      task.payload.body.inertia = detail::inertia_tensor(*i, nullptr);
   }
   if (const auto limits = root.find("torque_limits"))
     task.torque_limits = per_joint_list(*limits, ctx, Dimension::Torque, Dimension::Force, false);
@@ -162,7 +175,8 @@ Task load_task(const std::string& path, const Robot* robot) {
     std::set<long long> seen;
     for (std::size_t i = 0; i < n; ++i) {
       const long long j = check->at(i).integer(1, joints);
-      if (!seen.insert(j).second) check->at(i).fail("joint " + std::to_string(j) + " is listed twice");
+      if (!seen.insert(j).second)
+        check->at(i).fail("joint " + std::to_string(j) + " is listed twice");
       task.check_joints.push_back(static_cast<int>(j));
     }
   }
@@ -173,7 +187,8 @@ Task load_task(const std::string& path, const Robot* robot) {
   }
   if (const auto s = root.find("search")) {
     s->expect_object({"increment", "max"});
-    if (const auto inc = s->find("increment")) task.search.increment = detail::positive(*inc, Dimension::Mass);
+    if (const auto inc = s->find("increment"))
+      task.search.increment = detail::positive(*inc, Dimension::Mass);
     if (const auto max = s->find("max")) task.search.max = detail::mass(*max);
     if (task.search.max < task.search.increment)
       s->fail("the search maximum must be at least one increment");

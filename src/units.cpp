@@ -118,44 +118,82 @@ std::vector<std::string> all_unit_names() {
 
 std::string_view dimension_name(Dimension d) {
   switch (d) {
-    case Dimension::Dimensionless: return "plain number";
-    case Dimension::Length: return "length";
-    case Dimension::Angle: return "angle";
-    case Dimension::Mass: return "mass";
-    case Dimension::Time: return "time";
-    case Dimension::Torque: return "torque";
-    case Dimension::Force: return "force";
-    case Dimension::AngularVelocity: return "angular velocity";
-    case Dimension::LinearVelocity: return "linear velocity";
-    case Dimension::AngularAcceleration: return "angular acceleration";
-    case Dimension::LinearAcceleration: return "linear acceleration";
-    case Dimension::Inertia: return "moment of inertia";
-    case Dimension::Voltage: return "voltage";
-    case Dimension::RotaryDamping: return "rotary viscous friction";
-    case Dimension::LinearDamping: return "linear viscous friction";
-    case Dimension::Power: return "power";
+    case Dimension::Dimensionless:
+      return "plain number";
+    case Dimension::Length:
+      return "length";
+    case Dimension::Angle:
+      return "angle";
+    case Dimension::Mass:
+      return "mass";
+    case Dimension::Time:
+      return "time";
+    case Dimension::Torque:
+      return "torque";
+    case Dimension::Force:
+      return "force";
+    case Dimension::AngularVelocity:
+      return "angular velocity";
+    case Dimension::LinearVelocity:
+      return "linear velocity";
+    case Dimension::AngularAcceleration:
+      return "angular acceleration";
+    case Dimension::LinearAcceleration:
+      return "linear acceleration";
+    case Dimension::Inertia:
+      return "moment of inertia";
+    case Dimension::Voltage:
+      return "voltage";
+    case Dimension::RotaryDamping:
+      return "rotary viscous friction";
+    case Dimension::LinearDamping:
+      return "linear viscous friction";
+    case Dimension::Power:
+      return "power";
   }
   return "quantity";
 }
 
+std::string dimension_phrase(Dimension d) {
+  const std::string_view name = dimension_name(d);
+  const bool vowel = std::string_view("aeiou").find(name.front()) != std::string_view::npos;
+  return (vowel ? "an " : "a ") + std::string(name);
+}
+
 std::string_view si_unit(Dimension d) {
   switch (d) {
-    case Dimension::Dimensionless: return "";
-    case Dimension::Length: return "m";
-    case Dimension::Angle: return "rad";
-    case Dimension::Mass: return "kg";
-    case Dimension::Time: return "s";
-    case Dimension::Torque: return "N·m";
-    case Dimension::Force: return "N";
-    case Dimension::AngularVelocity: return "rad/s";
-    case Dimension::LinearVelocity: return "m/s";
-    case Dimension::AngularAcceleration: return "rad/s²";
-    case Dimension::LinearAcceleration: return "m/s²";
-    case Dimension::Inertia: return "kg·m²";
-    case Dimension::Voltage: return "V";
-    case Dimension::RotaryDamping: return "N·m·s/rad";
-    case Dimension::LinearDamping: return "N·s/m";
-    case Dimension::Power: return "W";
+    case Dimension::Dimensionless:
+      return "";
+    case Dimension::Length:
+      return "m";
+    case Dimension::Angle:
+      return "rad";
+    case Dimension::Mass:
+      return "kg";
+    case Dimension::Time:
+      return "s";
+    case Dimension::Torque:
+      return "N·m";
+    case Dimension::Force:
+      return "N";
+    case Dimension::AngularVelocity:
+      return "rad/s";
+    case Dimension::LinearVelocity:
+      return "m/s";
+    case Dimension::AngularAcceleration:
+      return "rad/s²";
+    case Dimension::LinearAcceleration:
+      return "m/s²";
+    case Dimension::Inertia:
+      return "kg·m²";
+    case Dimension::Voltage:
+      return "V";
+    case Dimension::RotaryDamping:
+      return "N·m·s/rad";
+    case Dimension::LinearDamping:
+      return "N·s/m";
+    case Dimension::Power:
+      return "W";
   }
   return "";
 }
@@ -176,8 +214,7 @@ ParsedQuantity parse_quantity_text(std::string_view text) {
   const auto [stop, ec] = std::from_chars(number_begin, end, value);
   if (ec != std::errc{} || stop == number_begin)
     throw std::invalid_argument("\"" + s + "\" does not start with a number");
-  if (!std::isfinite(value))
-    throw std::invalid_argument("\"" + s + "\" is not a finite number");
+  if (!std::isfinite(value)) throw std::invalid_argument("\"" + s + "\" is not a finite number");
   const std::string unit = normalise_unit(trim(std::string_view(stop, end - stop)));
   if (unit.empty())
     throw std::invalid_argument("\"" + s +
@@ -202,12 +239,11 @@ ParsedQuantity parse_quantity_text(std::string_view text,
   std::string expected;
   std::vector<std::string> units;
   for (const Dimension d : allowed) {
-    expected += (expected.empty() ? "" : " or ") + std::string(dimension_name(d));
+    expected += (expected.empty() ? "" : " or ") + dimension_phrase(d);
     for (auto& u : accepted_units(d)) units.push_back(std::move(u));
   }
-  throw std::invalid_argument("\"" + trim(text) + "\" is a " +
-                              std::string(dimension_name(q.dimension)) + ", expected a " +
-                              expected + " (" + join(units) + ")");
+  throw std::invalid_argument("\"" + trim(text) + "\" is " + dimension_phrase(q.dimension) +
+                              ", expected " + expected + " (" + join(units) + ")");
 }
 
 }  // namespace armcap

@@ -22,32 +22,46 @@ FileKind detect_kind(const std::string& path) {
   if (tag == kRobotSchema) return FileKind::Robot;
   if (tag == kTaskSchema) return FileKind::Task;
   if (tag == kCatalogSchema) return FileKind::Catalog;
-  schema.fail("unknown schema \"" + tag + "\", expected \"armcap.robot/1\", \"armcap.task/1\" or "
-              "\"armcap.catalog/1\"" + detail::did_you_mean(tag, schemas));
+  throw schema.error("unknown schema \"" + tag +
+                     "\", expected \"armcap.robot/1\", \"armcap.task/1\" or "
+                     "\"armcap.catalog/1\"" +
+                     detail::did_you_mean(tag, schemas));
 }
 
 }  // namespace
 
 const char* file_kind_name(FileKind kind) {
   switch (kind) {
-    case FileKind::Robot: return "robot";
-    case FileKind::Task: return "task";
-    case FileKind::Catalog: return "catalog";
-    case FileKind::Unknown: break;
+    case FileKind::Robot:
+      return "robot";
+    case FileKind::Task:
+      return "task";
+    case FileKind::Catalog:
+      return "catalog";
+    case FileKind::Unknown:
+      break;
   }
   return "unknown";
 }
 
-ValidationResult validate_file(const std::string& path, const ActuatorCatalog* catalog, const Robot* robot) {
+ValidationResult validate_file(const std::string& path, const ActuatorCatalog* catalog,
+                               const Robot* robot) {
   ValidationResult result;
   result.file = path;
   try {
     result.kind = detect_kind(path);
     switch (result.kind) {
-      case FileKind::Robot: load_robot(path, catalog, &result.warnings); break;
-      case FileKind::Task: load_task(path, robot); break;
-      case FileKind::Catalog: load_catalog(path); break;
-      case FileKind::Unknown: break;
+      case FileKind::Robot:
+        load_robot(path, catalog, &result.warnings);
+        break;
+      case FileKind::Task:
+        load_task(path, robot);
+        break;
+      case FileKind::Catalog:
+        load_catalog(path);
+        break;
+      case FileKind::Unknown:
+        break;
     }
     result.ok = true;
   } catch (const InputError& e) {

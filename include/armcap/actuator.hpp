@@ -24,8 +24,8 @@ struct Actuator {
   std::optional<double> rated_torque;  // N·m, continuous rating when the vendor gives one
   std::optional<double> mass;          // kg
   double gear_ratio = 1.0;
-  std::optional<double> rotor_inertia;   // kg·m², at the motor side of the gear
-  std::vector<TorqueSpeedPoint> curve;   // empty: the straight line stall -> no-load
+  std::optional<double> rotor_inertia;  // kg·m², at the motor side of the gear
+  std::vector<TorqueSpeedPoint> curve;  // empty: the straight line stall -> no-load
 
   /// Peak torque the actuator can deliver at the given output speed (N·m), from the curve
   /// when one is given, else from the line (0, stall_torque) -> (no_load_speed, 0).

@@ -32,8 +32,8 @@ struct DhParameters {
 };
 
 struct JointLimits {
-  double lower;                  // rad or m
-  double upper;                  // rad or m
+  double lower;                    // rad or m
+  double upper;                    // rad or m
   std::optional<double> velocity;  // rad/s or m/s
 };
 
@@ -91,7 +91,9 @@ class Robot {
   const RobotDescription& description() const { return description_; }
   const std::string& name() const { return description_.name; }
   int dof() const { return static_cast<int>(description_.joints.size()); }
-  const JointDescription& joint(int i) const { return description_.joints[static_cast<std::size_t>(i)]; }
+  const JointDescription& joint(int i) const {
+    return description_.joints[static_cast<std::size_t>(i)];
+  }
   const JointPlacement& placement(int i) const { return placements_[static_cast<std::size_t>(i)]; }
   const Eigen::Vector3d& gravity() const { return description_.gravity; }
   /// Last link frame -> tool point.

@@ -33,6 +33,8 @@ inline constexpr double kPi = 3.14159265358979323846;
 
 /// A human name for the dimension ("torque"), used in error messages.
 std::string_view dimension_name(Dimension d);
+/// The name with its article, for sentences ("an angle", "a torque").
+std::string dimension_phrase(Dimension d);
 /// The SI unit of the dimension as printed next to numbers ("N·m").
 std::string_view si_unit(Dimension d);
 /// The unit spellings accepted for a dimension, for messages ("N*m, N*cm, kgf*cm, ...").

@@ -1,2 +1,4 @@
 // armcap-bench: per-call and per-analysis times of the library's kernels.
-int main() { return 0; }
+int main() {
+  return 0;
+}

@@ -20,13 +20,17 @@ struct ValidateOptions {
 
 int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
   std::unique_ptr<ActuatorCatalog> catalog;
-  if (!options.catalog.empty()) catalog = std::make_unique<ActuatorCatalog>(load_catalog(options.catalog));
+  if (!options.catalog.empty())
+    catalog = std::make_unique<ActuatorCatalog>(load_catalog(options.catalog));
   std::unique_ptr<Robot> robot;
-  if (!options.robot.empty()) robot = std::make_unique<Robot>(load_robot(options.robot, catalog.get()));
+  if (!options.robot.empty())
+    robot = std::make_unique<Robot>(load_robot(options.robot, catalog.get()));
 
   std::vector<ValidationResult> results;
-  for (const auto& f : options.files) results.push_back(validate_file(f, catalog.get(), robot.get()));
-  const bool all_ok = std::all_of(results.begin(), results.end(), [](const auto& r) { return r.ok; });
+  for (const auto& f : options.files)
+    results.push_back(validate_file(f, catalog.get(), robot.get()));
+  const bool all_ok =
+      std::all_of(results.begin(), results.end(), [](const auto& r) { return r.ok; });
 
   if (global.json) {
     nlohmann::json out = {{"files", nlohmann::json::array()}};
@@ -40,9 +44,10 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
   } else {
     Table table({"file", "kind", "result"});
     for (const auto& r : results) {
-      const std::string result = !r.ok              ? "error"
-                                 : r.warnings.empty() ? "ok"
-                                                      : "ok, " + std::to_string(r.warnings.size()) + " warning(s)";
+      const std::string result = !r.ok ? "error"
+                                 : r.warnings.empty()
+                                     ? "ok"
+                                     : "ok, " + std::to_string(r.warnings.size()) + " warning(s)";
       table.add_row({r.file, file_kind_name(r.kind), result});
     }
     table.print(std::cout);
@@ -60,16 +65,22 @@ void add_validate_command(CLI::App& app, const GlobalOptions& global, Action& ru
   auto options = std::make_shared<ValidateOptions>();
   CLI::App* cmd = app.add_subcommand("validate", "Check robot, task and actuator-catalog files");
   cmd->footer(
-      "Each file's kind comes from its \"schema\" (armcap.robot/1, armcap.task/1, armcap.catalog/1).\n"
-      "Robots that name catalog actuators use actuators.json beside them unless --catalog is given.\n"
+      "Each file's kind comes from its \"schema\" (armcap.robot/1, armcap.task/1, "
+      "armcap.catalog/1).\n"
+      "Robots that name catalog actuators use actuators.json beside them unless --catalog is "
+      "given.\n"
       "Tasks are checked against --robot, or against the robot they name in \"robot\".\n"
       "Exit code 0 when every file is well formed, 2 otherwise; errors name the file and the\n"
       "JSON Pointer of the bad value.\n\n"
       "Example:\n  armcap validate robots/*.json robots/tasks/*.json");
   cmd->add_option("files", options->files, "Files to check")->required()->type_name("FILE...");
-  cmd->add_option("--catalog", options->catalog, "Actuator catalog for robot files")->type_name("FILE");
-  cmd->add_option("--robot", options->robot, "Robot to check task files against")->type_name("FILE");
-  cmd->callback([&run, &global, options] { run = [&global, options] { return run_validate(*options, global); }; });
+  cmd->add_option("--catalog", options->catalog, "Actuator catalog for robot files")
+      ->type_name("FILE");
+  cmd->add_option("--robot", options->robot, "Robot to check task files against")
+      ->type_name("FILE");
+  cmd->callback([&run, &global, options] {
+    run = [&global, options] { return run_validate(*options, global); };
+  });
 }
 
 }  // namespace armcap::cli

@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
       "Exit codes: 0 done, 2 bad input, 3 a well-formed question without an answer.\n"
       "Run 'armcap COMMAND --help' for a command's options and an example.");
   cli::GlobalOptions global;
-  app.add_flag("--json", global.json, "Print one JSON object (SI units, radians) instead of tables");
+  app.add_flag("--json", global.json,
+               "Print one JSON object (SI units, radians) instead of tables");
   cli::Action run;
   cli::add_validate_command(app, global, run);
 

@@ -6,8 +6,8 @@ namespace armcap::cli {
 
 std::size_t display_width(const std::string& s) {
   // Count code points: every byte that is not a UTF-8 continuation byte starts one.
-  return static_cast<std::size_t>(
-      std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+  return static_cast<std::size_t>(std::count_if(
+      s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
 }
 
 void Table::print(std::ostream& out) const {

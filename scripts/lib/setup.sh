@@ -1,0 +1,29 @@
+# Shared by scripts/demo and scripts/test: install what is missing, then configure and build.
+# Sourced, not run.
+
+ARMCAP_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+ARMCAP_PACKAGES=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libcli11-dev nlohmann-json3-dev
+                 doctest-dev liborocos-kdl-dev clang-format cppcheck)
+
+armcap_install_packages() {
+  local missing=()
+  for p in "${ARMCAP_PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "armcap: installing ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# armcap_build DIR [extra cmake arguments...]
+armcap_build() {
+  local dir="$1"
+  shift
+  cmake -S "$ARMCAP_ROOT" -B "$ARMCAP_ROOT/$dir" "$@" >/dev/null
+  cmake --build "$ARMCAP_ROOT/$dir" -j "$(nproc)"
+}

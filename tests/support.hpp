@@ -1,0 +1,67 @@
+#pragma once
+// Helpers shared by the test files: scratch files, expected errors, running the CLI.
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "armcap/error.hpp"
+
+namespace armcap::test {
+
+inline std::string source_path(const std::string& relative) {
+  return std::string(ARMCAP_SOURCE_DIR) + "/" + relative;
+}
+
+/// A directory of scratch files, removed when the test ends.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    static int counter = 0;
+    dir_ = std::filesystem::temp_directory_path() /
+           ("armcap-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    std::filesystem::create_directories(dir_);
+  }
+  ~ScratchDir() { std::filesystem::remove_all(dir_); }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+
+  std::string write(const std::string& name, const std::string& text) const {
+    const auto path = dir_ / name;
+    std::ofstream(path) << text;
+    return path.string();
+  }
+  std::string write_json(const std::string& name, const nlohmann::json& doc) const {
+    return write(name, doc.dump(2));
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+ private:
+  std::filesystem::path dir_;
+};
+
+/// Runs `load` and checks it throws an InputError at `path` whose message contains `text`.
+inline void check_input_error(const std::function<void()>& load, const std::string& path,
+                              const std::string& text) {
+  try {
+    load();
+    FAIL("expected an InputError at " << path);
+  } catch (const InputError& e) {
+    CHECK_MESSAGE(e.path() == path, e.what());
+    CHECK_MESSAGE(e.message().find(text) != std::string::npos, e.what());
+  }
+}
+
+struct CommandResult {
+  int exit_code;       // -1 when the program died from a signal
+  std::string output;  // stdout and stderr together
+};
+
+/// Runs the armcap program with `arguments` (a shell-quoted string).
+CommandResult run_cli(const std::string& arguments);
+
+}  // namespace armcap::test
