@@ -50,6 +50,26 @@ void check(bool ok, const std::string& path, const std::string& message) {
 
 }  // namespace
 
+Eigen::Isometry3d joint_motion(const JointDescription& joint, double q) {
+  const double v = q + joint.dh.offset;
+  return joint.type == JointType::Revolute ? rot_z(v) : trans(0, 0, v);
+}
+
+Eigen::Isometry3d link_transform(const Robot& robot, int i, double q) {
+  const JointPlacement& p = robot.placement(i);
+  return p.before * joint_motion(robot.joint(i), q) * p.after;
+}
+
+void Robot::check_joint_vector(const JointVector& v, const char* what) const {
+  if (v.size() != dof())
+    throw InputError("", what,
+                     "needs " + std::to_string(dof()) + " values (one per joint of \"" + name() +
+                         "\"), got " + std::to_string(v.size()));
+  for (int i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v(i)))
+      throw InputError("", what, "value " + std::to_string(i + 1) + " is not a finite number");
+}
+
 Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy) {
   return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *

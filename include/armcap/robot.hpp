@@ -18,6 +18,9 @@ namespace armcap {
 /// Compile-time bound on the joint count: fixed-capacity buffers, and the loader's limit.
 inline constexpr int kMaxJoints = 64;
 
+/// Joint-space vectors (q, q̇, q̈, τ): fixed capacity, so they live on the stack.
+using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxJoints, 1>;
+
 enum class JointType { Revolute, Prismatic };
 enum class DhConvention { Standard, Modified };
 
@@ -98,12 +101,21 @@ class Robot {
   const Eigen::Vector3d& gravity() const { return description_.gravity; }
   /// Last link frame -> tool point.
   const Eigen::Isometry3d& tool() const { return tool_; }
+  /// Checks a joint vector has dof() finite entries; throws InputError naming `what`.
+  void check_joint_vector(const JointVector& v, const char* what) const;
 
  private:
   RobotDescription description_;
   std::vector<JointPlacement> placements_;
   Eigen::Isometry3d tool_;
 };
+
+/// The motion of joint i at q: a rotation about z (revolute) or a translation along z
+/// (prismatic) by q + offset.
+Eigen::Isometry3d joint_motion(const JointDescription& joint, double q);
+
+/// Link i's frame relative to link i-1's frame at joint value q: before · motion(q) · after.
+Eigen::Isometry3d link_transform(const Robot& robot, int i, double q);
 
 /// Rotation from roll, pitch, yaw (rad): Rz(yaw)·Ry(pitch)·Rx(roll).
 Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy);

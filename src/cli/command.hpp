@@ -9,10 +9,16 @@ namespace armcap::cli {
 
 struct GlobalOptions {
   bool json = false;  // one JSON object on stdout, SI units, radians
+  bool deg = false;   // angle lists on the command line are degrees
 };
 
 using Action = std::function<int()>;
 
 void add_validate_command(CLI::App& app, const GlobalOptions& global, Action& run);
+void add_fk_command(CLI::App& app, const GlobalOptions& global, Action& run);
+void add_jacobian_command(CLI::App& app, const GlobalOptions& global, Action& run);
+void add_ik_command(CLI::App& app, const GlobalOptions& global, Action& run);
+void add_accuracy_command(CLI::App& app, const GlobalOptions& global, Action& run);
+void add_workspace_command(CLI::App& app, const GlobalOptions& global, Action& run);
 
 }  // namespace armcap::cli

@@ -24,7 +24,14 @@ int main(int argc, char** argv) {
   app.add_flag("--json", global.json,
                "Print one JSON object (SI units, radians) instead of tables");
   cli::Action run;
+  app.add_flag("--deg", global.deg,
+               "Angle lists on the command line (--q, --qd, ...) are in degrees");
   cli::add_validate_command(app, global, run);
+  cli::add_fk_command(app, global, run);
+  cli::add_jacobian_command(app, global, run);
+  cli::add_ik_command(app, global, run);
+  cli::add_accuracy_command(app, global, run);
+  cli::add_workspace_command(app, global, run);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,151 @@
+#include "args.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "armcap/error.hpp"
+#include "armcap/robot_io.hpp"
+
+namespace armcap::cli {
+
+namespace {
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> items;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) items.push_back(item);
+  if (!text.empty() && text.back() == ',') items.emplace_back();
+  return items;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+// A plain number, or nullopt when the text carries a unit.
+std::optional<double> plain_number(const std::string& text, const char* option) {
+  const std::string t = trim(text);
+  if (t.empty()) throw InputError("", option, "has an empty value in the list");
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (end == t.c_str()) throw InputError("", option, "\"" + t + "\" is not a number");
+  if (*end != '\0') return std::nullopt;
+  if (!std::isfinite(v)) throw InputError("", option, "\"" + t + "\" is not a finite number");
+  return v;
+}
+
+double quantity_text(const std::string& text, std::initializer_list<Dimension> dims,
+                     const char* option) {
+  try {
+    return parse_quantity_text(text, dims).si_value;
+  } catch (const std::invalid_argument& e) {
+    throw InputError("", option, e.what());
+  }
+}
+
+}  // namespace
+
+void RobotArgument::add_to(CLI::App& cmd) {
+  cmd.add_option("robot", file, "Robot file (robots/*.json)")->required()->type_name("ROBOT");
+  cmd.add_option("--catalog", catalog,
+                 "Actuator catalog (default: actuators.json beside the robot)")
+      ->type_name("FILE");
+}
+
+Robot RobotArgument::load() const {
+  if (catalog.empty()) return load_robot(file);
+  const ActuatorCatalog c = load_catalog(catalog);
+  return load_robot(file, &c);
+}
+
+Eigen::VectorXd parse_number_list(const std::string& text, const char* option) {
+  const auto items = split(text);
+  if (items.empty()) throw InputError("", option, "needs a comma-separated list of numbers");
+  if (items.size() > static_cast<std::size_t>(kMaxJoints))
+    throw InputError("", option, "has too many values");
+  Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const auto n = plain_number(items[i], option);
+    if (!n) throw InputError("", option, "\"" + trim(items[i]) + "\" is not a number");
+    v(static_cast<Eigen::Index>(i)) = *n;
+  }
+  return v;
+}
+
+JointVector parse_joint_list(const std::string& text, const Robot& robot, bool degrees,
+                             const char* option) {
+  const auto items = split(text);
+  if (items.size() != static_cast<std::size_t>(robot.dof()))
+    throw InputError("", option,
+                     "needs " + std::to_string(robot.dof()) + " values (one per joint of \"" +
+                         robot.name() + "\"), got " + std::to_string(items.size()));
+  JointVector q(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i)
+    q(i) =
+        parse_joint_value(items[static_cast<std::size_t>(i)], robot.joint(i).type, degrees, option);
+  return q;
+}
+
+double parse_joint_value(const std::string& text, JointType type, bool degrees,
+                         const char* option) {
+  const bool revolute = type == JointType::Revolute;
+  if (const auto n = plain_number(text, option)) return revolute && degrees ? *n * kPi / 180.0 : *n;
+  return quantity_text(text, {revolute ? Dimension::Angle : Dimension::Length}, option);
+}
+
+double parse_quantity_argument(const std::string& text, Dimension dim, const char* option) {
+  if (const auto n = plain_number(text, option)) return *n;
+  return quantity_text(text, {dim}, option);
+}
+
+nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+nlohmann::json vector_json(const Eigen::VectorXd& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
+  return out;
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(digits);
+  out << (std::abs(v) < 0.5 * std::pow(10.0, -digits) ? 0.0 : v);
+  return out.str();
+}
+
+std::string joint_value_text(const Robot& robot, int i, double q) {
+  if (robot.joint(i).type == JointType::Revolute) return fixed(q * 180.0 / kPi, 4) + "°";
+  return fixed(q * 1000.0, 3) + " mm";
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  const std::string temporary = path + ".partial";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    if (!out) throw InputError(path, "", "cannot write file");
+    out << content;
+    out.close();
+    if (!out) {
+      std::filesystem::remove(temporary);
+      throw InputError(path, "", "writing failed");
+    }
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+}  // namespace armcap::cli

@@ -1,0 +1,97 @@
+// armcap ik ROBOT --xyz LIST : every joint solution that reaches a point.
+
+#include <iostream>
+
+#include <sstream>
+
+#include "args.hpp"
+#include "armcap/error.hpp"
+#include "armcap/inverse_kinematics.hpp"
+#include "table.hpp"
+
+namespace armcap::cli {
+
+namespace {
+
+struct IkCommandOptions {
+  RobotArgument robot;
+  std::string xyz, units = "m", pitch, q0;
+};
+
+int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
+  const Robot robot = o.robot.load();
+  const Eigen::VectorXd xyz = parse_number_list(o.xyz, "--xyz");
+  if (xyz.size() != 3)
+    throw InputError("", "--xyz", "needs 3 values (x, y, z), got " + std::to_string(xyz.size()));
+  const double scale = o.units == "mm" ? 1e-3 : o.units == "cm" ? 1e-2 : 1.0;
+  const Eigen::Vector3d target = xyz * scale;
+  IkOptions options;
+  if (!o.pitch.empty())
+    options.wrist_pitch = g.deg ? parse_number_list(o.pitch, "--pitch")(0) * kPi / 180.0
+                                : parse_quantity_argument(o.pitch, Dimension::Angle, "--pitch");
+  if (!o.q0.empty()) options.current = parse_joint_list(o.q0, robot, g.deg, "--q0");
+  const IkResult result = inverse_kinematics(robot, target, options);
+  if (g.json) {
+    nlohmann::json out = {{"robot", robot.name()},
+                          {"target", vector_json(target)},
+                          {"method", result.method},
+                          {"notes", result.notes}};
+    out["solutions"] = nlohmann::json::array();
+    for (const auto& s : result.solutions)
+      out["solutions"].push_back({{"q", vector_json(s.q)},
+                                  {"residual", s.residual},
+                                  {"within_limits", s.within_limits},
+                                  {"branch", s.branch}});
+    std::cout << out.dump(2) << '\n';
+    return 0;
+  }
+  std::cout << robot.name() << ": tool point at (" << fixed(target.x(), 6) << ", "
+            << fixed(target.y(), 6) << ", " << fixed(target.z(), 6)
+            << ") m\nmethod: " << result.method << "\n";
+  for (const auto& n : result.notes) std::cout << "note: " << n << "\n";
+  std::vector<std::string> header = {"#", "branch"};
+  for (int i = 0; i < robot.dof(); ++i) header.push_back(robot.joint(i).name);
+  header.push_back("residual");
+  header.push_back("limits");
+  Table table(header);
+  for (std::size_t k = 0; k < result.solutions.size(); ++k) {
+    const auto& s = result.solutions[k];
+    std::vector<std::string> row = {std::to_string(k + 1), s.branch};
+    for (int i = 0; i < robot.dof(); ++i) row.push_back(joint_value_text(robot, i, s.q(i)));
+    std::ostringstream res;
+    res.precision(2);
+    res << std::scientific << s.residual << " m";
+    row.push_back(res.str());
+    row.push_back(s.within_limits ? "inside" : "OUTSIDE");
+    table.add_row(row);
+  }
+  std::cout << '\n';
+  table.print(std::cout);
+  return 0;
+}
+
+}  // namespace
+
+void add_ik_command(CLI::App& app, const GlobalOptions& global, Action& run) {
+  auto o = std::make_shared<IkCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "ik", "Inverse kinematics: every joint solution that puts the tool point at a target");
+  o->robot.add_to(*cmd);
+  cmd->add_option("--xyz", o->xyz, "Target tool point x,y,z in the base frame")
+      ->required()
+      ->type_name("LIST");
+  cmd->add_option("--units", o->units, "Unit of --xyz")->check(CLI::IsMember({"m", "cm", "mm"}));
+  cmd->add_option("--pitch", o->pitch,
+                  "Wrist pitch θ2+θ3+θ4 for arms whose wrist pitch moves the point (rad, \"30 "
+                  "deg\", or degrees with --deg)")
+      ->type_name("ANGLE");
+  cmd->add_option("--q0", o->q0, "Current joint values, kept for joints the target leaves free")
+      ->type_name("LIST");
+  cmd->footer(
+      "Exit code 3 when the point is out of reach, with the distance by which it misses.\n\n"
+      "Example (seed 001, Example 2):\n"
+      "  armcap ik robots/sainsmart_s5.json --xyz 10,10,15 --units cm");
+  cmd->callback([&run, &global, o] { run = [&global, o] { return run_ik(*o, global); }; });
+}
+
+}  // namespace armcap::cli

@@ -1,0 +1,31 @@
+#pragma once
+// A minimal SVG builder: enough for the report's plots, always well-formed XML.
+
+#include <sstream>
+#include <string>
+#include <string_view>
+
+namespace armcap::detail {
+
+/// Escapes text for XML character data and attribute values.
+std::string xml_escape(std::string_view text);
+
+class SvgWriter {
+ public:
+  SvgWriter(double width, double height);
+  void rect(double x, double y, double w, double h, std::string_view fill,
+            std::string_view stroke = "none");
+  void line(double x1, double y1, double x2, double y2, std::string_view stroke, double width = 1.0,
+            std::string_view dash = "");
+  void text(double x, double y, std::string_view content, double size = 12,
+            std::string_view anchor = "start", std::string_view weight = "normal");
+  /// A polyline through the points "x1,y1 x2,y2 ...".
+  void polyline(const std::string& points, std::string_view stroke, double width = 1.5);
+  void circle(double cx, double cy, double r, std::string_view fill);
+  std::string finish();
+
+ private:
+  std::ostringstream out_;
+};
+
+}  // namespace armcap::detail
