@@ -11,7 +11,7 @@ namespace armcap {
 Eigen::Isometry3d fkine(const Robot& robot, const JointVector& q) {
   robot.check_joint_vector(q, "q");
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < robot.dof(); ++i) t = t * link_transform(robot, i, q(i));
+  for (int i = 0; i < robot.dof(); ++i) append_link(robot, i, q(i), t);
   return t * robot.tool();
 }
 
@@ -27,19 +27,28 @@ std::vector<Eigen::Isometry3d> link_frames(const Robot& robot, const JointVector
 }
 
 Jacobian jacob0(const Robot& robot, const JointVector& q) {
-  const auto frames = link_frames(robot, q);
-  const Eigen::Vector3d tool = frames.back().translation();
-  Jacobian J(6, robot.dof());
-  for (int i = 0; i < robot.dof(); ++i) {
-    // Joint i moves about / along the z axis of the frame just before its motion.
-    const Eigen::Isometry3d axis_frame =
-        frames[static_cast<std::size_t>(i)] * robot.placement(i).before;
-    const Eigen::Vector3d z = axis_frame.linear().col(2);
-    if (robot.joint(i).type == JointType::Revolute) {
-      J.col(i) << z.cross(tool - axis_frame.translation()), z;
-    } else {
+  robot.check_joint_vector(q, "q");
+  const int n = robot.dof();
+  // Joint i moves about / along the z axis of the frame just before its motion: record that
+  // axis and its origin on the way out, then the tool point.
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxJoints> axes(3, n),
+      origins(3, n);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < n; ++i) {
+    const JointPlacement& p = robot.placement(i);
+    const Eigen::Isometry3d axis_frame = p.before_is_identity ? t : t * p.before;
+    axes.col(i) = axis_frame.linear().col(2);
+    origins.col(i) = axis_frame.translation();
+    append_link(robot, i, q(i), t);
+  }
+  const Eigen::Vector3d tool = (t * robot.tool()).translation();
+  Jacobian J(6, n);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d z = axes.col(i);
+    if (robot.joint(i).type == JointType::Revolute)
+      J.col(i) << z.cross(tool - origins.col(i)), z;
+    else
       J.col(i) << z, Eigen::Vector3d::Zero();
-    }
   }
   return J;
 }

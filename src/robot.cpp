@@ -36,8 +36,8 @@ JointPlacement dh_placement(const JointDescription& j, DhConvention convention) 
   const Eigen::Isometry3d z_constant =
       revolute ? trans(0, 0, p.d) : rot_z(p.theta) * trans(0, 0, p.d);
   if (convention == DhConvention::Standard)
-    return {Eigen::Isometry3d::Identity(), z_constant * trans(p.a, 0, 0) * rot_x(p.alpha)};
-  return {rot_x(p.alpha) * trans(p.a, 0, 0), z_constant};
+    return {Eigen::Isometry3d::Identity(), z_constant * trans(p.a, 0, 0) * rot_x(p.alpha), true};
+  return {rot_x(p.alpha) * trans(p.a, 0, 0), z_constant, false};
 }
 
 bool all_finite(const Eigen::MatrixXd& m) {
@@ -56,8 +56,26 @@ Eigen::Isometry3d joint_motion(const JointDescription& joint, double q) {
 }
 
 Eigen::Isometry3d link_transform(const Robot& robot, int i, double q) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  append_link(robot, i, q, t);
+  return t;
+}
+
+void append_link(const Robot& robot, int i, double q, Eigen::Isometry3d& t) {
   const JointPlacement& p = robot.placement(i);
-  return p.before * joint_motion(robot.joint(i), q) * p.after;
+  const JointDescription& joint = robot.joint(i);
+  if (!p.before_is_identity) t = t * p.before;
+  const double v = q + joint.dh.offset;
+  if (joint.type == JointType::Revolute) {
+    // Right-multiplying by Rz(v) mixes the x and y columns.
+    const double c = std::cos(v), s = std::sin(v);
+    const Eigen::Vector3d x = t.linear().col(0), y = t.linear().col(1);
+    t.linear().col(0) = c * x + s * y;
+    t.linear().col(1) = c * y - s * x;
+  } else {
+    t.translation() += v * t.linear().col(2);
+  }
+  t = t * p.after;
 }
 
 void Robot::check_joint_vector(const JointVector& v, const char* what) const {

@@ -128,18 +128,31 @@ WorkspaceResult sample_workspace(const Robot& robot, const WorkspaceOptions& opt
     }
     return acc.finish();
   }
-  if (options.grid < 2) throw InputError("", "samples", "a grid needs at least 2 values per joint");
-  const double total = std::pow(static_cast<double>(options.grid), n);
+  std::vector<int> counts = options.grid_per_joint;
+  if (counts.empty()) {
+    if (options.grid < 2)
+      throw InputError("", "samples", "a grid needs at least 2 values per joint");
+    counts.assign(static_cast<std::size_t>(n), options.grid);
+  }
+  if (counts.size() != static_cast<std::size_t>(n))
+    throw InputError("", "samples", "needs one grid count per joint (" + std::to_string(n) + ")");
+  double total = 1.0;
+  for (const int c : counts) {
+    if (c < 1) throw InputError("", "samples", "a grid needs at least 1 value per joint");
+    total *= c;
+  }
   if (total > static_cast<double>(kMaxWorkspacePoses))
     throw InputError("", "samples",
-                     std::to_string(options.grid) + " values per joint over " + std::to_string(n) +
-                         " joints is " +
+                     "the grid has " +
                          std::to_string(static_cast<long long>(std::min(total, 9e18))) +
                          " poses, more than the limit of " + std::to_string(kMaxWorkspacePoses));
   std::vector<std::vector<double>> values;
-  for (int i = 0; i < n; ++i)
-    values.push_back(
-        linspace(robot.joint(i).limits.lower, robot.joint(i).limits.upper, options.grid));
+  for (int i = 0; i < n; ++i) {
+    const auto& l = robot.joint(i).limits;
+    const int c = counts[static_cast<std::size_t>(i)];
+    values.push_back(c == 1 ? std::vector<double>{0.5 * (l.lower + l.upper)}
+                            : linspace(l.lower, l.upper, c));
+  }
   std::vector<std::vector<Eigen::Isometry3d>> transforms(static_cast<std::size_t>(n - 1));
   for (int i = 0; i + 1 < n; ++i)
     for (const double v : values[static_cast<std::size_t>(i)])

@@ -91,3 +91,58 @@ TEST_CASE("validate --robot checks a task's joint count") {
   CHECK(r.output.find("/trajectory/waypoints/0: has 3 values, but robot \"SainSmart S5 (BRCD)\" "
                       "has 4 joints") != std::string::npos);
 }
+
+TEST_CASE("kinematics commands: answers, bad input exit 2, out of reach exit 3") {
+  const std::string s5 = kRobots + "/sainsmart_s5.json";
+  const auto fk = run_cli("fk --json " + s5 + " --deg --q 30,45,150,0");
+  REQUIRE(fk.exit_code == 0);
+  const json pose = json::parse(fk.output);
+  CHECK(pose["position"][0].get<double>() == doctest::Approx(0.026195).epsilon(1e-4));
+  CHECK(pose["transform"].size() == 4);
+  CHECK(run_cli("fk " + s5 + " --q 1,2,3").output.find("--q: needs 4 values") != std::string::npos);
+  CHECK(run_cli("fk " + s5 + " --q 1,2,3").exit_code == 2);
+  CHECK(run_cli("fk " + s5 + " --q 1,nan,3,0").exit_code == 2);
+  CHECK(run_cli("fk " + s5 + " --q 1,x,3,0").exit_code == 2);
+  CHECK(run_cli("fk " + s5 + " --q \"1,30 kg,3,0\"").exit_code == 2);
+  CHECK(run_cli("fk " + s5 + " --q \"0,30 deg,90 deg,0\"").exit_code == 0);
+
+  const auto ik = run_cli("ik --json " + s5 + " --xyz 10,10,15 --units cm");
+  REQUIRE(ik.exit_code == 0);
+  CHECK(json::parse(ik.output)["solutions"].size() == 4);
+  const auto far = run_cli("ik " + s5 + " --xyz 1,0,0");
+  CHECK(far.exit_code == 3);
+  CHECK(far.output.find("misses the reachable set by 0.725") != std::string::npos);
+
+  const auto jac = run_cli("jacobian --json " + s5 + " --deg --q 0,30,90,0");
+  REQUIRE(jac.exit_code == 0);
+  const json j = json::parse(jac.output);
+  CHECK(j["singular"] == true);
+  CHECK(j["jacobian"].size() == 6);
+  CHECK(run_cli("jacobian " + s5 + " --q 0,0,1,0 --twist 1,2").exit_code == 2);
+
+  const auto acc =
+      run_cli("accuracy --json " + s5 + " --deg --q 60,30,135,0 --resolution \"1 deg\"");
+  REQUIRE(acc.exit_code == 0);
+  CHECK(json::parse(acc.output)["worst"]["norm"].get<double>() ==
+        doctest::Approx(0.007739).epsilon(1e-4));
+  CHECK(run_cli("accuracy " + s5 + " --q 0,0,0,0 --resolution \"1 kg\"").exit_code == 2);
+}
+
+TEST_CASE("workspace: files written whole, or not at all") {
+  ScratchDir dir;
+  const std::string s5 = kRobots + "/sainsmart_s5.json";
+  const std::string csv = dir.path("ws.csv"), svg = dir.path("ws.svg");
+  const auto ok = run_cli("workspace " + s5 + " --samples 6 --out " + csv + " --out " + svg);
+  REQUIRE(ok.exit_code == 0);
+  std::ifstream in(csv);
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  CHECK(lines == 1 + 6 * 6 * 6 * 6);
+  CHECK(std::filesystem::exists(svg));
+  const std::string huge = dir.path("huge.csv");
+  const auto too_many = run_cli("workspace " + s5 + " --samples 5000 --out " + huge);
+  CHECK(too_many.exit_code == 2);
+  CHECK(!std::filesystem::exists(huge));
+  CHECK(!std::filesystem::exists(huge + ".partial"));
+  CHECK(run_cli("workspace " + s5 + " --out " + dir.path("ws.txt")).exit_code == 2);
+}

@@ -83,6 +83,7 @@ struct RobotDescription {
 struct JointPlacement {
   Eigen::Isometry3d before;
   Eigen::Isometry3d after;
+  bool before_is_identity;  // standard DH: the motion comes first, nothing to multiply
 };
 
 class Robot {
@@ -116,6 +117,10 @@ Eigen::Isometry3d joint_motion(const JointDescription& joint, double q);
 
 /// Link i's frame relative to link i-1's frame at joint value q: before · motion(q) · after.
 Eigen::Isometry3d link_transform(const Robot& robot, int i, double q);
+
+/// t ← t · link_transform(robot, i, q), with the motion applied to t's columns directly (one
+/// sin/cos pair, no 4x4 product for the motion).
+void append_link(const Robot& robot, int i, double q, Eigen::Isometry3d& t);
 
 /// Rotation from roll, pitch, yaw (rad): Rz(yaw)·Ry(pitch)·Rx(roll).
 Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy);

@@ -14,11 +14,12 @@ namespace armcap {
 inline constexpr long long kMaxWorkspacePoses = 200'000'000;
 
 struct WorkspaceOptions {
-  int grid = 50;          // values per joint, limits included (used when random == 0)
-  long long random = 0;   // > 0: this many poses drawn uniformly in the joint-limit box
-  unsigned seed = 1;      // for random sampling
-  int max_points = 2000;  // evenly spread subset kept in the result for plots and JSON
-  int raster = 160;       // cells per side of the projection rasters
+  int grid = 50;                    // values per joint, limits included (used when random == 0)
+  std::vector<int> grid_per_joint;  // overrides `grid` joint by joint when not empty
+  long long random = 0;             // > 0: this many poses drawn uniformly in the joint-limit box
+  unsigned seed = 1;                // for random sampling
+  int max_points = 2000;            // evenly spread subset kept in the result for plots and JSON
+  int raster = 160;                 // cells per side of the projection rasters
 };
 
 /// Occupancy of one projection plane, over [-extent, extent]² (m).

@@ -20,10 +20,10 @@ armcap_install_packages() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
-# armcap_build DIR [extra cmake arguments...]
+# armcap_build DIR TARGET [extra cmake arguments...]; TARGET "all" builds everything.
 armcap_build() {
-  local dir="$1"
-  shift
+  local dir="$1" target="$2"
+  shift 2
   cmake -S "$ARMCAP_ROOT" -B "$ARMCAP_ROOT/$dir" "$@" >/dev/null
-  cmake --build "$ARMCAP_ROOT/$dir" -j "$(nproc)"
+  cmake --build "$ARMCAP_ROOT/$dir" --target "$target" -j "$(nproc)"
 }

@@ -1,4 +1,93 @@
 // armcap-bench: per-call and per-analysis times of the library's kernels.
-int main() {
+//
+//   armcap-bench                       every kernel on the bundled arms, and the analyses
+//   armcap-bench KERNEL ROBOT N        one kernel N times; last line "KERNEL ROBOT N ns_per_call=X"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "armcap/error.hpp"
+#include "armcap/robot_io.hpp"
+#include "armcap/workspace.hpp"
+#include "kernels.hpp"
+
+namespace {
+
+using namespace armcap;
+
+// A robot by file path, or by the name of a bundled one ("sainsmart_s5").
+std::string robot_path(const std::string& name) {
+  if (std::filesystem::exists(name)) return name;
+  return std::string(ARMCAP_ROBOTS_DIR) + "/" + name + ".json";
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double time_kernel(const bench::Kernel& kernel, const Robot& robot, long long calls,
+                   double* checksum) {
+  const bench::Runner run = kernel.prepare(robot);
+  run(std::min<long long>(calls, 1000));  // warm caches
+  const auto start = std::chrono::steady_clock::now();
+  *checksum = run(calls);
+  return seconds_since(start) * 1e9 / static_cast<double>(calls);
+}
+
+int run_one(const std::string& kernel_name, const std::string& robot_name, long long calls) {
+  const bench::Kernel* kernel = bench::find_kernel(kernel_name);
+  if (!kernel) {
+    std::cerr << "unknown kernel \"" << kernel_name << "\"; kernels:";
+    for (const auto& k : bench::kernels()) std::cerr << ' ' << k.name;
+    std::cerr << '\n';
+    return 2;
+  }
+  const Robot robot = load_robot(robot_path(robot_name));
+  double checksum = 0.0;
+  const double ns = time_kernel(*kernel, robot, calls, &checksum);
+  std::printf("checksum %.6g\n", checksum);
+  std::printf("%s %s %lld ns_per_call=%.1f\n", kernel_name.c_str(), robot_name.c_str(), calls, ns);
   return 0;
+}
+
+int run_all() {
+  const char* robots[] = {"sainsmart_s5", "ipn_anthropomorphic_4dof"};
+  std::printf("%-12s %-26s %10s %14s   %s\n", "kernel", "robot", "calls", "ns/call", "one call");
+  for (const auto& kernel : bench::kernels()) {
+    for (const char* name : robots) {
+      const Robot robot = load_robot(robot_path(name));
+      const long long calls = 1'000'000;
+      double checksum = 0.0;
+      const double ns = time_kernel(kernel, robot, calls, &checksum);
+      std::printf("%-12s %-26s %10lld %14.1f   %s\n", kernel.name.c_str(), name, calls, ns,
+                  kernel.unit_of_work.c_str());
+    }
+  }
+  std::printf("\n%-48s %12s\n", "analysis", "ms");
+  for (const char* name : robots) {
+    const Robot robot = load_robot(robot_path(name));
+    const auto start = std::chrono::steady_clock::now();
+    const WorkspaceResult ws = sample_workspace(robot, WorkspaceOptions{});
+    std::printf("%-48s %12.1f\n",
+                ("workspace 50^4 grid (" + std::to_string(ws.poses) + " poses), " + name).c_str(),
+                seconds_since(start) * 1e3);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc == 1) return run_all();
+    if (argc >= 4) return run_one(argv[1], argv[2], std::stoll(argv[3]));
+    std::cerr << "usage: armcap-bench [KERNEL ROBOT N]\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  }
 }

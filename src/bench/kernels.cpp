@@ -1,0 +1,81 @@
+#include "kernels.hpp"
+
+#include <algorithm>
+#include <memory>
+#include <random>
+
+#include "armcap/kinematics.hpp"
+#include "armcap/workspace.hpp"
+
+namespace armcap::bench {
+
+namespace {
+
+constexpr std::size_t kStates = 1024;  // cycled, so per-call work is the same for every N
+constexpr unsigned kSeed = 20261214u;
+
+Runner fk_runner(const Robot& robot) {
+  auto states = std::make_shared<std::vector<JointVector>>(random_states(robot, kStates, kSeed));
+  return [&robot, states](long long calls) {
+    double sum = 0.0;
+    for (long long c = 0; c < calls; ++c)
+      sum += fkine(robot, (*states)[static_cast<std::size_t>(c) % kStates]).translation().x();
+    return sum;
+  };
+}
+
+Runner jacobian_runner(const Robot& robot) {
+  auto states = std::make_shared<std::vector<JointVector>>(random_states(robot, kStates, kSeed));
+  return [&robot, states](long long calls) {
+    double sum = 0.0;
+    for (long long c = 0; c < calls; ++c)
+      sum += jacob0(robot, (*states)[static_cast<std::size_t>(c) % kStates])(0, 0);
+    return sum;
+  };
+}
+
+// One call = one pose of a grid walk whose last joint takes 50 values and whose first joint
+// takes calls / 50, the others one: the amortised prefix products stay the same share for
+// every N (N a multiple of 50).
+Runner workspace_runner(const Robot& robot) {
+  return [&robot](long long calls) {
+    WorkspaceOptions options;
+    options.grid_per_joint.assign(static_cast<std::size_t>(robot.dof()), 1);
+    options.grid_per_joint.back() = robot.dof() > 1 ? 50 : static_cast<int>(calls);
+    if (robot.dof() > 1)
+      options.grid_per_joint.front() = static_cast<int>(std::max<long long>(1, calls / 50));
+    return sample_workspace(robot, options).reach;
+  };
+}
+
+}  // namespace
+
+std::vector<JointVector> random_states(const Robot& robot, std::size_t count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<JointVector> states;
+  for (std::size_t s = 0; s < count; ++s) {
+    JointVector q(robot.dof());
+    for (int i = 0; i < robot.dof(); ++i)
+      q(i) = std::uniform_real_distribution<double>(robot.joint(i).limits.lower,
+                                                    robot.joint(i).limits.upper)(rng);
+    states.push_back(q);
+  }
+  return states;
+}
+
+const std::vector<Kernel>& kernels() {
+  static const std::vector<Kernel> all = {
+      {"fk", "tool pose", fk_runner},
+      {"jacobian", "geometric Jacobian", jacobian_runner},
+      {"workspace", "workspace pose (grid walk)", workspace_runner},
+  };
+  return all;
+}
+
+const Kernel* find_kernel(const std::string& name) {
+  for (const auto& k : kernels())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+}  // namespace armcap::bench
