@@ -32,7 +32,8 @@ SvgWriter::SvgWriter(double width, double height) {
   out_.precision(6);
   out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
        << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-       << "\" viewBox=\"0 0 " << width << ' ' << height << "\" font-family=\"sans-serif\" shape-rendering=\"crispEdges\">\n"
+       << "\" viewBox=\"0 0 " << width << ' ' << height
+       << "\" font-family=\"sans-serif\" shape-rendering=\"crispEdges\">\n"
        << "<rect x=\"0\" y=\"0\" width=\"" << width << "\" height=\"" << height
        << "\" fill=\"white\"/>\n";
 }
