@@ -1,0 +1,21 @@
+#pragma once
+// Shared internals of the dynamics algorithms.
+
+#include "armcap/dynamics.hpp"
+
+namespace armcap::detail {
+
+/// Fills each joint's rotation and translation (parent body frame -> body frame) for q.
+void joint_kinematics(const DynamicsModel& model, DynamicsData& data, const JointVector& q);
+
+/// Checks vector lengths and finiteness; throws InputError naming the bad argument.
+void check_state(const DynamicsModel& model, const JointVector& q, const JointVector& qd, const JointVector& qdd);
+
+struct PayloadInBody {
+  double mass;
+  Eigen::Vector3d com;      // in the last body frame
+  Eigen::Matrix3d inertia;  // about the centre of mass, last body frame axes
+};
+PayloadInBody payload_in_body(const DynamicsModel& model, const Payload& payload);
+
+}  // namespace armcap::detail

@@ -1,0 +1,37 @@
+#include <cmath>
+
+#include "armcap/dynamics.hpp"
+
+namespace armcap {
+
+DynamicsModel::DynamicsModel(const Robot& robot) : robot_(&robot), gravity_(robot.gravity()) {
+  // Body frame i = body frame i-1 · (after_{i-1} · before_i) · motion_i(q): the joint axis is
+  // the body frame's z axis through its origin.
+  Eigen::Isometry3d previous_after = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < robot.dof(); ++i) {
+    const JointDescription& j = robot.joint(i);
+    const JointPlacement& p = robot.placement(i);
+    const Eigen::Isometry3d fixed = previous_after * p.before;
+    Body b;
+    b.fixed_rotation = fixed.linear();
+    b.fixed_translation = fixed.translation();
+    b.revolute = j.type == JointType::Revolute;
+    b.offset = j.dh.offset;
+    // The link's centre of mass and inertia move from the link frame (after `after`) into the
+    // body frame.
+    b.mass = j.link.mass;
+    b.com = p.after * j.link.com;
+    b.inertia = p.after.linear() * j.link.inertia * p.after.linear().transpose();
+    b.viscous = j.friction.viscous;
+    b.coulomb = j.friction.coulomb;
+    b.reflected_inertia = 0.0;
+    if (j.actuator && j.actuator->rotor_inertia)
+      b.reflected_inertia = j.actuator->gear_ratio * j.actuator->gear_ratio * *j.actuator->rotor_inertia;
+    bodies_.push_back(b);
+    previous_after = p.after;
+  }
+  last_link_rotation_ = previous_after.linear();
+  last_link_translation_ = previous_after.translation();
+}
+
+}  // namespace armcap
