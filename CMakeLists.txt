@@ -18,6 +18,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Boost 1.70 REQUIRED)  # header-only: Boost.Odeint for the simulator
 
 set(ARMCAP_WARNINGS -Wall -Wextra -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
@@ -41,7 +42,8 @@ target_include_directories(armcap PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(armcap PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE NLopt::nlopt)
+target_link_libraries(armcap PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                             PRIVATE NLopt::nlopt Boost::headers)
 target_compile_options(armcap PRIVATE ${ARMCAP_WARNINGS})
 set_target_properties(armcap PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

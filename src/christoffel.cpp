@@ -15,7 +15,7 @@ namespace armcap {
 namespace {
 
 struct BodyState {
-  int last_joint;           // the body moves with joints 0..last_joint
+  int last_joint;  // the body moves with joints 0..last_joint
   double m;
   Eigen::Vector3d p;        // centre of mass, base frame
   Eigen::Matrix3d inertia;  // about the centre of mass, base axes
@@ -29,7 +29,8 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-std::vector<JointMatrix> christoffel_symbols(const DynamicsModel& model, const JointVector& q, const Payload* payload) {
+std::vector<JointMatrix> christoffel_symbols(const DynamicsModel& model, const JointVector& q,
+                                             const Payload* payload) {
   const int n = model.dof();
   model.robot().check_joint_vector(q, "q");
   DynamicsData data;
@@ -55,11 +56,13 @@ std::vector<JointMatrix> christoffel_symbols(const DynamicsModel& model, const J
   // How a point p moved by joints 0..last moves with q_k.
   const auto point_rate = [&](int k, int last, const Eigen::Vector3d& p) -> Eigen::Vector3d {
     if (k > last) return Eigen::Vector3d::Zero();
-    return revolute(k) ? Eigen::Vector3d(z[static_cast<std::size_t>(k)].cross(p - o[static_cast<std::size_t>(k)]))
+    return revolute(k) ? Eigen::Vector3d(z[static_cast<std::size_t>(k)].cross(
+                             p - o[static_cast<std::size_t>(k)]))
                        : z[static_cast<std::size_t>(k)];
   };
   const auto axis_rate = [&](int k, int j) -> Eigen::Vector3d {
-    return k < j && revolute(k) ? Eigen::Vector3d(z[static_cast<std::size_t>(k)].cross(z[static_cast<std::size_t>(j)]))
+    return k < j && revolute(k) ? Eigen::Vector3d(z[static_cast<std::size_t>(k)].cross(
+                                      z[static_cast<std::size_t>(j)]))
                                 : Eigen::Vector3d::Zero();
   };
 
@@ -84,16 +87,19 @@ std::vector<JointMatrix> christoffel_symbols(const DynamicsModel& model, const J
       for (int j = 0; j <= body.last_joint; ++j) {
         const Eigen::Vector3d dz = axis_rate(k, j);
         if (revolute(j)) {
-          const Eigen::Vector3d doj = k < j ? point_rate(k, j, o[static_cast<std::size_t>(j)]) : Eigen::Vector3d::Zero();
-          dJv.col(j) = dz.cross(body.p - o[static_cast<std::size_t>(j)]) + z[static_cast<std::size_t>(j)].cross(dp - doj);
+          const Eigen::Vector3d doj =
+              k < j ? point_rate(k, j, o[static_cast<std::size_t>(j)]) : Eigen::Vector3d::Zero();
+          dJv.col(j) = dz.cross(body.p - o[static_cast<std::size_t>(j)]) +
+                       z[static_cast<std::size_t>(j)].cross(dp - doj);
           dJw.col(j) = dz;
         } else {
           dJv.col(j) = dz;
         }
       }
-      const Eigen::Matrix3d dI = revolute(k) ? Eigen::Matrix3d(skew(z[static_cast<std::size_t>(k)]) * body.inertia -
-                                                               body.inertia * skew(z[static_cast<std::size_t>(k)]))
-                                             : Eigen::Matrix3d::Zero();
+      const Eigen::Matrix3d dI =
+          revolute(k) ? Eigen::Matrix3d(skew(z[static_cast<std::size_t>(k)]) * body.inertia -
+                                        body.inertia * skew(z[static_cast<std::size_t>(k)]))
+                      : Eigen::Matrix3d::Zero();
       const JointMatrix linear = body.m * dJv.transpose() * Jv;
       const JointMatrix angular = dJw.transpose() * body.inertia * Jw;
       dM[static_cast<std::size_t>(k)] +=

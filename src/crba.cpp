@@ -8,7 +8,8 @@ namespace armcap {
 
 namespace detail {
 
-void check_state(const DynamicsModel& model, const JointVector& q, const JointVector& qd, const JointVector& qdd) {
+void check_state(const DynamicsModel& model, const JointVector& q, const JointVector& qd,
+                 const JointVector& qdd) {
   const Robot& robot = model.robot();
   robot.check_joint_vector(q, "q");
   robot.check_joint_vector(qd, "qd");
@@ -45,8 +46,8 @@ struct Composite {
 
 }  // namespace
 
-void crba(const DynamicsModel& model, DynamicsData& data, const JointVector& q, JointMatrix& M, const Payload* payload,
-          const DynamicsTerms& terms) {
+void crba(const DynamicsModel& model, DynamicsData& data, const JointVector& q, JointMatrix& M,
+          const Payload* payload, const DynamicsTerms& terms) {
   const int n = model.dof();
   model.robot().check_joint_vector(q, "q");
   detail::joint_kinematics(model, data, q);
@@ -58,11 +59,13 @@ void crba(const DynamicsModel& model, DynamicsData& data, const JointVector& q, 
   if (payload) {
     const detail::PayloadInBody p = detail::payload_in_body(model, *payload);
     composite[static_cast<std::size_t>(n - 1)].add(Composite::from_body(p.mass, p.com, p.inertia),
-                                                   Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+                                                   Eigen::Matrix3d::Identity(),
+                                                   Eigen::Vector3d::Zero());
   }
   for (int i = n - 1; i > 0; --i) {
     const DynamicsData::Joint& d = data.joints[static_cast<std::size_t>(i)];
-    composite[static_cast<std::size_t>(i - 1)].add(composite[static_cast<std::size_t>(i)], d.rotation, d.translation);
+    composite[static_cast<std::size_t>(i - 1)].add(composite[static_cast<std::size_t>(i)],
+                                                   d.rotation, d.translation);
   }
   M.resize(n, n);
   for (int i = 0; i < n; ++i) {

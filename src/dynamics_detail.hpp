@@ -9,7 +9,8 @@ namespace armcap::detail {
 void joint_kinematics(const DynamicsModel& model, DynamicsData& data, const JointVector& q);
 
 /// Checks vector lengths and finiteness; throws InputError naming the bad argument.
-void check_state(const DynamicsModel& model, const JointVector& q, const JointVector& qd, const JointVector& qdd);
+void check_state(const DynamicsModel& model, const JointVector& q, const JointVector& qd,
+                 const JointVector& qdd);
 
 struct PayloadInBody {
   double mass;

@@ -26,7 +26,8 @@ DynamicsModel::DynamicsModel(const Robot& robot) : robot_(&robot), gravity_(robo
     b.coulomb = j.friction.coulomb;
     b.reflected_inertia = 0.0;
     if (j.actuator && j.actuator->rotor_inertia)
-      b.reflected_inertia = j.actuator->gear_ratio * j.actuator->gear_ratio * *j.actuator->rotor_inertia;
+      b.reflected_inertia =
+          j.actuator->gear_ratio * j.actuator->gear_ratio * *j.actuator->rotor_inertia;
     bodies_.push_back(b);
     previous_after = p.after;
   }

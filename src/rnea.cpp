@@ -42,8 +42,9 @@ namespace {
 
 // Newton-Euler force and moment on a body about its frame origin: F = m a_c,
 // N = I_c ω̇ + ω × I_c ω + c × F.
-void body_wrench(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& I, const Eigen::Vector3d& w,
-                 const Eigen::Vector3d& wd, const Eigen::Vector3d& a, Eigen::Vector3d& force, Eigen::Vector3d& moment) {
+void body_wrench(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& I,
+                 const Eigen::Vector3d& w, const Eigen::Vector3d& wd, const Eigen::Vector3d& a,
+                 Eigen::Vector3d& force, Eigen::Vector3d& moment) {
   const Eigen::Vector3d ac = a + wd.cross(c) + w.cross(w.cross(c));
   const Eigen::Vector3d F = m * ac;
   force += F;
@@ -52,8 +53,9 @@ void body_wrench(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& I, c
 
 }  // namespace
 
-JointVector rnea(const DynamicsModel& model, DynamicsData& data, const JointVector& q, const JointVector& qd,
-                 const JointVector& qdd, const Payload* payload, const DynamicsTerms& terms) {
+JointVector rnea(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
+                 const JointVector& qd, const JointVector& qdd, const Payload* payload,
+                 const DynamicsTerms& terms) {
   const int n = model.dof();
   detail::check_state(model, q, qd, qdd);
   detail::joint_kinematics(model, data, q);
@@ -64,7 +66,8 @@ JointVector rnea(const DynamicsModel& model, DynamicsData& data, const JointVect
     const DynamicsModel::Body& b = model.body(i);
     DynamicsData::Joint& d = data.joints[static_cast<std::size_t>(i)];
     const Eigen::Matrix3d Rt = d.rotation.transpose();
-    const Eigen::Vector3d a_child = Rt * (a + wd.cross(d.translation) + w.cross(w.cross(d.translation)));
+    const Eigen::Vector3d a_child =
+        Rt * (a + wd.cross(d.translation) + w.cross(w.cross(d.translation)));
     Eigen::Vector3d w_child = Rt * w, wd_child = Rt * wd;
     if (b.revolute) {
       wd_child += w_child.cross(Eigen::Vector3d(0, 0, qd(i)));
@@ -105,7 +108,8 @@ JointVector rnea(const DynamicsModel& model, DynamicsData& data, const JointVect
   return tau;
 }
 
-JointVector gravity_torque(const DynamicsModel& model, DynamicsData& data, const JointVector& q, const Payload* payload) {
+JointVector gravity_torque(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
+                           const Payload* payload) {
   const JointVector zero = JointVector::Zero(model.dof());
   DynamicsTerms terms;
   terms.friction = false;
@@ -113,12 +117,14 @@ JointVector gravity_torque(const DynamicsModel& model, DynamicsData& data, const
   return rnea(model, data, q, zero, zero, payload, terms);
 }
 
-JointVector friction_torque(const DynamicsModel& model, const JointVector& qd, const DynamicsTerms& terms) {
+JointVector friction_torque(const DynamicsModel& model, const JointVector& qd,
+                            const DynamicsTerms& terms) {
   JointVector tau(model.dof());
   for (int i = 0; i < model.dof(); ++i) {
     const DynamicsModel::Body& b = model.body(i);
     const double v = qd(i);
-    const double direction = terms.smooth_coulomb ? std::tanh(v / terms.coulomb_epsilon) : (v > 0) - (v < 0);
+    const double direction =
+        terms.smooth_coulomb ? std::tanh(v / terms.coulomb_epsilon) : (v > 0) - (v < 0);
     tau(i) = b.viscous * v + b.coulomb * direction;
   }
   return tau;
@@ -128,21 +134,24 @@ JointVector forward_dynamics(const DynamicsModel& model, DynamicsData& data, con
                              const JointVector& qd, const JointVector& tau, const Payload* payload,
                              const DynamicsTerms& terms) {
   const int n = model.dof();
-  if (tau.size() != n) throw InputError("", "torque", "needs " + std::to_string(n) + " values, got " + std::to_string(tau.size()));
+  if (tau.size() != n)
+    throw InputError("", "torque",
+                     "needs " + std::to_string(n) + " values, got " + std::to_string(tau.size()));
   if (!tau.allFinite()) throw InputError("", "torque", "values must be finite");
   JointMatrix M(n, n);
   crba(model, data, q, M, payload, terms);
   const JointVector bias = rnea(model, data, q, qd, JointVector::Zero(n), payload, terms);
   const Eigen::LLT<JointMatrix> llt(M);
   if (llt.info() != Eigen::Success || M.diagonal().minCoeff() <= 0.0)
-    throw InputError("", "robot",
-                     "the mass matrix is not positive definite (a joint moves no mass or inertia), so the arm's "
-                     "accelerations are undefined");
+    throw InputError(
+        "", "robot",
+        "the mass matrix is not positive definite (a joint moves no mass or inertia), so the arm's "
+        "accelerations are undefined");
   return llt.solve(tau - bias);
 }
 
-double kinetic_energy(const DynamicsModel& model, DynamicsData& data, const JointVector& q, const JointVector& qd,
-                      const Payload* payload, const DynamicsTerms& terms) {
+double kinetic_energy(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
+                      const JointVector& qd, const Payload* payload, const DynamicsTerms& terms) {
   JointMatrix M(model.dof(), model.dof());
   crba(model, data, q, M, payload, terms);
   return 0.5 * qd.dot(M * qd);

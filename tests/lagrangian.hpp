@@ -27,12 +27,14 @@ template <typename S>
 M3<S> mul(const M3<S>& A, const M3<S>& B) {
   M3<S> C;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) C.a[i][j] = A.a[i][0] * B.a[0][j] + A.a[i][1] * B.a[1][j] + A.a[i][2] * B.a[2][j];
+    for (int j = 0; j < 3; ++j)
+      C.a[i][j] = A.a[i][0] * B.a[0][j] + A.a[i][1] * B.a[1][j] + A.a[i][2] * B.a[2][j];
   return C;
 }
 template <typename S>
 V3<S> mul(const M3<S>& A, const V3<S>& v) {
-  return {A.a[0][0] * v.x + A.a[0][1] * v.y + A.a[0][2] * v.z, A.a[1][0] * v.x + A.a[1][1] * v.y + A.a[1][2] * v.z,
+  return {A.a[0][0] * v.x + A.a[0][1] * v.y + A.a[0][2] * v.z,
+          A.a[1][0] * v.x + A.a[1][1] * v.y + A.a[1][2] * v.z,
           A.a[2][0] * v.x + A.a[2][1] * v.y + A.a[2][2] * v.z};
 }
 template <typename S>
@@ -76,8 +78,11 @@ struct BodySpec {
 inline std::vector<BodySpec> bodies_of(const RobotDescription& d, const RigidBody* payload) {
   std::vector<BodySpec> out;
   for (std::size_t i = 0; i < d.joints.size(); ++i)
-    out.push_back({static_cast<int>(i), d.joints[i].link.mass, d.joints[i].link.com, d.joints[i].link.inertia});
-  if (payload) out.push_back({static_cast<int>(d.joints.size()) - 1, payload->mass, payload->com, payload->inertia});
+    out.push_back({static_cast<int>(i), d.joints[i].link.mass, d.joints[i].link.com,
+                   d.joints[i].link.inertia});
+  if (payload)
+    out.push_back(
+        {static_cast<int>(d.joints.size()) - 1, payload->mass, payload->com, payload->inertia});
   return out;
 }
 
@@ -92,13 +97,14 @@ std::vector<Pose<S>> link_poses(const RobotDescription& d, const std::vector<S>&
     const bool rev = j.type == JointType::Revolute;
     const S theta = rev ? q[i] + S(j.dh.offset) : S(j.dh.theta);
     const S dd = rev ? S(j.dh.d) : q[i] + S(j.dh.offset + j.dh.d);
-    const Pose<S> A = d.convention == DhConvention::Standard
-                          ? compose(compose(compose(rot_z(theta), translate(S(0.0), S(0.0), dd)),
-                                            translate(S(j.dh.a), S(0.0), S(0.0))),
-                                    rot_x(S(j.dh.alpha)))
-                          : compose(compose(compose(rot_x(S(j.dh.alpha)), translate(S(j.dh.a), S(0.0), S(0.0))),
-                                            rot_z(theta)),
-                                    translate(S(0.0), S(0.0), dd));
+    const Pose<S> A =
+        d.convention == DhConvention::Standard
+            ? compose(compose(compose(rot_z(theta), translate(S(0.0), S(0.0), dd)),
+                              translate(S(j.dh.a), S(0.0), S(0.0))),
+                      rot_x(S(j.dh.alpha)))
+            : compose(compose(compose(rot_x(S(j.dh.alpha)), translate(S(j.dh.a), S(0.0), S(0.0))),
+                              rot_z(theta)),
+                      translate(S(0.0), S(0.0), dd));
     T = compose(T, A);
     poses.push_back(T);
   }
@@ -128,7 +134,8 @@ S kinetic(const RobotDescription& d, const std::vector<BodySpec>& bodies, const 
     const S w[3] = {W[2][1], W[0][2], W[1][0]};
     // ωᵀ R I Rᵀ ω = (Rᵀω)ᵀ I (Rᵀω)
     S body_w[3];
-    for (int i = 0; i < 3; ++i) body_w[i] = P.R.a[0][i].v * w[0] + P.R.a[1][i].v * w[1] + P.R.a[2][i].v * w[2];
+    for (int i = 0; i < 3; ++i)
+      body_w[i] = P.R.a[0][i].v * w[0] + P.R.a[1][i].v * w[1] + P.R.a[2][i].v * w[2];
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) energy += 0.5 * (b.I(i, k) * (body_w[i] * body_w[k]));
   }
@@ -136,7 +143,8 @@ S kinetic(const RobotDescription& d, const std::vector<BodySpec>& bodies, const 
 }
 
 template <typename S>
-S potential(const RobotDescription& d, const std::vector<BodySpec>& bodies, const std::vector<S>& q) {
+S potential(const RobotDescription& d, const std::vector<BodySpec>& bodies,
+            const std::vector<S>& q) {
   const auto poses = link_poses(d, q);
   S energy(0.0);
   for (const BodySpec& b : bodies) {
@@ -154,8 +162,8 @@ struct LagrangianModel {
 
 /// M by polarisation of the (exactly quadratic) kinetic energy, ∂M/∂q_k by dual numbers,
 /// C_kj = Σ_i ½(∂_i M_kj + ∂_j M_ki − ∂_k M_ij) q̇_i, g = ∂P/∂q.
-inline LagrangianModel euler_lagrange(const RobotDescription& d, const RigidBody* payload, const Eigen::VectorXd& q,
-                                      const Eigen::VectorXd& qd) {
+inline LagrangianModel euler_lagrange(const RobotDescription& d, const RigidBody* payload,
+                                      const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   const int n = static_cast<int>(q.size());
   const auto bodies = bodies_of(d, payload);
   const auto unit = [n](int i, int j) {
@@ -181,10 +189,11 @@ inline LagrangianModel euler_lagrange(const RobotDescription& d, const RigidBody
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
-        out.C(k, j) += 0.5 *
-                       (dM[static_cast<std::size_t>(i)](k, j) + dM[static_cast<std::size_t>(j)](k, i) -
-                        dM[static_cast<std::size_t>(k)](i, j)) *
-                       qd(i);
+        out.C(k, j) +=
+            0.5 *
+            (dM[static_cast<std::size_t>(i)](k, j) + dM[static_cast<std::size_t>(j)](k, i) -
+             dM[static_cast<std::size_t>(k)](i, j)) *
+            qd(i);
   return out;
 }
 

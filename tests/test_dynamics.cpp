@@ -23,7 +23,8 @@ double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 
 // A planar arm in the vertical x-y plane (gravity along -y), links along x, as in Spong,
 // Hutchinson, Vidyasagar section 7.4.1: link i has length l_i, CoM at lc_i from joint i.
-RobotDescription planar_arm(int links, const double* l, const double* lc, const double* m, const double* I) {
+RobotDescription planar_arm(int links, const double* l, const double* lc, const double* m,
+                            const double* I) {
   RobotDescription d;
   d.name = "planar";
   d.gravity = Eigen::Vector3d(0, -9.81, 0);
@@ -69,15 +70,18 @@ TEST_CASE("closed form: the textbook 2-link planar arm (M, C, g)") {
     q << u(rng), u(rng);
     qd << u(rng), u(rng);
     qdd << u(rng), u(rng);
-    const double c2 = std::cos(q(1)), s2 = std::sin(q(1)), c1 = std::cos(q(0)), c12 = std::cos(q(0) + q(1));
+    const double c2 = std::cos(q(1)), s2 = std::sin(q(1)), c1 = std::cos(q(0)),
+                 c12 = std::cos(q(0) + q(1));
     Eigen::Matrix2d M;
-    M(0, 0) = m[0] * lc[0] * lc[0] + m[1] * (l[0] * l[0] + lc[1] * lc[1] + 2 * l[0] * lc[1] * c2) + I[0] + I[1];
+    M(0, 0) = m[0] * lc[0] * lc[0] + m[1] * (l[0] * l[0] + lc[1] * lc[1] + 2 * l[0] * lc[1] * c2) +
+              I[0] + I[1];
     M(0, 1) = M(1, 0) = m[1] * (lc[1] * lc[1] + l[0] * lc[1] * c2) + I[1];
     M(1, 1) = m[1] * lc[1] * lc[1] + I[1];
     const double h = -m[1] * l[0] * lc[1] * s2;
     Eigen::Matrix2d C;
     C << h * qd(1), h * (qd(0) + qd(1)), -h * qd(0), 0.0;
-    const Eigen::Vector2d G((m[0] * lc[0] + m[1] * l[0]) * g * c1 + m[1] * lc[1] * g * c12, m[1] * lc[1] * g * c12);
+    const Eigen::Vector2d G((m[0] * lc[0] + m[1] * l[0]) * g * c1 + m[1] * lc[1] * g * c12,
+                            m[1] * lc[1] * g * c12);
     JointMatrix Mlib;
     crba(model, data, q, Mlib);
     CHECK((Mlib - M).cwiseAbs().maxCoeff() < 1e-12);
@@ -122,7 +126,9 @@ TEST_CASE("independent derivation: RNEA, CRBA and C agree with Euler-Lagrange on
   }
 }
 
-TEST_CASE("properties: M symmetric positive definite, Ṁ − 2C skew-symmetric, τ = Mq̈ + Cq̇ + g + friction") {
+TEST_CASE(
+    "properties: M symmetric positive definite, Ṁ − 2C skew-symmetric, τ = Mq̈ + Cq̇ + g + "
+    "friction") {
   std::mt19937 rng(31);
   for (int trial = 0; trial < 20; ++trial) {
     RobotDescription d = test::random_arm(rng, 2 + trial % 5);
@@ -131,7 +137,8 @@ TEST_CASE("properties: M symmetric positive definite, Ṁ − 2C skew-symmetric,
     const DynamicsModel model(robot);
     DynamicsData data;
     const JointVector q = test::random_configuration(rng, robot);
-    JointVector qd = test::random_configuration(rng, robot), qdd = test::random_configuration(rng, robot);
+    JointVector qd = test::random_configuration(rng, robot),
+                qdd = test::random_configuration(rng, robot);
     JointMatrix M;
     crba(model, data, q, M);
     CHECK((M - M.transpose()).cwiseAbs().maxCoeff() < 1e-14);
@@ -143,8 +150,8 @@ TEST_CASE("properties: M symmetric positive definite, Ṁ − 2C skew-symmetric,
     crba(model, data, q - h * qd, Mm);
     const JointMatrix N = (Mp - Mm) / (2 * h) - 2 * coriolis_matrix(model, q, qd);
     CHECK((N + N.transpose()).cwiseAbs().maxCoeff() < 1e-7 * std::max(1.0, M.norm()));
-    const JointVector tau = M * qdd + coriolis_matrix(model, q, qd) * qd + gravity_torque(model, data, q) +
-                            friction_torque(model, qd);
+    const JointVector tau = M * qdd + coriolis_matrix(model, q, qd) * qd +
+                            gravity_torque(model, data, q) + friction_torque(model, qd);
     CHECK(relative(rnea(model, data, q, qd, qdd), tau) < 1e-12);
     // Forward dynamics inverts inverse dynamics.
     CHECK(relative(forward_dynamics(model, data, q, qd, tau), qdd) < 1e-9);
@@ -152,8 +159,8 @@ TEST_CASE("properties: M symmetric positive definite, Ṁ − 2C skew-symmetric,
 }
 
 TEST_CASE("reflected rotor inertia adds N² J_m on the diagonal and N² J_m q̈ to τ") {
-  RobotDescription d = planar_arm(1, std::array{0.3}.data(), std::array{0.1}.data(), std::array{0.5}.data(),
-                                  std::array{0.01}.data());
+  RobotDescription d = planar_arm(1, std::array{0.3}.data(), std::array{0.1}.data(),
+                                  std::array{0.5}.data(), std::array{0.01}.data());
   Actuator motor;
   motor.name = "geared";
   motor.stall_torque = 1;
@@ -179,8 +186,8 @@ TEST_CASE("reflected rotor inertia adds N² J_m on the diagonal and N² J_m q̈ 
 }
 
 TEST_CASE("Coulomb friction: sign, and the smooth tanh option") {
-  RobotDescription d = planar_arm(1, std::array{0.3}.data(), std::array{0.1}.data(), std::array{0.5}.data(),
-                                  std::array{0.01}.data());
+  RobotDescription d = planar_arm(1, std::array{0.3}.data(), std::array{0.1}.data(),
+                                  std::array{0.5}.data(), std::array{0.01}.data());
   d.joints[0].friction = {0.2, 0.05};
   const Robot robot(d);
   const DynamicsModel model(robot);
@@ -190,7 +197,8 @@ TEST_CASE("Coulomb friction: sign, and the smooth tanh option") {
   DynamicsTerms smooth;
   smooth.smooth_coulomb = true;
   smooth.coulomb_epsilon = 0.1;
-  CHECK(friction_torque(model, qd, smooth)(0) == doctest::Approx(0.2 * -0.5 + 0.05 * std::tanh(-5.0)));
+  CHECK(friction_torque(model, qd, smooth)(0) ==
+        doctest::Approx(0.2 * -0.5 + 0.05 * std::tanh(-5.0)));
   qd << 0.0;
   CHECK(friction_torque(model, qd)(0) == 0.0);
 }

@@ -78,8 +78,9 @@ using Payload = RigidBody;
 
 /// τ = M(q) q̈ + C(q, q̇) q̇ + g(q) + friction(q̇) [+ N² J_m q̈] by the recursive Newton-Euler
 /// algorithm (Luh, Walker and Paul 1980; Craig eq. 6.45-6.53). Corke: rne.
-JointVector rnea(const DynamicsModel& model, DynamicsData& data, const JointVector& q, const JointVector& qd,
-                 const JointVector& qdd, const Payload* payload = nullptr, const DynamicsTerms& terms = {});
+JointVector rnea(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
+                 const JointVector& qd, const JointVector& qdd, const Payload* payload = nullptr,
+                 const DynamicsTerms& terms = {});
 
 /// Mass (joint-space inertia) matrix by the composite-rigid-body algorithm (Walker and Orin
 /// 1982; Featherstone ch. 6), including the reflected rotor inertias when `terms` asks for them.
@@ -91,7 +92,8 @@ JointVector gravity_torque(const DynamicsModel& model, DynamicsData& data, const
                            const Payload* payload = nullptr);
 
 /// Friction torques for the joint rates: viscous plus Coulomb (sign or tanh).
-JointVector friction_torque(const DynamicsModel& model, const JointVector& qd, const DynamicsTerms& terms = {});
+JointVector friction_torque(const DynamicsModel& model, const JointVector& qd,
+                            const DynamicsTerms& terms = {});
 
 /// Christoffel symbols of the first kind, Γ[k](i, j) = ½(∂M_kj/∂q_i + ∂M_ki/∂q_j − ∂M_ij/∂q_k),
 /// from the exact derivatives of the mass matrix (Jacobian derivatives of every body).
@@ -106,12 +108,14 @@ JointMatrix coriolis_matrix(const DynamicsModel& model, const JointVector& q, co
 /// Forward dynamics q̈ = M⁻¹ (τ − C q̇ − g − friction) with a Cholesky (LLT) solve (Corke: accel).
 /// Throws InputError when M is not positive definite (a massless chain).
 JointVector forward_dynamics(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
-                             const JointVector& qd, const JointVector& tau, const Payload* payload = nullptr,
-                             const DynamicsTerms& terms = {});
+                             const JointVector& qd, const JointVector& tau,
+                             const Payload* payload = nullptr, const DynamicsTerms& terms = {});
 
 /// Kinetic and potential energy of the arm (and payload), for checks and for simulations.
-double kinetic_energy(const DynamicsModel& model, DynamicsData& data, const JointVector& q, const JointVector& qd,
-                      const Payload* payload = nullptr, const DynamicsTerms& terms = {});
-double potential_energy(const DynamicsModel& model, const JointVector& q, const Payload* payload = nullptr);
+double kinetic_energy(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
+                      const JointVector& qd, const Payload* payload = nullptr,
+                      const DynamicsTerms& terms = {});
+double potential_energy(const DynamicsModel& model, const JointVector& q,
+                        const Payload* payload = nullptr);
 
 }  // namespace armcap

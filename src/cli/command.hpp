@@ -20,5 +20,7 @@ void add_jacobian_command(CLI::App& app, const GlobalOptions& global, Action& ru
 void add_ik_command(CLI::App& app, const GlobalOptions& global, Action& run);
 void add_accuracy_command(CLI::App& app, const GlobalOptions& global, Action& run);
 void add_workspace_command(CLI::App& app, const GlobalOptions& global, Action& run);
+void add_dynamics_command(CLI::App& app, const GlobalOptions& global, Action& run);
+void add_simulate_command(CLI::App& app, const GlobalOptions& global, Action& run);
 
 }  // namespace armcap::cli

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   cli::add_ik_command(app, global, run);
   cli::add_accuracy_command(app, global, run);
   cli::add_workspace_command(app, global, run);
+  cli::add_dynamics_command(app, global, run);
+  cli::add_simulate_command(app, global, run);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,134 @@
+// armcap dynamics ROBOT --q L --qd L --qdd L : inverse dynamics and, with --terms, its parts.
+
+#include <iostream>
+
+#include "args.hpp"
+#include "armcap/dynamics.hpp"
+#include "armcap/error.hpp"
+#include "table.hpp"
+
+namespace armcap::cli {
+
+namespace {
+
+struct DynamicsOptions {
+  RobotArgument robot;
+  std::string q, qd, qdd, payload_com;
+  double payload_mass = 0.0;
+  bool terms = false;
+};
+
+std::string torque_unit(const Robot& robot, int i) {
+  return robot.joint(i).type == JointType::Revolute ? "N·m" : "N";
+}
+
+int run_dynamics(const DynamicsOptions& o, const GlobalOptions& g) {
+  const Robot robot = o.robot.load();
+  const int n = robot.dof();
+  const JointVector q = parse_joint_list(o.q, robot, g.deg, "--q");
+  const JointVector qd =
+      o.qd.empty() ? JointVector::Zero(n) : parse_joint_list(o.qd, robot, g.deg, "--qd");
+  const JointVector qdd =
+      o.qdd.empty() ? JointVector::Zero(n) : parse_joint_list(o.qdd, robot, g.deg, "--qdd");
+  if (!(o.payload_mass >= 0.0) || o.payload_mass > 1e4)
+    throw InputError("", "--payload", "must be a mass between 0 and 10^4 kg");
+  Payload payload;
+  payload.mass = o.payload_mass;
+  if (!o.payload_com.empty()) {
+    const Eigen::VectorXd c = parse_number_list(o.payload_com, "--payload-com");
+    if (c.size() != 3)
+      throw InputError("", "--payload-com", "needs 3 values (m, in the last link frame)");
+    payload.com = c;
+  }
+  const Payload* p = o.payload_mass > 0.0 ? &payload : nullptr;
+  const DynamicsModel model(robot);
+  DynamicsData data;
+  const JointVector tau = rnea(model, data, q, qd, qdd, p);
+  JointMatrix M;
+  crba(model, data, q, M, p);
+  const JointMatrix C = coriolis_matrix(model, q, qd, p);
+  const JointVector gravity = gravity_torque(model, data, q, p);
+  const JointVector friction = friction_torque(model, qd);
+  JointVector rotor(n);
+  for (int i = 0; i < n; ++i) rotor(i) = model.body(i).reflected_inertia * qdd(i);
+  if (g.json) {
+    const nlohmann::json out = {{"robot", robot.name()},
+                                {"q", vector_json(q)},
+                                {"qd", vector_json(qd)},
+                                {"qdd", vector_json(qdd)},
+                                {"payload_kg", o.payload_mass},
+                                {"tau", vector_json(tau)},
+                                {"mass_matrix", matrix_json(M)},
+                                {"coriolis", matrix_json(C)},
+                                {"coriolis_torque", vector_json(C * qd)},
+                                {"gravity", vector_json(gravity)},
+                                {"friction", vector_json(friction)},
+                                {"rotor_inertia_torque", vector_json(rotor)}};
+    std::cout << out.dump(2) << '\n';
+    return 0;
+  }
+  std::cout << robot.name() << ": inverse dynamics (recursive Newton-Euler)";
+  if (p) std::cout << " with a " << fixed(o.payload_mass, 4) << " kg payload";
+  std::cout << "\n\n";
+  std::vector<std::string> header = {"joint", "τ"};
+  if (o.terms) header.insert(header.end(), {"M q̈", "C q̇", "g", "friction", "rotor"});
+  Table table(header);
+  const JointVector inertial = M * qdd, coriolis = C * qd;
+  for (int i = 0; i < n; ++i) {
+    const std::string u = " " + torque_unit(robot, i);
+    std::vector<std::string> row = {std::to_string(i + 1) + " " + robot.joint(i).name,
+                                    fixed(tau(i), 6) + u};
+    if (o.terms)
+      for (const double v :
+           {inertial(i) - rotor(i), coriolis(i), gravity(i), friction(i), rotor(i)})
+        row.push_back(fixed(v, 6) + u);
+    table.add_row(row);
+  }
+  table.print(std::cout);
+  if (o.terms) {
+    std::cout << "\nmass matrix M(q) (kg·m², kg·m, kg by joint types):\n";
+    for (int r = 0; r < n; ++r) {
+      std::cout << "  [";
+      for (int c = 0; c < n; ++c) std::cout << (c ? "  " : "") << fixed(M(r, c), 8);
+      std::cout << "]\n";
+    }
+    std::cout << "Coriolis matrix C(q, q̇) (Christoffel symbols; N·m·s/rad):\n";
+    for (int r = 0; r < n; ++r) {
+      std::cout << "  [";
+      for (int c = 0; c < n; ++c) std::cout << (c ? "  " : "") << fixed(C(r, c), 8);
+      std::cout << "]\n";
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_dynamics_command(CLI::App& app, const GlobalOptions& global, Action& run) {
+  auto o = std::make_shared<DynamicsOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("dynamics", "Inverse dynamics: joint torques for a state, and its terms");
+  o->robot.add_to(*cmd);
+  cmd->add_option("--q", o->q, "Joint positions (rad, or degrees with --deg)")
+      ->required()
+      ->type_name("LIST");
+  cmd->add_option("--qd", o->qd, "Joint rates (rad/s, or deg/s with --deg); default 0")
+      ->type_name("LIST");
+  cmd->add_option("--qdd", o->qdd, "Joint accelerations (rad/s², or deg/s² with --deg); default 0")
+      ->type_name("LIST");
+  cmd->add_option("--payload", o->payload_mass,
+                  "Payload mass (kg), a point mass fixed to the last link frame")
+      ->type_name("KG");
+  cmd->add_option("--payload-com", o->payload_com,
+                  "Payload centre of mass in the last link frame (m)")
+      ->type_name("LIST");
+  cmd->add_flag("--terms", o->terms,
+                "Also print M q̈, C q̇, g, friction and rotor inertia, and the matrices M and C");
+  cmd->footer(
+      "τ = M(q) q̈ + C(q, q̇) q̇ + g(q) + B q̇ + Tc sign(q̇) + N² J_m q̈.\n\n"
+      "Example (seed 001, the arm horizontal, forearm straight out, holding 0.2 kg at the tool):\n"
+      "  armcap dynamics robots/sainsmart_s5.json --deg --q 0,0,90,0 --payload 0.2 --terms");
+  cmd->callback([&run, &global, o] { run = [&global, o] { return run_dynamics(*o, global); }; });
+}
+
+}  // namespace armcap::cli

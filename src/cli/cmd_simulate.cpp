@@ -1,0 +1,138 @@
+// armcap simulate ROBOT --torque L --duration S : forward dynamics under constant torque.
+
+#include <iostream>
+#include <sstream>
+
+#include "args.hpp"
+#include "armcap/error.hpp"
+#include "armcap/simulate.hpp"
+#include "table.hpp"
+
+namespace armcap::cli {
+
+namespace {
+
+struct SimulateCommandOptions {
+  RobotArgument robot;
+  std::string torque, q0, qd0, duration = "1 s", dt = "0.01 s", step = "0.1 ms", out,
+                               integrator = "dopri5";
+  double rtol = 1e-10, atol = 1e-10;
+  bool stop_at_limits = false;
+};
+
+int run_simulate(const SimulateCommandOptions& o, const GlobalOptions& g) {
+  const Robot robot = o.robot.load();
+  const int n = robot.dof();
+  const Eigen::VectorXd tau_list = parse_number_list(o.torque, "--torque");
+  if (tau_list.size() != n)
+    throw InputError("", "--torque",
+                     "needs " + std::to_string(n) + " values (N·m; N for prismatic joints), got " +
+                         std::to_string(tau_list.size()));
+  const JointVector tau = tau_list;
+  const JointVector q0 =
+      o.q0.empty() ? JointVector::Zero(n) : parse_joint_list(o.q0, robot, g.deg, "--q0");
+  const JointVector qd0 =
+      o.qd0.empty() ? JointVector::Zero(n) : parse_joint_list(o.qd0, robot, g.deg, "--qd0");
+  SimulationOptions options;
+  options.duration = parse_quantity_argument(o.duration, Dimension::Time, "--duration");
+  options.output_interval = parse_quantity_argument(o.dt, Dimension::Time, "--dt");
+  options.fixed_step = parse_quantity_argument(o.step, Dimension::Time, "--step");
+  options.integrator =
+      o.integrator == "rk4" ? Integrator::RungeKutta4 : Integrator::DormandPrince45;
+  options.relative_tolerance = o.rtol;
+  options.absolute_tolerance = o.atol;
+  options.stop_at_limits = o.stop_at_limits;
+  if (options.duration > 1e6) throw InputError("", "--duration", "more than 10^6 s");
+  const DynamicsModel model(robot);
+  const SimulationResult r = simulate(model, q0, qd0, constant_torque(tau), options);
+
+  if (!o.out.empty()) {
+    std::ostringstream csv;
+    csv.precision(12);
+    csv << "t_s";
+    for (int i = 0; i < n; ++i) csv << ",q" << i + 1;
+    for (int i = 0; i < n; ++i) csv << ",qd" << i + 1;
+    csv << '\n';
+    for (std::size_t k = 0; k < r.t.size(); ++k) {
+      csv << r.t[k];
+      for (int i = 0; i < n; ++i) csv << ',' << r.q[k](i);
+      for (int i = 0; i < n; ++i) csv << ',' << r.qd[k](i);
+      csv << '\n';
+    }
+    write_file_atomically(o.out, csv.str());
+  }
+  if (g.json) {
+    nlohmann::json out = {{"robot", robot.name()},
+                          {"integrator", o.integrator},
+                          {"steps", r.steps},
+                          {"stopped_at_limit", r.stopped_at_limit},
+                          {"stop_reason", r.stop_reason},
+                          {"t", r.t}};
+    out["q"] = nlohmann::json::array();
+    out["qd"] = nlohmann::json::array();
+    for (std::size_t k = 0; k < r.t.size(); ++k) {
+      out["q"].push_back(vector_json(r.q[k]));
+      out["qd"].push_back(vector_json(r.qd[k]));
+    }
+    out["final"] = {
+        {"t", r.t.back()}, {"q", vector_json(r.q.back())}, {"qd", vector_json(r.qd.back())}};
+    std::cout << out.dump(2) << '\n';
+    return 0;
+  }
+  std::cout << robot.name() << ": " << fixed(r.t.back(), 3) << " s under constant torque ("
+            << (o.integrator == "rk4" ? "RK4, fixed step" : "Dormand-Prince 5(4), adaptive") << ", "
+            << r.steps << " steps)\n";
+  if (r.stopped_at_limit) std::cout << "stopped: " << r.stop_reason << "\n";
+  std::cout << '\n';
+  std::vector<std::string> header = {"t (s)"};
+  for (int i = 0; i < n; ++i)
+    header.push_back("q" + std::to_string(i + 1) + " " + robot.joint(i).name);
+  Table table(header);
+  // At most about 11 rows for people: every k-th sample and the last.
+  const std::size_t stride = std::max<std::size_t>(1, (r.t.size() - 1) / 10);
+  for (std::size_t k = 0; k < r.t.size(); k += stride) {
+    std::vector<std::string> row = {fixed(r.t[k], 3)};
+    for (int i = 0; i < n; ++i) row.push_back(joint_value_text(robot, i, r.q[k](i)));
+    table.add_row(row);
+    if (k + stride >= r.t.size() && k + 1 != r.t.size()) k = r.t.size() - 1 - stride;
+  }
+  table.print(std::cout);
+  if (!o.out.empty()) std::cout << "wrote " << o.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, const GlobalOptions& global, Action& run) {
+  auto o = std::make_shared<SimulateCommandOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("simulate", "Forward dynamics: the motion under constant joint torques");
+  o->robot.add_to(*cmd);
+  cmd->add_option("--torque", o->torque, "Constant joint torques (N·m; N for prismatic joints)")
+      ->required()
+      ->type_name("LIST");
+  cmd->add_option("--duration", o->duration, "Simulated time (\"5 s\" or seconds)")
+      ->capture_default_str();
+  cmd->add_option("--q0", o->q0, "Initial joint positions (default 0)")->type_name("LIST");
+  cmd->add_option("--qd0", o->qd0, "Initial joint rates (default 0)")->type_name("LIST");
+  cmd->add_option("--dt", o->dt, "Output sample interval")->capture_default_str();
+  cmd->add_option("--integrator", o->integrator,
+                  "dopri5 (adaptive, error-controlled) or rk4 (fixed step)")
+      ->check(CLI::IsMember({"dopri5", "rk4"}))
+      ->capture_default_str();
+  cmd->add_option("--step", o->step, "RK4 step")->capture_default_str();
+  cmd->add_option("--rtol", o->rtol, "dopri5 relative tolerance")->capture_default_str();
+  cmd->add_option("--atol", o->atol, "dopri5 absolute tolerance")->capture_default_str();
+  cmd->add_flag("--stop-at-limits", o->stop_at_limits,
+                "End the run when a joint reaches a position limit");
+  cmd->add_option("--out", o->out, "Write every sample to a CSV file")->type_name("F.csv");
+  cmd->footer(
+      "Coulomb friction is smoothed as Tc·tanh(q̇ / 1e-3 rad/s) so the integrator sees a continuous "
+      "force.\n\n"
+      "Example (seed 000: τ0 = [0.1, 0.3, 0.1, 0.2] N·m from rest for 5 s):\n"
+      "  armcap simulate robots/ipn_anthropomorphic_4dof.json --torque 0.1,0.3,0.1,0.2 --duration "
+      "5 --dt 1");
+  cmd->callback([&run, &global, o] { run = [&global, o] { return run_simulate(*o, global); }; });
+}
+
+}  // namespace armcap::cli
