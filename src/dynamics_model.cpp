@@ -28,6 +28,8 @@ DynamicsModel::DynamicsModel(const Robot& robot) : robot_(&robot), gravity_(robo
     if (j.actuator && j.actuator->rotor_inertia)
       b.reflected_inertia =
           j.actuator->gear_ratio * j.actuator->gear_ratio * *j.actuator->rotor_inertia;
+    has_friction_ = has_friction_ || b.viscous != 0.0 || b.coulomb != 0.0;
+    has_rotor_inertia_ = has_rotor_inertia_ || b.reflected_inertia != 0.0;
     bodies_.push_back(b);
     previous_after = p.after;
   }

@@ -102,8 +102,8 @@ JointVector rnea(const DynamicsModel& model, DynamicsData& data, const JointVect
     }
     tau(i) = model.body(i).revolute ? d.moment.z() : d.force.z();
   }
-  if (terms.friction) tau += friction_torque(model, qd, terms);
-  if (terms.rotor_inertia)
+  if (terms.friction && model.has_friction()) tau += friction_torque(model, qd, terms);
+  if (terms.rotor_inertia && model.has_rotor_inertia())
     for (int i = 0; i < n; ++i) tau(i) += model.body(i).reflected_inertia * qdd(i);
   return tau;
 }

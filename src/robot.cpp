@@ -83,6 +83,7 @@ void Robot::check_joint_vector(const JointVector& v, const char* what) const {
     throw InputError("", what,
                      "needs " + std::to_string(dof()) + " values (one per joint of \"" + name() +
                          "\"), got " + std::to_string(v.size()));
+  if (v.allFinite()) return;  // the common case, vectorised; find the culprit only on failure
   for (int i = 0; i < v.size(); ++i)
     if (!std::isfinite(v(i)))
       throw InputError("", what, "value " + std::to_string(i + 1) + " is not a finite number");

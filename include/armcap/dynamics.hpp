@@ -52,6 +52,9 @@ class DynamicsModel {
   const Eigen::Matrix3d& last_link_rotation() const { return last_link_rotation_; }
   const Eigen::Vector3d& last_link_translation() const { return last_link_translation_; }
   const Robot& robot() const { return *robot_; }
+  /// Whether any joint has friction / a reflected rotor inertia (lets rnea skip the terms).
+  bool has_friction() const { return has_friction_; }
+  bool has_rotor_inertia() const { return has_rotor_inertia_; }
 
  private:
   const Robot* robot_;
@@ -59,6 +62,8 @@ class DynamicsModel {
   Eigen::Vector3d gravity_;
   Eigen::Matrix3d last_link_rotation_;
   Eigen::Vector3d last_link_translation_;
+  bool has_friction_ = false;
+  bool has_rotor_inertia_ = false;
 };
 
 /// Per-evaluation buffers (fixed capacity: nothing is allocated during a call).

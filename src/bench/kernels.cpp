@@ -4,6 +4,7 @@
 #include <memory>
 #include <random>
 
+#include "armcap/dynamics.hpp"
 #include "armcap/kinematics.hpp"
 #include "armcap/workspace.hpp"
 
@@ -30,6 +31,36 @@ Runner jacobian_runner(const Robot& robot) {
     double sum = 0.0;
     for (long long c = 0; c < calls; ++c)
       sum += jacob0(robot, (*states)[static_cast<std::size_t>(c) % kStates])(0, 0);
+    return sum;
+  };
+}
+
+// Inverse dynamics: (q, q̇, q̈) drawn together, the model and buffers built once.
+Runner rnea_runner(const Robot& robot) {
+  auto states = std::make_shared<std::vector<JointVector>>(random_states(robot, 3 * kStates, kSeed));
+  auto model = std::make_shared<DynamicsModel>(robot);
+  auto data = std::make_shared<DynamicsData>();
+  return [states, model, data](long long calls) {
+    double sum = 0.0;
+    for (long long c = 0; c < calls; ++c) {
+      const std::size_t k = 3 * (static_cast<std::size_t>(c) % kStates);
+      sum += rnea(*model, *data, (*states)[k], (*states)[k + 1], (*states)[k + 2])(0);
+    }
+    return sum;
+  };
+}
+
+Runner mass_matrix_runner(const Robot& robot) {
+  auto states = std::make_shared<std::vector<JointVector>>(random_states(robot, kStates, kSeed));
+  auto model = std::make_shared<DynamicsModel>(robot);
+  auto data = std::make_shared<DynamicsData>();
+  auto M = std::make_shared<JointMatrix>(robot.dof(), robot.dof());
+  return [states, model, data, M](long long calls) {
+    double sum = 0.0;
+    for (long long c = 0; c < calls; ++c) {
+      crba(*model, *data, (*states)[static_cast<std::size_t>(c) % kStates], *M);
+      sum += (*M)(0, 0);
+    }
     return sum;
   };
 }
@@ -65,6 +96,8 @@ std::vector<JointVector> random_states(const Robot& robot, std::size_t count, un
 
 const std::vector<Kernel>& kernels() {
   static const std::vector<Kernel> all = {
+      {"rnea", "inverse dynamics", rnea_runner},
+      {"mass_matrix", "mass matrix (CRBA)", mass_matrix_runner},
       {"fk", "tool pose", fk_runner},
       {"jacobian", "geometric Jacobian", jacobian_runner},
       {"workspace", "workspace pose (grid walk)", workspace_runner},
