@@ -37,7 +37,8 @@ Runner jacobian_runner(const Robot& robot) {
 
 // Inverse dynamics: (q, q̇, q̈) drawn together, the model and buffers built once.
 Runner rnea_runner(const Robot& robot) {
-  auto states = std::make_shared<std::vector<JointVector>>(random_states(robot, 3 * kStates, kSeed));
+  auto states =
+      std::make_shared<std::vector<JointVector>>(random_states(robot, 3 * kStates, kSeed));
   auto model = std::make_shared<DynamicsModel>(robot);
   auto data = std::make_shared<DynamicsData>();
   return [states, model, data](long long calls) {

@@ -86,18 +86,16 @@ int run_dynamics(const DynamicsOptions& o, const GlobalOptions& g) {
   }
   table.print(std::cout);
   if (o.terms) {
-    std::cout << "\nmass matrix M(q) (kg·m², kg·m, kg by joint types):\n";
-    for (int r = 0; r < n; ++r) {
-      std::cout << "  [";
-      for (int c = 0; c < n; ++c) std::cout << (c ? "  " : "") << fixed(M(r, c), 8);
-      std::cout << "]\n";
-    }
-    std::cout << "Coriolis matrix C(q, q̇) (Christoffel symbols; N·m·s/rad):\n";
-    for (int r = 0; r < n; ++r) {
-      std::cout << "  [";
-      for (int c = 0; c < n; ++c) std::cout << (c ? "  " : "") << fixed(C(r, c), 8);
-      std::cout << "]\n";
-    }
+    const auto print_matrix = [n](const char* title, const JointMatrix& A) {
+      std::cout << title;
+      for (int r = 0; r < n; ++r) {
+        std::cout << "  [";
+        for (int c = 0; c < n; ++c) std::cout << (c ? "  " : "") << fixed(A(r, c), 8);
+        std::cout << "]\n";
+      }
+    };
+    print_matrix("\nmass matrix M(q) (kg·m², kg·m, kg by joint types):\n", M);
+    print_matrix("Coriolis matrix C(q, q̇) (Christoffel symbols; N·m·s/rad):\n", C);
   }
   return 0;
 }
