@@ -85,6 +85,15 @@ if(ARMCAP_BUILD_TESTS)
     ARMCAP_CLI_PATH="$<TARGET_FILE:armcap_cli>")
   add_dependencies(armcap-tests armcap_cli)
   doctest_discover_tests(armcap-tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  if(ARMCAP_BUILD_BENCH AND orocos_kdl_FOUND)
+    # A second, independent engine: armcap-bench --peer kdl fails unless Orocos KDL's torques
+    # and mass matrices equal armcap's on 1024 random states (to 1e-9).
+    foreach(kernel rnea mass_matrix)
+      foreach(robot sainsmart_s5 ipn_anthropomorphic_4dof puma560)
+        add_test(NAME "kdl agrees: ${kernel} ${robot}" COMMAND armcap-bench ${kernel} ${robot} 100 --peer kdl)
+      endforeach()
+    endforeach()
+  endif()
 endif()
 
 # ---- install and CMake package -------------------------------------------

@@ -218,3 +218,14 @@ TEST_CASE("bad input: wrong lengths, NaN, a massless chain") {
   const DynamicsModel empty(massless);
   CHECK_THROWS_AS(forward_dynamics(empty, data, z4, z4, z4), InputError);
 }
+
+TEST_CASE("Corke's Puma 560: gravity load at the zero pose, as his toolbox prints it") {
+  // Corke, Robotics, Vision and Control (2011), section 9.2.2: p560.gravload(qz) =
+  // [0 37.4837 0.2489 0 0 0] N·m.
+  const Robot puma = load_robot(test::source_path("robots/puma560.json"));
+  const DynamicsModel model(puma);
+  DynamicsData data;
+  const JointVector g = gravity_torque(model, data, JointVector::Zero(6));
+  const double printed[] = {0, 37.4837, 0.2489, 0, 0, 0};
+  for (int i = 0; i < 6; ++i) CHECK(std::abs(g(i) - printed[i]) <= 0.5e-4);
+}

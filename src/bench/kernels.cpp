@@ -12,9 +12,6 @@ namespace armcap::bench {
 
 namespace {
 
-constexpr std::size_t kStates = 1024;  // cycled, so per-call work is the same for every N
-constexpr unsigned kSeed = 20261214u;
-
 Runner fk_runner(const Robot& robot) {
   auto states = std::make_shared<std::vector<JointVector>>(random_states(robot, kStates, kSeed));
   return [&robot, states](long long calls) {
@@ -45,7 +42,8 @@ Runner rnea_runner(const Robot& robot) {
     double sum = 0.0;
     for (long long c = 0; c < calls; ++c) {
       const std::size_t k = 3 * (static_cast<std::size_t>(c) % kStates);
-      sum += rnea(*model, *data, (*states)[k], (*states)[k + 1], (*states)[k + 2])(0);
+      sum += rnea(*model, *data, (*states)[k], (*states)[k + 1], (*states)[k + 2], nullptr,
+                  kRigidBody)(0);
     }
     return sum;
   };
@@ -59,7 +57,8 @@ Runner mass_matrix_runner(const Robot& robot) {
   return [states, model, data, M](long long calls) {
     double sum = 0.0;
     for (long long c = 0; c < calls; ++c) {
-      crba(*model, *data, (*states)[static_cast<std::size_t>(c) % kStates], *M);
+      crba(*model, *data, (*states)[static_cast<std::size_t>(c) % kStates], *M, nullptr,
+           kRigidBody);
       sum += (*M)(0, 0);
     }
     return sum;

@@ -6,9 +6,18 @@
 #include <string>
 #include <vector>
 
+#include "armcap/dynamics.hpp"
 #include "armcap/robot.hpp"
 
 namespace armcap::bench {
+
+/// States are cycled through this many draws, so per-call work is the same for every N.
+inline constexpr std::size_t kStates = 1024;
+inline constexpr unsigned kSeed = 20261214u;
+
+/// The dynamics kernels time the rigid-body terms only (no friction, no rotor inertia): the
+/// calls a peer library such as KDL makes too.
+inline const DynamicsTerms kRigidBody{true, false, false, false, 1e-3};
 
 /// Performs `calls` calls and returns a checksum of the results (so nothing is optimised away).
 using Runner = std::function<double(long long calls)>;

@@ -12,6 +12,7 @@
 #include "armcap/error.hpp"
 #include "armcap/robot_io.hpp"
 #include "armcap/workspace.hpp"
+#include "kdl_peer.hpp"
 #include "kernels.hpp"
 
 namespace {
@@ -37,7 +38,18 @@ double time_kernel(const bench::Kernel& kernel, const Robot& robot, long long ca
   return seconds_since(start) * 1e9 / static_cast<double>(calls);
 }
 
-int run_one(const std::string& kernel_name, const std::string& robot_name, long long calls) {
+// Runs the kernel through KDL instead, after checking KDL gives the same answers.
+double time_peer(const std::string& kernel, const Robot& robot, long long calls,
+                 double* difference) {
+  const bench::Runner run = bench::kdl_runner(kernel, robot, difference);
+  run(std::min<long long>(calls, 1000));
+  const auto start = std::chrono::steady_clock::now();
+  run(calls);
+  return seconds_since(start) * 1e9 / static_cast<double>(calls);
+}
+
+int run_one(const std::string& kernel_name, const std::string& robot_name, long long calls,
+            bool peer) {
   const bench::Kernel* kernel = bench::find_kernel(kernel_name);
   if (!kernel) {
     std::cerr << "unknown kernel \"" << kernel_name << "\"; kernels:";
@@ -45,16 +57,32 @@ int run_one(const std::string& kernel_name, const std::string& robot_name, long 
     std::cerr << '\n';
     return 2;
   }
+  if (calls < 1 || calls > 1'000'000'000) {
+    std::cerr << "N must be between 1 and 10^9\n";
+    return 2;
+  }
   const Robot robot = load_robot(robot_path(robot_name));
-  double checksum = 0.0;
-  const double ns = time_kernel(*kernel, robot, calls, &checksum);
-  std::printf("checksum %.6g\n", checksum);
+  double ns = 0.0;
+  if (peer) {
+    double difference = 0.0;
+    ns = time_peer(kernel_name, robot, calls, &difference);
+    std::printf("kdl agrees with armcap on %zu states: largest difference %.3g\n", bench::kStates,
+                difference);
+    if (difference > 1e-9) {
+      std::fprintf(stderr, "error: KDL and armcap disagree by %.3g\n", difference);
+      return 1;
+    }
+  } else {
+    double checksum = 0.0;
+    ns = time_kernel(*kernel, robot, calls, &checksum);
+    std::printf("checksum %.6g\n", checksum);
+  }
   std::printf("%s %s %lld ns_per_call=%.1f\n", kernel_name.c_str(), robot_name.c_str(), calls, ns);
   return 0;
 }
 
 int run_all() {
-  const char* robots[] = {"sainsmart_s5", "ipn_anthropomorphic_4dof"};
+  const char* robots[] = {"sainsmart_s5", "ipn_anthropomorphic_4dof", "puma560"};
   std::printf("%-12s %-26s %10s %14s   %s\n", "kernel", "robot", "calls", "ns/call", "one call");
   for (const auto& kernel : bench::kernels()) {
     for (const char* name : robots) {
@@ -66,8 +94,20 @@ int run_all() {
                   kernel.unit_of_work.c_str());
     }
   }
+  if (bench::have_kdl()) {
+    std::printf("\n%-12s %-26s %14s %14s %8s\n", "kernel", "robot", "armcap ns", "kdl ns", "ratio");
+    for (const char* kernel : {"rnea", "mass_matrix"})
+      for (const char* name : robots) {
+        const Robot robot = load_robot(robot_path(name));
+        double checksum = 0.0, difference = 0.0;
+        const double ours = time_kernel(*bench::find_kernel(kernel), robot, 1'000'000, &checksum);
+        const double theirs = time_peer(kernel, robot, 1'000'000, &difference);
+        std::printf("%-12s %-26s %14.1f %14.1f %8.2f   (answers differ by %.2g)\n", kernel, name,
+                    ours, theirs, theirs / ours, difference);
+      }
+  }
   std::printf("\n%-48s %12s\n", "analysis", "ms");
-  for (const char* name : robots) {
+  for (const char* name : {"sainsmart_s5", "ipn_anthropomorphic_4dof"}) {
     const Robot robot = load_robot(robot_path(name));
     const auto start = std::chrono::steady_clock::now();
     const WorkspaceResult ws = sample_workspace(robot, WorkspaceOptions{});
@@ -83,8 +123,10 @@ int run_all() {
 int main(int argc, char** argv) {
   try {
     if (argc == 1) return run_all();
-    if (argc >= 4) return run_one(argv[1], argv[2], std::stoll(argv[3]));
-    std::cerr << "usage: armcap-bench [KERNEL ROBOT N]\n";
+    const bool peer =
+        argc == 6 && std::string(argv[4]) == "--peer" && std::string(argv[5]) == "kdl";
+    if (argc == 4 || peer) return run_one(argv[1], argv[2], std::stoll(argv[3]), peer);
+    std::cerr << "usage: armcap-bench [KERNEL ROBOT N [--peer kdl]]\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
