@@ -78,3 +78,45 @@ TEST_CASE("seed 001, eqs. (61) and (63): D(q) and G(q) at the Table 7 parameters
     CHECK(std::abs(G(3)) < 1e-14);
   }
 }
+
+TEST_CASE("seed 001, eq. (62): what the printed Christoffel symbols are") {
+  const Robot s5 = load_robot(test::source_path("robots/sainsmart_s5.json"));
+  const DynamicsModel model(s5);
+  const double a2 = 0.105, m3 = 0.15858, m4 = 0.1298, l3 = 0.0199, l4 = 0.0956;
+  const double I3x = 6e-5, I3y = 11e-5, I4x = 8e-5, I4y = 18e-5, I4z = 15e-5;
+  std::mt19937 rng(62);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int trial = 0; trial < 30; ++trial) {
+    JointVector q(4);
+    q << u(rng), u(rng), u(rng), u(rng);
+    const double s3 = std::sin(q(2)), c3 = std::cos(q(2)), s4 = std::sin(q(3)), c4 = std::cos(q(3));
+    const double s23 = std::sin(q(1) + q(2));
+    const auto gamma = christoffel_symbols(model, q);
+    // c_ijk of eq. (59), 1-based as printed: Γ[k](i, j).
+    const auto c = [&](int i, int j, int k) { return gamma[k - 1](i - 1, j - 1); };
+    // Of the index relations printed beside the symbols, c_211 = −c_112, c_311 = −c_113,
+    // c_411 = −c_114 and c_322 = −c_223 hold for the exact ones; c_121 = c_112 does not: (59)
+    // is symmetric in i and j, so c_121 = c_211 = −c_112.
+    CHECK(std::abs(c(2, 1, 1) + c(1, 1, 2)) < 1e-15);
+    CHECK(std::abs(c(3, 1, 1) + c(1, 1, 3)) < 1e-15);
+    CHECK(std::abs(c(4, 1, 1) + c(1, 1, 4)) < 1e-15);
+    CHECK(std::abs(c(3, 2, 2) + c(2, 2, 3)) < 1e-15);
+    CHECK(std::abs(c(1, 2, 1) - c(2, 1, 1)) < 1e-15);
+    CHECK(std::abs(c(1, 2, 1) + c(1, 1, 2)) < 1e-15);
+    // c_114 and c_214 (link 4 only, untouched by the slips in (61)) are printed with the
+    // opposite sign of definition (59): exact c_114 = (I4x − I4y) s23² c4 s4.
+    const double c114_printed = (I4y - I4x) * s23 * s23 * c4 * s4;
+    const double c214_printed = 0.5 * (I4y - I4x - I4z + 2 * (I4x - I4y) * c4 * c4) * s23;
+    CHECK(std::abs(c114_printed + c(1, 1, 4)) < 1e-15);
+    CHECK(std::abs(c214_printed + c(2, 1, 4)) < 1e-15);
+    // c_223 is printed as −Γ_223 of the printed D, whose d22 slip adds (I3x − I3y) c3 s3;
+    // exact: c_223 = −a2 c3 (l3 m3 + l4 m4).
+    const double c223_printed = (I3x - I3y) * c3 * s3 + a2 * c3 * (l4 * m4 + l3 * m3);
+    CHECK(std::abs(c(2, 2, 3) + a2 * c3 * (l4 * m4 + l3 * m3)) < 1e-15);
+    CHECK(std::abs(c223_printed - (-c(2, 2, 3) + (I3x - I3y) * c3 * s3)) < 1e-15);
+    // The remaining printed symbols (c112, c113, c122, c123, c124, c133, c213, c224, c233) match
+    // neither sign of the symbols of either D (checked numerically when this test was written);
+    // the engine's exact symbols are held instead against the independent Euler-Lagrange
+    // derivation in test_dynamics.cpp.
+  }
+}
