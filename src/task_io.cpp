@@ -65,10 +65,11 @@ TrajectorySpec trajectory(const JsonNode& node, JointContext& ctx) {
     t.space = detail::choice(*s, {"joint", "cartesian"}) == "joint" ? TrajectorySpace::Joint
                                                                     : TrajectorySpace::Cartesian;
   if (const auto p = node.find("profile")) {
-    const std::string profile = detail::choice(*p, {"cubic", "quintic", "trapezoidal"});
-    t.profile = profile == "cubic"     ? TrajectoryProfile::Cubic
-                : profile == "quintic" ? TrajectoryProfile::Quintic
-                                       : TrajectoryProfile::Trapezoidal;
+    const std::string profile = detail::choice(*p, {"cubic", "quintic", "trapezoidal", "spline"});
+    t.profile = profile == "cubic"         ? TrajectoryProfile::Cubic
+                : profile == "quintic"     ? TrajectoryProfile::Quintic
+                : profile == "trapezoidal" ? TrajectoryProfile::Trapezoidal
+                                           : TrajectoryProfile::Spline;
   }
   const JsonNode waypoints = node.at("waypoints");
   const std::size_t count = waypoints.expect_array(2, 100000);

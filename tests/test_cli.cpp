@@ -146,3 +146,48 @@ TEST_CASE("workspace: files written whole, or not at all") {
   CHECK(!std::filesystem::exists(huge + ".partial"));
   CHECK(run_cli("workspace " + s5 + " --out " + dir.path("ws.txt")).exit_code == 2);
 }
+
+TEST_CASE(
+    "trajectory: samples, time scaling, and malformed trajectory objects exit 2 with the path") {
+  const std::string task = kRobots + "/tasks/cardoso_table8_link2.json";
+  const auto ok = run_cli("trajectory --json " + task);
+  REQUIRE(ok.exit_code == 0);
+  const json t = json::parse(ok.output);
+  CHECK(t["samples"] == 200);
+  CHECK(t["duration"].get<double>() == doctest::Approx(2.0));
+  CHECK(t["first_violation"].is_null());
+  const auto slow = json::parse(run_cli("trajectory --json " + task + " --time-scale 2").output);
+  CHECK(slow["duration"].get<double>() == doctest::Approx(4.0));
+  CHECK(slow["peak_speed"][1].get<double>() ==
+        doctest::Approx(t["peak_speed"][1].get<double>() / 2).epsilon(1e-12));
+
+  ScratchDir dir;
+  const json good = json::parse(R"({"schema": "armcap.task/1", "name": "t", "robot": ")" + kRobots +
+                                R"(/sainsmart_s5.json",
+    "trajectory": {"waypoints": [[0, 0, 1.57, 0], [0, 1, 1.57, 0]], "durations": ["1 s"]}})");
+  struct Case {
+    const char* pointer;
+    json value;
+    const char* path;
+    const char* text;
+  };
+  const Case cases[] = {
+      {"/trajectory/waypoints/1", json::array({0, 1, 1.57}), "/trajectory/waypoints/1",
+       "has 3 values"},
+      {"/trajectory/durations/0", "-1 s", "/trajectory/durations/0", "positive"},
+      {"/trajectory/durations/0", "0 s", "/trajectory/durations/0", "positive"},
+      {"/trajectory/profile", "septic", "/trajectory/profile", "must be one of"},
+      {"/trajectory/samples_per_segment", 100000000, "/trajectory/samples_per_segment",
+       "between 2 and 10000000"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.path);
+    json doc = good;
+    doc[json::json_pointer(c.pointer)] = c.value;
+    const std::string file = dir.write_json("task.json", doc);
+    const auto r = run_cli("trajectory " + file);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find(std::string(c.path) + ": ") != std::string::npos);
+    CHECK(r.output.find(c.text) != std::string::npos);
+  }
+}

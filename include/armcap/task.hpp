@@ -15,7 +15,9 @@ namespace armcap {
 inline constexpr long long kMaxSamples = 10'000'000;
 
 enum class TrajectorySpace { Joint, Cartesian };
-enum class TrajectoryProfile { Cubic, Quintic, Trapezoidal };
+/// Rest-to-rest cubic, quintic or trapezoidal segments, or one cubic spline through every
+/// waypoint (continuous velocity and acceleration, at rest at both ends).
+enum class TrajectoryProfile { Cubic, Quintic, Trapezoidal, Spline };
 
 struct TrajectorySpec {
   TrajectorySpace space = TrajectorySpace::Joint;

@@ -6,6 +6,7 @@
 
 #include "armcap/dynamics.hpp"
 #include "armcap/kinematics.hpp"
+#include "armcap/trajectory.hpp"
 #include "armcap/workspace.hpp"
 
 namespace armcap::bench {
@@ -65,6 +66,21 @@ Runner mass_matrix_runner(const Robot& robot) {
   };
 }
 
+// One call = one sample (q, q̇, q̈ of every joint) of a rest-to-rest quintic between two states.
+Runner trajectory_runner(const Robot& robot) {
+  const auto states = random_states(robot, 2, kSeed);
+  TrajectorySpec spec;
+  spec.profile = TrajectoryProfile::Quintic;
+  for (const auto& s : states) spec.waypoints.emplace_back(s.data(), s.data() + s.size());
+  spec.durations = {2.0};
+  auto out = std::make_shared<TrajectorySamples>();
+  return [spec, out](long long calls) mutable {
+    spec.samples_per_segment = static_cast<int>(std::max<long long>(2, calls));
+    sample_trajectory(spec, nullptr, 1.0, *out);
+    return out->q(0, out->q.cols() / 2);
+  };
+}
+
 // One call = one pose of a grid walk whose last joint takes 50 values and whose first joint
 // takes calls / 50, the others one: the amortised prefix products stay the same share for
 // every N (N a multiple of 50).
@@ -99,6 +115,7 @@ const std::vector<Kernel>& kernels() {
       {"rnea", "inverse dynamics", rnea_runner},
       {"mass_matrix", "mass matrix (CRBA)", mass_matrix_runner},
       {"fk", "tool pose", fk_runner},
+      {"trajectory", "trajectory sample (quintic)", trajectory_runner},
       {"jacobian", "geometric Jacobian", jacobian_runner},
       {"workspace", "workspace pose (grid walk)", workspace_runner},
   };

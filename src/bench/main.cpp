@@ -115,6 +115,19 @@ int run_all() {
                 ("workspace 50^4 grid (" + std::to_string(ws.poses) + " poses), " + name).c_str(),
                 seconds_since(start) * 1e3);
   }
+  {
+    // 10^6 samples of a quintic: the first call allocates and touches the buffers, the second
+    // reuses them.
+    const Robot robot = load_robot(robot_path("sainsmart_s5"));
+    const bench::Runner run = bench::find_kernel("trajectory")->prepare(robot);
+    for (const char* pass : {"first call", "buffers reused"}) {
+      const auto start = std::chrono::steady_clock::now();
+      run(1'000'000);
+      std::printf("%-48s %12.1f\n",
+                  (std::string("quintic trajectory, 10^6 samples x 4 joints, ") + pass).c_str(),
+                  seconds_since(start) * 1e3);
+    }
+  }
   return 0;
 }
 

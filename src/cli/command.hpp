@@ -22,5 +22,6 @@ void add_accuracy_command(CLI::App& app, const GlobalOptions& global, Action& ru
 void add_workspace_command(CLI::App& app, const GlobalOptions& global, Action& run);
 void add_dynamics_command(CLI::App& app, const GlobalOptions& global, Action& run);
 void add_simulate_command(CLI::App& app, const GlobalOptions& global, Action& run);
+void add_trajectory_command(CLI::App& app, const GlobalOptions& global, Action& run);
 
 }  // namespace armcap::cli

@@ -1,0 +1,119 @@
+// armcap trajectory TASK : the task's motion, sampled: t, q, q̇, q̈.
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "args.hpp"
+#include "armcap/robot_io.hpp"
+#include "armcap/trajectory.hpp"
+#include "armcap/units.hpp"
+#include "table.hpp"
+
+namespace armcap::cli {
+
+namespace {
+
+struct TrajectoryOptions {
+  std::string task, robot, out;
+  double time_scale = 1.0;
+};
+
+int run_trajectory(const TrajectoryOptions& o, const GlobalOptions& g) {
+  std::unique_ptr<Robot> robot;
+  if (!o.robot.empty()) robot = std::make_unique<Robot>(load_robot(o.robot));
+  const Task task = load_task(o.task, robot.get());
+  if (!robot && task.robot_file) robot = std::make_unique<Robot>(load_robot(*task.robot_file));
+  const TrajectorySamples s = sample_trajectory(task.trajectory, robot.get(), o.time_scale);
+  const TrajectorySummary summary = summarise(s);
+  const int n = static_cast<int>(s.q.rows());
+  if (!o.out.empty()) {
+    std::ostringstream csv;
+    csv.precision(12);
+    csv << "t_s";
+    for (const char* name : {"q", "qd", "qdd"})
+      for (int j = 0; j < n; ++j) csv << ',' << name << j + 1;
+    csv << '\n';
+    for (Eigen::Index k = 0; k < s.t.size(); ++k) {
+      csv << s.t(k);
+      for (const Eigen::MatrixXd* m : {&s.q, &s.qd, &s.qdd})
+        for (int j = 0; j < n; ++j) csv << ',' << (*m)(j, k);
+      csv << '\n';
+    }
+    write_file_atomically(o.out, csv.str());
+  }
+  nlohmann::json violation = nullptr;
+  if (s.first_violation) {
+    const auto& v = *s.first_violation;
+    violation = {{"sample", v.sample}, {"t", v.t},         {"joint", v.joint + 1},
+                 {"what", v.what},     {"value", v.value}, {"limit", v.limit}};
+  }
+  if (g.json) {
+    const nlohmann::json out = {{"task", task.name},
+                                {"duration", s.duration},
+                                {"segment_durations", s.durations},
+                                {"samples", s.t.size()},
+                                {"t", vector_json(s.t)},
+                                {"q", matrix_json(s.q.transpose())},
+                                {"qd", matrix_json(s.qd.transpose())},
+                                {"qdd", matrix_json(s.qdd.transpose())},
+                                {"peak_speed", vector_json(summary.peak_speed)},
+                                {"peak_acceleration", vector_json(summary.peak_acceleration)},
+                                {"first_violation", violation}};
+    std::cout << out.dump(2) << '\n';
+    return 0;
+  }
+  std::cout << task.name << ": " << fixed(s.duration, 4) << " s, " << s.durations.size()
+            << " segment(s), " << s.t.size() << " samples"
+            << (o.time_scale != 1.0 ? ", time scaled by " + fixed(o.time_scale, 3) : "") << "\n\n";
+  Table table({"joint", "start", "end", "peak |q̇|", "peak |q̈|"});
+  for (int j = 0; j < n; ++j) {
+    const bool revolute = !robot || robot->joint(j).type == JointType::Revolute;
+    const std::string name =
+        robot ? std::to_string(j + 1) + " " + robot->joint(j).name : std::to_string(j + 1);
+    const double scale = revolute ? 180.0 / kPi : 1000.0;
+    const std::string unit = revolute ? "°" : " mm";
+    table.add_row({name, fixed(s.q(j, 0) * scale, 3) + unit,
+                   fixed(s.q(j, s.q.cols() - 1) * scale, 3) + unit,
+                   fixed(summary.peak_speed(j) * scale, 3) + unit + "/s",
+                   fixed(summary.peak_acceleration(j) * scale, 3) + unit + "/s²"});
+  }
+  table.print(std::cout);
+  if (s.first_violation) {
+    const auto& v = *s.first_violation;
+    std::cout << "\nfirst limit violation: joint " << v.joint + 1 << " " << v.what
+              << " at t = " << fixed(v.t, 4) << " s (sample " << v.sample
+              << "): " << fixed(v.value, 6) << " beyond " << fixed(v.limit, 6) << " (SI)\n";
+  } else if (robot) {
+    std::cout << "\nwithin the robot's position and velocity limits\n";
+  }
+  if (!o.out.empty()) std::cout << "wrote " << o.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_trajectory_command(CLI::App& app, const GlobalOptions& global, Action& run) {
+  auto o = std::make_shared<TrajectoryOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "trajectory", "Sample a task's motion: t, q, q̇, q̈ from the profile's closed form");
+  cmd->add_option("task", o->task, "Task file (robots/tasks/*.json)")
+      ->required()
+      ->type_name("TASK");
+  cmd->add_option("--robot", o->robot,
+                  "Robot to check joint counts and limits against (default: the task's \"robot\")")
+      ->type_name("ROBOT");
+  cmd->add_option("--out", o->out, "Write every sample to a CSV file")->type_name("F.csv");
+  cmd->add_option("--time-scale", o->time_scale, "Stretch every duration by this factor")
+      ->check(CLI::Range(1e-3, 1e3));
+  cmd->footer(
+      "Profiles: cubic, quintic, trapezoidal (rest to rest at every waypoint) and spline (one "
+      "cubic\n"
+      "spline through all waypoints, continuous velocity and acceleration). A repeated waypoint "
+      "holds.\n\n"
+      "Example (seed 001, Table 8 row 1):\n"
+      "  armcap trajectory robots/tasks/cardoso_table8_link2.json");
+  cmd->callback([&run, &global, o] { run = [&global, o] { return run_trajectory(*o, global); }; });
+}
+
+}  // namespace armcap::cli
