@@ -1,22 +1,9 @@
 // Mass matrix by the composite-rigid-body algorithm.
 
 #include "armcap/dynamics.hpp"
-#include "armcap/error.hpp"
 #include "dynamics_detail.hpp"
 
 namespace armcap {
-
-namespace detail {
-
-void check_state(const DynamicsModel& model, const JointVector& q, const JointVector& qd,
-                 const JointVector& qdd) {
-  const Robot& robot = model.robot();
-  robot.check_joint_vector(q, "q");
-  robot.check_joint_vector(qd, "qd");
-  robot.check_joint_vector(qdd, "qdd");
-}
-
-}  // namespace detail
 
 namespace {
 

@@ -1,8 +1,21 @@
 #include <cmath>
 
 #include "armcap/dynamics.hpp"
+#include "dynamics_detail.hpp"
 
 namespace armcap {
+
+namespace detail {
+
+void check_state(const DynamicsModel& model, const JointVector& q, const JointVector& qd,
+                 const JointVector& qdd) {
+  const Robot& robot = model.robot();
+  robot.check_joint_vector(q, "q");
+  robot.check_joint_vector(qd, "qd");
+  robot.check_joint_vector(qdd, "qdd");
+}
+
+}  // namespace detail
 
 DynamicsModel::DynamicsModel(const Robot& robot) : robot_(&robot), gravity_(robot.gravity()) {
   // Body frame i = body frame i-1 · (after_{i-1} · before_i) · motion_i(q): the joint axis is

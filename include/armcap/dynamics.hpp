@@ -31,6 +31,8 @@ struct DynamicsTerms {
 
 class DynamicsModel {
  public:
+  /// Derives the constants from `robot`, which must outlive the model (it is referred to for
+  /// names and input checks).
   explicit DynamicsModel(const Robot& robot);
 
   struct Body {
