@@ -151,19 +151,6 @@ std::string expected_text(std::initializer_list<Dimension> dims) {
 }
 }  // namespace
 
-std::optional<Dimension> JsonNode::quantity_dimension(std::initializer_list<Dimension> dims) const {
-  if (value_->is_number()) {
-    number();
-    return std::nullopt;
-  }
-  if (!value_->is_string()) fail("must be " + expected_text(dims) + ", got " + type_name(*value_));
-  try {
-    return parse_quantity_text(value_->get<std::string>(), dims).dimension;
-  } catch (const std::invalid_argument& e) {
-    fail(e.what());
-  }
-}
-
 double JsonNode::quantity(std::initializer_list<Dimension> dims) const {
   if (value_->is_number()) return number();
   if (!value_->is_string()) fail("must be " + expected_text(dims) + ", got " + type_name(*value_));

@@ -49,8 +49,6 @@ class JsonNode {
   /// An SI number or a "VALUE UNIT" string of one of the dimensions; returns SI.
   double quantity(std::initializer_list<Dimension> dims) const;
   double quantity(Dimension dim) const { return quantity({dim}); }
-  /// The dimension a quantity string carries (nullopt for a plain SI number).
-  std::optional<Dimension> quantity_dimension(std::initializer_list<Dimension> dims) const;
   Eigen::Vector3d vector3(Dimension dim) const;
 
   /// Short rendering of the value for messages: "-1 kg", 3, [..].

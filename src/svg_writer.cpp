@@ -64,11 +64,6 @@ void SvgWriter::polyline(const std::string& points, std::string_view stroke, dou
        << xml_escape(stroke) << "\" stroke-width=\"" << width << "\"/>\n";
 }
 
-void SvgWriter::circle(double cx, double cy, double r, std::string_view fill) {
-  out_ << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << r << "\" fill=\""
-       << xml_escape(fill) << "\"/>\n";
-}
-
 std::string SvgWriter::finish() {
   out_ << "</svg>\n";
   return out_.str();

@@ -21,7 +21,6 @@ class SvgWriter {
             std::string_view anchor = "start", std::string_view weight = "normal");
   /// A polyline through the points "x1,y1 x2,y2 ...".
   void polyline(const std::string& points, std::string_view stroke, double width = 1.5);
-  void circle(double cx, double cy, double r, std::string_view fill);
   std::string finish();
 
  private:
