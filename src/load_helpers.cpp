@@ -41,6 +41,21 @@ double mass(const JsonNode& node) {
   return v;
 }
 
+Eigen::Vector3d position(const JsonNode& node) {
+  node.expect_array(3, 3);
+  return {length(node.at(std::size_t{0})), length(node.at(std::size_t{1})),
+          length(node.at(std::size_t{2}))};
+}
+
+RigidBody rigid_body(const JsonNode& node, Warnings* warnings) {
+  node.expect_object({"mass", "com", "inertia"});
+  RigidBody body;
+  body.mass = mass(node.at("mass"));
+  if (const auto c = node.find("com")) body.com = position(*c);
+  if (const auto i = node.find("inertia")) body.inertia = inertia_tensor(*i, warnings);
+  return body;
+}
+
 double positive(const JsonNode& node, Dimension dim) {
   const double v = node.quantity(dim);
   if (!(v > 0.0))

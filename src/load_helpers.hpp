@@ -5,6 +5,7 @@
 #include <string>
 
 #include "armcap/actuator.hpp"
+#include "armcap/robot.hpp"
 #include "armcap/robot_io.hpp"
 #include "json_reader.hpp"
 
@@ -22,6 +23,11 @@ void expect_schema(const JsonNode& root, const char* expected);
 double length(const JsonNode& node);
 /// A mass in [0, kMaxMass].
 double mass(const JsonNode& node);
+/// A position [x, y, z] of lengths, each within ±kMaxLength.
+Eigen::Vector3d position(const JsonNode& node);
+/// A rigid body {"mass", "com", "inertia"} (link or payload); inertia warnings go to `warnings`.
+RigidBody rigid_body(const JsonNode& node, Warnings* warnings);
+
 /// A quantity that must be > 0.
 double positive(const JsonNode& node, Dimension dim);
 /// A quantity that must be >= 0.

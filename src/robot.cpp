@@ -50,11 +50,6 @@ void check(bool ok, const std::string& path, const std::string& message) {
 
 }  // namespace
 
-Eigen::Isometry3d joint_motion(const JointDescription& joint, double q) {
-  const double v = q + joint.dh.offset;
-  return joint.type == JointType::Revolute ? rot_z(v) : trans(0, 0, v);
-}
-
 Eigen::Isometry3d link_transform(const Robot& robot, int i, double q) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   append_link(robot, i, q, t);
@@ -94,6 +89,11 @@ Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy) {
           Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
+}
+
+Eigen::Vector3d rotation_to_rpy(const Eigen::Matrix3d& R) {
+  return {std::atan2(R(2, 1), R(2, 2)), std::atan2(-R(2, 0), std::hypot(R(2, 1), R(2, 2))),
+          std::atan2(R(1, 0), R(0, 0))};
 }
 
 Robot::Robot(RobotDescription description) : description_(std::move(description)) {

@@ -88,18 +88,6 @@ DhParameters dh_parameters(const JsonNode& node, JointType type) {
   return p;
 }
 
-RigidBody rigid_body(const JsonNode& node, Warnings* warnings) {
-  node.expect_object({"mass", "com", "inertia"});
-  RigidBody body;
-  body.mass = detail::mass(node.at("mass"));
-  if (const auto c = node.find("com")) {
-    c->expect_array(3, 3);
-    for (std::size_t k = 0; k < 3; ++k) body.com(static_cast<int>(k)) = detail::length(c->at(k));
-  }
-  if (const auto i = node.find("inertia")) body.inertia = detail::inertia_tensor(*i, warnings);
-  return body;
-}
-
 Friction friction(const JsonNode& node, JointType type) {
   node.expect_object({"viscous", "coulomb"});
   const bool revolute = type == JointType::Revolute;
@@ -122,7 +110,7 @@ JointDescription joint(const JsonNode& node, CatalogSource& catalogs, Warnings* 
                                                                          : JointType::Prismatic;
   j.dh = dh_parameters(node.at("dh"), j.type);
   j.limits = joint_limits(node.find("limits"), j.type);
-  if (const auto l = node.find("link")) j.link = rigid_body(*l, warnings);
+  if (const auto l = node.find("link")) j.link = detail::rigid_body(*l, warnings);
   if (const auto f = node.find("friction")) j.friction = friction(*f, j.type);
   if (const auto a = node.find("actuator")) {
     if (a->json().is_string()) {
@@ -188,11 +176,7 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
   }
   if (const auto t = root.find("tool")) {
     t->expect_object({"xyz", "rpy"});
-    if (const auto x = t->find("xyz")) {
-      x->expect_array(3, 3);
-      for (std::size_t k = 0; k < 3; ++k)
-        d.tool.xyz(static_cast<int>(k)) = detail::length(x->at(k));
-    }
+    if (const auto x = t->find("xyz")) d.tool.xyz = detail::position(*x);
     if (const auto r = t->find("rpy")) d.tool.rpy = r->vector3(Dimension::Angle);
   }
   if (const auto m = root.find("link_masses_include_actuators"))

@@ -157,17 +157,7 @@ Task load_task(const std::string& path, const Robot* robot) {
   }
   JointContext ctx{robot, robot ? static_cast<std::size_t>(robot->dof()) : 0};
   task.trajectory = trajectory(root.at("trajectory"), ctx);
-  if (const auto p = root.find("payload")) {
-    p->expect_object({"mass", "com", "inertia"});
-    task.payload.body.mass = detail::mass(p->at("mass"));
-    if (const auto c = p->find("com")) {
-      c->expect_array(3, 3);
-      for (std::size_t k = 0; k < 3; ++k)
-        task.payload.body.com(static_cast<int>(k)) = detail::length(c->at(k));
-    }
-    if (const auto i = p->find("inertia"))
-      task.payload.body.inertia = detail::inertia_tensor(*i, nullptr);
-  }
+  if (const auto p = root.find("payload")) task.payload.body = detail::rigid_body(*p, nullptr);
   if (const auto limits = root.find("torque_limits"))
     task.torque_limits = per_joint_list(*limits, ctx, Dimension::Torque, Dimension::Force, false);
   if (const auto check = root.find("check_joints")) {

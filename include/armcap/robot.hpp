@@ -111,10 +111,6 @@ class Robot {
   Eigen::Isometry3d tool_;
 };
 
-/// The motion of joint i at q: a rotation about z (revolute) or a translation along z
-/// (prismatic) by q + offset.
-Eigen::Isometry3d joint_motion(const JointDescription& joint, double q);
-
 /// Link i's frame relative to link i-1's frame at joint value q: before · motion(q) · after.
 Eigen::Isometry3d link_transform(const Robot& robot, int i, double q);
 
@@ -124,5 +120,7 @@ void append_link(const Robot& robot, int i, double q, Eigen::Isometry3d& t);
 
 /// Rotation from roll, pitch, yaw (rad): Rz(yaw)·Ry(pitch)·Rx(roll).
 Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy);
+/// Roll, pitch, yaw (rad) of a rotation: the inverse of rpy_to_rotation, pitch in [-π/2, π/2].
+Eigen::Vector3d rotation_to_rpy(const Eigen::Matrix3d& R);
 
 }  // namespace armcap

@@ -16,12 +16,6 @@ struct FkOptions {
   bool frames = false;
 };
 
-Eigen::Vector3d rotation_to_rpy(const Eigen::Matrix3d& R) {
-  // Inverse of R = Rz(yaw) Ry(pitch) Rx(roll).
-  return {std::atan2(R(2, 1), R(2, 2)), std::atan2(-R(2, 0), std::hypot(R(2, 1), R(2, 2))),
-          std::atan2(R(1, 0), R(0, 0))};
-}
-
 int run_fk(const FkOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const JointVector q = parse_joint_list(o.q, robot, g.deg, "--q");
