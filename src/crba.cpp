@@ -2,79 +2,102 @@
 
 #include "armcap/dynamics.hpp"
 #include "dynamics_detail.hpp"
+#include "joint_transform.hpp"
 
 namespace armcap {
 
 namespace {
 
-// A rigid body (or a composite of bodies) about a frame origin: mass, first moment h = m·c and
-// rotational inertia about the origin.
+using detail::LinkForm;
+using detail::Sym3;
+using detail::Vec3;
+
+// A body or a composite of bodies about a body frame's origin (OriginInertia in the kernels'
+// plain types).
 struct Composite {
-  double m;
-  Eigen::Vector3d h;
-  Eigen::Matrix3d I;
+  double mass = 0.0;
+  Vec3 h;  // first moment m·c
+  Sym3 I;  // rotational inertia about the origin
 
-  static Composite from_body(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& Ic) {
-    // Parallel axis theorem: I_o = I_c + m (cᵀc 1 − c cᵀ).
-    return {m, m * c, Ic + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose())};
-  }
-
-  // Adds `child`, given in a frame with rotation R and origin p in this frame.
-  void add(const Composite& child, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
-    const Eigen::Vector3d hr = R * child.h;
-    Eigen::Matrix3d px, hx;
-    px << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
-    hx << 0, -hr.z(), hr.y(), hr.z(), 0, -hr.x(), -hr.y(), hr.x(), 0;
-    I += R * child.I * R.transpose() - px * hx - hx * px - child.m * px * px;
-    h += hr + child.m * p;
-    m += child.m;
-  }
+  Composite() = default;
+  explicit Composite(const OriginInertia& o) : mass(o.mass), h(o.first_moment), I(o.rotational) {}
 };
+
+// Adds body i's composite to its parent's: h += R h_i + m_i p and I += R I_i Rᵀ + 2 (g·p) 1 −
+// (g pᵀ + p gᵀ) with g = R h_i + ½ m_i p (the parallel-axis shift of an inertia known about
+// the child's origin p).
+template <LinkForm F>
+void add_to_parent(Composite& parent, const Composite& child, const DynamicsModel::Body& b,
+                   const DynamicsData::Joint& d) {
+  const Vec3 p = detail::origin<F>(b, d);
+  const Vec3 hr = detail::to_parent<F>(b, d, child.h);
+  const Sym3 Ir = detail::to_parent<F>(b, d, child.I);
+  const Vec3 g = hr + 0.5 * child.mass * p;
+  const double diagonal = 2.0 * dot(g, p);
+  Sym3& I = parent.I;
+  I += Ir;
+  I.xx += diagonal - 2.0 * g.x * p.x;
+  I.yy += diagonal - 2.0 * g.y * p.y;
+  I.zz += diagonal - 2.0 * g.z * p.z;
+  I.xy -= g.x * p.y + p.x * g.y;
+  I.xz -= g.x * p.z + p.x * g.z;
+  I.yz -= g.y * p.z + p.y * g.z;
+  parent.h += hr + child.mass * p;
+  parent.mass += child.mass;
+}
+
+template <LinkForm F>
+void composite_rigid_body(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
+                          JointMatrix& M, const Payload* payload) {
+  const int n = model.dof();
+  std::array<Composite, kMaxJoints> composite;
+  for (int i = 0; i < n; ++i) {
+    detail::place_joint<F>(model.body(i), data.joints[static_cast<std::size_t>(i)], q(i));
+    composite[static_cast<std::size_t>(i)] = Composite(model.body(i).at_origin);
+  }
+  if (payload) {
+    const Composite p(detail::payload_in_body(model, *payload).at_origin);
+    Composite& last = composite[static_cast<std::size_t>(n - 1)];
+    last.mass += p.mass;
+    last.h += p.h;
+    last.I += p.I;
+  }
+  for (int i = n - 1; i > 0; --i)
+    add_to_parent<F>(composite[static_cast<std::size_t>(i - 1)],
+                     composite[static_cast<std::size_t>(i)], model.body(i),
+                     data.joints[static_cast<std::size_t>(i)]);
+  M.resize(n, n);
+  for (int i = 0; i < n; ++i) {
+    const Composite& c = composite[static_cast<std::size_t>(i)];
+    // The spatial force the composite needs for a unit rate of joint i: (moment, force).
+    Vec3 moment, force;
+    if (detail::revolute<F>(model.body(i))) {
+      moment = {c.I.xz, c.I.yz, c.I.zz};
+      force = {-c.h.y, c.h.x, 0.0};  // ẑ × h
+    } else {
+      moment = {c.h.y, -c.h.x, 0.0};  // h × ẑ
+      force = {0.0, 0.0, c.mass};
+    }
+    M(i, i) = detail::revolute<F>(model.body(i)) ? moment.z : force.z;
+    for (int j = i; j > 0; --j) {
+      detail::wrench_to_parent<F>(model.body(j), data.joints[static_cast<std::size_t>(j)], force,
+                                  moment);
+      M(i, j - 1) = M(j - 1, i) = detail::revolute<F>(model.body(j - 1)) ? moment.z : force.z;
+    }
+  }
+}
 
 }  // namespace
 
 void crba(const DynamicsModel& model, DynamicsData& data, const JointVector& q, JointMatrix& M,
           const Payload* payload, const DynamicsTerms& terms) {
-  const int n = model.dof();
   model.robot().check_joint_vector(q, "q");
-  detail::joint_kinematics(model, data, q);
-  std::array<Composite, kMaxJoints> composite;
-  for (int i = 0; i < n; ++i) {
-    const DynamicsModel::Body& b = model.body(i);
-    composite[static_cast<std::size_t>(i)] = Composite::from_body(b.mass, b.com, b.inertia);
-  }
-  if (payload) {
-    const detail::PayloadInBody p = detail::payload_in_body(model, *payload);
-    composite[static_cast<std::size_t>(n - 1)].add(Composite::from_body(p.mass, p.com, p.inertia),
-                                                   Eigen::Matrix3d::Identity(),
-                                                   Eigen::Vector3d::Zero());
-  }
-  for (int i = n - 1; i > 0; --i) {
-    const DynamicsData::Joint& d = data.joints[static_cast<std::size_t>(i)];
-    composite[static_cast<std::size_t>(i - 1)].add(composite[static_cast<std::size_t>(i)],
-                                                   d.rotation, d.translation);
-  }
-  M.resize(n, n);
-  for (int i = 0; i < n; ++i) {
-    const Composite& c = composite[static_cast<std::size_t>(i)];
-    // The spatial force the composite needs for a unit rate of joint i: (moment, force).
-    Eigen::Vector3d moment, force;
-    if (model.body(i).revolute) {
-      moment = c.I.col(2);
-      force = Eigen::Vector3d::UnitZ().cross(c.h);
-    } else {
-      moment = c.h.cross(Eigen::Vector3d::UnitZ());
-      force = c.m * Eigen::Vector3d::UnitZ();
-    }
-    M(i, i) = model.body(i).revolute ? moment.z() : force.z();
-    for (int j = i; j > 0; --j) {
-      const DynamicsData::Joint& d = data.joints[static_cast<std::size_t>(j)];
-      force = d.rotation * force;
-      moment = d.rotation * moment + d.translation.cross(force);
-      M(i, j - 1) = M(j - 1, i) = model.body(j - 1).revolute ? moment.z() : force.z();
-    }
-    if (terms.rotor_inertia) M(i, i) += model.body(i).reflected_inertia;
-  }
+  if (model.revolute_dh_chain())
+    composite_rigid_body<LinkForm::RevoluteDh>(model, data, q, M, payload);
+  else
+    composite_rigid_body<LinkForm::General>(model, data, q, M, payload);
+  if (terms.rotor_inertia)
+    for (int i = 0; i < model.dof(); ++i) M(i, i) += model.body(i).reflected_inertia;
 }
 
 }  // namespace armcap

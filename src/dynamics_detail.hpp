@@ -5,7 +5,8 @@
 
 namespace armcap::detail {
 
-/// Fills each joint's rotation and translation (parent body frame -> body frame) for q.
+/// Fills each joint's sin, cos, translation and rotation matrix (parent body frame -> body
+/// frame) for q.
 void joint_kinematics(const DynamicsModel& model, DynamicsData& data, const JointVector& q);
 
 /// Checks vector lengths and finiteness; throws InputError naming the bad argument.
@@ -16,6 +17,7 @@ struct PayloadInBody {
   double mass;
   Eigen::Vector3d com;      // in the last body frame
   Eigen::Matrix3d inertia;  // about the centre of mass, last body frame axes
+  OriginInertia at_origin;  // the same, about the last body frame's origin
 };
 PayloadInBody payload_in_body(const DynamicsModel& model, const Payload& payload);
 

@@ -25,6 +25,11 @@ void check_state(const DynamicsModel& model, const JointVector& q, const JointVe
 
 }  // namespace detail
 
+OriginInertia OriginInertia::of_body(double m, const Eigen::Vector3d& c,
+                                     const Eigen::Matrix3d& Ic) {
+  return {m, m * c, Ic + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose())};
+}
+
 DynamicsModel::DynamicsModel(const Robot& robot) : robot_(&robot), gravity_(robot.gravity()) {
   // Body frame i = body frame i-1 · (after_{i-1} · before_i) · motion_i(q): the joint axis is
   // the body frame's z axis through its origin.
@@ -36,13 +41,23 @@ DynamicsModel::DynamicsModel(const Robot& robot) : robot_(&robot), gravity_(robo
     Body b;
     b.fixed_rotation = fixed.linear();
     b.fixed_translation = fixed.translation();
+    const Eigen::Matrix3d& F = b.fixed_rotation;
+    const bool twist = F(0, 0) == 1.0 && F(0, 1) == 0.0 && F(0, 2) == 0.0 && F(1, 0) == 0.0 &&
+                       F(2, 0) == 0.0 && F(1, 1) == F(2, 2) && F(1, 2) == -F(2, 1);
+    b.cos_twist = F(1, 1);
+    b.sin_twist = F(2, 1);
+    b.cos_twice_twist = b.cos_twist * b.cos_twist - b.sin_twist * b.sin_twist;
+    b.sin_twice_twist = 2.0 * b.cos_twist * b.sin_twist;
     b.revolute = j.type == JointType::Revolute;
+    revolute_dh_chain_ =
+        revolute_dh_chain_ && b.revolute && twist && b.fixed_translation.y() == 0.0;
     b.offset = j.dh.offset;
     // The link's centre of mass and inertia move from the link frame (after `after`) into the
     // body frame.
     b.mass = j.link.mass;
     b.com = p.after * j.link.com;
     b.inertia = p.after.linear() * j.link.inertia * p.after.linear().transpose();
+    b.at_origin = OriginInertia::of_body(b.mass, b.com, b.inertia);
     b.viscous = j.friction.viscous;
     b.coulomb = j.friction.coulomb;
     b.reflected_inertia = 0.0;

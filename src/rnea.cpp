@@ -7,7 +7,7 @@
 #include "armcap/dynamics.hpp"
 #include "armcap/error.hpp"
 #include "dynamics_detail.hpp"
-#include "fast_sincos.hpp"
+#include "joint_transform.hpp"
 
 namespace armcap {
 
@@ -17,39 +17,128 @@ void joint_kinematics(const DynamicsModel& model, DynamicsData& data, const Join
   for (int i = 0; i < model.dof(); ++i) {
     const DynamicsModel::Body& b = model.body(i);
     DynamicsData::Joint& d = data.joints[static_cast<std::size_t>(i)];
-    const double v = q(i) + b.offset;
-    if (b.revolute) {
-      // R = R_fixed · Rz(v): mix the first two columns.
-      const auto [s, c] = fast_sincos(v);
-      d.rotation.col(0) = c * b.fixed_rotation.col(0) + s * b.fixed_rotation.col(1);
-      d.rotation.col(1) = c * b.fixed_rotation.col(1) - s * b.fixed_rotation.col(0);
-      d.rotation.col(2) = b.fixed_rotation.col(2);
-      d.translation = b.fixed_translation;
-    } else {
-      d.rotation = b.fixed_rotation;
-      d.translation = b.fixed_translation + v * b.fixed_rotation.col(2);
-    }
+    place_joint<LinkForm::General>(b, d, q(i));
+    // R = F · Rz(θ): mix F's first two columns.
+    d.rotation.col(0) = d.cos * b.fixed_rotation.col(0) + d.sin * b.fixed_rotation.col(1);
+    d.rotation.col(1) = d.cos * b.fixed_rotation.col(1) - d.sin * b.fixed_rotation.col(0);
+    d.rotation.col(2) = b.fixed_rotation.col(2);
   }
 }
 
 PayloadInBody payload_in_body(const DynamicsModel& model, const Payload& payload) {
-  return {payload.mass, model.last_link_rotation() * payload.com + model.last_link_translation(),
-          model.last_link_rotation() * payload.inertia * model.last_link_rotation().transpose()};
+  const Eigen::Matrix3d& R = model.last_link_rotation();
+  const Eigen::Vector3d com = R * payload.com + model.last_link_translation();
+  const Eigen::Matrix3d inertia = R * payload.inertia * R.transpose();
+  return {payload.mass, com, inertia, OriginInertia::of_body(payload.mass, com, inertia)};
 }
 
 }  // namespace detail
 
 namespace {
 
-// Newton-Euler force and moment on a body about its frame origin: F = m a_c,
-// N = I_c ω̇ + ω × I_c ω + c × F.
-void body_wrench(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& I,
-                 const Eigen::Vector3d& w, const Eigen::Vector3d& wd, const Eigen::Vector3d& a,
-                 Eigen::Vector3d& force, Eigen::Vector3d& moment) {
-  const Eigen::Vector3d ac = a + wd.cross(c) + w.cross(w.cross(c));
-  const Eigen::Vector3d F = m * ac;
-  force += F;
-  moment += I * wd + w.cross(I * w) + c.cross(F);
+using detail::Sym3;
+using detail::Vec3;
+
+struct Wrench {
+  Vec3 force, moment;
+};
+
+// Newton-Euler force and moment on a body about its frame origin, from its inertia about that
+// origin: F = m a + ω̇ × h + ω × (ω × h), N = I_o ω̇ + ω × I_o ω + h × a (h = m c; Featherstone
+// eq. 2.64 written out in 3-vectors).
+Wrench body_wrench(const OriginInertia& body, const Vec3& w, const Vec3& wd, const Vec3& a) {
+  const Vec3 h(body.first_moment);
+  const Sym3 I(body.rotational);
+  return {body.mass * a + cross(wd, h) + cross(w, cross(w, h)),
+          I * wd + cross(w, I * w) + cross(h, a)};
+}
+
+// Body 0 turns or slides on the fixed base, so its rates lie along its axis (ω = q̇ ẑ and
+// ω̇ = q̈ ẑ for a revolute joint, zero for a prismatic one), and only the axis components of its
+// wrench are ever used (the base's reaction is not an output): N_z = I_zz q̈ + (h × a)_z and
+// F_z = m a_z, which is body_wrench's z row with those rates.
+Wrench first_body_axis_wrench(const OriginInertia& body, const Vec3& wd, const Vec3& a) {
+  const Eigen::Vector3d& h = body.first_moment;
+  return {{0.0, 0.0, body.mass * a.z},
+          {0.0, 0.0, body.rotational(2, 2) * wd.z + h.x() * a.y - h.y() * a.x}};
+}
+
+template <detail::LinkForm F>
+JointVector newton_euler_recursions(const DynamicsModel& model, DynamicsData& data,
+                                    const JointVector& q, const JointVector& qd,
+                                    const JointVector& qdd, const Payload* payload, bool gravity) {
+  const int n = model.dof();
+  // Outward: velocities and accelerations; gravity enters as an upward base acceleration.
+  Vec3 w, wd, a = gravity ? -Vec3(model.gravity()) : Vec3();
+  for (int i = 0; i < n; ++i) {
+    const DynamicsModel::Body& b = model.body(i);
+    DynamicsData::Joint& d = data.joints[static_cast<std::size_t>(i)];
+    detail::place_joint<F>(b, d, q(i));
+    if (i == 0) {
+      a = detail::to_child<F>(b, d, a);  // the base is at rest: no rates to carry
+    } else {
+      // a + ω̇ × p + ω × (ω × p), written with p × (·) only.
+      a = a - detail::origin_cross<F>(b, d, wd) + cross(detail::origin_cross<F>(b, d, w), w);
+      a = detail::to_child<F>(b, d, a);
+      w = detail::to_child<F>(b, d, w);
+      wd = detail::to_child<F>(b, d, wd);
+    }
+    if (detail::revolute<F>(b)) {
+      // ω × (0, 0, q̇), written out: the joint axis is the body's z axis.
+      wd.x += w.y * qd(i);
+      wd.y -= w.x * qd(i);
+      wd.z += qdd(i);
+      w.z += qd(i);
+    } else {
+      // Coriolis 2 ω × (0, 0, ḋ) and the sliding acceleration.
+      a.x += 2.0 * w.y * qd(i);
+      a.y -= 2.0 * w.x * qd(i);
+      a.z += qdd(i);
+    }
+    Wrench own =
+        i == 0 ? first_body_axis_wrench(b.at_origin, wd, a) : body_wrench(b.at_origin, w, wd, a);
+    if (payload && i == n - 1) {
+      const Wrench load = body_wrench(detail::payload_in_body(model, *payload).at_origin, w, wd, a);
+      own.force += load.force;
+      own.moment += load.moment;
+    }
+    d.force = own.force.eigen();
+    d.moment = own.moment.eigen();
+  }
+  data.last_omega = w.eigen();
+  data.last_omega_dot = wd.eigen();
+  data.last_accel = a.eigen();
+  // Inward: each body passes its own wrench and its children's to its parent; the axis
+  // component is the joint's torque (or force).
+  JointVector tau(n);
+  Vec3 force, moment;
+  for (int i = n - 1; i >= 0; --i) {
+    const DynamicsModel::Body& b = model.body(i);
+    const DynamicsData::Joint& d = data.joints[static_cast<std::size_t>(i)];
+    force += Vec3(d.force);
+    moment += Vec3(d.moment);
+    tau(i) = detail::revolute<F>(b) ? moment.z : force.z;
+    if (i > 0) detail::wrench_to_parent<F>(b, d, force, moment);
+  }
+  return tau;
+}
+
+// The payload's wrench alone through the backward recursion (which is linear in the wrenches).
+template <detail::LinkForm F>
+JointVector payload_recursion(const DynamicsModel& model, const DynamicsData& data,
+                              const detail::PayloadInBody& p) {
+  const int n = model.dof();
+  Wrench load = body_wrench(p.at_origin, Vec3(data.last_omega), Vec3(data.last_omega_dot),
+                            Vec3(data.last_accel));
+  JointVector tau(n);
+  for (int i = n - 1; i >= 0; --i) {
+    const DynamicsModel::Body& b = model.body(i);
+    tau(i) = detail::revolute<F>(b) ? load.moment.z : load.force.z;
+    if (i > 0)
+      detail::wrench_to_parent<F>(b, data.joints[static_cast<std::size_t>(i)], load.force,
+                                  load.moment);
+  }
+  return tau;
 }
 
 }  // namespace
@@ -57,57 +146,15 @@ void body_wrench(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& I,
 JointVector rnea(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
                  const JointVector& qd, const JointVector& qdd, const Payload* payload,
                  const DynamicsTerms& terms) {
-  const int n = model.dof();
   detail::check_state(model, q, qd, qdd);
-  detail::joint_kinematics(model, data, q);
-  // Outward: velocities and accelerations; gravity enters as an upward base acceleration.
-  Eigen::Vector3d w = Eigen::Vector3d::Zero(), wd = Eigen::Vector3d::Zero();
-  Eigen::Vector3d a = terms.gravity ? Eigen::Vector3d(-model.gravity()) : Eigen::Vector3d::Zero();
-  for (int i = 0; i < n; ++i) {
-    const DynamicsModel::Body& b = model.body(i);
-    DynamicsData::Joint& d = data.joints[static_cast<std::size_t>(i)];
-    const Eigen::Matrix3d Rt = d.rotation.transpose();
-    const Eigen::Vector3d a_child =
-        Rt * (a + wd.cross(d.translation) + w.cross(w.cross(d.translation)));
-    Eigen::Vector3d w_child = Rt * w, wd_child = Rt * wd;
-    if (b.revolute) {
-      // ω × (0, 0, q̇), written out: the joint axis is the body's z axis.
-      wd_child.x() += w_child.y() * qd(i);
-      wd_child.y() -= w_child.x() * qd(i);
-      wd_child.z() += qdd(i);
-      w_child.z() += qd(i);
-      d.accel = a_child;
-    } else {
-      d.accel = a_child + 2.0 * w_child.cross(Eigen::Vector3d(0, 0, qd(i)));
-      d.accel.z() += qdd(i);
-    }
-    d.omega = w = w_child;
-    d.omega_dot = wd = wd_child;
-    a = d.accel;
-    d.force.setZero();
-    d.moment.setZero();
-    body_wrench(b.mass, b.com, b.inertia, w, wd, a, d.force, d.moment);
-  }
-  if (payload) {
-    const detail::PayloadInBody p = detail::payload_in_body(model, *payload);
-    DynamicsData::Joint& d = data.joints[static_cast<std::size_t>(n - 1)];
-    body_wrench(p.mass, p.com, p.inertia, d.omega, d.omega_dot, d.accel, d.force, d.moment);
-  }
-  // Inward: each body passes what it needs to its parent; the axis component is the torque.
-  JointVector tau(n);
-  for (int i = n - 1; i >= 0; --i) {
-    DynamicsData::Joint& d = data.joints[static_cast<std::size_t>(i)];
-    if (i + 1 < n) {
-      const DynamicsData::Joint& child = data.joints[static_cast<std::size_t>(i + 1)];
-      const Eigen::Vector3d f = child.rotation * child.force;
-      d.force += f;
-      d.moment += child.rotation * child.moment + child.translation.cross(f);
-    }
-    tau(i) = model.body(i).revolute ? d.moment.z() : d.force.z();
-  }
+  JointVector tau = model.revolute_dh_chain()
+                        ? newton_euler_recursions<detail::LinkForm::RevoluteDh>(
+                              model, data, q, qd, qdd, payload, terms.gravity)
+                        : newton_euler_recursions<detail::LinkForm::General>(
+                              model, data, q, qd, qdd, payload, terms.gravity);
   if (terms.friction && model.has_friction()) tau += friction_torque(model, qd, terms);
   if (terms.rotor_inertia && model.has_rotor_inertia())
-    for (int i = 0; i < n; ++i) tau(i) += model.body(i).reflected_inertia * qdd(i);
+    for (int i = 0; i < model.dof(); ++i) tau(i) += model.body(i).reflected_inertia * qdd(i);
   return tau;
 }
 
@@ -118,20 +165,8 @@ JointVector payload_torque(const DynamicsModel& model, const DynamicsData& data,
 
 JointVector detail::payload_torque(const DynamicsModel& model, const DynamicsData& data,
                                    const PayloadInBody& p) {
-  const int n = model.dof();
-  const DynamicsData::Joint& last = data.joints[static_cast<std::size_t>(n - 1)];
-  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-  body_wrench(p.mass, p.com, p.inertia, last.omega, last.omega_dot, last.accel, force, moment);
-  // The payload's wrench travels inward alone: the backward recursion is linear in the wrenches.
-  JointVector tau(n);
-  for (int i = n - 1; i >= 0; --i) {
-    tau(i) = model.body(i).revolute ? moment.z() : force.z();
-    if (i == 0) break;
-    const DynamicsData::Joint& d = data.joints[static_cast<std::size_t>(i)];
-    force = d.rotation * force;
-    moment = d.rotation * moment + d.translation.cross(force);
-  }
-  return tau;
+  return model.revolute_dh_chain() ? payload_recursion<LinkForm::RevoluteDh>(model, data, p)
+                                   : payload_recursion<LinkForm::General>(model, data, p);
 }
 
 JointVector gravity_torque(const DynamicsModel& model, DynamicsData& data, const JointVector& q,

@@ -9,9 +9,12 @@ namespace armcap {
 
 namespace {
 
+// Written out rather than through AngleAxis, whose diagonal (1 − cos) + cos can miss 1 by an
+// ulp: the dynamics recognise an exact Rx(α) and apply it in 6 operations instead of 15.
 Eigen::Isometry3d rot_x(double angle) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const double c = std::cos(angle), s = std::sin(angle);
+  t.linear() << 1, 0, 0, 0, c, -s, 0, s, c;
   return t;
 }
 Eigen::Isometry3d rot_z(double angle) {

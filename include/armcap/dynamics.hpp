@@ -29,6 +29,18 @@ struct DynamicsTerms {
   double coulomb_epsilon = 1e-3;  // rad/s (m/s)
 };
 
+/// A rigid body's inertia about a frame origin: mass, first moment h = m·c and rotational
+/// inertia about the origin (parallel-axis theorem) — the form in which the Newton-Euler wrench
+/// and the composite-body sums need no centre-of-mass shifts (Featherstone §2.13).
+struct OriginInertia {
+  double mass = 0.0;
+  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotational = Eigen::Matrix3d::Zero();
+
+  /// From mass m, centre of mass c and inertia I_c about c: I_o = I_c + m (cᵀc 1 − c cᵀ).
+  static OriginInertia of_body(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& Ic);
+};
+
 class DynamicsModel {
  public:
   /// Derives the constants from `robot`, which must outlive the model (it is referred to for
@@ -38,11 +50,14 @@ class DynamicsModel {
   struct Body {
     Eigen::Matrix3d fixed_rotation;  // from the parent body frame to this joint's pre-motion frame
     Eigen::Vector3d fixed_translation;
+    // cos α, sin α, cos 2α, sin 2α when fixed_rotation is Rx(α) (see revolute_dh_chain)
+    double cos_twist, sin_twist, cos_twice_twist, sin_twice_twist;
     bool revolute;
     double offset;
     double mass;
     Eigen::Vector3d com;      // in this body frame
     Eigen::Matrix3d inertia;  // about the centre of mass, this body frame's axes
+    OriginInertia at_origin;  // the same, about this body frame's origin
     double viscous, coulomb;
     double reflected_inertia;  // N² J_m
   };
@@ -57,6 +72,10 @@ class DynamicsModel {
   /// Whether any joint has friction / a reflected rotor inertia (lets rnea skip the terms).
   bool has_friction() const { return has_friction_; }
   bool has_rotor_inertia() const { return has_rotor_inertia_; }
+  /// Whether every joint is revolute and every fixed transform a twist Rx(α) with its origin at
+  /// (a, 0, d), as DH parameters give in either convention: the recursions then run a version
+  /// compiled for that shape.
+  bool revolute_dh_chain() const { return revolute_dh_chain_; }
 
  private:
   const Robot* robot_;
@@ -66,17 +85,24 @@ class DynamicsModel {
   Eigen::Vector3d last_link_translation_;
   bool has_friction_ = false;
   bool has_rotor_inertia_ = false;
+  bool revolute_dh_chain_ = true;
 };
 
 /// Per-evaluation buffers (fixed capacity: nothing is allocated during a call).
 struct DynamicsData {
   struct Joint {
-    Eigen::Matrix3d rotation;     // parent body frame -> this body frame (columns: child axes)
-    Eigen::Vector3d translation;  // this body's origin in the parent body frame
-    Eigen::Vector3d omega, omega_dot, accel;  // angular velocity, its rate, origin acceleration
-    Eigen::Vector3d force, moment;            // exerted on this body by its parent
+    // Parent body frame -> this body frame: R = fixed_rotation · Rz(θ) and the origin in the
+    // parent frame. sin θ and cos θ (0 and 1 for a prismatic joint) are what the recursions
+    // use; the full rotation is filled only for the algorithms that need it (rotation_matrices).
+    double sin, cos;
+    Eigen::Vector3d translation;
+    Eigen::Matrix3d rotation;
+    Eigen::Vector3d force, moment;  // Newton-Euler wrench of this body alone, about its origin
   };
   std::array<Joint, kMaxJoints> joints;
+  /// The last body's angular velocity, its rate and its origin's acceleration (gravity
+  /// included) at the last rnea call, in the last body frame: what a payload's wrench needs.
+  Eigen::Vector3d last_omega, last_omega_dot, last_accel;
 };
 
 /// A payload: a rigid body fixed to the last link frame, with its mass, centre of mass and
