@@ -46,6 +46,14 @@ target_link_libraries(armcap PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                              PRIVATE NLopt::nlopt Boost::headers)
 target_compile_options(armcap PRIVATE ${ARMCAP_WARNINGS})
 set_target_properties(armcap PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The dynamics recursions are chains of dependent 3-vector operations; GCC's straight-line
+# vectoriser packs them into two-wide registers at the cost of shuffles on the critical path,
+# which made rnea 12% slower in wall time (reports/BENCHMARKS.md, 2026-12-15).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/rnea.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/src/crba.cpp
+                              PROPERTIES COMPILE_OPTIONS -fno-tree-slp-vectorize)
+endif()
 
 # ---- command-line program ------------------------------------------------
 file(GLOB ARMCAP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)

@@ -77,12 +77,14 @@ TEST_CASE("closed form: the textbook 2-link planar arm (M, C, g)") {
 
 TEST_CASE("independent derivation: RNEA, CRBA and C agree with Euler-Lagrange on random arms") {
   std::mt19937 rng(99);
+  int kernels_run[2] = {0, 0};  // general links, revolute DH chains
   for (int trial = 0; trial < 24; ++trial) {
     const DhConvention convention = trial % 2 ? DhConvention::Modified : DhConvention::Standard;
     RobotDescription d = test::random_arm(rng, 1 + trial % 6, true, convention);
     d.gravity = Eigen::Vector3d(0.3, -1.1, -9.81);
     const Robot robot(d);
     const DynamicsModel model(robot);
+    ++kernels_run[model.revolute_dh_chain()];
     DynamicsData data;
     Payload payload;
     payload.mass = 0.4;
@@ -107,6 +109,10 @@ TEST_CASE("independent derivation: RNEA, CRBA and C agree with Euler-Lagrange on
     const Eigen::VectorXd tau = el.M * qdd + el.C * qd + el.g;
     CHECK(relative(rnea(model, data, q, qd, qdd, p, no_friction), tau) < 1e-8);
   }
+  // Arms with a prismatic joint run the recursions compiled for general links, all-revolute
+  // ones those for DH chains: both are checked.
+  CHECK(kernels_run[0] >= 4);
+  CHECK(kernels_run[1] >= 4);
 }
 
 TEST_CASE(
