@@ -97,7 +97,9 @@ struct DynamicsData {
     double sin, cos;
     Eigen::Vector3d translation;
     Eigen::Matrix3d rotation;
-    Eigen::Vector3d force, moment;  // Newton-Euler wrench of this body alone, about its origin
+    // Newton-Euler wrench of this body alone, about its origin, from the last rnea call (for
+    // body 0 only the axis components, the only ones a joint torque needs).
+    Eigen::Vector3d force, moment;
   };
   std::array<Joint, kMaxJoints> joints;
   /// The last body's angular velocity, its rate and its origin's acceleration (gravity
