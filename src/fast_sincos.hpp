@@ -4,7 +4,7 @@
 // 1) − S sin t) with S, C the sine and cosine of the multiple of π/32 from a table, and sin t,
 // cos t − 1 from their Taylor series, whose first omitted terms (t⁹/9!, t¹⁰/10!) are below
 // 5e-18 there. Within about one unit in the last place for |x| < 10^6 (checked against
-// std::sin and std::cos in the tests), std::sin / std::cos beyond, at a quarter of glibc's
+// std::sin and std::cos in the tests), std::sin / std::cos beyond, at 40 % of glibc's
 // instruction count.
 
 #include <array>
