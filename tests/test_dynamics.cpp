@@ -213,6 +213,7 @@ TEST_CASE("Corke's Puma 560: gravity load at the zero pose, as his toolbox print
   // [0 37.4837 0.2489 0 0 0] N·m.
   const Robot puma = load_robot(test::source_path("robots/puma560.json"));
   const DynamicsModel model(puma);
+  CHECK(model.revolute_dh_chain());  // so these numbers come from the DH chain's recursions
   DynamicsData data;
   const JointVector g = gravity_torque(model, data, JointVector::Zero(6));
   const double printed[] = {0, 37.4837, 0.2489, 0, 0, 0};
