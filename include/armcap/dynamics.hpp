@@ -93,7 +93,9 @@ struct DynamicsData {
   struct Joint {
     // Parent body frame -> this body frame: R = fixed_rotation · Rz(θ) and the origin in the
     // parent frame. sin θ and cos θ (0 and 1 for a prismatic joint) are what the recursions
-    // use; the full rotation is filled only for the algorithms that need it (rotation_matrices).
+    // use. The origin is filled by the recursions only where it can differ from the body's
+    // fixed_translation (any chain but a revolute DH one), the full rotation only by
+    // detail::joint_kinematics, for the algorithms that need it.
     double sin, cos;
     Eigen::Vector3d translation;
     Eigen::Matrix3d rotation;
