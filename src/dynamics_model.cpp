@@ -27,7 +27,7 @@ void check_state(const DynamicsModel& model, const JointVector& q, const JointVe
 
 OriginInertia OriginInertia::of_body(double m, const Eigen::Vector3d& c,
                                      const Eigen::Matrix3d& Ic) {
-  return {m, m * c, Ic + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose())};
+  return {m, m * c, Ic + parallel_axis_inertia(m, c)};
 }
 
 DynamicsModel::DynamicsModel(const Robot& robot) : robot_(&robot), gravity_(robot.gravity()) {

@@ -87,6 +87,10 @@ void Robot::check_joint_vector(const JointVector& v, const char* what) const {
       throw InputError("", what, "value " + std::to_string(i + 1) + " is not a finite number");
 }
 
+Eigen::Matrix3d parallel_axis_inertia(double mass, const Eigen::Vector3d& offset) {
+  return mass * (offset.squaredNorm() * Eigen::Matrix3d::Identity() - offset * offset.transpose());
+}
+
 Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy) {
   return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *

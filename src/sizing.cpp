@@ -22,10 +22,8 @@ void add_point_mass(RigidBody& body, double mass, const Eigen::Vector3d& at) {
   const double total = body.mass + mass;
   if (total <= 0.0) return;
   const Eigen::Vector3d com = (body.mass * body.com + mass * at) / total;
-  const auto shift = [&](double m, const Eigen::Vector3d& r) -> Eigen::Matrix3d {
-    return m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
-  };
-  body.inertia += shift(body.mass, body.com - com) + shift(mass, at - com);
+  body.inertia +=
+      parallel_axis_inertia(body.mass, body.com - com) + parallel_axis_inertia(mass, at - com);
   body.com = com;
   body.mass = total;
 }

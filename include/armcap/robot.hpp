@@ -48,6 +48,10 @@ struct RigidBody {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
 };
 
+/// The parallel-axis term: what a mass m at offset r adds to an inertia about the origin,
+/// m (rᵀr 1 − r rᵀ).
+Eigen::Matrix3d parallel_axis_inertia(double mass, const Eigen::Vector3d& offset);
+
 struct Friction {
   double viscous = 0.0;  // N·m·s/rad (N·s/m for prismatic)
   double coulomb = 0.0;  // N·m (N for prismatic)

@@ -58,6 +58,10 @@ void RobotArgument::add_to(CLI::App& cmd) {
       ->type_name("FILE");
 }
 
+void add_task_argument(CLI::App& cmd, std::string& file) {
+  cmd.add_option("task", file, "Task file (robots/tasks/*.json)")->required()->type_name("TASK");
+}
+
 Robot RobotArgument::load() const {
   if (catalog.empty()) return load_robot(file);
   const ActuatorCatalog c = load_catalog(catalog);

@@ -22,6 +22,9 @@ struct RobotArgument {
   std::string catalog_file() const;
 };
 
+/// The TASK positional argument of the commands that run a task file.
+void add_task_argument(CLI::App& cmd, std::string& file);
+
 /// A comma-separated list of plain numbers ("30,45,60,0"); `option` names it in errors.
 Eigen::VectorXd parse_number_list(const std::string& text, const char* option);
 

@@ -79,9 +79,7 @@ void add_payload_command(CLI::App& app, const GlobalOptions& global, Action& run
       "payload",
       "Largest payload the arm carries along the task's motion within its torque limits");
   o->robot.add_to(*cmd);
-  cmd->add_option("task", o->task, "Task file (robots/tasks/*.json)")
-      ->required()
-      ->type_name("TASK");
+  add_task_argument(*cmd, o->task);
   cmd->add_option("--method", o->method,
                   "exact (default): closed form from τ = τ₀ + m·τ₁; increment: step the mass; "
                   "paper: seed 001's Listing 1 as printed; optimize: NLopt (this motion, the "

@@ -58,9 +58,7 @@ void add_report_command(CLI::App& app, const GlobalOptions& global, Action& run)
   CLI::App* cmd =
       app.add_subcommand("report", "Write the design report: report.md, report.json and SVG plots");
   o->robot.add_to(*cmd);
-  cmd->add_option("task", o->task, "Task file (robots/tasks/*.json)")
-      ->required()
-      ->type_name("TASK");
+  add_task_argument(*cmd, o->task);
   cmd->add_option("--out", o->out, "Directory to write into (created if missing)")
       ->type_name("DIR")
       ->capture_default_str();

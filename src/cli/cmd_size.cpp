@@ -45,9 +45,7 @@ void add_size_command(CLI::App& app, const GlobalOptions& global, Action& run) {
   CLI::App* cmd = app.add_subcommand(
       "size", "Choose each joint's actuator from a catalog for the task's motion and payload");
   o->robot.add_to(*cmd);
-  cmd->add_option("task", o->task, "Task file (robots/tasks/*.json)")
-      ->required()
-      ->type_name("TASK");
+  add_task_argument(*cmd, o->task);
   cmd->add_option("--objective", o->objective,
                   "mass (default): the lightest that fits; cost: the cheapest (needs \"cost\" in "
                   "the catalog); margin: the one with the most headroom")

@@ -97,9 +97,7 @@ void add_trajectory_command(CLI::App& app, const GlobalOptions& global, Action& 
   auto o = std::make_shared<TrajectoryOptions>();
   CLI::App* cmd = app.add_subcommand(
       "trajectory", "Sample a task's motion: t, q, q̇, q̈ from the profile's closed form");
-  cmd->add_option("task", o->task, "Task file (robots/tasks/*.json)")
-      ->required()
-      ->type_name("TASK");
+  add_task_argument(*cmd, o->task);
   cmd->add_option("--robot", o->robot,
                   "Robot to check joint counts and limits against (default: the task's \"robot\")")
       ->type_name("ROBOT");
