@@ -35,13 +35,21 @@ endif()
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/armcap/version.hpp @ONLY)
 
 # ---- library -------------------------------------------------------------
-file(GLOB ARMCAP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# One folder a layer (README, "Code map"); src/cli and src/bench are programs, not library.
+set(ARMCAP_LAYERS core model io kinematics dynamics trajectory capacity sizing report)
+set(ARMCAP_LIB_SOURCES)
+foreach(layer ${ARMCAP_LAYERS})
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
+  list(APPEND ARMCAP_LIB_SOURCES ${layer_sources})
+endforeach()
 add_library(armcap ${ARMCAP_LIB_SOURCES})
 add_library(armcap::armcap ALIAS armcap)
 target_include_directories(armcap PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The layers' internal headers (src/<layer>/*.hpp), never installed.
+target_include_directories(armcap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(armcap PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                              PRIVATE NLopt::nlopt Boost::headers)
 target_compile_options(armcap PRIVATE ${ARMCAP_WARNINGS})
@@ -50,8 +58,8 @@ set_target_properties(armcap PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # vectoriser packs them into two-wide registers at the cost of shuffles on the critical path,
 # which made rnea 12% slower in wall time (reports/BENCHMARKS.md, 2026-12-15).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/rnea.cpp
-                              ${CMAKE_CURRENT_SOURCE_DIR}/src/crba.cpp
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/dynamics/rnea.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/src/dynamics/crba.cpp
                               PROPERTIES COMPILE_OPTIONS -fno-tree-slp-vectorize)
 endif()
 
@@ -69,6 +77,7 @@ if(ARMCAP_BUILD_BENCH)
   add_executable(armcap-bench ${ARMCAP_BENCH_SOURCES})
   set_target_properties(armcap-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_link_libraries(armcap-bench PRIVATE armcap)
+  target_include_directories(armcap-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(armcap-bench PRIVATE ARMCAP_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/robots")
   target_compile_options(armcap-bench PRIVATE ${ARMCAP_WARNINGS})
   find_package(orocos_kdl QUIET)

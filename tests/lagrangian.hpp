@@ -9,7 +9,7 @@
 #include <array>
 #include <vector>
 
-#include "armcap/robot.hpp"
+#include "armcap/model/robot.hpp"
 #include "dual.hpp"
 
 namespace armcap::test {

@@ -1,8 +1,8 @@
 #pragma once
 // The textbook planar arm, built directly as a RobotDescription, for closed-form checks.
 
-#include "armcap/robot.hpp"
-#include "armcap/units.hpp"
+#include "armcap/core/units.hpp"
+#include "armcap/model/robot.hpp"
 
 namespace armcap::test {
 

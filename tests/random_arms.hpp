@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "armcap/robot.hpp"
+#include "armcap/model/robot.hpp"
 
 namespace armcap::test {
 

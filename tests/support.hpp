@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "armcap/error.hpp"
+#include "armcap/core/error.hpp"
 
 namespace armcap::test {
 

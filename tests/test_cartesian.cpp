@@ -4,11 +4,11 @@
 
 #include <doctest/doctest.h>
 
-#include "armcap/error.hpp"
-#include "armcap/kinematics.hpp"
-#include "armcap/robot_io.hpp"
-#include "armcap/trajectory.hpp"
-#include "armcap/units.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/core/units.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/kinematics/kinematics.hpp"
+#include "armcap/trajectory/trajectory.hpp"
 #include "random_arms.hpp"
 #include "support.hpp"
 

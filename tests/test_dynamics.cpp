@@ -5,11 +5,15 @@
 #include <Eigen/Eigenvalues>
 #include <random>
 
-#include "armcap/dynamics.hpp"
-#include "armcap/error.hpp"
-#include "armcap/robot_io.hpp"
-#include "armcap/units.hpp"
-#include "fast_sincos.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/core/units.hpp"
+#include "armcap/dynamics/christoffel.hpp"
+#include "armcap/dynamics/crba.hpp"
+#include "armcap/dynamics/model.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "dynamics/detail.hpp"
+#include "dynamics/fast_sincos.hpp"
 #include "lagrangian.hpp"
 #include "planar_arm.hpp"
 #include "random_arms.hpp"
@@ -84,7 +88,7 @@ TEST_CASE("independent derivation: RNEA, CRBA and C agree with Euler-Lagrange on
     d.gravity = Eigen::Vector3d(0.3, -1.1, -9.81);
     const Robot robot(d);
     const DynamicsModel model(robot);
-    ++kernels_run[model.revolute_dh_chain()];
+    ++kernels_run[detail::constants(model).revolute_dh_chain];
     DynamicsData data;
     Payload payload;
     payload.mass = 0.4;
@@ -213,7 +217,8 @@ TEST_CASE("Corke's Puma 560: gravity load at the zero pose, as his toolbox print
   // [0 37.4837 0.2489 0 0 0] N·m.
   const Robot puma = load_robot(test::source_path("robots/puma560.json"));
   const DynamicsModel model(puma);
-  CHECK(model.revolute_dh_chain());  // so these numbers come from the DH chain's recursions
+  CHECK(detail::constants(model)
+            .revolute_dh_chain);  // so these numbers come from the DH chain's recursions
   DynamicsData data;
   const JointVector g = gravity_torque(model, data, JointVector::Zero(6));
   const double printed[] = {0, 37.4837, 0.2489, 0, 0, 0};

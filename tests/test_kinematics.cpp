@@ -5,12 +5,12 @@
 
 #include <random>
 
-#include "armcap/accuracy.hpp"
-#include "armcap/error.hpp"
-#include "armcap/inverse_kinematics.hpp"
-#include "armcap/kinematics.hpp"
-#include "armcap/robot_io.hpp"
-#include "armcap/units.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/core/units.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/kinematics/accuracy.hpp"
+#include "armcap/kinematics/inverse_kinematics.hpp"
+#include "armcap/kinematics/kinematics.hpp"
 #include "random_arms.hpp"
 #include "support.hpp"
 

@@ -6,8 +6,11 @@
 
 #include <random>
 
-#include "armcap/dynamics.hpp"
-#include "armcap/robot_io.hpp"
+#include "armcap/dynamics/christoffel.hpp"
+#include "armcap/dynamics/crba.hpp"
+#include "armcap/dynamics/model.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "armcap/io/robot_file.hpp"
 #include "support.hpp"
 
 using namespace armcap;

@@ -10,11 +10,11 @@
 #include <cmath>
 #include <random>
 
-#include "armcap/accuracy.hpp"
-#include "armcap/inverse_kinematics.hpp"
-#include "armcap/kinematics.hpp"
-#include "armcap/robot_io.hpp"
-#include "armcap/units.hpp"
+#include "armcap/core/units.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/kinematics/accuracy.hpp"
+#include "armcap/kinematics/inverse_kinematics.hpp"
+#include "armcap/kinematics/kinematics.hpp"
 #include "support.hpp"
 
 using namespace armcap;

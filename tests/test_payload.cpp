@@ -7,8 +7,12 @@
 #include <cmath>
 #include <random>
 
-#include "armcap/payload_optimize.hpp"
-#include "armcap/robot_io.hpp"
+#include "armcap/capacity/payload_optimize.hpp"
+#include "armcap/capacity/payload_stepping.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/io/task_file.hpp"
+#include "dynamics/detail.hpp"
 #include "planar_arm.hpp"
 #include "random_arms.hpp"
 #include "support.hpp"
@@ -82,7 +86,8 @@ TEST_CASE("payload_torque is the difference a payload makes to rnea, on random a
     shape.inertia = Eigen::Vector3d(0.01, 0.02, 0.015).asDiagonal();
     const Payload unit = unit_payload(shape);
     const JointVector bare = rnea(model, data, q, qd, qdd);
-    const JointVector per_kg = payload_torque(model, data, unit);
+    const JointVector per_kg =
+        detail::payload_torque(model, data, detail::payload_in_body(model, unit));
     const JointVector loaded = rnea(model, data, q, qd, qdd, &shape);
     CHECK((loaded - bare - 0.7 * per_kg).norm() <= 1e-12 * std::max(1.0, loaded.norm()));
   }

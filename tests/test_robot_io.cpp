@@ -4,7 +4,9 @@
 
 #include <cmath>
 
-#include "armcap/robot_io.hpp"
+#include "armcap/io/catalog_file.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/io/task_file.hpp"
 #include "support.hpp"
 
 using namespace armcap;

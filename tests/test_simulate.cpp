@@ -3,9 +3,10 @@
 
 #include <doctest/doctest.h>
 
-#include "armcap/error.hpp"
-#include "armcap/robot_io.hpp"
-#include "armcap/simulate.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "armcap/dynamics/simulate.hpp"
+#include "armcap/io/robot_file.hpp"
 #include "support.hpp"
 
 using namespace armcap;

@@ -3,7 +3,7 @@
 
 #include <doctest/doctest.h>
 
-#include "armcap/sizing.hpp"
+#include "armcap/sizing/sizing.hpp"
 #include "planar_arm.hpp"
 #include "support.hpp"
 

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <random>
 
-#include "armcap/error.hpp"
-#include "armcap/robot_io.hpp"
-#include "armcap/trajectory.hpp"
-#include "armcap/units.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/core/units.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/trajectory/trajectory.hpp"
 #include "support.hpp"
 
 using namespace armcap;

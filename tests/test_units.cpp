@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "armcap/units.hpp"
+#include "armcap/core/units.hpp"
 
 using armcap::Dimension;
 using armcap::parse_quantity_text;

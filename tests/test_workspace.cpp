@@ -7,11 +7,11 @@
 #include <cmath>
 #include <random>
 
-#include "armcap/error.hpp"
-#include "armcap/kinematics.hpp"
-#include "armcap/plots.hpp"
-#include "armcap/robot_io.hpp"
-#include "armcap/workspace.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/kinematics/kinematics.hpp"
+#include "armcap/kinematics/workspace.hpp"
+#include "armcap/report/plots.hpp"
 #include "random_arms.hpp"
 #include "support.hpp"
 

@@ -2,7 +2,9 @@
 
 #include <stdexcept>
 
-#include "armcap/dynamics.hpp"
+#include "armcap/dynamics/crba.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "dynamics/detail.hpp"
 
 #ifdef ARMCAP_HAVE_KDL
 #include <kdl/chain.hpp>
@@ -26,7 +28,7 @@ KDL::Vector kdl(const Eigen::Vector3d& v) {
 KDL::Chain to_chain(const DynamicsModel& model) {
   KDL::Chain chain;
   for (int i = 0; i < model.dof(); ++i) {
-    const DynamicsModel::Body& b = model.body(i);
+    const detail::Body& b = detail::constants(model).body(i);
     const Eigen::Vector3d axis = b.fixed_rotation.col(2);
     const KDL::Joint joint(kdl(b.fixed_translation), kdl(axis),
                            b.revolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis, 1.0, b.offset);

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "armcap/robot.hpp"
+#include "armcap/model/robot.hpp"
 #include "kernels.hpp"
 
 namespace armcap::bench {

@@ -4,11 +4,13 @@
 #include <memory>
 #include <random>
 
-#include "armcap/dynamics.hpp"
-#include "armcap/kinematics.hpp"
-#include "armcap/payload_optimize.hpp"
-#include "armcap/trajectory.hpp"
-#include "armcap/workspace.hpp"
+#include "armcap/capacity/payload_optimize.hpp"
+#include "armcap/dynamics/crba.hpp"
+#include "armcap/dynamics/model.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "armcap/kinematics/kinematics.hpp"
+#include "armcap/kinematics/workspace.hpp"
+#include "armcap/trajectory/trajectory.hpp"
 
 namespace armcap::bench {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "armcap/dynamics.hpp"
-#include "armcap/robot.hpp"
+#include "armcap/dynamics/model.hpp"
+#include "armcap/model/robot.hpp"
 
 namespace armcap::bench {
 

@@ -9,9 +9,9 @@
 #include <iostream>
 #include <string>
 
-#include "armcap/error.hpp"
-#include "armcap/robot_io.hpp"
-#include "armcap/workspace.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/kinematics/workspace.hpp"
 #include "kdl_peer.hpp"
 #include "kernels.hpp"
 

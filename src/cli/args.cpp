@@ -6,8 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "armcap/error.hpp"
-#include "armcap/robot_io.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/io/catalog_file.hpp"
+#include "armcap/io/robot_file.hpp"
 
 namespace armcap::cli {
 

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "armcap/robot.hpp"
-#include "armcap/units.hpp"
+#include "armcap/core/units.hpp"
+#include "armcap/model/robot.hpp"
 #include "command.hpp"
 
 namespace armcap::cli {

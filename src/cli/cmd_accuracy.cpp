@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "args.hpp"
-#include "armcap/accuracy.hpp"
+#include "armcap/kinematics/accuracy.hpp"
 #include "table.hpp"
 
 namespace armcap::cli {

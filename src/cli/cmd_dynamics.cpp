@@ -3,8 +3,11 @@
 #include <iostream>
 
 #include "args.hpp"
-#include "armcap/dynamics.hpp"
-#include "armcap/error.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/dynamics/christoffel.hpp"
+#include "armcap/dynamics/crba.hpp"
+#include "armcap/dynamics/model.hpp"
+#include "armcap/dynamics/rnea.hpp"
 #include "table.hpp"
 
 namespace armcap::cli {
@@ -49,8 +52,7 @@ int run_dynamics(const DynamicsOptions& o, const GlobalOptions& g) {
   const JointMatrix C = coriolis_matrix(model, q, qd, p);
   const JointVector gravity = gravity_torque(model, data, q, p);
   const JointVector friction = friction_torque(model, qd);
-  JointVector rotor(n);
-  for (int i = 0; i < n; ++i) rotor(i) = model.body(i).reflected_inertia * qdd(i);
+  const JointVector rotor = rotor_inertia_torque(model, qdd);
   if (g.json) {
     const nlohmann::json out = {{"robot", robot.name()},
                                 {"q", vector_json(q)},

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "args.hpp"
-#include "armcap/kinematics.hpp"
+#include "armcap/kinematics/kinematics.hpp"
 #include "table.hpp"
 
 namespace armcap::cli {

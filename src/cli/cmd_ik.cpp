@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "args.hpp"
-#include "armcap/error.hpp"
-#include "armcap/inverse_kinematics.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/kinematics/inverse_kinematics.hpp"
 #include "table.hpp"
 
 namespace armcap::cli {

@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include "args.hpp"
-#include "armcap/error.hpp"
-#include "armcap/kinematics.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/kinematics/kinematics.hpp"
 #include "table.hpp"
 
 namespace armcap::cli {

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "args.hpp"
-#include "armcap/robot_io.hpp"
+#include "armcap/io/task_file.hpp"
 #include "payload_methods.hpp"
 
 namespace armcap::cli {

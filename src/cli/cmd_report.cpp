@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "args.hpp"
-#include "armcap/error.hpp"
-#include "armcap/robot_io.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/io/task_file.hpp"
 #include "progress.hpp"
 #include "report.hpp"
 

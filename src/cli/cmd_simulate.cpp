@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "args.hpp"
-#include "armcap/error.hpp"
-#include "armcap/simulate.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/dynamics/simulate.hpp"
 #include "table.hpp"
 
 namespace armcap::cli {

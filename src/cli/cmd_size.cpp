@@ -4,7 +4,8 @@
 #include <memory>
 
 #include "args.hpp"
-#include "armcap/robot_io.hpp"
+#include "armcap/io/catalog_file.hpp"
+#include "armcap/io/task_file.hpp"
 #include "sizing_output.hpp"
 
 namespace armcap::cli {

@@ -5,9 +5,10 @@
 #include <sstream>
 
 #include "args.hpp"
-#include "armcap/robot_io.hpp"
-#include "armcap/trajectory.hpp"
-#include "armcap/units.hpp"
+#include "armcap/core/units.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/io/task_file.hpp"
+#include "armcap/trajectory/trajectory.hpp"
 #include "table.hpp"
 
 namespace armcap::cli {

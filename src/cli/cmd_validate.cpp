@@ -4,7 +4,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "armcap/robot_io.hpp"
+#include "armcap/io/catalog_file.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/io/validate.hpp"
 #include "command.hpp"
 #include "table.hpp"
 

@@ -6,9 +6,9 @@
 #include <iostream>
 
 #include "args.hpp"
-#include "armcap/error.hpp"
-#include "armcap/plots.hpp"
-#include "armcap/workspace.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/kinematics/workspace.hpp"
+#include "armcap/report/plots.hpp"
 #include "progress.hpp"
 #include "table.hpp"
 

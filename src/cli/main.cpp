@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "armcap/error.hpp"
+#include "armcap/core/error.hpp"
 #include "armcap/version.hpp"
 #include "command.hpp"
 

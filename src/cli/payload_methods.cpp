@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "args.hpp"
-#include "armcap/error.hpp"
+#include "armcap/core/error.hpp"
 #include "progress.hpp"
 #include "table.hpp"
 

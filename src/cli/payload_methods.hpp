@@ -5,7 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "armcap/payload_optimize.hpp"
+#include "armcap/capacity/payload_optimize.hpp"
+#include "armcap/capacity/payload_stepping.hpp"
 
 namespace armcap::cli {
 

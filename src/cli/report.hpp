@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "armcap/robot.hpp"
-#include "armcap/task.hpp"
-#include "armcap/workspace.hpp"
+#include "armcap/kinematics/workspace.hpp"
+#include "armcap/model/robot.hpp"
+#include "armcap/model/task.hpp"
 
 namespace armcap::cli {
 

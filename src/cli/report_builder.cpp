@@ -3,10 +3,11 @@
 #include <cmath>
 
 #include "args.hpp"
-#include "armcap/error.hpp"
-#include "armcap/kinematics.hpp"
-#include "armcap/requirements.hpp"
-#include "armcap/robot_io.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/io/catalog_file.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/kinematics/kinematics.hpp"
+#include "armcap/sizing/requirements.hpp"
 #include "payload_methods.hpp"
 #include "report.hpp"
 #include "sizing_output.hpp"

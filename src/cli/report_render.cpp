@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "args.hpp"
-#include "armcap/plots.hpp"
+#include "armcap/report/plots.hpp"
 #include "report.hpp"
 
 namespace armcap::cli {

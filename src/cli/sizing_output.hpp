@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "armcap/sizing.hpp"
+#include "armcap/sizing/sizing.hpp"
 
 namespace armcap::cli {
 

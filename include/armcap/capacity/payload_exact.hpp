@@ -1,0 +1,85 @@
+#pragma once
+// Payload capacity: the largest mass the arm can carry along a sampled motion without any
+// checked joint exceeding its torque limit.
+//
+// Four answers to the same question:
+//  - paper (payload_stepping.hpp): seed 001's Listing 1 (Cardoso et al.), the payload lumped into
+//  the last link by
+//    moving its centre of mass, the mass stepped until a torque reaches the limit;
+//  - increment (payload_stepping.hpp): the same stepping with the payload as a separate body (the
+//  link untouched);
+//  - exact (this header): τ(t) = τ₀(t) + m·τ₁(t) is affine in the payload mass for a fixed centre
+//  of mass and
+//    shape, so the limit is a minimum of ratios over samples and joints (a quadratic for an RMS
+//    limit): two passes, no step size;
+//  - optimize (payload_optimize.hpp): NLopt, for what the closed form cannot answer.
+
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "armcap/dynamics/model.hpp"
+#include "armcap/model/task.hpp"
+#include "armcap/model/torque_limits.hpp"
+#include "armcap/trajectory/trajectory.hpp"
+
+namespace armcap {
+
+/// The payload's shape per kilogram: the task's centre of mass, and its inertia divided by its
+/// mass (a point mass when the task gives no mass or no inertia), so m kg is m times this body.
+Payload unit_payload(const RigidBody& task_payload);
+/// `kg` kilograms of the unit payload's shape.
+Payload scaled_payload(const Payload& unit, double kg);
+
+/// The largest payload mass m with |t0 + m·t1| ≤ limit, on the side the payload pushes the
+/// torque towards (t1 ≠ 0): negative when t0 alone is already beyond the limit.
+inline double payload_bound(double t0, double t1, double limit) {
+  return (limit - std::copysign(1.0, t1) * t0) / std::abs(t1);
+}
+
+/// τ = tau0 + m·tau1 at every sample (joints x samples), friction and rotor inertia included.
+struct PayloadTorques {
+  Eigen::MatrixXd tau0, tau1;
+};
+/// One inverse dynamics pass and one backward pass of the unit payload per sample.
+void payload_torques(const DynamicsModel& model, DynamicsData& data,
+                     const TrajectorySamples& samples, const Payload& unit, PayloadTorques& out);
+
+/// Where a payload limit binds.
+struct PayloadLimit {
+  double payload_kg = std::numeric_limits<double>::infinity();  // inf: no checked joint feels it
+  int joint = -1;          // 0-based limiting joint, -1 when unbounded
+  std::size_t sample = 0;  // limiting sample (peak limits)
+  double time = 0.0;       // s
+  bool rms = false;        // the joint's RMS limit binds, not a peak
+  bool bounded() const { return joint >= 0; }
+};
+
+/// The exact limit for the decomposed torques. Throws NoAnswerError, saying which joint, when
+/// and by how much, when even zero payload exceeds a limit.
+PayloadLimit exact_payload_limit(const PayloadTorques& torques, const TrajectorySamples& samples,
+                                 const TorqueLimits& limits);
+
+/// |τ_j| / limit_j at every sample with payload m (joints x samples); unchecked joints too.
+Eigen::MatrixXd torque_utilization(const PayloadTorques& torques, const TrajectorySamples& samples,
+                                   const TorqueLimits& limits, double payload_kg);
+
+/// The largest |τ_j| / limit_j over the checked joints and samples, by direct inverse dynamics
+/// with `payload` (nullptr: none), and where it occurs; the stepping methods and the optimiser
+/// judge a payload by it.
+struct PeakUtilization {
+  double ratio = 0.0;
+  int joint = -1;
+  std::size_t sample = 0;
+};
+PeakUtilization peak_utilization(const DynamicsModel& model, DynamicsData& data,
+                                 const TrajectorySamples& samples, const Payload* payload,
+                                 const TorqueLimits& limits);
+
+/// Throws NoAnswerError, saying which joint reaches what share of its limit and when, when even
+/// zero payload exceeds a limit (by direct inverse dynamics).
+void require_unloaded_arm_holds(const DynamicsModel& model, DynamicsData& data,
+                                const TrajectorySamples& samples, const TorqueLimits& limits);
+
+}  // namespace armcap

@@ -1,0 +1,90 @@
+#pragma once
+// Payload questions the closed form does not answer, by NLopt (Johnson, The NLopt
+// nonlinear-optimization package): the fixed-trajectory limit as a constrained maximisation
+// (a cross-check of the exact method by direct inverse dynamics), and the rated payload, the
+// limit at the worst static pose of a region; plus the limit against the move's duration.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "armcap/capacity/payload_exact.hpp"
+
+namespace armcap {
+
+/// What an optimiser did, so a reader can judge its answer.
+struct OptimizerReport {
+  std::string algorithm;  // NLopt's algorithm name
+  int evaluations = 0;
+  std::string tolerance;    // the stopping tolerances asked for, with units
+  std::string stop_reason;  // NLopt's result code, e.g. "XTOL_REACHED"
+};
+
+/// Maximise m over [0, upper_kg] subject to max_t,j |τ_j(t; m)| / limit_j(t) ≤ 1, each
+/// evaluation a full inverse-dynamics pass with the payload (COBYLA).
+struct OptimizedPayload {
+  double payload_kg = 0.0;
+  PeakUtilization at;     // where the limit binds at the answer
+  bool at_bound = false;  // the answer is upper_kg: nothing binds below it
+  OptimizerReport optimizer;
+};
+OptimizedPayload optimize_payload(const DynamicsModel& model, const TrajectorySamples& samples,
+                                  const Payload& unit, const TorqueLimits& limits, double upper_kg);
+
+/// A box of joint values (the free joints are those whose range is not a single value).
+struct PoseRegion {
+  JointVector lower, upper;
+};
+/// The box the task's motion spans.
+PoseRegion task_region(const TrajectorySamples& samples);
+/// The robot's joint-limit box.
+PoseRegion joint_limit_region(const Robot& robot);
+
+/// The largest payload held still at pose q (speed zero, so the stall limits), and the joint that
+/// limits it; negative when the arm cannot hold itself there. +inf when no checked joint feels
+/// the payload.
+double static_payload_limit(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
+                            const Payload& unit, const TorqueLimits& limits, int* joint = nullptr);
+
+/// The rated payload: the minimum of static_payload_limit over the region, found by DIRECT-L
+/// (global) polished by BOBYQA (local), and checked against a grid of at most 2·10^5 poses.
+struct RatedPayload {
+  double payload_kg = 0.0;
+  JointVector pose;
+  int joint = -1;
+  OptimizerReport global, local;
+  double grid_payload_kg = 0.0;  // the grid's minimum, never below payload_kg by construction
+  JointVector grid_pose;
+  long long grid_points = 0;
+  int grid_per_joint = 0;
+};
+/// Throws NoAnswerError when the arm cannot hold even zero payload somewhere in the region.
+/// `progress`, when set, hears the fraction of the grid done.
+RatedPayload rated_payload(const DynamicsModel& model, const Payload& unit,
+                           const TorqueLimits& limits, const PoseRegion& region,
+                           const std::function<void(double)>& progress = nullptr);
+
+/// The exact limit with the task's timing stretched by each factor (NaN where even zero
+/// payload exceeds a limit).
+struct DurationPoint {
+  double time_scale, duration, payload_kg;
+};
+std::vector<DurationPoint> payload_vs_time_scale(
+    const DynamicsModel& model, const TrajectorySpec& spec, const Payload& unit,
+    const TorqueLimits& limits, const std::vector<double>& scales,
+    const std::function<void(double)>& progress = nullptr);
+
+/// The shortest time scale (≥ 10^-3) at which `payload_kg` is still within the limits, by
+/// bisection: the payload limit grows as the motion slows towards the static case, so the
+/// feasible scales are taken to be those above a threshold. Throws NoAnswerError when even a
+/// thousand times slower motion cannot carry the payload.
+struct ShortestDuration {
+  double time_scale = 0.0, duration = 0.0;
+  int evaluations = 0;
+  double tolerance = 0.0;  // on the time scale, relative
+};
+ShortestDuration shortest_duration(const DynamicsModel& model, const TrajectorySpec& spec,
+                                   const Payload& unit, const TorqueLimits& limits,
+                                   double payload_kg);
+
+}  // namespace armcap

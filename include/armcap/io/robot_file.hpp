@@ -1,0 +1,28 @@
+#pragma once
+// Reading and writing robot files (format: README, "File formats"). Every error is an InputError
+// naming the file and the JSON Pointer of the value.
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "armcap/model/actuator.hpp"
+#include "armcap/model/robot.hpp"
+
+namespace armcap {
+
+inline constexpr const char* kRobotSchema = "armcap.robot/1";
+
+/// Messages about values that are legal but suspicious (e.g. principal moments that break
+/// the triangle inequality, as classic published models do).
+using Warnings = std::vector<std::string>;
+
+/// Loads a robot. Actuator names are looked up in `catalog`, or when it is null in
+/// `actuators.json` beside the robot file (only if the robot names any).
+Robot load_robot(const std::string& path, const ActuatorCatalog* catalog = nullptr,
+                 Warnings* warnings = nullptr);
+
+/// The robot as a robot file (SI numbers), loadable again by load_robot.
+nlohmann::json robot_to_json(const Robot& robot);
+
+}  // namespace armcap

@@ -1,0 +1,18 @@
+#pragma once
+// Reading task files (format: README, "File formats"). Every error is an InputError naming the
+// file and the JSON Pointer of the value.
+
+#include <string>
+
+#include "armcap/model/robot.hpp"
+#include "armcap/model/task.hpp"
+
+namespace armcap {
+
+inline constexpr const char* kTaskSchema = "armcap.task/1";
+
+/// Loads a task. With a robot, joint counts, joint types and check_joints are checked against
+/// it; without one, against the robot the task names in "robot" if it does.
+Task load_task(const std::string& path, const Robot* robot = nullptr);
+
+}  // namespace armcap

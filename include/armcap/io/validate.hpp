@@ -1,0 +1,26 @@
+#pragma once
+// Checking a robot, task or catalog file of any kind, told apart by its "schema".
+
+#include <string>
+#include <vector>
+
+#include "armcap/io/robot_file.hpp"
+
+namespace armcap {
+
+enum class FileKind { Robot, Task, Catalog, Unknown };
+const char* file_kind_name(FileKind kind);
+
+struct ValidationResult {
+  std::string file;
+  FileKind kind = FileKind::Unknown;
+  bool ok = false;
+  std::vector<std::string> errors;
+  Warnings warnings;
+};
+
+/// Checks one file of any kind; never throws for bad input.
+ValidationResult validate_file(const std::string& path, const ActuatorCatalog* catalog = nullptr,
+                               const Robot* robot = nullptr);
+
+}  // namespace armcap

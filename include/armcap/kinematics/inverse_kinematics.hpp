@@ -1,0 +1,53 @@
+#pragma once
+// Inverse kinematics: every joint solution that puts the tool point at a target.
+//
+// For the 4-joint arm shape of both bundled papers (a waist whose axis is the base z axis,
+// then shoulder and elbow moving in the vertical plane through it, then a wrist that either
+// rolls about the forearm or pitches in that plane) a closed-form geometric solution gives all
+// branches: elbow up / down and the waist turned by π. Any other chain is solved numerically by
+// damped least squares (Levenberg-Marquardt) from several seeds.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armcap/model/robot.hpp"
+
+namespace armcap {
+
+struct IkOptions {
+  /// Pitch of the last link in the arm's vertical plane (rad, θ2 + θ3 + θ4 of the DH angles),
+  /// needed by the closed form when a pitching wrist moves the tool point.
+  std::optional<double> wrist_pitch;
+  /// Joint values to keep where the target leaves them free (the waist on the base axis, a
+  /// wrist roll that does not move the point). Zero when not given.
+  std::optional<JointVector> current;
+  int seeds = 24;                    // numerical solver: number of starting points
+  double tolerance = 1e-10;          // m, target position error for a solution
+  int max_iterations = 200;          // numerical solver, per seed
+  unsigned random_seed = 20261214u;  // fixed: the same question gives the same answer
+};
+
+struct IkSolution {
+  JointVector q;
+  double residual;     // m, |fk(q) - target|
+  bool within_limits;  // every joint inside its position limits
+  std::string branch;  // "elbow up, waist front" ..., or "numerical"
+};
+
+struct IkResult {
+  std::string method;  // "closed-form (...)" or "levenberg-marquardt"
+  std::vector<IkSolution> solutions;
+  std::vector<std::string> notes;  // free joints kept, on-axis targets
+};
+
+/// All solutions reaching `target` (base frame, m). Throws NoAnswerError, saying by how much it
+/// misses, when the point is out of reach.
+IkResult inverse_kinematics(const Robot& robot, const Eigen::Vector3d& target,
+                            const IkOptions& options = {});
+
+/// The closed form applies to this robot (see the header comment); exposed for tests.
+bool has_closed_form_ik(const Robot& robot);
+
+}  // namespace armcap

@@ -1,0 +1,130 @@
+#pragma once
+// The robot model: the constant description of a serial arm, immutable once built.
+//
+// Internally a joint is a fixed transform, a motion along or about its local z axis, and a
+// fixed transform (frame_i = frame_{i-1} · before_i · motion_i(q_i) · after_i). Standard and
+// modified Denavit-Hartenberg are two ways of filling `before` and `after`, so no algorithm
+// depends on which convention the file used.
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armcap/model/actuator.hpp"
+
+namespace armcap {
+
+/// Compile-time bound on the joint count: fixed-capacity buffers, and the loader's limit.
+inline constexpr int kMaxJoints = 64;
+
+/// Joint-space vectors (q, q̇, q̈, τ): fixed capacity, so they live on the stack.
+using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxJoints, 1>;
+
+enum class JointType { Revolute, Prismatic };
+enum class DhConvention { Standard, Modified };
+
+/// Denavit-Hartenberg parameters in SI. For a revolute joint the joint angle is q + offset;
+/// for a prismatic joint the rotation `theta` is constant and the displacement is d + q + offset.
+struct DhParameters {
+  double a = 0.0;
+  double alpha = 0.0;
+  double d = 0.0;
+  double theta = 0.0;
+  double offset = 0.0;
+};
+
+struct JointLimits {
+  double lower;                    // rad or m
+  double upper;                    // rad or m
+  std::optional<double> velocity;  // rad/s or m/s
+};
+
+/// A rigid body: mass, centre of mass in the owning frame, inertia tensor about the centre of
+/// mass in that frame's axes.
+struct RigidBody {
+  double mass = 0.0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+};
+
+/// The parallel-axis term: what a mass m at offset r adds to an inertia about the origin,
+/// m (rᵀr 1 − r rᵀ).
+Eigen::Matrix3d parallel_axis_inertia(double mass, const Eigen::Vector3d& offset);
+
+struct Friction {
+  double viscous = 0.0;  // N·m·s/rad (N·s/m for prismatic)
+  double coulomb = 0.0;  // N·m (N for prismatic)
+};
+
+struct JointDescription {
+  std::string name;
+  JointType type = JointType::Revolute;
+  DhParameters dh;
+  JointLimits limits;
+  RigidBody link;  // the link this joint moves, in this joint's link frame
+  Friction friction;
+  std::optional<Actuator> actuator;  // resolved from the catalog or given inline
+  bool actuator_inline = false;      // true when the robot file held the object itself
+};
+
+struct ToolDescription {
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  // m, in the last link frame
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // rad: R = Rz(yaw)·Ry(pitch)·Rx(roll)
+};
+
+struct RobotDescription {
+  std::string name;
+  std::string source;
+  DhConvention convention = DhConvention::Standard;
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};
+  std::vector<JointDescription> joints;
+  ToolDescription tool;
+  bool link_masses_include_actuators = true;
+};
+
+/// The fixed parts of one joint: frame_i = frame_{i-1} · before · motion(q) · after.
+struct JointPlacement {
+  Eigen::Isometry3d before;
+  Eigen::Isometry3d after;
+  bool before_is_identity;  // standard DH: the motion comes first, nothing to multiply
+};
+
+class Robot {
+ public:
+  /// Builds the model; throws InputError (no file) when the description breaks an invariant
+  /// the algorithms rely on (joint count, negative mass, limits out of order, non-finite data).
+  explicit Robot(RobotDescription description);
+
+  const RobotDescription& description() const { return description_; }
+  const std::string& name() const { return description_.name; }
+  int dof() const { return static_cast<int>(description_.joints.size()); }
+  const JointDescription& joint(int i) const {
+    return description_.joints[static_cast<std::size_t>(i)];
+  }
+  const JointPlacement& placement(int i) const { return placements_[static_cast<std::size_t>(i)]; }
+  const Eigen::Vector3d& gravity() const { return description_.gravity; }
+  /// Last link frame -> tool point.
+  const Eigen::Isometry3d& tool() const { return tool_; }
+  /// Checks a joint vector has dof() finite entries; throws InputError naming `what`.
+  void check_joint_vector(const JointVector& v, const char* what) const;
+
+ private:
+  RobotDescription description_;
+  std::vector<JointPlacement> placements_;
+  Eigen::Isometry3d tool_;
+};
+
+/// Link i's frame relative to link i-1's frame at joint value q: before · motion(q) · after.
+Eigen::Isometry3d link_transform(const Robot& robot, int i, double q);
+
+/// t ← t · link_transform(robot, i, q), with the motion applied to t's columns directly (one
+/// sin/cos pair, no 4x4 product for the motion).
+void append_link(const Robot& robot, int i, double q, Eigen::Isometry3d& t);
+
+/// Rotation from roll, pitch, yaw (rad): Rz(yaw)·Ry(pitch)·Rx(roll).
+Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy);
+/// Roll, pitch, yaw (rad) of a rotation: the inverse of rpy_to_rotation, pitch in [-π/2, π/2].
+Eigen::Vector3d rotation_to_rpy(const Eigen::Matrix3d& R);
+
+}  // namespace armcap

@@ -1,0 +1,81 @@
+#pragma once
+// A task: the motion the arm must make, the payload it carries and the limits it must keep.
+// All values SI, joint values in rad (revolute) or m (prismatic).
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armcap/model/robot.hpp"
+
+namespace armcap {
+
+/// Upper bound on the samples of one trajectory, the loader's limit against runaway requests.
+inline constexpr long long kMaxSamples = 10'000'000;
+
+enum class TrajectorySpace { Joint, Cartesian };
+/// Rest-to-rest cubic, quintic or trapezoidal segments; one cubic spline through every
+/// waypoint (continuous velocity and acceleration, at rest at both ends); or linear segments
+/// through via points joined by parabolic blends (Corke's mstraj: continuous velocity, passing
+/// near the via points, at rest at both ends).
+enum class TrajectoryProfile { Cubic, Quintic, Trapezoidal, Spline, Blended };
+
+struct TrajectorySpec {
+  TrajectorySpace space = TrajectorySpace::Joint;
+  TrajectoryProfile profile = TrajectoryProfile::Quintic;
+  /// Joint-space: one value per joint. Cartesian: tool position x, y, z (m).
+  std::vector<std::vector<double>> waypoints;
+  std::vector<double> durations;         // s, one per segment (empty when limits are given)
+  std::vector<double> max_velocity;      // trapezoidal: one value, or one per joint
+  std::vector<double> max_acceleration;  // trapezoidal: one value, or one per joint
+  /// Cubic and quintic: velocities (and, quintic, accelerations) at every waypoint, one list per
+  /// waypoint; empty: at rest at every waypoint. Given for time scale 1 (re-timing by k divides
+  /// them by k and k²).
+  std::vector<std::vector<double>> velocities, accelerations;
+  std::optional<int> samples_per_segment;
+  std::optional<double> dt;  // s
+  /// Blended ("mstraj"): the duration of each parabolic blend, at most the shortest segment's.
+  std::optional<double> blend_time;  // s
+  /// Cartesian: joint values near which the first waypoint's IK solution is taken (the branch
+  /// kept along the lines); default: the first solution within the joint limits.
+  std::optional<std::vector<double>> initial_joints;
+  /// Cartesian, for arms whose pitching wrist moves the tool point: the pitch θ2 + θ3 + θ4 held
+  /// along the lines (rad).
+  std::optional<double> wrist_pitch;
+};
+
+struct PayloadSpec {
+  RigidBody body;  // in the last link frame
+};
+
+/// How the `paper` payload method reads seed 001's Listing 1 (see payload.hpp).
+enum class PaperReading { AsPrinted, Cumulative };
+
+struct SearchSpec {
+  double increment = 0.05;  // kg
+  double max = 5.0;         // kg
+  PaperReading paper_reading = PaperReading::AsPrinted;
+};
+
+struct Task {
+  std::string file;  // where it was loaded from, for messages
+  std::string name;
+  std::string source;
+  std::optional<std::string> robot_file;  // resolved path, when the task names its robot
+  TrajectorySpec trajectory;
+  PayloadSpec payload;
+  std::vector<double> torque_limits;  // N·m (N for prismatic); empty: from the actuators
+  std::vector<int> check_joints;      // 1-based; empty: all joints
+  double safety_factor = 1.0;         // as given; sets both factors below unless they are given
+  /// Peak limits (the torque-speed envelope, or the task's torque_limits) are divided by
+  /// peak_factor, continuous limits (the rated torque) by continuous_factor.
+  double peak_factor = 1.0;
+  double continuous_factor = 1.0;
+  /// Also hold each checked joint's RMS torque over the motion to its actuator's continuous
+  /// rating (divided by the safety factor).
+  bool check_rms = false;
+  SearchSpec search;
+};
+
+}  // namespace armcap

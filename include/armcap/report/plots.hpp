@@ -1,0 +1,35 @@
+#pragma once
+// SVG plots of analysis results (serialisers of the result structs, no physics).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "armcap/kinematics/workspace.hpp"
+
+namespace armcap {
+
+/// The xy, xz and yz projections of a sampled workspace side by side, optionally with a path of
+/// tool points drawn over them.
+std::string workspace_projections_svg(const WorkspaceResult& workspace, const std::string& title,
+                                      const std::vector<Eigen::Vector3d>& path = {});
+
+/// One curve or point cloud of a chart panel.
+struct ChartSeries {
+  std::vector<double> x, y;
+  std::string label;
+  std::string color = "#1f77b4";
+  bool dashed = false;
+  bool points = false;  // dots instead of a line
+};
+
+struct ChartPanel {
+  std::string title, x_label, y_label;  // labels carry their units
+  std::vector<ChartSeries> series;
+};
+
+/// Panels stacked top to bottom under one title, each with its axes, ticks and legend.
+std::string charts_svg(const std::string& title, const std::vector<ChartPanel>& panels);
+
+}  // namespace armcap

@@ -1,0 +1,59 @@
+#pragma once
+// Actuator sizing: for each joint, the catalog actuator that meets the task's peak torque along
+// its torque-speed envelope, its RMS torque against the continuous rating, and its peak speed,
+// with the task's safety factors, chosen to minimise an objective. When the robot's link masses
+// do not include the actuators, each chosen actuator rides on the link before its joint and
+// changes the torques of the joints inside it, so the choice is iterated from the wrist to the
+// base until it no longer changes.
+
+#include <string>
+#include <vector>
+
+#include "armcap/model/actuator.hpp"
+#include "armcap/model/task.hpp"
+#include "armcap/sizing/requirements.hpp"
+
+namespace armcap {
+
+enum class SizingObjective { Mass, Cost, Margin };
+
+/// How one actuator fares on one joint. Utilisations are fractions of what the factors allow.
+struct ActuatorFit {
+  const Actuator* actuator = nullptr;
+  double peak_utilization = 0.0;   // max over samples |τ| / (envelope(|q̇|) / peak_factor)
+  double rms_utilization = 0.0;    // RMS τ / (continuous torque / continuous_factor)
+  double speed_utilization = 0.0;  // peak |q̇| / no-load speed
+  std::size_t peak_sample = 0;     // where peak_utilization occurs
+  double utilization() const;
+  bool feasible() const { return utilization() <= 1.0; }
+};
+
+ActuatorFit fit_actuator(const Actuator& actuator, int joint, const TrajectorySamples& samples,
+                         const TaskRequirements& requirements, double peak_factor,
+                         double continuous_factor);
+
+struct JointSizing {
+  JointRequirement requirement;
+  ActuatorFit chosen;
+  std::vector<ActuatorFit> candidates;  // every catalog entry, in catalog order
+};
+
+struct SizingResult {
+  std::vector<JointSizing> joints;
+  int passes = 0;  // wrist-to-base passes until the choice no longer changed
+  bool actuator_masses_added = false;
+  TaskRequirements requirements;  // with the chosen actuators' masses, when they are added
+};
+
+/// Throws NoAnswerError naming the joint, its requirement and the closest candidate when no
+/// actuator fits; InputError for a prismatic joint (the catalog's actuators are rotary) or, with
+/// the cost objective, a catalog without prices.
+SizingResult size_actuators(const Robot& robot, const TrajectorySamples& samples,
+                            const Payload* payload, const ActuatorCatalog& catalog,
+                            const Task& task, SizingObjective objective);
+
+/// The robot with each given actuator (per joint, nullptr: none) fixed to the link before its
+/// joint as a point mass at the joint's origin; joint 1's actuator sits on the base.
+Robot with_actuator_masses(const Robot& robot, const std::vector<const Actuator*>& actuators);
+
+}  // namespace armcap

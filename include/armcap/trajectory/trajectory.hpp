@@ -1,0 +1,89 @@
+#pragma once
+// Joint-space trajectories, sampled for the dynamics: every sample carries t, q, q̇, q̈
+// computed from the profile's closed form, not by differencing (Corke: jtraj, lspb, mstraj;
+// Spong, Hutchinson, Vidyasagar ch. 5; Biagiotti and Melchiorri, Trajectory Planning for
+// Automatic Machines and Robots).
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armcap/model/robot.hpp"
+#include "armcap/model/task.hpp"
+
+namespace armcap {
+
+/// One point-to-point segment of one joint: position, velocity, acceleration at local time t.
+struct ProfilePoint {
+  double q, qd, qdd;
+};
+
+/// Cubic from rest to rest over T (Spong eq. 5.7 with zero boundary velocities).
+ProfilePoint cubic_profile(double q0, double q1, double T, double t);
+/// Quintic from rest to rest over T, zero boundary accelerations too (Corke: jtraj).
+ProfilePoint quintic_profile(double q0, double q1, double T, double t);
+
+/// Velocities and accelerations at the two ends of a segment.
+struct SegmentBoundary {
+  double v0 = 0.0, v1 = 0.0, a0 = 0.0, a1 = 0.0;
+};
+/// Cubic through (q0, v0) and (q1, v1) over T (Spong eq. 5.7-5.8); the accelerations are not
+/// prescribed.
+ProfilePoint cubic_profile(double q0, double q1, double T, double t, const SegmentBoundary& b);
+/// Quintic through (q0, v0, a0) and (q1, v1, a1) over T (Corke: jtraj with qd0, qd1; Spong
+/// eq. 5.21-5.22).
+ProfilePoint quintic_profile(double q0, double q1, double T, double t, const SegmentBoundary& b);
+
+/// Linear segment with parabolic blends (trapezoidal velocity): cruise velocity v (> 0, in the
+/// direction of motion) and blend time tb = T - |q1 - q0| / v (Corke: lspb).
+struct TrapezoidalProfile {
+  double q0, q1, T, tb;
+  ProfilePoint at(double t) const;
+  /// The profile over T whose cruise speed is Corke's default 1.5 |q1 - q0| / T (tb = T / 3).
+  static TrapezoidalProfile over(double q0, double q1, double T);
+  /// The fastest profile within |q̇| ≤ vmax, |q̈| ≤ amax (triangular when vmax is not reached).
+  static TrapezoidalProfile fastest(double q0, double q1, double vmax, double amax);
+  /// The profile over a given T ≥ the fastest one's, with acceleration amax: the cruise speed
+  /// is lowered so all joints finish together.
+  static TrapezoidalProfile synchronised(double q0, double q1, double T, double amax);
+};
+
+struct LimitViolation {
+  std::size_t sample;
+  double t;
+  int joint;         // 0-based
+  std::string what;  // "position" or "velocity"
+  double value, limit;
+};
+
+struct TrajectorySamples {
+  Eigen::VectorXd t;              // s
+  Eigen::MatrixXd q, qd, qdd;     // joints x samples
+  std::vector<double> durations;  // s, per segment, after time scaling
+  double duration = 0.0;
+  std::optional<LimitViolation> first_violation;  // against the robot's limits, when given
+};
+
+/// Samples the task's joint-space trajectory (time scaled by `time_scale`: every duration
+/// multiplied by it). Checks the samples against the robot's joint limits when `robot` is given.
+/// Throws InputError for Cartesian trajectories (not yet supported) or sample counts over 10^7.
+TrajectorySamples sample_trajectory(const TrajectorySpec& spec, const Robot* robot = nullptr,
+                                    double time_scale = 1.0);
+
+/// The same, into `out`, whose buffers are reused when the sample count is unchanged (a loop
+/// that re-times one task allocates nothing after its first pass).
+void sample_trajectory(const TrajectorySpec& spec, const Robot* robot, double time_scale,
+                       TrajectorySamples& out);
+
+/// Peak |q̇| and |q̈| per joint over the samples.
+struct TrajectorySummary {
+  Eigen::VectorXd peak_speed, peak_acceleration;
+};
+TrajectorySummary summarise(const TrajectorySamples& samples);
+
+/// Weights of the samples for a mean over the motion's time (trapezoidal rule), summing to one,
+/// so an RMS does not depend on how densely each segment is sampled.
+Eigen::VectorXd time_weights(const Eigen::VectorXd& t);
+
+}  // namespace armcap

@@ -1,0 +1,153 @@
+// The exact payload limit from the affine decomposition τ = τ₀ + m·τ₁, and the direct check
+// every other method judges a payload by.
+
+#include <cmath>
+#include <sstream>
+
+#include "armcap/capacity/payload_exact.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "dynamics/detail.hpp"
+
+namespace armcap {
+
+namespace {
+
+std::string cannot_hold(const TorqueLimits& limits, int j, double t, const std::string& what,
+                        double needed, double limit) {
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "the arm cannot hold even zero payload: " << limits.joint_label(j) << " needs " << what
+      << " " << needed << " N·m" << (t >= 0.0 ? " at t = " : "");
+  if (t >= 0.0) msg << t << " s";
+  msg << ", above its limit of " << limit << " N·m";
+  return msg.str();
+}
+
+}  // namespace
+
+Payload unit_payload(const RigidBody& task_payload) {
+  Payload unit;
+  unit.mass = 1.0;
+  unit.com = task_payload.com;
+  if (task_payload.mass > 0.0) unit.inertia = task_payload.inertia / task_payload.mass;
+  return unit;
+}
+
+Payload scaled_payload(const Payload& unit, double kg) {
+  Payload p = unit;
+  p.mass = kg;
+  p.inertia = unit.inertia * kg;
+  return p;
+}
+
+void payload_torques(const DynamicsModel& model, DynamicsData& data,
+                     const TrajectorySamples& samples, const Payload& unit, PayloadTorques& out) {
+  const int n = model.dof();
+  const Eigen::Index count = samples.t.size();
+  out.tau0.resize(n, count);
+  out.tau1.resize(n, count);
+  const detail::PayloadInBody body = detail::payload_in_body(model, unit);
+  for (Eigen::Index k = 0; k < count; ++k) {
+    out.tau0.col(k) = rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k));
+    out.tau1.col(k) = detail::payload_torque(model, data, body);
+  }
+}
+
+PayloadLimit exact_payload_limit(const PayloadTorques& torques, const TrajectorySamples& samples,
+                                 const TorqueLimits& limits) {
+  PayloadLimit best;
+  const Eigen::Index count = samples.t.size();
+  for (int j = 0; j < limits.dof(); ++j) {
+    if (!limits.checked(j)) continue;
+    for (Eigen::Index k = 0; k < count; ++k) {
+      const double L = limits.peak(j, samples.qd(j, k));
+      const double t0 = torques.tau0(j, k), t1 = torques.tau1(j, k);
+      if (std::abs(t0) > L)
+        throw NoAnswerError(cannot_hold(limits, j, samples.t(k), "", std::abs(t0), L));
+      if (t1 == 0.0) continue;
+      const double bound = payload_bound(t0, t1, L);
+      if (bound < best.payload_kg) {
+        best.payload_kg = bound;
+        best.joint = j;
+        best.sample = static_cast<std::size_t>(k);
+        best.time = samples.t(k);
+        best.rms = false;
+      }
+    }
+  }
+  bool any_rms = false;
+  for (int j = 0; j < limits.dof(); ++j)
+    any_rms = any_rms || (limits.checked(j) && limits.has_rms(j));
+  if (!any_rms) return best;
+  // mean (t0 + m t1)² = a m² + 2 b m + c ≤ R²: the larger root of the quadratic.
+  const Eigen::VectorXd w = time_weights(samples.t);
+  for (int j = 0; j < limits.dof(); ++j) {
+    if (!limits.checked(j) || !limits.has_rms(j)) continue;
+    const Eigen::ArrayXd t0 = torques.tau0.row(j).transpose().array();
+    const Eigen::ArrayXd t1 = torques.tau1.row(j).transpose().array();
+    const double a = (w.array() * t1 * t1).sum(), b = (w.array() * t0 * t1).sum();
+    const double c = (w.array() * t0 * t0).sum(), R2 = limits.rms(j) * limits.rms(j);
+    if (c > R2)
+      throw NoAnswerError(cannot_hold(limits, j, -1.0, "an RMS of", std::sqrt(c), limits.rms(j)));
+    if (a == 0.0) continue;
+    const double bound = (-b + std::sqrt(b * b - a * (c - R2))) / a;
+    if (bound < best.payload_kg) {
+      best.payload_kg = bound;
+      best.joint = j;
+      best.sample = 0;
+      best.time = 0.0;
+      best.rms = true;
+    }
+  }
+  return best;
+}
+
+Eigen::MatrixXd torque_utilization(const PayloadTorques& torques, const TrajectorySamples& samples,
+                                   const TorqueLimits& limits, double payload_kg) {
+  Eigen::MatrixXd u(torques.tau0.rows(), torques.tau0.cols());
+  for (Eigen::Index j = 0; j < u.rows(); ++j)
+    for (Eigen::Index k = 0; k < u.cols(); ++k) {
+      u(j, k) = utilization_ratio(torques.tau0(j, k) + payload_kg * torques.tau1(j, k),
+                                  limits.peak(static_cast<int>(j), samples.qd(j, k)));
+    }
+  return u;
+}
+
+PeakUtilization peak_utilization(const DynamicsModel& model, DynamicsData& data,
+                                 const TrajectorySamples& samples, const Payload* payload,
+                                 const TorqueLimits& limits) {
+  PeakUtilization peak;
+  const int n = model.dof();
+  const Eigen::Index count = samples.t.size();
+  const Eigen::VectorXd w = time_weights(samples.t);
+  JointVector mean_square = JointVector::Zero(n);
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const JointVector tau =
+        rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k), payload);
+    for (int j = 0; j < n; ++j) {
+      if (!limits.checked(j)) continue;
+      mean_square(j) += w(k) * tau(j) * tau(j);
+      const double ratio = utilization_ratio(tau(j), limits.peak(j, samples.qd(j, k)));
+      if (ratio > peak.ratio) peak = {ratio, j, static_cast<std::size_t>(k)};
+    }
+  }
+  for (int j = 0; j < n; ++j)
+    if (limits.checked(j) && limits.has_rms(j)) {
+      const double ratio = std::sqrt(mean_square(j)) / limits.rms(j);
+      if (ratio > peak.ratio) peak = {ratio, j, 0};
+    }
+  return peak;
+}
+
+void require_unloaded_arm_holds(const DynamicsModel& model, DynamicsData& data,
+                                const TrajectorySamples& samples, const TorqueLimits& limits) {
+  const PeakUtilization zero = peak_utilization(model, data, samples, nullptr, limits);
+  if (zero.ratio > 1.0)
+    throw NoAnswerError("the arm cannot hold even zero payload: " + limits.joint_label(zero.joint) +
+                        " reaches " + std::to_string(zero.ratio * 100.0) +
+                        " % of its limit at t = " +
+                        std::to_string(samples.t(static_cast<Eigen::Index>(zero.sample))) + " s");
+}
+
+}  // namespace armcap

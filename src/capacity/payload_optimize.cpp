@@ -1,0 +1,295 @@
+// NLopt payload searches: the fixed-trajectory limit by COBYLA, the rated payload by DIRECT-L
+// and BOBYQA; the limit against the move's duration by re-timing and bisection.
+
+#include "armcap/capacity/payload_optimize.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlopt.hpp>
+#include <sstream>
+
+#include "armcap/core/error.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "dynamics/detail.hpp"
+
+namespace armcap {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Stands in for "unbounded" inside the optimisers, which need finite values.
+constexpr double kUnboundedKg = 1e9;
+
+// Runs `opt` from x and says what it did. Round-off and forced stops keep the best point found;
+// NLopt's other failures mean a bug in how the problem was posed.
+OptimizerReport run_optimizer(nlopt::opt& opt, std::vector<double>& x, const std::string& tol) {
+  OptimizerReport report;
+  report.algorithm = opt.get_algorithm_name();
+  report.tolerance = tol;
+  double f = 0.0;
+  nlopt::result result = nlopt::FAILURE;
+  try {
+    result = opt.optimize(x, f);
+  } catch (const nlopt::roundoff_limited&) {
+    result = nlopt::ROUNDOFF_LIMITED;
+  }
+  report.evaluations = opt.get_numevals();
+  report.stop_reason = nlopt_result_to_string(static_cast<nlopt_result>(result));
+  return report;
+}
+
+std::string tolerance_text(const char* what, double value, const char* unit) {
+  std::ostringstream s;
+  s << what << " " << value << " " << unit;
+  return s.str();
+}
+
+struct FixedTrajectoryProblem {
+  const DynamicsModel& model;
+  const TrajectorySamples& samples;
+  const Payload& unit;
+  const TorqueLimits& limits;
+  DynamicsData data;
+  Payload payload;
+
+  PeakUtilization evaluate(double mass) {
+    payload = scaled_payload(unit, mass);
+    return peak_utilization(model, data, samples, &payload, limits);
+  }
+};
+
+double payload_mass_objective(const std::vector<double>& x, std::vector<double>&, void*) {
+  return x[0];
+}
+
+double utilization_constraint(const std::vector<double>& x, std::vector<double>&, void* p) {
+  return static_cast<FixedTrajectoryProblem*>(p)->evaluate(x[0]).ratio - 1.0;
+}
+
+// static_payload_limit with the payload already in the last body frame.
+double static_limit_in_body(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
+                            const detail::PayloadInBody& unit, const TorqueLimits& limits,
+                            int* joint) {
+  const JointVector g0 = gravity_torque(model, data, q);
+  const JointVector g1 = detail::payload_torque(model, data, unit);
+  double best = kInf;
+  for (int j = 0; j < model.dof(); ++j) {
+    if (!limits.checked(j) || g1(j) == 0.0) continue;
+    const double bound = payload_bound(g0(j), g1(j), limits.peak(j, 0.0));
+    if (bound < best) {
+      best = bound;
+      if (joint) *joint = j;
+    }
+  }
+  return best;
+}
+
+struct StaticProblem {
+  const DynamicsModel& model;
+  detail::PayloadInBody unit;  // moved into the last body frame once, not at every pose
+  const TorqueLimits& limits;
+  std::vector<int> free;  // joints the region lets move
+  DynamicsData data;
+  JointVector q;
+
+  double at(const double* x, int* joint = nullptr) {
+    for (std::size_t i = 0; i < free.size(); ++i) q(free[i]) = x[i];
+    return std::min(static_limit_in_body(model, data, q, unit, limits, joint), kUnboundedKg);
+  }
+};
+
+double static_limit_objective(const std::vector<double>& x, std::vector<double>&, void* p) {
+  return static_cast<StaticProblem*>(p)->at(x.data());
+}
+
+// Exact limit of the task re-timed by `scale`; NaN when even zero payload exceeds a limit.
+double exact_limit_at_scale(const DynamicsModel& model, const TrajectorySpec& spec,
+                            const Payload& unit, const TorqueLimits& limits, double scale,
+                            TrajectorySamples& samples, PayloadTorques& torques) {
+  DynamicsData data;
+  sample_trajectory(spec, nullptr, scale, samples);
+  payload_torques(model, data, samples, unit, torques);
+  try {
+    return exact_payload_limit(torques, samples, limits).payload_kg;
+  } catch (const NoAnswerError&) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+}  // namespace
+
+OptimizedPayload optimize_payload(const DynamicsModel& model, const TrajectorySamples& samples,
+                                  const Payload& unit, const TorqueLimits& limits,
+                                  double upper_kg) {
+  FixedTrajectoryProblem problem{model, samples, unit, limits, {}, {}};
+  require_unloaded_arm_holds(model, problem.data, samples, limits);
+  nlopt::opt opt(nlopt::LN_COBYLA, 1);
+  opt.set_lower_bounds(std::vector<double>{0.0});
+  opt.set_upper_bounds(std::vector<double>{upper_kg});
+  opt.set_max_objective(payload_mass_objective, nullptr);
+  opt.add_inequality_constraint(utilization_constraint, &problem, 0.0);
+  constexpr double xtol = 1e-10;
+  opt.set_xtol_abs(xtol);
+  opt.set_initial_step(upper_kg / 4.0);
+  opt.set_maxeval(2000);
+  std::vector<double> x{0.0};
+  OptimizedPayload out;
+  out.optimizer = run_optimizer(opt, x, tolerance_text("xtol_abs", xtol, "kg"));
+  out.payload_kg = x[0];
+  out.at = problem.evaluate(x[0]);
+  out.at_bound = x[0] >= upper_kg * (1.0 - 1e-12) && out.at.ratio < 1.0 - 1e-9;
+  return out;
+}
+
+PoseRegion task_region(const TrajectorySamples& samples) {
+  return {samples.q.rowwise().minCoeff(), samples.q.rowwise().maxCoeff()};
+}
+
+PoseRegion joint_limit_region(const Robot& robot) {
+  PoseRegion region{JointVector(robot.dof()), JointVector(robot.dof())};
+  for (int j = 0; j < robot.dof(); ++j) {
+    region.lower(j) = robot.joint(j).limits.lower;
+    region.upper(j) = robot.joint(j).limits.upper;
+  }
+  return region;
+}
+
+double static_payload_limit(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
+                            const Payload& unit, const TorqueLimits& limits, int* joint) {
+  return static_limit_in_body(model, data, q, detail::payload_in_body(model, unit), limits, joint);
+}
+
+RatedPayload rated_payload(const DynamicsModel& model, const Payload& unit,
+                           const TorqueLimits& limits, const PoseRegion& region,
+                           const std::function<void(double)>& progress) {
+  StaticProblem problem{model, detail::payload_in_body(model, unit), limits, {}, {}, region.lower};
+  std::vector<double> lower, upper;
+  for (int j = 0; j < model.dof(); ++j)
+    if (region.upper(j) > region.lower(j)) {
+      problem.free.push_back(j);
+      lower.push_back(region.lower(j));
+      upper.push_back(region.upper(j));
+    }
+  RatedPayload out;
+  const std::size_t d = problem.free.size();
+  std::vector<double> x(d);
+  if (d > 0) {
+    for (std::size_t i = 0; i < d; ++i) x[i] = 0.5 * (lower[i] + upper[i]);
+    nlopt::opt global(nlopt::GN_DIRECT_L, static_cast<unsigned>(d));
+    global.set_lower_bounds(lower);
+    global.set_upper_bounds(upper);
+    global.set_min_objective(static_limit_objective, &problem);
+    // DIRECT's own tolerances stop it after a few dozen boxes; a budget of boxes is what
+    // makes it global.
+    const int budget = static_cast<int>(3000 * d);
+    global.set_maxeval(budget);
+    out.global = run_optimizer(global, x, "maxeval " + std::to_string(budget));
+    // DIRECT can return a point a rounding error outside the box, which BOBYQA refuses.
+    for (std::size_t i = 0; i < d; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
+    nlopt::opt local(nlopt::LN_BOBYQA, static_cast<unsigned>(d));
+    local.set_lower_bounds(lower);
+    local.set_upper_bounds(upper);
+    local.set_min_objective(static_limit_objective, &problem);
+    local.set_maxeval(2000);
+    constexpr double xtol = 1e-10;
+    local.set_xtol_abs(xtol);
+    out.local = run_optimizer(local, x, tolerance_text("xtol_abs", xtol, "rad (m)"));
+  }
+  out.payload_kg = problem.at(x.data(), &out.joint);
+  out.pose = problem.q;
+  // The grid: at most 2·10^5 poses, endpoints included, so edges and corners are visited.
+  out.grid_per_joint =
+      d == 0 ? 1 : std::max(2, static_cast<int>(std::floor(std::pow(2e5, 1.0 / d) + 1e-9)));
+  out.grid_payload_kg = kInf;
+  std::vector<int> index(d, 0);
+  std::vector<double> g(d);
+  int grid_joint = -1;
+  for (;;) {
+    for (std::size_t i = 0; i < d; ++i)
+      g[i] = lower[i] + (upper[i] - lower[i]) * index[i] / (out.grid_per_joint - 1);
+    int joint = -1;
+    const double m = problem.at(g.data(), &joint);
+    ++out.grid_points;
+    if (progress && (out.grid_points & 0xFFF) == 0)
+      progress(static_cast<double>(out.grid_points) / std::pow(out.grid_per_joint, d));
+    if (m < out.grid_payload_kg) {
+      out.grid_payload_kg = m;
+      out.grid_pose = problem.q;
+      grid_joint = joint;
+    }
+    std::size_t i = 0;
+    while (i < d && ++index[i] == out.grid_per_joint) index[i++] = 0;
+    if (i == d) break;
+  }
+  // A grid pose below the optimiser's answer means the optimiser missed the basin: take it.
+  if (out.grid_payload_kg < out.payload_kg) {
+    out.payload_kg = out.grid_payload_kg;
+    out.pose = out.grid_pose;
+    out.joint = grid_joint;
+  }
+  if (out.payload_kg < 0.0) {
+    std::ostringstream msg;
+    msg << "the arm cannot hold even zero payload at the pose q = [";
+    for (int j = 0; j < model.dof(); ++j) msg << (j ? ", " : "") << out.pose(j);
+    msg << "] rad: " << limits.joint_label(out.joint) << " exceeds its stall limit";
+    throw NoAnswerError(msg.str());
+  }
+  return out;
+}
+
+std::vector<DurationPoint> payload_vs_time_scale(const DynamicsModel& model,
+                                                 const TrajectorySpec& spec, const Payload& unit,
+                                                 const TorqueLimits& limits,
+                                                 const std::vector<double>& scales,
+                                                 const std::function<void(double)>& progress) {
+  std::vector<DurationPoint> out;
+  TrajectorySamples samples;
+  PayloadTorques torques;
+  for (const double k : scales) {
+    const double m = exact_limit_at_scale(model, spec, unit, limits, k, samples, torques);
+    out.push_back({k, samples.duration, m});
+    if (progress) progress(static_cast<double>(out.size()) / static_cast<double>(scales.size()));
+  }
+  return out;
+}
+
+ShortestDuration shortest_duration(const DynamicsModel& model, const TrajectorySpec& spec,
+                                   const Payload& unit, const TorqueLimits& limits,
+                                   double payload_kg) {
+  TrajectorySamples samples;
+  PayloadTorques torques;
+  ShortestDuration out;
+  const auto holds = [&](double k) {
+    ++out.evaluations;
+    const double m = exact_limit_at_scale(model, spec, unit, limits, k, samples, torques);
+    return m >= payload_kg;  // false for NaN
+  };
+  // Bracket [slow, fast]: slow holds, fast does not (or is the 10^-3 floor).
+  double slow = 1.0;
+  while (!holds(slow)) {
+    if (slow >= 1e3)
+      throw NoAnswerError("even a thousand times slower, the motion cannot carry " +
+                          std::to_string(payload_kg) + " kg: the static limit is below it");
+    slow *= 2.0;
+  }
+  double fast = slow / 2.0;
+  while (fast > 1e-3 && holds(fast)) {
+    slow = fast;
+    fast = std::max(1e-3, fast / 2.0);
+  }
+  out.tolerance = 1e-9;
+  if (fast <= 1e-3 && holds(fast)) {
+    slow = fast;
+  } else {
+    while (slow - fast > out.tolerance * slow) {
+      const double mid = 0.5 * (slow + fast);
+      (holds(mid) ? slow : fast) = mid;
+    }
+  }
+  sample_trajectory(spec, nullptr, slow, samples);
+  out.time_scale = slow;
+  out.duration = samples.duration;
+  return out;
+}
+
+}  // namespace armcap

@@ -1,0 +1,63 @@
+#pragma once
+// A cursor over a parsed JSON document that knows its JSON Pointer, so every check can
+// report exactly where the bad value is.
+
+#include <Eigen/Core>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "armcap/core/error.hpp"
+#include "armcap/core/units.hpp"
+
+namespace armcap::detail {
+
+/// Reads and parses a JSON file (comments allowed); throws InputError naming the file and,
+/// for syntax errors, the line and column.
+nlohmann::json read_json_file(const std::string& path);
+
+class JsonNode {
+ public:
+  JsonNode(const nlohmann::json& value, std::string file, std::string path = "")
+      : value_(&value), file_(std::move(file)), path_(std::move(path)) {}
+
+  const nlohmann::json& json() const { return *value_; }
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
+
+  /// The error for this value; `throw node.error(...)` where a return path must be visible.
+  InputError error(const std::string& message) const;
+  [[noreturn]] void fail(const std::string& message) const { throw error(message); }
+
+  /// Checks this is an object whose keys are all in `known` (typos get a did-you-mean).
+  void expect_object(std::initializer_list<std::string_view> known) const;
+  bool has(std::string_view key) const;
+  JsonNode at(std::string_view key) const;  // required member
+  std::optional<JsonNode> find(std::string_view key) const;
+
+  /// Checks this is an array of min..max elements; returns its size.
+  std::size_t expect_array(std::size_t min, std::size_t max) const;
+  JsonNode at(std::size_t index) const;
+
+  std::string string() const;
+  bool boolean() const;
+  double number() const;  // finite JSON number
+  long long integer(long long min, long long max) const;
+  /// An SI number or a "VALUE UNIT" string of one of the dimensions; returns SI.
+  double quantity(std::initializer_list<Dimension> dims) const;
+  double quantity(Dimension dim) const { return quantity({dim}); }
+  Eigen::Vector3d vector3(Dimension dim) const;
+
+  /// Short rendering of the value for messages: "-1 kg", 3, [..].
+  std::string shown() const;
+
+ private:
+  const nlohmann::json* value_;
+  std::string file_;
+  std::string path_;
+};
+
+}  // namespace armcap::detail

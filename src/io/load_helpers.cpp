@@ -1,0 +1,176 @@
+#include "io/load_helpers.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "armcap/io/robot_file.hpp"
+#include "core/text_distance.hpp"
+
+namespace armcap::detail {
+
+namespace {
+std::string format_moments(const Eigen::Vector3d& m) {
+  std::ostringstream out;
+  out.precision(4);
+  out << "(" << m.x() << ", " << m.y() << ", " << m.z() << ") kg·m²";
+  return out.str();
+}
+}  // namespace
+
+void expect_schema(const JsonNode& root, const char* expected) {
+  const JsonNode schema = root.at("schema");
+  const std::string tag = schema.string();
+  if (tag != expected)
+    schema.fail("unknown schema \"" + tag + "\", expected \"" + expected + "\"" +
+                did_you_mean(tag, {expected}));
+}
+
+double length(const JsonNode& node) {
+  const double v = node.quantity(Dimension::Length);
+  if (std::abs(v) > kMaxLength)
+    node.fail("length " + node.shown() + " is beyond ±100 m; check the unit");
+  return v;
+}
+
+double mass(const JsonNode& node) {
+  const double v = node.quantity(Dimension::Mass);
+  if (v < 0.0) node.fail("must be a non-negative mass, got " + node.shown());
+  if (v > kMaxMass) node.fail("mass " + node.shown() + " is above 10 t; check the unit");
+  return v;
+}
+
+Eigen::Vector3d position(const JsonNode& node) {
+  node.expect_array(3, 3);
+  return {length(node.at(std::size_t{0})), length(node.at(std::size_t{1})),
+          length(node.at(std::size_t{2}))};
+}
+
+RigidBody rigid_body(const JsonNode& node, Warnings* warnings) {
+  node.expect_object({"mass", "com", "inertia"});
+  RigidBody body;
+  body.mass = mass(node.at("mass"));
+  if (const auto c = node.find("com")) body.com = position(*c);
+  if (const auto i = node.find("inertia")) body.inertia = inertia_tensor(*i, warnings);
+  return body;
+}
+
+double positive(const JsonNode& node, Dimension dim) {
+  const double v = node.quantity(dim);
+  if (!(v > 0.0))
+    node.fail("must be positive: " + dimension_phrase(dim) + " above zero, got " + node.shown());
+  return v;
+}
+
+double non_negative(const JsonNode& node, Dimension dim) {
+  const double v = node.quantity(dim);
+  if (v < 0.0)
+    node.fail("must be non-negative: " + dimension_phrase(dim) + " of zero or more, got " +
+              node.shown());
+  return v;
+}
+
+Eigen::Matrix3d inertia_tensor(const JsonNode& node, Warnings* warnings) {
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+  if (node.json().is_object()) {
+    node.expect_object({"xx", "yy", "zz", "xy", "xz", "yz"});
+    I(0, 0) = node.at("xx").quantity(Dimension::Inertia);
+    I(1, 1) = node.at("yy").quantity(Dimension::Inertia);
+    I(2, 2) = node.at("zz").quantity(Dimension::Inertia);
+    const auto product = [&](const char* key) {
+      const auto n = node.find(key);
+      return n ? n->quantity(Dimension::Inertia) : 0.0;
+    };
+    I(0, 1) = I(1, 0) = product("xy");
+    I(0, 2) = I(2, 0) = product("xz");
+    I(1, 2) = I(2, 1) = product("yz");
+  } else if (node.json().is_array() && !node.json().empty() && node.json()[0].is_array()) {
+    node.expect_array(3, 3);
+    for (std::size_t r = 0; r < 3; ++r) {
+      const JsonNode row = node.at(r);
+      row.expect_array(3, 3);
+      for (std::size_t c = 0; c < 3; ++c)
+        I(static_cast<int>(r), static_cast<int>(c)) = row.at(c).quantity(Dimension::Inertia);
+    }
+    if ((I - I.transpose()).cwiseAbs().maxCoeff() >
+        1e-12 * std::max(1e-12, I.cwiseAbs().maxCoeff()))
+      node.fail("inertia tensor must be symmetric");
+  } else {
+    node.expect_array(3, 3);
+    for (std::size_t k = 0; k < 3; ++k)
+      I(static_cast<int>(k), static_cast<int>(k)) = node.at(k).quantity(Dimension::Inertia);
+  }
+  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+  const double scale = std::max(I.cwiseAbs().maxCoeff(), 1e-300);
+  if (moments.minCoeff() < -1e-12 * scale)
+    node.fail("inertia tensor must be positive semi-definite; its principal moments are " +
+              format_moments(moments));
+  const double slack = 1e-9 * scale;
+  if (warnings && (moments(0) + moments(1) < moments(2) - slack ||
+                   moments(0) + moments(2) < moments(1) - slack ||
+                   moments(1) + moments(2) < moments(0) - slack))
+    warnings->push_back(node.file() + ": " + node.path() + ": principal moments " +
+                        format_moments(moments) +
+                        " break the triangle inequality (no rigid body has them); accepted");
+  return I;
+}
+
+Actuator actuator(const JsonNode& node) {
+  node.expect_object({"name", "vendor", "voltage", "stall_torque", "no_load_speed", "rated_torque",
+                      "mass", "gear_ratio", "rotor_inertia", "source", "notes",
+                      "torque_speed_curve", "cost"});
+  Actuator a;
+  a.name = node.at("name").string();
+  if (a.name.empty()) node.at("name").fail("must not be empty");
+  a.vendor = node.at("vendor").string();
+  a.voltage = positive(node.at("voltage"), Dimension::Voltage);
+  a.stall_torque = positive(node.at("stall_torque"), Dimension::Torque);
+  a.no_load_speed = positive(node.at("no_load_speed"), Dimension::AngularVelocity);
+  if (const auto n = node.find("rated_torque")) {
+    a.rated_torque = positive(*n, Dimension::Torque);
+    if (*a.rated_torque > a.stall_torque)
+      n->fail("rated (continuous) torque is above the stall torque");
+  }
+  if (const auto n = node.find("mass")) a.mass = mass(*n);
+  if (const auto n = node.find("gear_ratio")) a.gear_ratio = positive(*n, Dimension::Dimensionless);
+  if (const auto n = node.find("rotor_inertia"))
+    a.rotor_inertia = non_negative(*n, Dimension::Inertia);
+  if (const auto n = node.find("source")) a.source = n->string();
+  if (const auto n = node.find("cost")) {
+    a.cost = n->number();
+    if (!(*a.cost >= 0.0)) n->fail("must be a non-negative price, got " + n->shown());
+  }
+  if (const auto n = node.find("notes")) n->string();
+  if (const auto curve = node.find("torque_speed_curve")) {
+    const std::size_t count = curve->expect_array(2, 1000);
+    for (std::size_t i = 0; i < count; ++i) {
+      const JsonNode p = curve->at(i);
+      p.expect_object({"speed", "torque"});
+      TorqueSpeedPoint point{non_negative(p.at("speed"), Dimension::AngularVelocity),
+                             non_negative(p.at("torque"), Dimension::Torque)};
+      if (i > 0 && point.speed <= a.curve.back().speed)
+        p.at("speed").fail("curve points must be in increasing speed");
+      a.curve.push_back(point);
+    }
+  }
+  return a;
+}
+
+std::string sibling_path(const std::string& relative_to, const std::string& name) {
+  const std::filesystem::path p(name);
+  if (p.is_absolute()) return name;
+  return (std::filesystem::path(relative_to).parent_path() / p).lexically_normal().string();
+}
+
+std::string choice(const JsonNode& node, const std::vector<std::string>& choices) {
+  const std::string value = node.string();
+  if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
+  std::string listed;
+  for (const auto& c : choices) listed += (listed.empty() ? "\"" : ", \"") + c + "\"";
+  throw node.error("must be one of " + listed + ", got \"" + value + "\"" +
+                   did_you_mean(value, choices));
+}
+
+}  // namespace armcap::detail

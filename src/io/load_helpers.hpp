@@ -1,0 +1,50 @@
+#pragma once
+// Pieces shared by the robot, task and catalog loaders.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "armcap/io/robot_file.hpp"
+#include "armcap/model/actuator.hpp"
+#include "armcap/model/robot.hpp"
+#include "io/json_reader.hpp"
+
+namespace armcap::detail {
+
+/// Largest length accepted anywhere (m): beyond it the number is a unit mistake.
+inline constexpr double kMaxLength = 100.0;
+/// Largest mass accepted anywhere (kg).
+inline constexpr double kMaxMass = 1e4;
+
+/// Checks root["schema"] equals `expected`.
+void expect_schema(const JsonNode& root, const char* expected);
+
+/// A length within ±kMaxLength.
+double length(const JsonNode& node);
+/// A mass in [0, kMaxMass].
+double mass(const JsonNode& node);
+/// A position [x, y, z] of lengths, each within ±kMaxLength.
+Eigen::Vector3d position(const JsonNode& node);
+/// A rigid body {"mass", "com", "inertia"} (link or payload); inertia warnings go to `warnings`.
+RigidBody rigid_body(const JsonNode& node, Warnings* warnings);
+
+/// A quantity that must be > 0.
+double positive(const JsonNode& node, Dimension dim);
+/// A quantity that must be >= 0.
+double non_negative(const JsonNode& node, Dimension dim);
+
+/// An inertia tensor about the centre of mass: {"xx","yy","zz","xy","xz","yz"}, a principal
+/// [xx, yy, zz] or a 3x3 array. Checks symmetry and positive semi-definiteness; principal
+/// moments that break the triangle inequality go to `warnings`.
+Eigen::Matrix3d inertia_tensor(const JsonNode& node, Warnings* warnings);
+
+/// One actuator object, as in the catalog or inline in a robot file.
+Actuator actuator(const JsonNode& node);
+
+/// `name` resolved against the directory of `relative_to` (a file path).
+std::string sibling_path(const std::string& relative_to, const std::string& name);
+
+/// One of `choices` (for enumerations such as "revolute" / "prismatic").
+std::string choice(const JsonNode& node, const std::vector<std::string>& choices);
+
+}  // namespace armcap::detail

@@ -1,0 +1,234 @@
+// Loading robot files and writing them back out.
+
+#include "armcap/io/robot_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <set>
+
+#include "armcap/core/error.hpp"
+#include "armcap/io/catalog_file.hpp"
+#include "core/text_distance.hpp"
+#include "io/load_helpers.hpp"
+
+namespace armcap {
+
+namespace {
+
+using detail::JsonNode;
+
+// The catalog is read only when the robot names an actuator, and then once.
+class CatalogSource {
+ public:
+  CatalogSource(const std::string& robot_file, const ActuatorCatalog* given)
+      : robot_file_(robot_file), given_(given) {}
+
+  const Actuator& lookup(const JsonNode& name_node) {
+    const std::string name = name_node.string();
+    const ActuatorCatalog& catalog = get(name_node);
+    if (const Actuator* a = catalog.find(name)) return *a;
+    throw name_node.error("actuator \"" + name + "\" is not in the catalog " + catalog.file +
+                          detail::did_you_mean(name, catalog.names()));
+  }
+
+ private:
+  const ActuatorCatalog& get(const JsonNode& requester) {
+    if (given_) return *given_;
+    if (!loaded_) {
+      const std::string path = detail::sibling_path(robot_file_, "actuators.json");
+      if (!std::filesystem::exists(path))
+        requester.fail("names a catalog actuator, but there is no " + path +
+                       "; pass --catalog FILE or give the actuator inline");
+      loaded_ = std::make_unique<ActuatorCatalog>(load_catalog(path));
+    }
+    return *loaded_;
+  }
+
+  std::string robot_file_;
+  const ActuatorCatalog* given_;
+  std::unique_ptr<ActuatorCatalog> loaded_;
+};
+
+JointLimits joint_limits(const std::optional<JsonNode>& node, JointType type) {
+  const Dimension position = type == JointType::Revolute ? Dimension::Angle : Dimension::Length;
+  const Dimension speed =
+      type == JointType::Revolute ? Dimension::AngularVelocity : Dimension::LinearVelocity;
+  JointLimits limits{-kPi, kPi, std::nullopt};
+  if (!node) return limits;
+  node->expect_object({"position", "velocity"});
+  if (const auto p = node->find("position")) {
+    p->expect_array(2, 2);
+    limits.lower = type == JointType::Revolute ? p->at(std::size_t{0}).quantity(position)
+                                               : detail::length(p->at(std::size_t{0}));
+    limits.upper = type == JointType::Revolute ? p->at(std::size_t{1}).quantity(position)
+                                               : detail::length(p->at(std::size_t{1}));
+    if (!(limits.lower < limits.upper))
+      p->fail("limits out of order: lower " + p->at(std::size_t{0}).shown() +
+              " must be below upper " + p->at(std::size_t{1}).shown());
+  } else if (type == JointType::Prismatic) {
+    node->at("position");  // a prismatic joint has no natural range: it must be given
+  }
+  if (const auto v = node->find("velocity")) limits.velocity = detail::positive(*v, speed);
+  return limits;
+}
+
+DhParameters dh_parameters(const JsonNode& node, JointType type) {
+  node.expect_object({"a", "alpha", "d", "offset", "theta"});
+  DhParameters p;
+  p.a = detail::length(node.at("a"));
+  p.alpha = node.at("alpha").quantity(Dimension::Angle);
+  p.d = detail::length(node.at("d"));
+  if (const auto n = node.find("offset"))
+    p.offset = type == JointType::Revolute ? n->quantity(Dimension::Angle) : detail::length(*n);
+  if (const auto n = node.find("theta")) {
+    if (type == JointType::Revolute)
+      n->fail("\"theta\" is the joint variable of a revolute joint; use \"offset\" for its zero");
+    p.theta = n->quantity(Dimension::Angle);
+  }
+  return p;
+}
+
+Friction friction(const JsonNode& node, JointType type) {
+  node.expect_object({"viscous", "coulomb"});
+  const bool revolute = type == JointType::Revolute;
+  Friction f;
+  if (const auto v = node.find("viscous"))
+    f.viscous =
+        detail::non_negative(*v, revolute ? Dimension::RotaryDamping : Dimension::LinearDamping);
+  if (const auto c = node.find("coulomb"))
+    f.coulomb = detail::non_negative(*c, revolute ? Dimension::Torque : Dimension::Force);
+  return f;
+}
+
+JointDescription joint(const JsonNode& node, CatalogSource& catalogs, Warnings* warnings) {
+  node.expect_object({"name", "type", "dh", "limits", "link", "friction", "actuator"});
+  JointDescription j;
+  j.name = node.at("name").string();
+  if (j.name.empty()) node.at("name").fail("must not be empty");
+  if (const auto t = node.find("type"))
+    j.type = detail::choice(*t, {"revolute", "prismatic"}) == "revolute" ? JointType::Revolute
+                                                                         : JointType::Prismatic;
+  j.dh = dh_parameters(node.at("dh"), j.type);
+  j.limits = joint_limits(node.find("limits"), j.type);
+  if (const auto l = node.find("link")) j.link = detail::rigid_body(*l, warnings);
+  if (const auto f = node.find("friction")) j.friction = friction(*f, j.type);
+  if (const auto a = node.find("actuator")) {
+    if (a->json().is_string()) {
+      j.actuator = catalogs.lookup(*a);
+    } else {
+      j.actuator = detail::actuator(*a);
+      j.actuator_inline = true;
+    }
+  }
+  return j;
+}
+
+nlohmann::json actuator_to_json(const Actuator& a) {
+  nlohmann::json out = {{"name", a.name},
+                        {"vendor", a.vendor},
+                        {"voltage", a.voltage},
+                        {"stall_torque", a.stall_torque},
+                        {"no_load_speed", a.no_load_speed},
+                        {"gear_ratio", a.gear_ratio}};
+  if (a.rated_torque) out["rated_torque"] = *a.rated_torque;
+  if (a.mass) out["mass"] = *a.mass;
+  if (a.rotor_inertia) out["rotor_inertia"] = *a.rotor_inertia;
+  if (!a.source.empty()) out["source"] = a.source;
+  if (!a.curve.empty()) {
+    out["torque_speed_curve"] = nlohmann::json::array();
+    for (const auto& p : a.curve)
+      out["torque_speed_curve"].push_back({{"speed", p.speed}, {"torque", p.torque}});
+  }
+  return out;
+}
+
+nlohmann::json vector_json(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+}  // namespace
+
+Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnings* warnings) {
+  const nlohmann::json doc = detail::read_json_file(path);
+  const JsonNode root(doc, path);
+  root.expect_object({"schema", "name", "source", "convention", "gravity", "joints", "tool",
+                      "link_masses_include_actuators"});
+  detail::expect_schema(root, kRobotSchema);
+  RobotDescription d;
+  d.name = root.at("name").string();
+  if (const auto s = root.find("source")) d.source = s->string();
+  if (const auto c = root.find("convention"))
+    d.convention = detail::choice(*c, {"standard", "modified"}) == "standard"
+                       ? DhConvention::Standard
+                       : DhConvention::Modified;
+  if (const auto g = root.find("gravity")) {
+    d.gravity = g->vector3(Dimension::LinearAcceleration);
+    if (d.gravity.norm() > 100.0) g->fail("gravity above 100 m/s²; check the unit");
+  }
+  const JsonNode joints = root.at("joints");
+  const std::size_t n = joints.expect_array(1, kMaxJoints);
+  CatalogSource catalogs(path, catalog);
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < n; ++i) {
+    d.joints.push_back(joint(joints.at(i), catalogs, warnings));
+    if (!names.insert(d.joints.back().name).second)
+      joints.at(i).at("name").fail("joint name \"" + d.joints.back().name + "\" is used twice");
+  }
+  if (const auto t = root.find("tool")) {
+    t->expect_object({"xyz", "rpy"});
+    if (const auto x = t->find("xyz")) d.tool.xyz = detail::position(*x);
+    if (const auto r = t->find("rpy")) d.tool.rpy = r->vector3(Dimension::Angle);
+  }
+  if (const auto m = root.find("link_masses_include_actuators"))
+    d.link_masses_include_actuators = m->boolean();
+  try {
+    return Robot(std::move(d));
+  } catch (const InputError& e) {  // invariants the loader did not already check
+    throw InputError(path, e.path(), e.message());
+  }
+}
+
+nlohmann::json robot_to_json(const Robot& robot) {
+  const RobotDescription& d = robot.description();
+  nlohmann::json out = {
+      {"schema", kRobotSchema},
+      {"name", d.name},
+      {"source", d.source},
+      {"convention", d.convention == DhConvention::Standard ? "standard" : "modified"},
+      {"gravity", vector_json(d.gravity)},
+      {"link_masses_include_actuators", d.link_masses_include_actuators},
+      {"tool", {{"xyz", vector_json(d.tool.xyz)}, {"rpy", vector_json(d.tool.rpy)}}}};
+  out["joints"] = nlohmann::json::array();
+  for (const auto& j : d.joints) {
+    const Eigen::Matrix3d& I = j.link.inertia;
+    nlohmann::json dh = {
+        {"a", j.dh.a}, {"alpha", j.dh.alpha}, {"d", j.dh.d}, {"offset", j.dh.offset}};
+    if (j.type == JointType::Prismatic) dh["theta"] = j.dh.theta;
+    nlohmann::json limits = {{"position", {j.limits.lower, j.limits.upper}}};
+    if (j.limits.velocity) limits["velocity"] = *j.limits.velocity;
+    nlohmann::json js = {
+        {"name", j.name},
+        {"type", j.type == JointType::Revolute ? "revolute" : "prismatic"},
+        {"dh", dh},
+        {"limits", limits},
+        {"link",
+         {{"mass", j.link.mass},
+          {"com", vector_json(j.link.com)},
+          {"inertia",
+           {{"xx", I(0, 0)},
+            {"yy", I(1, 1)},
+            {"zz", I(2, 2)},
+            {"xy", I(0, 1)},
+            {"xz", I(0, 2)},
+            {"yz", I(1, 2)}}}}},
+        {"friction", {{"viscous", j.friction.viscous}, {"coulomb", j.friction.coulomb}}}};
+    if (j.actuator)
+      js["actuator"] =
+          j.actuator_inline ? actuator_to_json(*j.actuator) : nlohmann::json(j.actuator->name);
+    out["joints"].push_back(js);
+  }
+  return out;
+}
+
+}  // namespace armcap

@@ -1,0 +1,44 @@
+#include "armcap/model/actuator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace armcap {
+
+double Actuator::peak_torque_at(double speed) const {
+  const double w = std::abs(speed);
+  if (curve.empty()) {
+    if (w >= no_load_speed) return 0.0;
+    return stall_torque * (1.0 - w / no_load_speed);
+  }
+  // Piecewise-linear through the catalog points (sorted by speed at load time).
+  if (w <= curve.front().speed) return curve.front().torque;
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    if (w <= curve[i].speed) {
+      const auto& p = curve[i - 1];
+      const auto& q = curve[i];
+      const double t = (w - p.speed) / (q.speed - p.speed);
+      return p.torque + t * (q.torque - p.torque);
+    }
+  }
+  return 0.0;
+}
+
+double Actuator::continuous_torque() const {
+  return rated_torque ? *rated_torque : kContinuousFractionOfStall * stall_torque;
+}
+
+const Actuator* ActuatorCatalog::find(std::string_view name) const {
+  const auto it = std::find_if(actuators.begin(), actuators.end(),
+                               [&](const Actuator& a) { return a.name == name; });
+  return it == actuators.end() ? nullptr : &*it;
+}
+
+std::vector<std::string> ActuatorCatalog::names() const {
+  std::vector<std::string> out;
+  out.reserve(actuators.size());
+  for (const auto& a : actuators) out.push_back(a.name);
+  return out;
+}
+
+}  // namespace armcap

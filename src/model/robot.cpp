@@ -1,0 +1,131 @@
+#include "armcap/model/robot.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "armcap/core/error.hpp"
+
+namespace armcap {
+
+namespace {
+
+// Written out rather than through AngleAxis, whose diagonal (1 − cos) + cos can miss 1 by an
+// ulp: the dynamics recognise an exact Rx(α) and apply it in 6 operations instead of 15.
+Eigen::Isometry3d rot_x(double angle) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  const double c = std::cos(angle), s = std::sin(angle);
+  t.linear() << 1, 0, 0, 0, c, -s, 0, s, c;
+  return t;
+}
+Eigen::Isometry3d rot_z(double angle) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+Eigen::Isometry3d trans(double x, double y, double z) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(x, y, z);
+  return t;
+}
+
+// Standard DH: A_i = Rz(theta) Tz(d) Tx(a) Rx(alpha); the joint moves along / about z_{i-1},
+// so nothing precedes the motion. Rz and Tz commute, which lets the constant part of either
+// (theta of a prismatic joint, d of a revolute one) move after the motion.
+// Modified DH: A_i = Rx(alpha) Tx(a) Rz(theta) Tz(d); the motion comes after the twist.
+JointPlacement dh_placement(const JointDescription& j, DhConvention convention) {
+  const DhParameters& p = j.dh;
+  const bool revolute = j.type == JointType::Revolute;
+  // The constant remainder of the z-screw: d for a revolute joint, theta for a prismatic one.
+  const Eigen::Isometry3d z_constant =
+      revolute ? trans(0, 0, p.d) : rot_z(p.theta) * trans(0, 0, p.d);
+  if (convention == DhConvention::Standard)
+    return {Eigen::Isometry3d::Identity(), z_constant * trans(p.a, 0, 0) * rot_x(p.alpha), true};
+  return {rot_x(p.alpha) * trans(p.a, 0, 0), z_constant, false};
+}
+
+bool all_finite(const Eigen::MatrixXd& m) {
+  return m.allFinite();
+}
+
+void check(bool ok, const std::string& path, const std::string& message) {
+  if (!ok) throw InputError("", path, message);
+}
+
+}  // namespace
+
+Eigen::Isometry3d link_transform(const Robot& robot, int i, double q) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  append_link(robot, i, q, t);
+  return t;
+}
+
+void append_link(const Robot& robot, int i, double q, Eigen::Isometry3d& t) {
+  const JointPlacement& p = robot.placement(i);
+  const JointDescription& joint = robot.joint(i);
+  if (!p.before_is_identity) t = t * p.before;
+  const double v = q + joint.dh.offset;
+  if (joint.type == JointType::Revolute) {
+    // Right-multiplying by Rz(v) mixes the x and y columns.
+    const double c = std::cos(v), s = std::sin(v);
+    const Eigen::Vector3d x = t.linear().col(0), y = t.linear().col(1);
+    t.linear().col(0) = c * x + s * y;
+    t.linear().col(1) = c * y - s * x;
+  } else {
+    t.translation() += v * t.linear().col(2);
+  }
+  t = t * p.after;
+}
+
+void Robot::check_joint_vector(const JointVector& v, const char* what) const {
+  if (v.size() != dof())
+    throw InputError("", what,
+                     "needs " + std::to_string(dof()) + " values (one per joint of \"" + name() +
+                         "\"), got " + std::to_string(v.size()));
+  if (v.allFinite()) return;  // the common case, vectorised; find the culprit only on failure
+  for (int i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v(i)))
+      throw InputError("", what, "value " + std::to_string(i + 1) + " is not a finite number");
+}
+
+Eigen::Matrix3d parallel_axis_inertia(double mass, const Eigen::Vector3d& offset) {
+  return mass * (offset.squaredNorm() * Eigen::Matrix3d::Identity() - offset * offset.transpose());
+}
+
+Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Vector3d rotation_to_rpy(const Eigen::Matrix3d& R) {
+  return {std::atan2(R(2, 1), R(2, 2)), std::atan2(-R(2, 0), std::hypot(R(2, 1), R(2, 2))),
+          std::atan2(R(1, 0), R(0, 0))};
+}
+
+Robot::Robot(RobotDescription description) : description_(std::move(description)) {
+  const auto& joints = description_.joints;
+  check(!joints.empty() && joints.size() <= static_cast<std::size_t>(kMaxJoints), "/joints",
+        "a robot has 1 to " + std::to_string(kMaxJoints) + " joints, got " +
+            std::to_string(joints.size()));
+  check(all_finite(description_.gravity), "/gravity", "must be finite");
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const auto& j = joints[i];
+    const std::string at = "/joints/" + std::to_string(i);
+    const DhParameters& p = j.dh;
+    check(std::isfinite(p.a) && std::isfinite(p.alpha) && std::isfinite(p.d) &&
+              std::isfinite(p.theta) && std::isfinite(p.offset),
+          at + "/dh", "must be finite");
+    check(j.limits.lower < j.limits.upper, at + "/limits/position",
+          "lower limit must be below upper");
+    check(std::isfinite(j.link.mass) && j.link.mass >= 0.0, at + "/link/mass",
+          "must be a non-negative mass");
+    check(all_finite(j.link.com) && all_finite(j.link.inertia), at + "/link", "must be finite");
+    placements_.push_back(dh_placement(j, description_.convention));
+  }
+  tool_ = Eigen::Isometry3d::Identity();
+  tool_.linear() = rpy_to_rotation(description_.tool.rpy);
+  tool_.translation() = description_.tool.xyz;
+}
+
+}  // namespace armcap

@@ -1,0 +1,63 @@
+// Per-joint torque limits from a task and the robot's actuators.
+
+#include "armcap/model/torque_limits.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "armcap/core/error.hpp"
+
+namespace armcap {
+
+TorqueLimits::TorqueLimits(const Robot& robot, const Task& task) : peak_factor_(task.peak_factor) {
+  const int n = robot.dof();
+  if (!task.torque_limits.empty() && static_cast<int>(task.torque_limits.size()) != n)
+    throw InputError(task.file, "/torque_limits",
+                     "has " + std::to_string(task.torque_limits.size()) + " values, but robot \"" +
+                         robot.name() + "\" has " + std::to_string(n) + " joints");
+  for (const int j : task.check_joints)
+    if (j < 1 || j > n)
+      throw InputError(task.file, "/check_joints",
+                       "joint " + std::to_string(j) + " does not exist: robot \"" + robot.name() +
+                           "\" has " + std::to_string(n) + " joints");
+  for (int j = 0; j < n; ++j) {
+    const JointDescription& joint = robot.joint(j);
+    const Actuator* actuator = joint.actuator ? &*joint.actuator : nullptr;
+    bool checked = task.check_joints.empty();
+    for (const int c : task.check_joints) checked = checked || c == j + 1;
+    const std::string who = "joint " + std::to_string(j + 1) + " (" + joint.name + ")";
+    double constant = std::numeric_limits<double>::quiet_NaN();
+    std::string source = actuator ? actuator->name : "none";
+    if (!task.torque_limits.empty()) {
+      constant = task.torque_limits[static_cast<std::size_t>(j)];
+      source = "task";
+    } else if (checked && !actuator) {
+      throw InputError(task.file, "/torque_limits",
+                       who + " has no actuator in robot \"" + robot.name() +
+                           "\", so the task must give torque_limits");
+    }
+    double rms = 0.0;
+    if (task.check_rms && checked) {
+      if (!actuator)
+        throw InputError(task.file, "/check_rms",
+                         who + " has no actuator, whose continuous rating the RMS check needs");
+      rms = actuator->continuous_torque() / task.continuous_factor;
+    }
+    constant_.push_back(constant);
+    actuators_.push_back(actuator);
+    rms_.push_back(rms);
+    checked_.push_back(checked ? 1 : 0);
+    sources_.push_back(source);
+    labels_.push_back(who);
+  }
+}
+
+double TorqueLimits::peak(int j, double speed) const {
+  const std::size_t i = static_cast<std::size_t>(j);
+  const double raw = std::isnan(constant_[i])
+                         ? (actuators_[i] ? actuators_[i]->peak_torque_at(std::abs(speed)) : 0.0)
+                         : constant_[i];
+  return raw / peak_factor_;
+}
+
+}  // namespace armcap

@@ -1,0 +1,111 @@
+// Line and point charts: axes with round-number ticks, one panel per quantity.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "armcap/report/plots.hpp"
+#include "report/svg_writer.hpp"
+
+namespace armcap {
+
+namespace {
+
+constexpr double kWidth = 760, kPanelHeight = 200, kLeft = 80, kRight = 170, kTop = 50, kGap = 60;
+
+// Tick spacing of 1, 2 or 5 times a power of ten giving about five intervals (Heckbert,
+// "Nice numbers for graph labels", Graphics Gems, 1990).
+double nice_step(double span) {
+  if (!(span > 0.0)) return 1.0;
+  const double raw = span / 5.0;
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / power;
+  return (f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0) * power;
+}
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  // Widened to whole ticks, never empty.
+  double step() {
+    if (!(hi >= lo)) lo = 0.0, hi = 1.0;
+    if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) lo -= 0.5, hi += 0.5;
+    const double s = nice_step(hi - lo);
+    lo = std::floor(lo / s + 1e-9) * s;
+    hi = std::ceil(hi / s - 1e-9) * s;
+    return s;
+  }
+};
+
+std::string tick_text(double v, double step) {
+  std::ostringstream out;
+  const int digits = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  out.setf(std::ios::fixed);
+  out.precision(digits);
+  out << (std::abs(v) < 0.5 * step * 1e-6 ? 0.0 : v);
+  return out.str();
+}
+
+void draw_panel(detail::SvgWriter& svg, const ChartPanel& panel, double y0) {
+  const double w = kWidth - kLeft - kRight, h = kPanelHeight;
+  Range xr, yr;
+  for (const auto& s : panel.series) {
+    for (const double v : s.x) xr.add(v);
+    for (const double v : s.y) yr.add(v);
+  }
+  const double xs = xr.step(), ys = yr.step();
+  const auto X = [&](double v) { return kLeft + (v - xr.lo) / (xr.hi - xr.lo) * w; };
+  const auto Y = [&](double v) { return y0 + h - (v - yr.lo) / (yr.hi - yr.lo) * h; };
+  svg.rect(kLeft, y0, w, h, "#fbfbfb", "#999999");
+  for (double v = xr.lo; v <= xr.hi + 1e-9 * xs; v += xs) {
+    svg.line(X(v), y0, X(v), y0 + h, "#e4e4e4", 0.5);
+    svg.text(X(v), y0 + h + 14, tick_text(v, xs), 10, "middle");
+  }
+  for (double v = yr.lo; v <= yr.hi + 1e-9 * ys; v += ys) {
+    svg.line(kLeft, Y(v), kLeft + w, Y(v), "#e4e4e4", 0.5);
+    svg.text(kLeft - 6, Y(v) + 3, tick_text(v, ys), 10, "end");
+  }
+  svg.text(kLeft, y0 - 8, panel.title, 13, "start", "bold");
+  svg.text(kLeft + w / 2, y0 + h + 32, panel.x_label, 11, "middle");
+  svg.text(kLeft - 6, y0 - 8, panel.y_label, 11, "end");
+  double legend_y = y0 + 12;
+  for (const auto& s : panel.series) {
+    if (s.points) {
+      for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
+          svg.circle(X(s.x[i]), Y(s.y[i]), 1.6, s.color);
+    } else {
+      std::ostringstream pts;
+      pts.precision(6);
+      for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
+          pts << X(s.x[i]) << ',' << Y(s.y[i]) << ' ';
+      svg.polyline(pts.str(), s.color, 1.5, s.dashed ? "6,4" : "");
+    }
+    if (s.label.empty()) continue;
+    const double lx = kLeft + w + 12;
+    if (s.points)
+      svg.circle(lx + 9, legend_y - 4, 3, s.color);
+    else
+      svg.line(lx, legend_y - 4, lx + 18, legend_y - 4, s.color, 2, s.dashed ? "6,4" : "");
+    svg.text(lx + 24, legend_y, s.label, 10);
+    legend_y += 16;
+  }
+}
+
+}  // namespace
+
+std::string charts_svg(const std::string& title, const std::vector<ChartPanel>& panels) {
+  const double height = kTop + panels.size() * (kPanelHeight + kGap) + 10;
+  detail::SvgWriter svg(kWidth, height);
+  svg.text(kLeft, 28, title, 16, "start", "bold");
+  for (std::size_t p = 0; p < panels.size(); ++p)
+    draw_panel(svg, panels[p], kTop + 10 + p * (kPanelHeight + kGap));
+  return svg.finish();
+}
+
+}  // namespace armcap

@@ -1,0 +1,73 @@
+#include "armcap/report/plots.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "report/svg_writer.hpp"
+
+namespace armcap {
+
+namespace {
+
+std::string metres(double v) {
+  std::ostringstream out;
+  out.precision(3);
+  out << v << " m";
+  return out.str();
+}
+
+}  // namespace
+
+std::string workspace_projections_svg(const WorkspaceResult& ws, const std::string& title,
+                                      const std::vector<Eigen::Vector3d>& path) {
+  constexpr double kPanel = 300, kMargin = 50, kTop = 60;
+  detail::SvgWriter svg(3 * kPanel + 4 * kMargin, kPanel + kTop + kMargin);
+  std::ostringstream heading;
+  heading << title << " — " << ws.poses << " poses, reach " << metres(ws.reach);
+  svg.text(kMargin, 28, heading.str(), 16, "start", "bold");
+  struct Panel {
+    const ProjectionRaster* raster;
+    const char* h;
+    const char* v;
+    int hi, vi;  // coordinate indices of the path points
+  };
+  const Panel panels[] = {
+      {&ws.xy, "x", "y", 0, 1}, {&ws.xz, "x", "z", 0, 2}, {&ws.yz, "y", "z", 1, 2}};
+  for (int p = 0; p < 3; ++p) {
+    const Panel& panel = panels[p];
+    const ProjectionRaster& r = *panel.raster;
+    const double x0 = kMargin + p * (kPanel + kMargin), y0 = kTop;
+    const double cell = kPanel / r.size;
+    svg.rect(x0, y0, kPanel, kPanel, "#f7f7f7", "#999999");
+    // One rectangle per horizontal run of occupied cells keeps the file small.
+    for (int row = 0; row < r.size; ++row) {
+      for (int col = 0; col < r.size;) {
+        if (!r.at(row, col)) {
+          ++col;
+          continue;
+        }
+        const int start = col;
+        while (col < r.size && r.at(row, col)) ++col;
+        svg.rect(x0 + start * cell, y0 + row * cell, (col - start) * cell, cell, "#4a7fb5");
+      }
+    }
+    svg.line(x0 + kPanel / 2, y0, x0 + kPanel / 2, y0 + kPanel, "#bbbbbb", 0.5, "3,3");
+    svg.line(x0, y0 + kPanel / 2, x0 + kPanel, y0 + kPanel / 2, "#bbbbbb", 0.5, "3,3");
+    svg.text(x0 + kPanel / 2, y0 + kPanel + 20, std::string(panel.h) + " (m)", 12, "middle");
+    svg.text(x0 - 8, y0 + kPanel / 2, std::string(panel.v), 12, "end");
+    svg.text(x0, y0 - 6, std::string(panel.h) + panel.v + " projection", 12);
+    svg.text(x0, y0 + kPanel + 20, metres(-r.extent), 10);
+    svg.text(x0 + kPanel, y0 + kPanel + 20, metres(r.extent), 10, "end");
+    if (!path.empty()) {
+      std::ostringstream pts;
+      const double scale = kPanel / (2 * r.extent);
+      for (const auto& q : path)
+        pts << x0 + (q(panel.hi) + r.extent) * scale << ',' << y0 + (r.extent - q(panel.vi)) * scale
+            << ' ';
+      svg.polyline(pts.str(), "#d62728", 2.0);
+    }
+  }
+  return svg.finish();
+}
+
+}  // namespace armcap

@@ -1,0 +1,34 @@
+// Per-joint requirements of a task from inverse dynamics along its samples.
+
+#include "armcap/sizing/requirements.hpp"
+#include "armcap/dynamics/rnea.hpp"
+
+#include <cmath>
+
+namespace armcap {
+
+TaskRequirements task_requirements(const DynamicsModel& model, const TrajectorySamples& samples,
+                                   const Payload* payload) {
+  const int n = model.dof();
+  const Eigen::Index count = samples.t.size();
+  TaskRequirements out;
+  out.torque.resize(n, count);
+  DynamicsData data;
+  for (Eigen::Index k = 0; k < count; ++k)
+    out.torque.col(k) =
+        rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k), payload);
+  const Eigen::VectorXd w = time_weights(samples.t);
+  for (int j = 0; j < n; ++j) {
+    JointRequirement r;
+    Eigen::Index peak = 0;
+    r.peak_torque = out.torque.row(j).cwiseAbs().maxCoeff(&peak);
+    r.peak_torque_sample = static_cast<std::size_t>(peak);
+    r.rms_torque = std::sqrt((w.array() * out.torque.row(j).transpose().array().square()).sum());
+    r.peak_speed = samples.qd.row(j).cwiseAbs().maxCoeff();
+    r.peak_power = out.torque.row(j).cwiseProduct(samples.qd.row(j)).cwiseAbs().maxCoeff();
+    out.joints.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace armcap

@@ -1,0 +1,168 @@
+// Actuator selection along a task, with the chosen actuators' masses fed back into the arm.
+
+#include "armcap/sizing/sizing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "armcap/core/error.hpp"
+#include "armcap/model/torque_limits.hpp"
+
+namespace armcap {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A rigid body with a point mass joined to it: the combined centre and, by the parallel-axis
+// theorem, the inertia about it.
+void add_point_mass(RigidBody& body, double mass, const Eigen::Vector3d& at) {
+  const double total = body.mass + mass;
+  if (total <= 0.0) return;
+  const Eigen::Vector3d com = (body.mass * body.com + mass * at) / total;
+  body.inertia +=
+      parallel_axis_inertia(body.mass, body.com - com) + parallel_axis_inertia(mass, at - com);
+  body.com = com;
+  body.mass = total;
+}
+
+// The objective's key, smaller is better; ties go to the lower utilisation.
+double objective_key(const ActuatorFit& fit, SizingObjective objective) {
+  switch (objective) {
+    case SizingObjective::Mass:
+      return fit.actuator->mass.value_or(kInf);
+    case SizingObjective::Cost:
+      return fit.actuator->cost.value_or(kInf);
+    case SizingObjective::Margin:
+      break;
+  }
+  return fit.utilization();
+}
+
+std::string requirement_text(const JointRequirement& r) {
+  std::ostringstream s;
+  s.precision(4);
+  s << "peak " << r.peak_torque << " N·m, RMS " << r.rms_torque << " N·m, speed up to "
+    << r.peak_speed << " rad/s";
+  return s.str();
+}
+
+JointSizing choose(const Robot& robot, int j, const TrajectorySamples& samples,
+                   const TaskRequirements& req, const ActuatorCatalog& catalog, const Task& task,
+                   SizingObjective objective) {
+  JointSizing out;
+  out.requirement = req.joints[static_cast<std::size_t>(j)];
+  const ActuatorFit* best = nullptr;
+  const ActuatorFit* closest = nullptr;
+  for (const Actuator& a : catalog.actuators)
+    out.candidates.push_back(
+        fit_actuator(a, j, samples, req, task.peak_factor, task.continuous_factor));
+  for (const ActuatorFit& fit : out.candidates) {
+    if (!closest || fit.utilization() < closest->utilization()) closest = &fit;
+    if (!fit.feasible()) continue;
+    if (!best) {
+      best = &fit;
+      continue;
+    }
+    const double key = objective_key(fit, objective), best_key = objective_key(*best, objective);
+    if (key < best_key || (key == best_key && fit.utilization() < best->utilization())) best = &fit;
+  }
+  const std::string who = "joint " + std::to_string(j + 1) + " (" + robot.joint(j).name + ")";
+  if (!best) {
+    std::ostringstream msg;
+    msg << who << ": no actuator in " << catalog.file << " meets "
+        << requirement_text(out.requirement) << " with the factors " << task.peak_factor
+        << " (peak) and " << task.continuous_factor << " (continuous)";
+    if (closest)
+      msg << "; the closest, " << closest->actuator->name << ", would run at "
+          << closest->utilization() * 100.0 << " % of what it allows";
+    throw NoAnswerError(msg.str());
+  }
+  if (objective == SizingObjective::Cost && !best->actuator->cost)
+    throw InputError(
+        catalog.file, "/actuators",
+        "--objective cost needs prices (\"cost\"), and no actuator that fits " + who + " has one");
+  out.chosen = *best;
+  return out;
+}
+
+}  // namespace
+
+double ActuatorFit::utilization() const {
+  return std::max({peak_utilization, rms_utilization, speed_utilization});
+}
+
+ActuatorFit fit_actuator(const Actuator& actuator, int joint, const TrajectorySamples& samples,
+                         const TaskRequirements& requirements, double peak_factor,
+                         double continuous_factor) {
+  ActuatorFit fit;
+  fit.actuator = &actuator;
+  const JointRequirement& r = requirements.joints[static_cast<std::size_t>(joint)];
+  for (Eigen::Index k = 0; k < samples.t.size(); ++k) {
+    const double u = utilization_ratio(requirements.torque(joint, k),
+                                       actuator.peak_torque_at(samples.qd(joint, k)) / peak_factor);
+    if (u > fit.peak_utilization) {
+      fit.peak_utilization = u;
+      fit.peak_sample = static_cast<std::size_t>(k);
+    }
+  }
+  fit.rms_utilization = r.rms_torque / (actuator.continuous_torque() / continuous_factor);
+  fit.speed_utilization = r.peak_speed / actuator.no_load_speed;
+  return fit;
+}
+
+Robot with_actuator_masses(const Robot& robot, const std::vector<const Actuator*>& actuators) {
+  RobotDescription d = robot.description();
+  for (int j = 1; j < robot.dof(); ++j) {
+    const Actuator* a = actuators[static_cast<std::size_t>(j)];
+    if (!a || !a->mass) continue;
+    add_point_mass(d.joints[static_cast<std::size_t>(j - 1)].link, *a->mass,
+                   robot.placement(j).before.translation());
+  }
+  return Robot(d);
+}
+
+SizingResult size_actuators(const Robot& robot, const TrajectorySamples& samples,
+                            const Payload* payload, const ActuatorCatalog& catalog,
+                            const Task& task, SizingObjective objective) {
+  const int n = robot.dof();
+  for (int j = 0; j < n; ++j)
+    if (robot.joint(j).type == JointType::Prismatic)
+      throw InputError(task.file, "",
+                       "joint " + std::to_string(j + 1) + " (" + robot.joint(j).name +
+                           ") is prismatic; the catalog's actuators are rotary");
+  if (catalog.actuators.empty()) throw InputError(catalog.file, "", "the catalog is empty");
+  SizingResult out;
+  out.actuator_masses_added = !robot.description().link_masses_include_actuators;
+  out.joints.resize(static_cast<std::size_t>(n));
+  std::vector<const Actuator*> chosen(static_cast<std::size_t>(n), nullptr);
+  // The requirements of the arm as it is now: recomputed only when a chosen actuator's mass has
+  // changed the arm (never when the link masses already include the actuators).
+  std::vector<const Actuator*> computed_for;
+  const auto update_requirements = [&] {
+    if (!out.requirements.joints.empty() && (!out.actuator_masses_added || computed_for == chosen))
+      return;
+    const Robot arm = out.actuator_masses_added ? with_actuator_masses(robot, chosen) : robot;
+    out.requirements = task_requirements(DynamicsModel(arm), samples, payload);
+    computed_for = chosen;
+  };
+  // A joint's torque depends on the actuators outboard of it only, so one wrist-to-base pass
+  // settles every choice and a second confirms it; the bound guards against a bug, not physics.
+  for (out.passes = 1; out.passes <= n + 2; ++out.passes) {
+    bool changed = false;
+    for (int j = n - 1; j >= 0; --j) {
+      update_requirements();
+      JointSizing s = choose(robot, j, samples, out.requirements, catalog, task, objective);
+      changed = changed || s.chosen.actuator != chosen[static_cast<std::size_t>(j)];
+      chosen[static_cast<std::size_t>(j)] = s.chosen.actuator;
+      out.joints[static_cast<std::size_t>(j)] = std::move(s);
+    }
+    if (!out.actuator_masses_added || !changed) break;
+  }
+  update_requirements();  // with the final choice's masses
+  return out;
+}
+
+}  // namespace armcap
