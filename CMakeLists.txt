@@ -24,13 +24,27 @@ set(ARMCAP_WARNINGS -Wall -Wextra -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 reports a false -Wrestrict inside libstdc++ for `"literal" + std::string` at -O2
-  # (GCC bug 105329, fixed in GCC 13); the warning says nothing about this code.
-  list(APPEND ARMCAP_WARNINGS -Wno-restrict)
+  # (GCC bug 105329, fixed in GCC 13). Where the precompiled headers change what is inlined, the
+  # same memcpy inside std::string also draws false -Wstringop-overflow, -Wstringop-overread and
+  # -Warray-bounds reports (bounds of 2^63 and more on a string's length). None says anything
+  # about this code.
+  list(APPEND ARMCAP_WARNINGS -Wno-restrict -Wno-stringop-overflow -Wno-stringop-overread
+                               -Wno-array-bounds)
 endif()
 if(ARMCAP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# Compiler cache when the machine has one (rebuilds of unchanged files then cost nothing).
+find_program(ARMCAP_CCACHE ccache)
+if(ARMCAP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${ARMCAP_CCACHE})
+endif()
+
+# The third-party headers most files include, parsed once per target instead of once per file
+# (reports/BENCHMARKS.md, "Build time").
+set(ARMCAP_COMMON_HEADERS <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp>)
 
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/armcap/version.hpp @ONLY)
 
@@ -53,6 +67,7 @@ target_include_directories(armcap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(armcap PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                              PRIVATE NLopt::nlopt Boost::headers)
 target_compile_options(armcap PRIVATE ${ARMCAP_WARNINGS})
+target_precompile_headers(armcap PRIVATE ${ARMCAP_COMMON_HEADERS})
 set_target_properties(armcap PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The dynamics recursions are chains of dependent 3-vector operations; GCC's straight-line
 # vectoriser packs them into two-wide registers at the cost of shuffles on the critical path,
@@ -60,7 +75,8 @@ set_target_properties(armcap PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/dynamics/rnea.cpp
                               ${CMAKE_CURRENT_SOURCE_DIR}/src/dynamics/crba.cpp
-                              PROPERTIES COMPILE_OPTIONS -fno-tree-slp-vectorize)
+                              PROPERTIES COMPILE_OPTIONS -fno-tree-slp-vectorize
+                                         SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
 # ---- command-line program ------------------------------------------------
@@ -70,6 +86,7 @@ set_target_properties(armcap_cli PROPERTIES OUTPUT_NAME armcap
                                             RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(armcap_cli PRIVATE armcap CLI11::CLI11)
 target_compile_options(armcap_cli PRIVATE ${ARMCAP_WARNINGS})
+target_precompile_headers(armcap_cli PRIVATE ${ARMCAP_COMMON_HEADERS} <CLI/CLI.hpp>)
 
 # ---- benchmark program ---------------------------------------------------
 if(ARMCAP_BUILD_BENCH)
@@ -98,6 +115,10 @@ if(ARMCAP_BUILD_TESTS)
   # Internal headers a few tests check directly (the fast sincos of the dynamics).
   target_include_directories(armcap-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_options(armcap-tests PRIVATE ${ARMCAP_WARNINGS})
+  target_precompile_headers(armcap-tests PRIVATE ${ARMCAP_COMMON_HEADERS} <doctest/doctest.h>)
+  # main.cpp asks doctest for its implementation, which a header parsed in advance cannot give.
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/tests/main.cpp
+                              PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   target_compile_definitions(armcap-tests PRIVATE
     ARMCAP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     ARMCAP_CLI_PATH="$<TARGET_FILE:armcap_cli>")

@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "armcap/core/error.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
+#include "armcap/model/joint_limits.hpp"
 
 namespace armcap::cli {
 
@@ -89,7 +91,7 @@ Eigen::VectorXd parse_number_list(const std::string& text, const char* option) {
 }
 
 JointVector parse_joint_list(const std::string& text, const Robot& robot, bool degrees,
-                             const char* option) {
+                             const char* option, JointQuantity kind) {
   const auto items = split(text);
   if (items.size() != static_cast<std::size_t>(robot.dof()))
     throw InputError("", option,
@@ -97,21 +99,68 @@ JointVector parse_joint_list(const std::string& text, const Robot& robot, bool d
                          robot.name() + "\"), got " + std::to_string(items.size()));
   JointVector q(robot.dof());
   for (int i = 0; i < robot.dof(); ++i)
-    q(i) =
-        parse_joint_value(items[static_cast<std::size_t>(i)], robot.joint(i).type, degrees, option);
+    q(i) = parse_joint_value(items[static_cast<std::size_t>(i)], robot.joint(i).type, degrees,
+                             option, kind);
   return q;
 }
 
-double parse_joint_value(const std::string& text, JointType type, bool degrees,
-                         const char* option) {
+double parse_joint_value(const std::string& text, JointType type, bool degrees, const char* option,
+                         JointQuantity kind) {
   const bool revolute = type == JointType::Revolute;
-  if (const auto n = plain_number(text, option)) return revolute && degrees ? *n * kPi / 180.0 : *n;
-  return quantity_text(text, {revolute ? Dimension::Angle : Dimension::Length}, option);
+  const Dimension dim = [&] {
+    switch (kind) {
+      case JointQuantity::Rate:
+        return revolute ? Dimension::AngularVelocity : Dimension::LinearVelocity;
+      case JointQuantity::Acceleration:
+        return revolute ? Dimension::AngularAcceleration : Dimension::LinearAcceleration;
+      case JointQuantity::Effort:
+        return revolute ? Dimension::Torque : Dimension::Force;
+      case JointQuantity::Position:
+        break;
+    }
+    return revolute ? Dimension::Angle : Dimension::Length;
+  }();
+  const bool in_degrees = degrees && revolute && kind != JointQuantity::Effort;
+  if (const auto n = plain_number(text, option)) return in_degrees ? *n * kPi / 180.0 : *n;
+  return quantity_text(text, {dim}, option);
 }
 
 double parse_quantity_argument(const std::string& text, Dimension dim, const char* option) {
   if (const auto n = plain_number(text, option)) return *n;
   return quantity_text(text, {dim}, option);
+}
+
+Eigen::VectorXd parse_quantity_list(const std::string& text, Dimension dim, int count,
+                                    const char* option, double plain_scale) {
+  return parse_quantity_list(text, std::vector<Dimension>(static_cast<std::size_t>(count), dim),
+                             option,
+                             std::vector<double>(static_cast<std::size_t>(count), plain_scale));
+}
+
+Eigen::VectorXd parse_quantity_list(const std::string& text, const std::vector<Dimension>& dims,
+                                    const char* option, const std::vector<double>& plain_scales) {
+  const auto items = split(text);
+  if (items.size() != dims.size())
+    throw InputError("", option,
+                     "needs " + std::to_string(dims.size()) + " comma-separated values, got " +
+                         std::to_string(items.size()));
+  Eigen::VectorXd v(static_cast<Eigen::Index>(dims.size()));
+  for (std::size_t i = 0; i < dims.size(); ++i) {
+    const double scale = i < plain_scales.size() ? plain_scales[i] : 1.0;
+    const auto n = plain_number(items[i], option);
+    v(static_cast<Eigen::Index>(i)) = n ? *n * scale : quantity_text(items[i], {dims[i]}, option);
+  }
+  return v;
+}
+
+void warn_outside_limits(const Robot& robot, const JointVector& q, bool degrees,
+                         const char* option) {
+  for (const OutsideLimits& o : joints_outside_limits(robot, q)) {
+    std::cerr << "warning: " << option << ": " << outside_limits_text(robot, o);
+    if (o.degrees_likely && !degrees)
+      std::cerr << "; plain numbers are radians: were degrees meant? add --deg";
+    std::cerr << '\n';
+  }
 }
 
 nlohmann::json matrix_json(const Eigen::MatrixXd& m) {

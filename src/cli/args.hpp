@@ -28,17 +28,41 @@ void add_task_argument(CLI::App& cmd, std::string& file);
 /// A comma-separated list of plain numbers ("30,45,60,0"); `option` names it in errors.
 Eigen::VectorXd parse_number_list(const std::string& text, const char* option);
 
-/// One joint value: a plain number is rad (m for prismatic), degrees for a revolute joint with
-/// --deg; text with a unit ("1 deg", "2 mm") is converted.
-double parse_joint_value(const std::string& text, JointType type, bool degrees, const char* option);
+/// What a per-joint option holds, which sets the dimension of each value by the joint's type.
+enum class JointQuantity {
+  Position,      // rad or m
+  Rate,          // rad/s or m/s
+  Acceleration,  // rad/s² or m/s²
+  Effort,        // N·m or N
+};
 
-/// One value per joint: plain numbers are rad (m for prismatic joints), or degrees for revolute
-/// joints with --deg; an element may carry its own unit ("30 deg").
+/// One joint value: a plain number is SI (rad, rad/s, ...; m, m/s, ... for a prismatic joint),
+/// or degrees (deg/s, deg/s²) for a revolute joint's position, rate or acceleration with --deg;
+/// text with a unit ("1 deg", "30 deg/s", "2 mm", "15 kgf*cm") is converted.
+double parse_joint_value(const std::string& text, JointType type, bool degrees, const char* option,
+                         JointQuantity kind = JointQuantity::Position);
+
+/// One value per joint, each as parse_joint_value reads it.
 JointVector parse_joint_list(const std::string& text, const Robot& robot, bool degrees,
-                             const char* option);
+                             const char* option, JointQuantity kind = JointQuantity::Position);
 
 /// A single quantity: a plain SI number or "VALUE UNIT".
 double parse_quantity_argument(const std::string& text, Dimension dim, const char* option);
+
+/// A comma-separated list of `count` quantities of one dimension ("126 mm,0,0"): plain numbers
+/// are SI, times `plain_scale` (an option such as ik's --units may say what they are).
+Eigen::VectorXd parse_quantity_list(const std::string& text, Dimension dim, int count,
+                                    const char* option, double plain_scale = 1.0);
+/// A list with one dimension per element (a twist: three velocities, three angular rates);
+/// plain numbers are SI times the element's `plain_scales` entry (1 when it has none).
+Eigen::VectorXd parse_quantity_list(const std::string& text, const std::vector<Dimension>& dims,
+                                    const char* option,
+                                    const std::vector<double>& plain_scales = {});
+
+/// Warns on stderr about each joint of q outside its position limits, naming the option, and
+/// suggests --deg where the values look like degrees.
+void warn_outside_limits(const Robot& robot, const JointVector& q, bool degrees,
+                         const char* option);
 
 nlohmann::json matrix_json(const Eigen::MatrixXd& m);
 nlohmann::json vector_json(const Eigen::VectorXd& v);

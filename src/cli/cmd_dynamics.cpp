@@ -16,8 +16,7 @@ namespace {
 
 struct DynamicsOptions {
   RobotArgument robot;
-  std::string q, qd, qdd, payload_com;
-  double payload_mass = 0.0;
+  std::string q, qd, qdd, payload_mass = "0 kg", payload_com;
   bool terms = false;
 };
 
@@ -29,21 +28,20 @@ int run_dynamics(const DynamicsOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const int n = robot.dof();
   const JointVector q = parse_joint_list(o.q, robot, g.deg, "--q");
-  const JointVector qd =
-      o.qd.empty() ? JointVector::Zero(n) : parse_joint_list(o.qd, robot, g.deg, "--qd");
+  warn_outside_limits(robot, q, g.deg, "--q");
+  const JointVector qd = o.qd.empty()
+                             ? JointVector::Zero(n)
+                             : parse_joint_list(o.qd, robot, g.deg, "--qd", JointQuantity::Rate);
   const JointVector qdd =
-      o.qdd.empty() ? JointVector::Zero(n) : parse_joint_list(o.qdd, robot, g.deg, "--qdd");
-  if (!(o.payload_mass >= 0.0) || o.payload_mass > 1e4)
-    throw InputError("", "--payload", "must be a mass between 0 and 10^4 kg");
+      o.qdd.empty() ? JointVector::Zero(n)
+                    : parse_joint_list(o.qdd, robot, g.deg, "--qdd", JointQuantity::Acceleration);
   Payload payload;
-  payload.mass = o.payload_mass;
-  if (!o.payload_com.empty()) {
-    const Eigen::VectorXd c = parse_number_list(o.payload_com, "--payload-com");
-    if (c.size() != 3)
-      throw InputError("", "--payload-com", "needs 3 values (m, in the last link frame)");
-    payload.com = c;
-  }
-  const Payload* p = o.payload_mass > 0.0 ? &payload : nullptr;
+  payload.mass = parse_quantity_argument(o.payload_mass, Dimension::Mass, "--payload");
+  if (!(payload.mass >= 0.0) || payload.mass > 1e4)
+    throw InputError("", "--payload", "must be a mass between 0 and 10^4 kg");
+  if (!o.payload_com.empty())
+    payload.com = parse_quantity_list(o.payload_com, Dimension::Length, 3, "--payload-com");
+  const Payload* p = payload.mass > 0.0 ? &payload : nullptr;
   const DynamicsModel model(robot);
   DynamicsData data;
   const JointVector tau = rnea(model, data, q, qd, qdd, p);
@@ -70,7 +68,7 @@ int run_dynamics(const DynamicsOptions& o, const GlobalOptions& g) {
     return 0;
   }
   std::cout << robot.name() << ": inverse dynamics (recursive Newton-Euler)";
-  if (p) std::cout << " with a " << fixed(o.payload_mass, 4) << " kg payload";
+  if (p) std::cout << " with a " << fixed(payload.mass, 4) << " kg payload";
   std::cout << "\n\n";
   std::vector<std::string> header = {"joint", "τ"};
   if (o.terms) header.insert(header.end(), {"M q̈", "C q̇", "g", "friction", "rotor"});
@@ -112,16 +110,20 @@ void add_dynamics_command(CLI::App& app, const GlobalOptions& global, Action& ru
   cmd->add_option("--q", o->q, "Joint positions (rad, or degrees with --deg)")
       ->required()
       ->type_name("LIST");
-  cmd->add_option("--qd", o->qd, "Joint rates (rad/s, or deg/s with --deg); default 0")
+  cmd->add_option(
+         "--qd", o->qd,
+         "Joint rates (rad/s, or deg/s with --deg; or with units: \"30 deg/s\"); default 0")
       ->type_name("LIST");
-  cmd->add_option("--qdd", o->qdd, "Joint accelerations (rad/s², or deg/s² with --deg); default 0")
+  cmd->add_option(
+         "--qdd", o->qdd,
+         "Joint accelerations (rad/s², or deg/s² with --deg; or \"10 deg/s^2\"); default 0")
       ->type_name("LIST");
   cmd->add_option("--payload", o->payload_mass,
-                  "Payload mass (kg), a point mass fixed to the last link frame")
-      ->type_name("KG");
+                  "Payload mass (kg, or \"500 g\"), a point mass fixed to the last link frame")
+      ->type_name("MASS");
   cmd->add_option("--payload-com", o->payload_com,
-                  "Payload centre of mass in the last link frame (m)")
-      ->type_name("LIST");
+                  "Payload centre of mass in the last link frame (m, or \"126 mm,0,0\")")
+      ->type_name("X,Y,Z");
   cmd->add_flag("--terms", o->terms,
                 "Also print M q̈, C q̇, g, friction and rotor inertia, and the matrices M and C");
   cmd->footer(

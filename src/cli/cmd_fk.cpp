@@ -19,6 +19,7 @@ struct FkOptions {
 int run_fk(const FkOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const JointVector q = parse_joint_list(o.q, robot, g.deg, "--q");
+  warn_outside_limits(robot, q, g.deg, "--q");
   const auto frames = link_frames(robot, q);
   const Eigen::Isometry3d& tool = frames.back();
   const Eigen::Vector3d rpy = rotation_to_rpy(tool.linear());

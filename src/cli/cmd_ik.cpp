@@ -20,15 +20,11 @@ struct IkCommandOptions {
 
 int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
-  const Eigen::VectorXd xyz = parse_number_list(o.xyz, "--xyz");
-  if (xyz.size() != 3)
-    throw InputError("", "--xyz", "needs 3 values (x, y, z), got " + std::to_string(xyz.size()));
   const double scale = o.units == "mm" ? 1e-3 : o.units == "cm" ? 1e-2 : 1.0;
-  const Eigen::Vector3d target = xyz * scale;
+  const Eigen::Vector3d target = parse_quantity_list(o.xyz, Dimension::Length, 3, "--xyz", scale);
   IkOptions options;
   if (!o.pitch.empty())
-    options.wrist_pitch = g.deg ? parse_number_list(o.pitch, "--pitch")(0) * kPi / 180.0
-                                : parse_quantity_argument(o.pitch, Dimension::Angle, "--pitch");
+    options.wrist_pitch = parse_joint_value(o.pitch, JointType::Revolute, g.deg, "--pitch");
   if (!o.q0.empty()) options.current = parse_joint_list(o.q0, robot, g.deg, "--q0");
   const IkResult result = inverse_kinematics(robot, target, options);
   if (g.json) {
@@ -77,10 +73,13 @@ void add_ik_command(CLI::App& app, const GlobalOptions& global, Action& run) {
   CLI::App* cmd = app.add_subcommand(
       "ik", "Inverse kinematics: every joint solution that puts the tool point at a target");
   o->robot.add_to(*cmd);
-  cmd->add_option("--xyz", o->xyz, "Target tool point x,y,z in the base frame")
+  cmd->add_option("--xyz", o->xyz,
+                  "Target tool point x,y,z in the base frame (m, or --units; or with units: "
+                  "\"10 cm,10 cm,15 cm\")")
       ->required()
       ->type_name("LIST");
-  cmd->add_option("--units", o->units, "Unit of --xyz")->check(CLI::IsMember({"m", "cm", "mm"}));
+  cmd->add_option("--units", o->units, "Unit of --xyz's plain numbers")
+      ->check(CLI::IsMember({"m", "cm", "mm"}));
   cmd->add_option("--pitch", o->pitch,
                   "Wrist pitch θ2+θ3+θ4 for arms whose wrist pitch moves the point (rad, \"30 "
                   "deg\", or degrees with --deg)")

@@ -1,5 +1,6 @@
 // armcap jacobian ROBOT --q LIST : the geometric Jacobian and what it says about the pose.
 
+#include <algorithm>
 #include <iostream>
 
 #include "args.hpp"
@@ -23,6 +24,7 @@ const char* const kRowUnits[] = {"m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"}
 int run_jacobian(const JacobianOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const JointVector q = parse_joint_list(o.q, robot, g.deg, "--q");
+  warn_outside_limits(robot, q, g.deg, "--q");
   const Jacobian J = o.frame == "tool" ? jacobe(robot, q) : jacob0(robot, q);
   const JacobianAnalysis a = analyse_jacobian(J);
   nlohmann::json out = {
@@ -42,13 +44,19 @@ int run_jacobian(const JacobianOptions& o, const GlobalOptions& g) {
   std::optional<Eigen::VectorXd> twist_out;
   std::optional<TwistSolution> rates;
   if (!o.qd.empty()) {
-    const JointVector qd = parse_joint_list(o.qd, robot, g.deg, "--qd");
+    const JointVector qd = parse_joint_list(o.qd, robot, g.deg, "--qd", JointQuantity::Rate);
     twist_out = J * qd;
     out["twist"] = vector_json(*twist_out);
   }
   if (!o.twist.empty()) {
-    Eigen::VectorXd twist = parse_number_list(o.twist, "--twist");
-    if (twist.size() == 6 && g.deg) twist.tail<3>() *= kPi / 180.0;
+    const double angular = g.deg ? kPi / 180.0 : 1.0;
+    const Dimension v = Dimension::LinearVelocity, w = Dimension::AngularVelocity;
+    // Three values are a linear velocity alone, six add the angular rates.
+    const bool linear_only = std::count(o.twist.begin(), o.twist.end(), ',') == 2;
+    const Eigen::VectorXd twist = linear_only
+                                      ? parse_quantity_list(o.twist, {v, v, v}, "--twist")
+                                      : parse_quantity_list(o.twist, {v, v, v, w, w, w}, "--twist",
+                                                            {1, 1, 1, angular, angular, angular});
     rates = resolved_rates(J, twist);
     out["qd"] = vector_json(rates->qd);
     out["achieved_twist"] = vector_json(rates->achieved);
@@ -119,9 +127,8 @@ void add_jacobian_command(CLI::App& app, const GlobalOptions& global, Action& ru
                   "Joint rates: print the tool twist J·q̇ (rad/s, or deg/s with --deg)")
       ->type_name("LIST");
   cmd->add_option("--twist", o->twist,
-                  "Tool twist vx,vy,vz[,wx,wy,wz] (m/s, rad/s; deg/s with --deg): print q̇ = J⁺ẋ "
-                  "and what the arm "
-                  "cannot produce")
+                  "Tool twist vx,vy,vz[,wx,wy,wz] (m/s, rad/s; deg/s with --deg; or with units: "
+                  "\"5 cm/s\"): print q̇ = J⁺ẋ and what the arm cannot produce")
       ->type_name("LIST");
   cmd->footer(
       "A pose is singular when the smallest singular value of the part that counts (the 3 x n "

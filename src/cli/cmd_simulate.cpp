@@ -23,16 +23,14 @@ struct SimulateCommandOptions {
 int run_simulate(const SimulateCommandOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const int n = robot.dof();
-  const Eigen::VectorXd tau_list = parse_number_list(o.torque, "--torque");
-  if (tau_list.size() != n)
-    throw InputError("", "--torque",
-                     "needs " + std::to_string(n) + " values (N·m; N for prismatic joints), got " +
-                         std::to_string(tau_list.size()));
-  const JointVector tau = tau_list;
+  const JointVector tau =
+      parse_joint_list(o.torque, robot, g.deg, "--torque", JointQuantity::Effort);
   const JointVector q0 =
       o.q0.empty() ? JointVector::Zero(n) : parse_joint_list(o.q0, robot, g.deg, "--q0");
-  const JointVector qd0 =
-      o.qd0.empty() ? JointVector::Zero(n) : parse_joint_list(o.qd0, robot, g.deg, "--qd0");
+  warn_outside_limits(robot, q0, g.deg, "--q0");
+  const JointVector qd0 = o.qd0.empty()
+                              ? JointVector::Zero(n)
+                              : parse_joint_list(o.qd0, robot, g.deg, "--qd0", JointQuantity::Rate);
   SimulationOptions options;
   options.duration = parse_quantity_argument(o.duration, Dimension::Time, "--duration");
   options.output_interval = parse_quantity_argument(o.dt, Dimension::Time, "--dt");
@@ -108,13 +106,16 @@ void add_simulate_command(CLI::App& app, const GlobalOptions& global, Action& ru
   CLI::App* cmd =
       app.add_subcommand("simulate", "Forward dynamics: the motion under constant joint torques");
   o->robot.add_to(*cmd);
-  cmd->add_option("--torque", o->torque, "Constant joint torques (N·m; N for prismatic joints)")
+  cmd->add_option("--torque", o->torque,
+                  "Constant joint torques (N·m, N for prismatic joints; or \"15 kgf*cm\")")
       ->required()
       ->type_name("LIST");
   cmd->add_option("--duration", o->duration, "Simulated time (\"5 s\" or seconds)")
       ->capture_default_str();
-  cmd->add_option("--q0", o->q0, "Initial joint positions (default 0)")->type_name("LIST");
-  cmd->add_option("--qd0", o->qd0, "Initial joint rates (default 0)")->type_name("LIST");
+  cmd->add_option("--q0", o->q0, "Initial joint positions (rad, or degrees with --deg; default 0)")
+      ->type_name("LIST");
+  cmd->add_option("--qd0", o->qd0, "Initial joint rates (rad/s, or deg/s with --deg; default 0)")
+      ->type_name("LIST");
   cmd->add_option("--dt", o->dt, "Output sample interval")->capture_default_str();
   cmd->add_option("--integrator", o->integrator,
                   "dopri5 (adaptive, error-controlled) or rk4 (fixed step)")

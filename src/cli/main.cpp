@@ -1,10 +1,26 @@
 // armcap: what a serial robot arm can really do, from its JSON description.
 
+#include <algorithm>
 #include <iostream>
+#include <string>
 
 #include "armcap/core/error.hpp"
 #include "armcap/version.hpp"
 #include "command.hpp"
+
+namespace {
+
+// The command-line option a library argument came from: the library names its parameters
+// ("time_scale"), the user typed an option (--time-scale).
+std::string option_for(const CLI::App& app, const std::string& argument) {
+  std::string flag = "--" + argument;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  for (const CLI::App* command : app.get_subcommands())
+    if (command->get_option_no_throw(flag) != nullptr) return flag;
+  return argument;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace armcap;
@@ -47,6 +63,9 @@ int main(int argc, char** argv) {
   }
   try {
     return run();
+  } catch (const ArgumentError& e) {
+    std::cerr << "error: " << option_for(app, e.argument()) << ": " << e.message() << '\n';
+    return 2;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;

@@ -21,4 +21,7 @@ InputError::InputError(std::string file, std::string path, std::string message)
       path_(std::move(path)),
       message_(std::move(message)) {}
 
+ArgumentError::ArgumentError(std::string argument, std::string message)
+    : InputError("", std::move(argument), std::move(message)) {}
+
 }  // namespace armcap

@@ -48,6 +48,7 @@ constexpr UnitSpec kUnits[] = {
     {"rpm", Dimension::AngularVelocity, 2.0 * kPi / 60.0},
     {"s/60deg", Dimension::AngularVelocity, kPi / 3.0, Scale::SecondsPer60Degrees},
     {"m/s", Dimension::LinearVelocity, 1.0},
+    {"cm/s", Dimension::LinearVelocity, 1e-2},
     {"mm/s", Dimension::LinearVelocity, 1e-3},
     {"rad/s^2", Dimension::AngularAcceleration, 1.0},
     {"deg/s^2", Dimension::AngularAcceleration, kDeg},

@@ -207,9 +207,9 @@ JointVector forward_dynamics(const DynamicsModel& model, DynamicsData& data, con
                              const DynamicsTerms& terms) {
   const int n = model.dof();
   if (tau.size() != n)
-    throw InputError("", "torque",
-                     "needs " + std::to_string(n) + " values, got " + std::to_string(tau.size()));
-  if (!tau.allFinite()) throw InputError("", "torque", "values must be finite");
+    throw ArgumentError(
+        "torque", "needs " + std::to_string(n) + " values, got " + std::to_string(tau.size()));
+  if (!tau.allFinite()) throw ArgumentError("torque", "values must be finite");
   JointMatrix M(n, n);
   crba(model, data, q, M, payload, terms);
   const JointVector bias = rnea(model, data, q, qd, JointVector::Zero(n), payload, terms);

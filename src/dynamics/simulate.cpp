@@ -74,8 +74,7 @@ void run(Stepper step, StateAt state_at, const Robot& robot, const SimulationOpt
     step(t_now, x_now);
     ++r.steps;
     if (r.steps > 100'000'000)
-      throw InputError("", "duration",
-                       "more than 10^8 integration steps; the problem is too stiff");
+      throw ArgumentError("duration", "more than 10^8 integration steps; the problem is too stiff");
     if (o.stop_at_limits) {
       const int joint = joint_beyond_limits(robot, x_now);
       if (joint >= 0) {
@@ -125,14 +124,14 @@ SimulationResult simulate(const DynamicsModel& model, const JointVector& q0, con
   robot.check_joint_vector(q0, "q0");
   robot.check_joint_vector(qd0, "qd0");
   if (!(o.duration > 0.0) || !std::isfinite(o.duration))
-    throw InputError("", "duration", "must be a positive time");
+    throw ArgumentError("duration", "must be a positive time");
   if (!(o.output_interval > 0.0) || o.duration / o.output_interval > 1e7)
-    throw InputError("", "dt", "must be positive and give at most 10^7 samples");
+    throw ArgumentError("dt", "must be positive and give at most 10^7 samples");
   if (o.integrator == Integrator::RungeKutta4 &&
       (!(o.fixed_step > 0.0) || o.duration / o.fixed_step > 1e8))
-    throw InputError("", "step", "the RK4 step must be positive and give at most 10^8 steps");
+    throw ArgumentError("step", "the RK4 step must be positive and give at most 10^8 steps");
   if (!(o.absolute_tolerance > 0.0) || !(o.relative_tolerance > 0.0))
-    throw InputError("", "tolerance", "tolerances must be positive");
+    throw ArgumentError("tolerance", "tolerances must be positive");
   const int n = robot.dof();
   DynamicsData data;
   const ArmSystem system{model, torque, payload, o.terms, data};

@@ -38,8 +38,9 @@ class CatalogSource {
     if (!loaded_) {
       const std::string path = detail::sibling_path(robot_file_, "actuators.json");
       if (!std::filesystem::exists(path))
-        requester.fail("names a catalog actuator, but there is no " + path +
-                       "; pass --catalog FILE or give the actuator inline");
+        requester.fail(
+            "names a catalog actuator, but there is no " + path +
+            "; load it with a catalog that has the actuator, or give the actuator inline");
       loaded_ = std::make_unique<ActuatorCatalog>(load_catalog(path));
     }
     return *loaded_;

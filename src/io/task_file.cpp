@@ -7,6 +7,7 @@
 #include <set>
 
 #include "armcap/io/task_file.hpp"
+#include "armcap/model/joint_limits.hpp"
 #include "io/load_helpers.hpp"
 
 namespace armcap {
@@ -199,9 +200,27 @@ TrajectorySpec trajectory(const JsonNode& node, JointContext& ctx) {
   return t;
 }
 
+// Each joint-space waypoint value outside the robot's position limits, with its JSON Pointer.
+void warn_waypoints_outside_limits(const JsonNode& trajectory, const TrajectorySpec& spec,
+                                   const Robot& robot, Warnings& warnings) {
+  if (spec.space != TrajectorySpace::Joint) return;
+  for (std::size_t w = 0; w < spec.waypoints.size(); ++w) {
+    const std::vector<double>& values = spec.waypoints[w];
+    const JointVector q =
+        Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+    for (const OutsideLimits& o : joints_outside_limits(robot, q)) {
+      const JsonNode node = trajectory.at("waypoints").at(w).at(static_cast<std::size_t>(o.joint));
+      std::string text = node.file() + ": " + node.path() + ": " + outside_limits_text(robot, o);
+      if (o.degrees_likely && node.json().is_number())
+        text += "; a plain number is radians: were degrees meant (\"" + node.shown() + " deg\")?";
+      warnings.push_back(text);
+    }
+  }
+}
+
 }  // namespace
 
-Task load_task(const std::string& path, const Robot* robot) {
+Task load_task(const std::string& path, const Robot* robot, Warnings* warnings) {
   const nlohmann::json doc = detail::read_json_file(path);
   const JsonNode root(doc, path);
   root.expect_object({"schema", "name", "source", "robot", "trajectory", "payload", "torque_limits",
@@ -223,6 +242,8 @@ Task load_task(const std::string& path, const Robot* robot) {
   }
   JointContext ctx{robot, robot ? static_cast<std::size_t>(robot->dof()) : 0};
   task.trajectory = trajectory(root.at("trajectory"), ctx);
+  if (warnings && robot)
+    warn_waypoints_outside_limits(root.at("trajectory"), task.trajectory, *robot, *warnings);
   if (const auto p = root.find("payload")) task.payload.body = detail::rigid_body(*p, nullptr);
   if (const auto limits = root.find("torque_limits"))
     task.torque_limits = per_joint_list(*limits, ctx, Dimension::Torque, Dimension::Force, false);

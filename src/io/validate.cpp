@@ -59,7 +59,7 @@ ValidationResult validate_file(const std::string& path, const ActuatorCatalog* c
         load_robot(path, catalog, &result.warnings);
         break;
       case FileKind::Task:
-        load_task(path, robot);
+        load_task(path, robot, &result.warnings);
         break;
       case FileKind::Catalog:
         load_catalog(path);

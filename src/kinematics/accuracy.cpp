@@ -16,7 +16,7 @@ AccuracyResult position_accuracy(const Robot& robot, const JointVector& q,
     throw InputError(
         "", "q",
         "the corner enumeration is limited to " + std::to_string(kMaxAccuracyJoints) + " joints");
-  if ((resolution.array() < 0).any()) throw InputError("", "resolution", "must not be negative");
+  if ((resolution.array() < 0).any()) throw ArgumentError("resolution", "must not be negative");
 
   AccuracyResult r;
   r.nominal = fkine(robot, q).translation();

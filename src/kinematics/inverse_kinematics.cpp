@@ -284,10 +284,10 @@ bool has_closed_form_ik(const Robot& robot) {
 
 IkResult inverse_kinematics(const Robot& robot, const Eigen::Vector3d& target,
                             const IkOptions& options) {
-  if (!target.allFinite()) throw InputError("", "xyz", "target coordinates must be finite");
+  if (!target.allFinite()) throw ArgumentError("xyz", "target coordinates must be finite");
   if (options.current) robot.check_joint_vector(*options.current, "q0");
   if (options.wrist_pitch && !std::isfinite(*options.wrist_pitch))
-    throw InputError("", "pitch", "must be a finite angle");
+    throw ArgumentError("pitch", "must be a finite angle");
   const auto arm = planar_arm(robot);
   if (arm && (!arm->pitching_wrist || options.wrist_pitch))
     return closed_form(robot, *arm, target, options);

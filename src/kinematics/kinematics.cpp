@@ -143,10 +143,9 @@ JacobianAnalysis analyse_jacobian(const Jacobian& J) {
 TwistSolution resolved_rates(const Jacobian& J, const Eigen::VectorXd& twist, double threshold,
                              double max_damping) {
   if (twist.size() != 6 && twist.size() != 3)
-    throw InputError("", "twist",
-                     "needs 6 values (vx, vy, vz, wx, wy, wz) or 3 (vx, vy, vz), got " +
-                         std::to_string(twist.size()));
-  if (!twist.allFinite()) throw InputError("", "twist", "values must be finite");
+    throw ArgumentError("twist", "needs 6 values (vx, vy, vz, wx, wy, wz) or 3 (vx, vy, vz), got " +
+                                     std::to_string(twist.size()));
+  if (!twist.allFinite()) throw ArgumentError("twist", "values must be finite");
   const Eigen::MatrixXd A =
       twist.size() == 6 ? Eigen::MatrixXd(J) : Eigen::MatrixXd(J.topRows<3>());
   const Eigen::VectorXd s = singular_values(A);

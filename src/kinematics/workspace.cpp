@@ -116,11 +116,11 @@ WorkspaceResult sample_workspace(const Robot& robot, const WorkspaceOptions& opt
                                  const PoseVisitor& visit) {
   const int n = robot.dof();
   if (options.raster < 8 || options.raster > 4096)
-    throw InputError("", "raster", "must be between 8 and 4096 cells");
+    throw ArgumentError("raster", "must be between 8 and 4096 cells");
   const double extent = reach_bound(robot);
   if (options.random > 0) {
     if (options.random > kMaxWorkspacePoses)
-      throw InputError("", "random", "more than " + std::to_string(kMaxWorkspacePoses) + " poses");
+      throw ArgumentError("random", "more than " + std::to_string(kMaxWorkspacePoses) + " poses");
     WorkspaceAccumulator acc(options, extent, options.random, visit);
     std::mt19937_64 rng(options.seed);
     JointVector q(n);
@@ -138,21 +138,20 @@ WorkspaceResult sample_workspace(const Robot& robot, const WorkspaceOptions& opt
   std::vector<int> counts = options.grid_per_joint;
   if (counts.empty()) {
     if (options.grid < 2)
-      throw InputError("", "samples", "a grid needs at least 2 values per joint");
+      throw ArgumentError("samples", "a grid needs at least 2 values per joint");
     counts.assign(static_cast<std::size_t>(n), options.grid);
   }
   if (counts.size() != static_cast<std::size_t>(n))
-    throw InputError("", "samples", "needs one grid count per joint (" + std::to_string(n) + ")");
+    throw ArgumentError("samples", "needs one grid count per joint (" + std::to_string(n) + ")");
   double total = 1.0;
   for (const int c : counts) {
-    if (c < 1) throw InputError("", "samples", "a grid needs at least 1 value per joint");
+    if (c < 1) throw ArgumentError("samples", "a grid needs at least 1 value per joint");
     total *= c;
   }
   if (total > static_cast<double>(kMaxWorkspacePoses))
-    throw InputError("", "samples",
-                     "the grid has " +
-                         std::to_string(static_cast<long long>(std::min(total, 9e18))) +
-                         " poses, more than the limit of " + std::to_string(kMaxWorkspacePoses));
+    throw ArgumentError(
+        "samples", "the grid has " + std::to_string(static_cast<long long>(std::min(total, 9e18))) +
+                       " poses, more than the limit of " + std::to_string(kMaxWorkspacePoses));
   std::vector<std::vector<double>> values;
   for (int i = 0; i < n; ++i) {
     const auto& l = robot.joint(i).limits;

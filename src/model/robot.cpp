@@ -78,13 +78,12 @@ void append_link(const Robot& robot, int i, double q, Eigen::Isometry3d& t) {
 
 void Robot::check_joint_vector(const JointVector& v, const char* what) const {
   if (v.size() != dof())
-    throw InputError("", what,
-                     "needs " + std::to_string(dof()) + " values (one per joint of \"" + name() +
-                         "\"), got " + std::to_string(v.size()));
+    throw ArgumentError(what, "needs " + std::to_string(dof()) + " values (one per joint of \"" +
+                                  name() + "\"), got " + std::to_string(v.size()));
   if (v.allFinite()) return;  // the common case, vectorised; find the culprit only on failure
   for (int i = 0; i < v.size(); ++i)
     if (!std::isfinite(v(i)))
-      throw InputError("", what, "value " + std::to_string(i + 1) + " is not a finite number");
+      throw ArgumentError(what, "value " + std::to_string(i + 1) + " is not a finite number");
 }
 
 Eigen::Matrix3d parallel_axis_inertia(double mass, const Eigen::Vector3d& offset) {

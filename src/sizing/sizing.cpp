@@ -81,9 +81,9 @@ JointSizing choose(const Robot& robot, int j, const TrajectorySamples& samples,
     throw NoAnswerError(msg.str());
   }
   if (objective == SizingObjective::Cost && !best->actuator->cost)
-    throw InputError(
-        catalog.file, "/actuators",
-        "--objective cost needs prices (\"cost\"), and no actuator that fits " + who + " has one");
+    throw InputError(catalog.file, "/actuators",
+                     "the cost objective needs prices (\"cost\"), and no actuator that fits " +
+                         who + " has one");
   out.chosen = *best;
   return out;
 }

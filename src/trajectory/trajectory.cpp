@@ -204,7 +204,7 @@ TrajectorySamples sample_trajectory(const TrajectorySpec& spec, const Robot* rob
 void sample_trajectory(const TrajectorySpec& spec, const Robot* robot, double time_scale,
                        TrajectorySamples& out) {
   if (!(time_scale > 0.0) || !std::isfinite(time_scale))
-    throw InputError("", "--time-scale", "must be a positive factor");
+    throw ArgumentError("time_scale", "must be a positive factor");
   if (spec.space == TrajectorySpace::Cartesian) {
     if (!robot)
       throw InputError("", "/trajectory/space",

@@ -20,6 +20,17 @@ class InputError : public std::runtime_error {
   std::string file_, path_, message_;
 };
 
+/// A bad value handed to a library function by the calling code (a count, a factor, a vector of
+/// the wrong length) rather than read from a file: `argument()` names the function's parameter
+/// ("q", "time_scale"), never a command-line flag, and there is no file. It is an InputError, so
+/// code that treats all bad input alike catches both; the command-line program names the option
+/// the value came from.
+class ArgumentError : public InputError {
+ public:
+  ArgumentError(std::string argument, std::string message);
+  const std::string& argument() const { return path(); }
+};
+
 /// A well-formed question that has no answer (target out of reach, the arm cannot hold even
 /// zero payload). The command-line program maps it to exit code 3.
 class NoAnswerError : public std::runtime_error {

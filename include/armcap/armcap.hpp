@@ -1,0 +1,41 @@
+#pragma once
+// Everything the armcap library offers, layer by layer from the bottom (README, "Code map"). A
+// program that links armcap::armcap may include this one header; the library's own files
+// include only the headers they use.
+
+#include "armcap/version.hpp"
+
+#include "armcap/core/error.hpp"
+#include "armcap/core/units.hpp"
+
+#include "armcap/model/actuator.hpp"
+#include "armcap/model/robot.hpp"
+#include "armcap/model/task.hpp"
+#include "armcap/model/torque_limits.hpp"
+
+#include "armcap/io/catalog_file.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/io/task_file.hpp"
+#include "armcap/io/validate.hpp"
+
+#include "armcap/kinematics/accuracy.hpp"
+#include "armcap/kinematics/inverse_kinematics.hpp"
+#include "armcap/kinematics/kinematics.hpp"
+#include "armcap/kinematics/workspace.hpp"
+
+#include "armcap/dynamics/christoffel.hpp"
+#include "armcap/dynamics/crba.hpp"
+#include "armcap/dynamics/model.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "armcap/dynamics/simulate.hpp"
+
+#include "armcap/trajectory/trajectory.hpp"
+
+#include "armcap/capacity/payload_exact.hpp"
+#include "armcap/capacity/payload_optimize.hpp"
+#include "armcap/capacity/payload_stepping.hpp"
+
+#include "armcap/sizing/requirements.hpp"
+#include "armcap/sizing/sizing.hpp"
+
+#include "armcap/report/plots.hpp"

@@ -1,0 +1,56 @@
+#include "armcap/model/joint_limits.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "armcap/core/units.hpp"
+
+namespace armcap {
+
+namespace {
+
+std::string degrees(double rad) {
+  std::ostringstream s;
+  s.precision(4);
+  s << rad * 180.0 / kPi << "°";
+  return s.str();
+}
+
+std::string millimetres(double m) {
+  std::ostringstream s;
+  s.precision(4);
+  s << m * 1e3 << " mm";
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<OutsideLimits> joints_outside_limits(const Robot& robot, const JointVector& q) {
+  std::vector<OutsideLimits> out;
+  for (int i = 0; i < robot.dof() && i < q.size(); ++i) {
+    const JointLimits& l = robot.joint(i).limits;
+    const double v = q(i);
+    if (v >= l.lower && v <= l.upper) continue;
+    const double as_degrees = v * kPi / 180.0;
+    const bool revolute = robot.joint(i).type == JointType::Revolute;
+    out.push_back(
+        {i, v, l.lower, l.upper, revolute && as_degrees >= l.lower && as_degrees <= l.upper});
+  }
+  return out;
+}
+
+std::string outside_limits_text(const Robot& robot, const OutsideLimits& o) {
+  const JointDescription& j = robot.joint(o.joint);
+  std::ostringstream s;
+  s.precision(6);
+  s << "joint " << o.joint + 1 << " (" << j.name << ") at ";
+  if (j.type == JointType::Revolute)
+    s << o.value << " rad = " << degrees(o.value) << " is outside its limits [" << degrees(o.lower)
+      << ", " << degrees(o.upper) << "]";
+  else
+    s << millimetres(o.value) << " is outside its limits [" << millimetres(o.lower) << ", "
+      << millimetres(o.upper) << "]";
+  return s.str();
+}
+
+}  // namespace armcap
