@@ -86,7 +86,9 @@ set_target_properties(armcap_cli PROPERTIES OUTPUT_NAME armcap
                                             RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(armcap_cli PRIVATE armcap CLI11::CLI11)
 target_compile_options(armcap_cli PRIVATE ${ARMCAP_WARNINGS})
-target_precompile_headers(armcap_cli PRIVATE ${ARMCAP_COMMON_HEADERS} <CLI/CLI.hpp>)
+# Every command registers its options through CLI11's header-only templates, which -O3 compiles
+# again in each file that uses them: the commands are compiled in batches of one file each.
+set_target_properties(armcap_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 
 # ---- benchmark program ---------------------------------------------------
 if(ARMCAP_BUILD_BENCH)
@@ -106,8 +108,20 @@ if(ARMCAP_BUILD_BENCH)
 endif()
 
 # ---- tests ---------------------------------------------------------------
-if(ARMCAP_BUILD_TESTS)
+if(ARMCAP_BUILD_TESTS OR ARMCAP_BUILD_BENCH)
   enable_testing()
+endif()
+if(ARMCAP_BUILD_BENCH AND orocos_kdl_FOUND)
+  # A second, independent engine: armcap-bench --peer kdl fails unless Orocos KDL's torques and
+  # mass matrices equal armcap's on 1024 random states (to 1e-9). Registered with the benchmark
+  # program, so a Release build without the doctest suite still runs them.
+  foreach(kernel rnea mass_matrix)
+    foreach(robot sainsmart_s5 ipn_anthropomorphic_4dof puma560)
+      add_test(NAME "kdl agrees: ${kernel} ${robot}" COMMAND armcap-bench ${kernel} ${robot} 100 --peer kdl)
+    endforeach()
+  endforeach()
+endif()
+if(ARMCAP_BUILD_TESTS)
   find_package(doctest REQUIRED)
   file(GLOB ARMCAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   add_executable(armcap-tests ${ARMCAP_TEST_SOURCES})
@@ -133,15 +147,6 @@ if(ARMCAP_BUILD_TESTS)
                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     endif()
   endforeach()
-  if(ARMCAP_BUILD_BENCH AND orocos_kdl_FOUND)
-    # A second, independent engine: armcap-bench --peer kdl fails unless Orocos KDL's torques
-    # and mass matrices equal armcap's on 1024 random states (to 1e-9).
-    foreach(kernel rnea mass_matrix)
-      foreach(robot sainsmart_s5 ipn_anthropomorphic_4dof puma560)
-        add_test(NAME "kdl agrees: ${kernel} ${robot}" COMMAND armcap-bench ${kernel} ${robot} 100 --peer kdl)
-      endforeach()
-    endforeach()
-  endif()
 endif()
 
 # ---- install and CMake package -------------------------------------------

@@ -163,56 +163,9 @@ void warn_outside_limits(const Robot& robot, const JointVector& q, bool degrees,
   }
 }
 
-nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-nlohmann::json vector_json(const Eigen::VectorXd& v) {
-  nlohmann::json out = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
-  return out;
-}
-
-std::string fixed(double v, int digits) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(digits);
-  out << (std::abs(v) < 0.5 * std::pow(10.0, -digits) ? 0.0 : v);
-  return out.str();
-}
-
-std::string scientific(double v, int digits) {
-  std::ostringstream out;
-  out.setf(std::ios::scientific);
-  out.precision(digits);
-  out << v;
-  return out.str();
-}
-
 std::string joint_value_text(const Robot& robot, int i, double q) {
   if (robot.joint(i).type == JointType::Revolute) return fixed(q * 180.0 / kPi, 4) + "°";
   return fixed(q * 1000.0, 3) + " mm";
-}
-
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw InputError(path, "", "cannot write file");
-    out << content;
-    out.close();
-    if (!out) {
-      std::filesystem::remove(temporary);
-      throw InputError(path, "", "writing failed");
-    }
-  }
-  std::filesystem::rename(temporary, path);
 }
 
 }  // namespace armcap::cli

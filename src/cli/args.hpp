@@ -6,8 +6,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "armcap/core/number_text.hpp"
 #include "armcap/core/units.hpp"
+#include "armcap/io/output_file.hpp"
 #include "armcap/model/robot.hpp"
+#include "armcap/report/json_values.hpp"
 #include "command.hpp"
 
 namespace armcap::cli {
@@ -64,18 +67,7 @@ Eigen::VectorXd parse_quantity_list(const std::string& text, const std::vector<D
 void warn_outside_limits(const Robot& robot, const JointVector& q, bool degrees,
                          const char* option);
 
-nlohmann::json matrix_json(const Eigen::MatrixXd& m);
-nlohmann::json vector_json(const Eigen::VectorXd& v);
-
-/// Fixed-point text with `digits` decimals.
-std::string fixed(double v, int digits);
-/// Scientific text with `digits` decimals in the mantissa.
-std::string scientific(double v, int digits);
 /// A joint value for people: degrees for revolute joints, mm for prismatic ones.
 std::string joint_value_text(const Robot& robot, int i, double q);
-
-/// Writes `content` to `path` through a temporary file and a rename, so a failure never
-/// leaves a partial file.
-void write_file_atomically(const std::string& path, const std::string& content);
 
 }  // namespace armcap::cli

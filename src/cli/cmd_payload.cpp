@@ -2,10 +2,14 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "args.hpp"
 #include "armcap/io/task_file.hpp"
-#include "payload_methods.hpp"
+#include "armcap/report/result_json.hpp"
+#include "payload_text.hpp"
+#include "progress.hpp"
 
 namespace armcap::cli {
 
@@ -13,9 +17,18 @@ namespace {
 
 struct PayloadOptions {
   RobotArgument robot;
-  std::string task, method = "exact", reading;
-  OptimizeOptions optimize;
+  std::string task, method = "exact", reading, region = "task",
+                    scales = "0.25,0.5,0.75,1,1.5,2,3,4", for_payload;
+  double time_scale = 1.0;
 };
+
+// The optimiser's phases, each with its own progress bar on a terminal's stderr.
+PhaseProgress phase_bars(std::optional<ProgressBar>& bar, std::string& phase) {
+  return [&bar, &phase](const std::string& name, double f) {
+    if (name != phase) bar.emplace(name), phase = name;
+    bar->update(f);
+  };
+}
 
 int run_payload(const PayloadOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
@@ -23,49 +36,65 @@ int run_payload(const PayloadOptions& o, const GlobalOptions& g) {
   if (!o.reading.empty())
     task.search.paper_reading =
         o.reading == "as-printed" ? PaperReading::AsPrinted : PaperReading::Cumulative;
-  const TrajectorySamples samples =
-      sample_trajectory(task.trajectory, &robot, o.optimize.time_scale);
-  const TorqueLimits limits(robot, task);
-  const DynamicsModel model(robot);
-  const Payload unit = unit_payload(task.payload.body);
-  DynamicsData data;
-  PayloadTorques torques;
-  payload_torques(model, data, samples, unit, torques);
-  const PayloadProblem p{robot, task, samples, limits, model, unit, torques};
+  const PayloadProblem p(robot, task, o.time_scale);
   const bool print = !g.json;
   nlohmann::json checked = nlohmann::json::array();
   for (int j = 0; j < robot.dof(); ++j)
-    if (limits.checked(j)) checked.push_back(j + 1);
+    if (p.limits.checked(j)) checked.push_back(j + 1);
   nlohmann::json out = {{"robot", robot.name()},
                         {"task", task.name},
                         {"method", o.method},
-                        {"time_scale", o.optimize.time_scale},
-                        {"duration_s", samples.duration},
-                        {"samples", samples.t.size()},
+                        {"time_scale", o.time_scale},
+                        {"duration_s", p.samples.duration},
+                        {"samples", p.samples.t.size()},
                         {"check_joints", checked},
                         {"peak_factor", task.peak_factor},
                         {"continuous_factor", task.continuous_factor},
                         {"payload_com", vector_json(task.payload.body.com)}};
   if (print)
-    std::cout << robot.name() << ", task \"" << task.name << "\": " << fixed(samples.duration, 4)
-              << " s, " << samples.t.size() << " samples, safety factors "
+    std::cout << robot.name() << ", task \"" << task.name << "\": " << fixed(p.samples.duration, 4)
+              << " s, " << p.samples.t.size() << " samples, safety factors "
               << fixed(task.peak_factor, 2) << " (peak), " << fixed(task.continuous_factor, 2)
               << " (continuous)\n";
-  if (print && samples.first_violation)
-    std::cout << "note: the motion leaves the robot's joint " << samples.first_violation->what
-              << " limits (joint " << samples.first_violation->joint + 1
-              << " at t = " << fixed(samples.first_violation->t, 4) << " s)\n";
+  if (print && p.samples.first_violation)
+    std::cout << "note: the motion leaves the robot's joint " << p.samples.first_violation->what
+              << " limits (joint " << p.samples.first_violation->joint + 1
+              << " at t = " << fixed(p.samples.first_violation->t, 4) << " s)\n";
   if (print) std::cout << "\n";
+  // A result's JSON merged into the command's, and its text printed.
+  const auto report = [&](const auto& result) {
+    out.update(payload_json(p, result));
+    if (print) print_payload(std::cout, p, result);
+  };
+  // Each joint's utilisation along the motion at the payload found.
+  const auto utilization = [&](double payload_kg) {
+    const std::vector<JointUtilization> u = joint_utilization(p, payload_kg);
+    out["joints"] = utilization_json(p, u);
+    out["t"] = vector_json(p.samples.t);
+    if (print) print_utilization(std::cout, p, u, payload_kg);
+  };
   if (o.method == "paper") {
-    run_paper(out, p, task.search.paper_reading, print);
+    report(paper_method(p));
   } else if (o.method == "increment") {
-    run_increment(out, p, print);
+    report(increment_method(p));
   } else if (o.method == "exact") {
-    const PayloadLimit limit = run_exact(out, p, print);
-    add_utilization(out, p, limit.payload_kg, print);
+    const ExactPayload r = exact_method(p);
+    report(r);
+    utilization(r.limit.payload_kg);
   } else {
-    run_optimize(out, p, o.optimize, print);
-    add_utilization(out, p, out["payload_kg"].get<double>(), print);
+    OptimizeSettings settings;
+    settings.region = o.region == "limits" ? PoseRegionKind::JointLimits : PoseRegionKind::Task;
+    const Eigen::VectorXd scales = parse_number_list(o.scales, "--scales");
+    settings.scales.assign(scales.data(), scales.data() + scales.size());
+    if (!o.for_payload.empty())
+      settings.for_payload =
+          parse_quantity_argument(o.for_payload, Dimension::Mass, "--for-payload");
+    std::optional<ProgressBar> bar;
+    std::string phase;
+    const OptimizePayload r = optimize_method(p, settings, phase_bars(bar, phase));
+    bar.reset();
+    report(r);
+    utilization(r.motion.payload_kg);
   }
   if (g.json) std::cout << out.dump(2) << '\n';
   return 0;
@@ -89,20 +118,19 @@ void add_payload_command(CLI::App& app, const GlobalOptions& global, Action& run
                   "paper: how Listing 1's centre-of-mass update is read (default: the task's "
                   "search.paper_reading, else as-printed)")
       ->check(CLI::IsMember({"as-printed", "cumulative"}));
-  cmd->add_option("--time-scale", o->optimize.time_scale,
-                  "Stretch the task's timing by this factor")
+  cmd->add_option("--time-scale", o->time_scale, "Stretch the task's timing by this factor")
       ->check(CLI::Range(1e-3, 1e3));
-  cmd->add_option("--region", o->optimize.region,
+  cmd->add_option("--region", o->region,
                   "optimize: poses for the rated payload, the box the task spans or the joint "
                   "limits")
       ->check(CLI::IsMember({"task", "limits"}));
-  cmd->add_option("--scales", o->optimize.scales,
+  cmd->add_option("--scales", o->scales,
                   "optimize: time scales of the task's own timing for the payload-duration sweep")
       ->type_name("LIST");
-  cmd->add_option("--for-payload", o->optimize.for_payload,
+  cmd->add_option("--for-payload", o->for_payload,
                   "optimize: the payload whose shortest feasible duration is wanted (default: the "
                   "task's payload mass, when not zero)")
-      ->type_name("KG");
+      ->type_name("MASS");
   cmd->footer(
       "Limits: the task's torque_limits, else each actuator's torque-speed envelope at the "
       "joint's\n"

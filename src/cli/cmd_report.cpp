@@ -6,9 +6,11 @@
 
 #include "args.hpp"
 #include "armcap/core/error.hpp"
+#include "armcap/io/catalog_file.hpp"
 #include "armcap/io/task_file.hpp"
+#include "armcap/report/report.hpp"
 #include "progress.hpp"
-#include "report.hpp"
+#include "sizing_text.hpp"
 
 namespace armcap::cli {
 
@@ -22,30 +24,20 @@ struct ReportOptions {
 int run_report(const ReportOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const Task task = load_task(o.task, &robot);
+  const ActuatorCatalog catalog = load_catalog(o.robot.catalog_file());
+  ReportSettings settings;
+  settings.objective = parse_objective(o.objective);
   Report report;
   {
     ProgressBar bar("report");
-    report = build_report({robot, task, o.robot.catalog_file(), o.objective}, bar.callback());
+    report = build_report(robot, task, catalog, settings, bar.callback());
   }
-  // Everything is rendered before anything is written, so a failure leaves no partial report.
-  std::map<std::string, std::string> files = report_plots(report);
-  files["report.md"] = report_markdown(report.json);
-  files["report.json"] = report.json.dump() + "\n";
-  std::error_code ec;
-  std::filesystem::create_directories(o.out, ec);
-  if (ec || !std::filesystem::is_directory(o.out))
-    throw InputError("", "--out", "cannot create the directory " + o.out);
-  for (const auto& [name, content] : files)
-    write_file_atomically((std::filesystem::path(o.out) / name).string(), content);
+  const std::vector<std::string> written = write_report(report, o.out);
   if (g.json) {
-    nlohmann::json written = nlohmann::json::array();
-    for (const auto& [name, content] : files) written.push_back(name);
     std::cout << nlohmann::json{{"out", o.out}, {"files", written}}.dump(2) << '\n';
   } else {
-    std::cout << "wrote " << files.size() << " files to " << o.out << "/: ";
-    bool first = true;
-    for (const auto& [name, content] : files)
-      std::cout << (first ? "" : ", ") << name, first = false;
+    std::cout << "wrote " << written.size() << " files to " << o.out << "/: ";
+    for (std::size_t i = 0; i < written.size(); ++i) std::cout << (i ? ", " : "") << written[i];
     std::cout << "\n";
   }
   return 0;

@@ -6,7 +6,8 @@
 #include "args.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/task_file.hpp"
-#include "sizing_output.hpp"
+#include "armcap/report/result_json.hpp"
+#include "sizing_text.hpp"
 
 namespace armcap::cli {
 
@@ -28,13 +29,15 @@ int run_size(const SizeOptions& o, const GlobalOptions& g) {
               << " s, " << samples.t.size() << " samples, payload "
               << fixed(task.payload.body.mass, 4) << " kg; candidates from " << catalog.file
               << "\n\n";
-  nlohmann::json out =
-      run_sizing(robot, task, samples, catalog, parse_objective(o.objective), !g.json);
+  const TaskSizing sizing = size_task(robot, task, samples, catalog, parse_objective(o.objective));
   if (g.json) {
+    nlohmann::json out = sizing_json(sizing, robot, samples);
     out["robot"] = robot.name();
     out["task"] = task.name;
     out["time_scale"] = o.time_scale;
     std::cout << out.dump(2) << '\n';
+  } else {
+    print_sizing(std::cout, robot, sizing);
   }
   return 0;
 }

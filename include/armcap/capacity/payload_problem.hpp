@@ -1,0 +1,49 @@
+#pragma once
+// One payload question, set up once: a robot, a task and its sampled motion, the torque limits,
+// the payload's shape and the torques τ₀ + m·τ₁ along the samples, which every payload method
+// and the utilisation curves share.
+
+#include <vector>
+
+#include "armcap/capacity/payload_exact.hpp"
+#include "armcap/dynamics/model.hpp"
+#include "armcap/model/robot.hpp"
+#include "armcap/model/task.hpp"
+#include "armcap/model/torque_limits.hpp"
+#include "armcap/trajectory/trajectory.hpp"
+
+namespace armcap {
+
+class PayloadProblem {
+ public:
+  /// Samples the task's motion, its timing stretched by `time_scale`, and decomposes the torques.
+  /// Keeps its own copies of the robot and the task; it is not copied or moved, since the
+  /// limits refer to the robot it holds.
+  PayloadProblem(const Robot& robot, const Task& task, double time_scale = 1.0);
+  PayloadProblem(const PayloadProblem&) = delete;
+  PayloadProblem& operator=(const PayloadProblem&) = delete;
+
+  const Robot robot;
+  const Task task;
+  const double time_scale;
+  const TrajectorySamples samples;
+  const TorqueLimits limits;
+  const DynamicsModel model;
+  const Payload unit;  // the task's payload shape per kilogram
+  const PayloadTorques torques;
+};
+
+/// One joint along the motion at a given payload.
+struct JointUtilization {
+  int joint = 0;                  // 0-based
+  double peak_torque = 0.0;       // |τ| where the utilisation peaks, N·m (N)
+  double peak_utilization = 0.0;  // |τ| / limit, the largest over the samples (inf past no-load)
+  std::size_t peak_sample = 0;
+  Eigen::VectorXd utilization;  // at every sample
+};
+
+/// Every joint's utilisation along the motion with `payload_kg` (an unbounded payload is shown
+/// unloaded), unchecked joints too.
+std::vector<JointUtilization> joint_utilization(const PayloadProblem& p, double payload_kg);
+
+}  // namespace armcap

@@ -1,0 +1,15 @@
+#pragma once
+// Eigen values as JSON, the form every JSON result uses: vectors as arrays, matrices as arrays of
+// rows, and numbers that are not finite as null.
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+namespace armcap {
+
+nlohmann::json vector_json(const Eigen::VectorXd& v);
+nlohmann::json matrix_json(const Eigen::MatrixXd& m);
+/// A number, or null when it is not finite (unbounded, undefined).
+nlohmann::json optional_number(double v);
+
+}  // namespace armcap

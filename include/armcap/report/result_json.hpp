@@ -1,0 +1,27 @@
+#pragma once
+// Every analysis result as JSON, in one place: the payload methods, the sizing and the design
+// report write their keys here (README, "JSON output"), SI units and radians throughout.
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "armcap/capacity/payload_methods.hpp"
+#include "armcap/report/json_values.hpp"
+#include "armcap/sizing/sizing_report.hpp"
+
+namespace armcap {
+
+nlohmann::json payload_json(const PayloadProblem& p, const PaperPayload& r);
+nlohmann::json payload_json(const PayloadProblem& p, const IncrementPayload& r);
+/// With each joint's utilisation curve (`joints`); the sample times are the problem's.
+nlohmann::json payload_json(const PayloadProblem& p, const ExactPayload& r);
+nlohmann::json payload_json(const PayloadProblem& p, const OptimizePayload& r);
+
+/// `joints` of a payload result: each joint's limit source, peak torque and utilisation curve.
+nlohmann::json utilization_json(const PayloadProblem& p, const std::vector<JointUtilization>& u);
+
+/// The sizing's `joints` (the contract's keys) and its settings.
+nlohmann::json sizing_json(const TaskSizing& s, const Robot& robot,
+                           const TrajectorySamples& samples);
+
+}  // namespace armcap

@@ -1,0 +1,42 @@
+#include "armcap/capacity/payload_problem.hpp"
+
+#include <cmath>
+
+namespace armcap {
+
+namespace {
+
+PayloadTorques decompose(const DynamicsModel& model, const TrajectorySamples& samples,
+                         const Payload& unit) {
+  DynamicsData data;
+  PayloadTorques torques;
+  payload_torques(model, data, samples, unit, torques);
+  return torques;
+}
+
+}  // namespace
+
+PayloadProblem::PayloadProblem(const Robot& robot_in, const Task& task_in, double scale)
+    : robot(robot_in),
+      task(task_in),
+      time_scale(scale),
+      samples(sample_trajectory(task.trajectory, &robot, time_scale)),
+      limits(robot, task),
+      model(robot),
+      unit(unit_payload(task.payload.body)),
+      torques(decompose(model, samples, unit)) {}
+
+std::vector<JointUtilization> joint_utilization(const PayloadProblem& p, double payload_kg) {
+  const double m = std::isfinite(payload_kg) ? payload_kg : 0.0;
+  const Eigen::MatrixXd u = torque_utilization(p.torques, p.samples, p.limits, m);
+  std::vector<JointUtilization> out;
+  for (int j = 0; j < p.robot.dof(); ++j) {
+    Eigen::Index k = 0;
+    const double peak = u.row(j).maxCoeff(&k);
+    out.push_back({j, std::abs(p.torques.tau0(j, k) + m * p.torques.tau1(j, k)), peak,
+                   static_cast<std::size_t>(k), u.row(j).transpose()});
+  }
+  return out;
+}
+
+}  // namespace armcap

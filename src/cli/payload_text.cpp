@@ -1,0 +1,118 @@
+// The payload methods' results for people.
+
+#include "payload_text.hpp"
+
+#include <cmath>
+
+#include "args.hpp"
+#include "table.hpp"
+
+namespace armcap::cli {
+
+namespace {
+
+std::string kg(double m) {
+  return std::isfinite(m) ? fixed(m, 4) + " kg" : "unbounded";
+}
+
+std::string pose_text(const Robot& robot, const JointVector& q) {
+  std::string s = "[";
+  for (int j = 0; j < robot.dof(); ++j) s += (j ? ", " : "") + joint_value_text(robot, j, q(j));
+  return s + "]";
+}
+
+std::string limiting_text(const PayloadProblem& p, int joint, std::size_t sample, bool rms) {
+  if (joint < 0) return "no checked joint feels the payload";
+  const std::string who = p.limits.joint_label(joint);
+  if (rms) return who + ", by its RMS torque over the motion";
+  const Eigen::Index k = static_cast<Eigen::Index>(sample);
+  return who + " at t = " + fixed(p.samples.t(k), 4) + " s, pose " +
+         pose_text(p.robot, p.samples.q.col(k));
+}
+
+std::string optimizer_text(const OptimizerReport& r) {
+  return r.algorithm + ", " + std::to_string(r.evaluations) + " evaluations, " + r.tolerance +
+         ", stopped: " + r.stop_reason;
+}
+
+}  // namespace
+
+void print_utilization(std::ostream& out, const PayloadProblem& p,
+                       const std::vector<JointUtilization>& u, double payload_kg) {
+  Table table({"joint", "limit from", "checked", "peak |τ|", "peak utilisation", "at t"});
+  for (const JointUtilization& j : u)
+    table.add_row({std::to_string(j.joint + 1) + " " + p.robot.joint(j.joint).name,
+                   p.limits.source(j.joint), p.limits.checked(j.joint) ? "yes" : "no",
+                   fixed(j.peak_torque, 4) + " N·m",
+                   std::isfinite(j.peak_utilization) ? fixed(j.peak_utilization * 100.0, 1) + " %"
+                                                     : "beyond no-load speed",
+                   fixed(p.samples.t(static_cast<Eigen::Index>(j.peak_sample)), 4) + " s"});
+  out << "\nwith " << kg(std::isfinite(payload_kg) ? payload_kg : 0.0) << " along the motion:\n";
+  table.print(out);
+}
+
+void print_payload(std::ostream& out, const PayloadProblem& p, const PaperPayload& r) {
+  const std::string reading = r.reading == PaperReading::AsPrinted ? "as-printed" : "cumulative";
+  out << "Listing 1 of seed 001 as the paper runs it (reading: " << reading
+      << "): the payload lumped into the last link\n\n"
+      << "  m_lim, the paper's definition (last link + payload): " << kg(r.search.m_lim_kg) << "\n"
+      << "  payload it implies: " << kg(r.search.payload_kg)
+      << " (the link alone: " << kg(r.link_mass_kg) << ")\n";
+  if (r.search.reached_max)
+    out << "  no torque reached its limit up to the search maximum\n";
+  else
+    out << "  the next step failed: "
+        << limiting_text(p, r.search.failure.joint, r.search.failure.sample, false) << ", "
+        << fixed(r.search.failure.ratio * 100.0, 2) << " % of its limit\n";
+  out << "\nThis reproduces the paper's method, not the physics: --method exact carries the "
+         "payload at its own centre of mass.\n";
+}
+
+void print_payload(std::ostream& out, const PayloadProblem& p, const IncrementPayload& r) {
+  out << "mass stepping, the payload a separate body at its own centre of mass\n\n"
+      << "  payload: " << kg(r.search.payload_kg) << " (the last of "
+      << r.search.steps - (r.search.reached_max ? 0 : 1) << " steps of "
+      << kg(p.task.search.increment) << " that held)\n";
+  if (r.search.reached_max)
+    out << "  no torque reached its limit up to the search maximum\n";
+  else
+    out << "  the next step failed: "
+        << limiting_text(p, r.search.failure.joint, r.search.failure.sample, false) << "\n";
+}
+
+void print_payload(std::ostream& out, const PayloadProblem& p, const ExactPayload& r) {
+  out << "exact: τ = τ₀ + m·τ₁ along the motion, the largest m within every limit\n\n"
+      << "  payload: " << kg(r.limit.payload_kg) << "\n"
+      << "  limited by " << limiting_text(p, r.limit.joint, r.limit.sample, r.limit.rms) << "\n";
+}
+
+void print_payload(std::ostream& out, const PayloadProblem& p, const OptimizePayload& r) {
+  const OptimizedPayload& m = r.motion;
+  out << "optimize (NLopt)\n\n"
+      << "1. this motion: payload " << kg(m.payload_kg)
+      << (m.at_bound ? " (the search maximum; nothing binds below it)" : "") << "\n"
+      << "   " << optimizer_text(m.optimizer) << "\n"
+      << "   exact method: " << kg(r.exact_payload_kg) << ", difference "
+      << scientific(std::abs(m.payload_kg - r.exact_payload_kg), 2) << " kg\n"
+      << "   limited by " << limiting_text(p, m.at.joint, m.at.sample, false) << "\n\n"
+      << "2. rated payload, held still anywhere in the " << pose_region_name(r.region_kind)
+      << " box: " << kg(r.rated.payload_kg) << "\n"
+      << "   worst pose " << pose_text(p.robot, r.rated.pose) << ", limited by "
+      << (r.rated.joint >= 0 ? p.limits.joint_label(r.rated.joint) : "no joint") << "\n"
+      << "   global: " << optimizer_text(r.rated.global) << "\n"
+      << "   local: " << optimizer_text(r.rated.local) << "\n"
+      << "   grid check: " << r.rated.grid_points << " poses (" << r.rated.grid_per_joint
+      << " per free joint), minimum " << kg(r.rated.grid_payload_kg) << "\n\n"
+      << "3. payload against the move's duration (exact method):\n";
+  Table table({"time scale", "duration", "payload"});
+  for (const DurationPoint& d : r.sweep)
+    table.add_row({fixed(d.time_scale, 3), fixed(d.duration, 4) + " s",
+                   std::isnan(d.payload_kg) ? "cannot hold zero" : kg(d.payload_kg)});
+  table.print(out);
+  if (r.shortest)
+    out << "   shortest duration for " << kg(r.target_kg) << ": " << fixed(r.shortest->duration, 4)
+        << " s (time scale " << fixed(r.shortest->time_scale, 4) << ", " << r.shortest->evaluations
+        << " evaluations by bisection)\n";
+}
+
+}  // namespace armcap::cli

@@ -1,0 +1,52 @@
+#include "sizing_text.hpp"
+
+#include <cmath>
+
+#include "args.hpp"
+#include "table.hpp"
+
+namespace armcap::cli {
+
+namespace {
+
+std::string percent(double u) {
+  return std::isfinite(u) ? fixed(u * 100.0, 1) + " %" : "∞";
+}
+
+}  // namespace
+
+SizingObjective parse_objective(const std::string& name) {
+  return name == "cost"     ? SizingObjective::Cost
+         : name == "margin" ? SizingObjective::Margin
+                            : SizingObjective::Mass;
+}
+
+void print_sizing(std::ostream& out, const Robot& robot, const TaskSizing& s) {
+  Table table({"joint", "peak |τ|", "RMS τ", "peak |q̇|", "peak power", "actuator",
+               "peak / RMS / speed", "robot's own"});
+  for (int j = 0; j < robot.dof(); ++j) {
+    const JointSizing& js = s.result.joints[static_cast<std::size_t>(j)];
+    const JointRequirement& q = s.result.requirements.joints[static_cast<std::size_t>(j)];
+    const auto& own = s.given[static_cast<std::size_t>(j)];
+    table.add_row(
+        {std::to_string(j + 1) + " " + robot.joint(j).name, fixed(q.peak_torque, 4) + " N·m",
+         fixed(q.rms_torque, 4) + " N·m", fixed(q.peak_speed, 3) + " rad/s",
+         fixed(q.peak_power, 3) + " W", js.chosen.actuator->name,
+         percent(js.chosen.peak_utilization) + " / " + percent(js.chosen.rms_utilization) + " / " +
+             percent(js.chosen.speed_utilization),
+         own ? own->actuator->name + " " + percent(own->utilization()) : "none"});
+  }
+  table.print(out);
+  out << "\nchosen for the least " << sizing_objective_name(s.objective) << ", with factors "
+      << fixed(s.peak_factor, 2) << " (peak, on the torque-speed envelope) and "
+      << fixed(s.continuous_factor, 2)
+      << " (continuous, on the rated torque or 20 % of stall); actuators "
+      << fixed(s.total_actuator_mass_kg * 1000.0, 1) << " g in all\n"
+      << (s.result.actuator_masses_added
+              ? "each actuator's mass rides on the link before its joint: " +
+                    std::to_string(s.result.passes) +
+                    " wrist-to-base passes until the choice held\n"
+              : "the robot's link masses already include the actuators: nothing added\n");
+}
+
+}  // namespace armcap::cli

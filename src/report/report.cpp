@@ -1,0 +1,89 @@
+// Collecting the design report, and writing its files.
+
+#include "armcap/report/report.hpp"
+
+#include <filesystem>
+
+#include "armcap/core/error.hpp"
+#include "armcap/io/output_file.hpp"
+#include "armcap/kinematics/kinematics.hpp"
+
+namespace armcap {
+
+namespace {
+
+// One analysis, or the reason it has no answer.
+template <typename T, typename Run>
+Outcome<T> attempt(Run run) {
+  Outcome<T> out;
+  try {
+    out.value = run();
+  } catch (const NoAnswerError& e) {
+    out.error = e.what();
+  } catch (const InputError& e) {  // a question this arm cannot be asked (prismatic joints)
+    out.error = e.message();
+  }
+  return out;
+}
+
+}  // namespace
+
+Report build_report(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
+                    const ReportSettings& settings, const std::function<void(double)>& progress) {
+  const auto step = [&](double f) {
+    if (progress) progress(f);
+  };
+  Report r;
+  r.problem = std::make_shared<const PayloadProblem>(robot, task);
+  r.catalog = std::make_shared<const ActuatorCatalog>(catalog);
+  const PayloadProblem& p = *r.problem;
+  const Payload* payload = task.payload.body.mass > 0.0 ? &task.payload.body : nullptr;
+  r.requirements = task_requirements(p.model, p.samples, payload);
+  step(0.1);
+  r.sizing = attempt<TaskSizing>(
+      [&] { return size_task(p.robot, p.task, p.samples, *r.catalog, settings.objective); });
+  step(0.3);
+  const int n = p.robot.dof();
+  r.peak_limit.resize(n, p.samples.t.size());
+  for (int j = 0; j < n; ++j)
+    for (Eigen::Index k = 0; k < p.samples.t.size(); ++k)
+      r.peak_limit(j, k) = p.limits.peak(j, p.samples.qd(j, k));
+  r.exact = attempt<ExactPayload>([&] { return exact_method(p); });
+  r.increment = attempt<IncrementPayload>([&] { return increment_method(p); });
+  r.paper = attempt<PaperPayload>([&] { return paper_method(p); });
+  step(0.5);
+  r.optimize = attempt<OptimizePayload>([&] { return optimize_method(p); });
+  step(0.8);
+  WorkspaceOptions ws;
+  ws.random = settings.workspace_poses;
+  r.workspace = sample_workspace(p.robot, ws);
+  const Eigen::Index stride = std::max<Eigen::Index>(1, p.samples.t.size() / 1000);
+  for (Eigen::Index k = 0; k < p.samples.t.size(); k += stride)
+    r.tool_path.push_back(fkine(p.robot, p.samples.q.col(k)).translation());
+  step(1.0);
+  return r;
+}
+
+std::map<std::string, std::string> report_files(const Report& report) {
+  std::map<std::string, std::string> files = report_plots(report);
+  files["report.md"] = report_markdown(report);
+  files["report.json"] = report_json(report).dump() + "\n";
+  return files;
+}
+
+std::vector<std::string> write_report(const Report& report, const std::string& directory) {
+  // Everything is rendered before anything is written, so a failure leaves no partial report.
+  const std::map<std::string, std::string> files = report_files(report);
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec || !std::filesystem::is_directory(directory))
+    throw InputError(directory, "", "cannot create the directory");
+  std::vector<std::string> written;
+  for (const auto& [name, content] : files) {
+    write_file_atomically((std::filesystem::path(directory) / name).string(), content);
+    written.push_back(name);
+  }
+  return written;
+}
+
+}  // namespace armcap

@@ -1,0 +1,200 @@
+// report.md: the design report for people, rendered from the Report struct.
+
+#include <cmath>
+#include <sstream>
+
+#include "armcap/core/number_text.hpp"
+#include "armcap/core/units.hpp"
+#include "armcap/report/report.hpp"
+
+namespace armcap {
+
+namespace {
+
+// A number with its unit, or a dash where there is none (unbounded, undefined).
+std::string num(double v, int digits, const std::string& unit = "") {
+  if (!std::isfinite(v)) return "—";
+  return fixed(v, digits) + (unit.empty() ? "" : " " + unit);
+}
+
+std::string percent(double v) {
+  return std::isfinite(v) ? fixed(v * 100.0, 1) + " %" : "—";
+}
+
+// A Markdown table; cells must not hold '|'.
+struct MarkdownTable {
+  std::ostringstream out;
+  explicit MarkdownTable(const std::vector<std::string>& header) {
+    row(header);
+    out << '|';
+    for (std::size_t i = 0; i < header.size(); ++i) out << " --- |";
+    out << '\n';
+  }
+  void row(const std::vector<std::string>& cells) {
+    out << '|';
+    for (const auto& c : cells) out << ' ' << c << " |";
+    out << '\n';
+  }
+};
+
+void robot_section(std::ostringstream& md, const Robot& robot) {
+  const RobotDescription& d = robot.description();
+  md << "## Robot\n\n"
+     << d.name << ", " << (d.convention == DhConvention::Standard ? "standard" : "modified")
+     << " Denavit-Hartenberg parameters; link masses "
+     << (d.link_masses_include_actuators ? "include" : "exclude") << " the actuators.\n\n";
+  MarkdownTable t({"joint", "type", "a", "α", "d", "offset", "range", "link mass", "actuator"});
+  constexpr double kDeg = 180.0 / kPi;
+  int number = 0;
+  for (const JointDescription& j : d.joints) {
+    const bool revolute = j.type == JointType::Revolute;
+    const auto joint_value = [&](double v) {
+      return revolute ? fixed(v * kDeg, 1) + "°" : fixed(v, 4) + " m";
+    };
+    t.row({std::to_string(++number) + " " + j.name, revolute ? "revolute" : "prismatic",
+           num(j.dh.a, 4, "m"), fixed(j.dh.alpha * kDeg, 1) + "°", num(j.dh.d, 4, "m"),
+           joint_value(j.dh.offset),
+           joint_value(j.limits.lower) + " to " + joint_value(j.limits.upper),
+           num(j.link.mass, 5, "kg"), j.actuator ? j.actuator->name : "—"});
+  }
+  md << t.out.str() << '\n';
+}
+
+void task_section(std::ostringstream& md, const Task& task, const TrajectorySamples& samples) {
+  md << "## Task\n\n**" << task.name << "**: " << task.trajectory.waypoints.size() << " waypoints, "
+     << num(samples.duration, 3, "s") << ", " << samples.t.size() << " samples; payload "
+     << num(task.payload.body.mass, 4, "kg") << "; safety factors " << num(task.peak_factor, 2)
+     << " (peak) and " << num(task.continuous_factor, 2) << " (continuous).\n\n"
+     << task.source << "\n\n";
+}
+
+void sizing_section(std::ostringstream& md, const Robot& robot, const Outcome<TaskSizing>& o) {
+  md << "## Requirements and actuators\n\n";
+  if (!o.value) {
+    md << "No actuator selection: " << o.error << "\n\n";
+    return;
+  }
+  const TaskSizing& s = *o.value;
+  md << "Chosen from `" << s.catalog_file << "` for the least "
+     << sizing_objective_name(s.objective)
+     << "; utilisation is the largest of the peak torque against "
+     << "the torque-speed envelope, the RMS torque against the continuous rating and the peak "
+     << "speed against the no-load speed, after the safety factors. ";
+  md << (s.result.actuator_masses_added
+             ? "The chosen actuators' masses ride on the links (" +
+                   std::to_string(s.result.passes) + " wrist-to-base passes).\n\n"
+             : "The link masses already include the actuators.\n\n");
+  MarkdownTable t({"joint", "peak torque", "RMS torque", "peak speed", "peak power", "chosen",
+                   "utilisation", "robot's actuator", "its utilisation"});
+  for (int j = 0; j < robot.dof(); ++j) {
+    const JointSizing& js = s.result.joints[static_cast<std::size_t>(j)];
+    const JointRequirement& q = s.result.requirements.joints[static_cast<std::size_t>(j)];
+    const auto& own = s.given[static_cast<std::size_t>(j)];
+    t.row({std::to_string(j + 1) + " " + robot.joint(j).name, num(q.peak_torque, 4, "N·m"),
+           num(q.rms_torque, 4, "N·m"), num(q.peak_speed, 3, "rad/s"), num(q.peak_power, 3, "W"),
+           js.chosen.actuator->name, percent(js.chosen.utilization()),
+           own ? own->actuator->name : "—", own ? percent(own->utilization()) : "—"});
+  }
+  md << t.out.str() << "\nActuators chosen: " << num(s.total_actuator_mass_kg, 4, "kg")
+     << " in all.\n\n";
+}
+
+// One row of the payload table: the payload, where it binds and a note on how it was found.
+struct MethodRow {
+  double payload_kg;
+  int joint;      // 0-based, -1: none
+  double time_s;  // NaN: no instant (an RMS limit, or none)
+  std::string note;
+};
+
+MethodRow limiting_row(const PayloadProblem& p, double kg, int joint, std::size_t sample, bool rms,
+                       std::string note) {
+  const bool instant = joint >= 0 && !rms;
+  return {kg, joint, instant ? p.samples.t(static_cast<Eigen::Index>(sample)) : std::nan(""),
+          std::move(note)};
+}
+
+MethodRow method_row(const PayloadProblem& p, const ExactPayload& r) {
+  return limiting_row(p, r.limit.payload_kg, r.limit.joint, r.limit.sample, r.limit.rms, "");
+}
+MethodRow method_row(const PayloadProblem& p, const IncrementPayload& r) {
+  return limiting_row(p, r.search.payload_kg, r.search.failure.joint, r.search.failure.sample,
+                      false, std::to_string(r.search.steps) + " steps");
+}
+MethodRow method_row(const PayloadProblem& p, const PaperPayload& r) {
+  return limiting_row(
+      p, r.search.payload_kg, r.search.failure.joint, r.search.failure.sample, false,
+      "m_lim = " + num(r.search.m_lim_kg, 4, "kg") + " (the paper's link 4 + payload), reading " +
+          (r.reading == PaperReading::AsPrinted ? "as-printed" : "cumulative") + "; " +
+          std::to_string(r.search.steps) + " steps");
+}
+MethodRow method_row(const PayloadProblem& p, const OptimizePayload& r) {
+  const OptimizerReport& o = r.motion.optimizer;
+  return limiting_row(
+      p, r.motion.payload_kg, r.motion.at_bound ? -1 : r.motion.at.joint, r.motion.at.sample, false,
+      o.algorithm + ", " + std::to_string(o.evaluations) + " evaluations, " + o.stop_reason);
+}
+
+template <typename T>
+void add_method(MarkdownTable& t, const char* name, const PayloadProblem& p, const Outcome<T>& o) {
+  if (!o.value) {
+    t.row({name, "—", "—", "—", o.error});
+    return;
+  }
+  const MethodRow m = method_row(p, *o.value);
+  t.row({name, num(m.payload_kg, 4, "kg"), m.joint >= 0 ? std::to_string(m.joint + 1) : "—",
+         num(m.time_s, 4, "s"), m.note});
+}
+
+void payload_section(std::ostringstream& md, const Report& r) {
+  const PayloadProblem& p = *r.problem;
+  md << "## Payload limit\n\n";
+  MarkdownTable t({"method", "payload", "limiting joint", "at t", "note"});
+  add_method(t, "exact", p, r.exact);
+  add_method(t, "increment", p, r.increment);
+  add_method(t, "paper", p, r.paper);
+  add_method(t, "optimize", p, r.optimize);
+  md << t.out.str() << '\n';
+  if (!r.optimize.value) return;
+  const OptimizePayload& opt = *r.optimize.value;
+  md << "Rated payload, held still anywhere in the box of poses the task spans: "
+     << num(opt.rated.payload_kg, 4, "kg") << " (" << opt.rated.global.algorithm << " then "
+     << opt.rated.local.algorithm << "; a grid of " << opt.rated.grid_points << " poses gives "
+     << num(opt.rated.grid_payload_kg, 4, "kg") << ").\n\n";
+  MarkdownTable d({"time scale", "duration", "payload"});
+  for (const DurationPoint& s : opt.sweep)
+    d.row({num(s.time_scale, 3), num(s.duration, 3, "s"),
+           std::isfinite(s.payload_kg) ? num(s.payload_kg, 4, "kg") : "cannot hold zero"});
+  md << "The limit against the move's duration (the task's timing stretched):\n\n"
+     << d.out.str() << '\n';
+  if (opt.shortest)
+    md << "The shortest duration that still carries the task's " << num(opt.target_kg, 4, "kg")
+       << ": " << num(opt.shortest->duration, 3, "s") << ".\n\n";
+}
+
+}  // namespace
+
+std::string report_markdown(const Report& r) {
+  const PayloadProblem& p = *r.problem;
+  std::ostringstream md;
+  md << "# Design report: " << p.robot.name() << "\n\n"
+     << "What the arm needs and can carry along the task \"" << p.task.name
+     << "\". SI units; angles in degrees. Generated by `armcap report` from report.json, which "
+        "holds every number below.\n\n";
+  robot_section(md, p.robot);
+  task_section(md, p.task, p.samples);
+  sizing_section(md, p.robot, r.sizing);
+  md << "![Joint torques along the task, with the limits](torques.svg)\n\n"
+     << "![Operating points against the torque-speed envelopes](operating_points.svg)\n\n";
+  payload_section(md, r);
+  md << "![Payload limit against the move's duration](payload_duration.svg)\n\n";
+  md << "## Workspace\n\n"
+     << r.workspace.poses << " poses, uniform random in the joint-limit box: reach "
+     << num(r.workspace.reach, 4, "m") << ", horizontal reach "
+     << num(r.workspace.horizontal_reach, 4, "m")
+     << "; the task's tool path in red.\n\n![Workspace projections with the task's "
+        "path](workspace.svg)\n";
+  return md.str();
+}
+
+}  // namespace armcap

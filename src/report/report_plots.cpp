@@ -1,0 +1,96 @@
+// The report's plots, rendered from the Report struct.
+
+#include <cmath>
+
+#include "armcap/report/plots.hpp"
+#include "armcap/report/report.hpp"
+
+namespace armcap {
+
+namespace {
+
+std::vector<double> row_of(const Eigen::MatrixXd& m, int j) {
+  const Eigen::VectorXd r = m.row(j).transpose();
+  return {r.data(), r.data() + r.size()};
+}
+
+// An actuator's torque-speed envelope as points (speed rad/s, torque N·m).
+void envelope_points(const Actuator& a, std::vector<double>& speed, std::vector<double>& torque) {
+  if (a.curve.empty()) {
+    speed = {0.0, a.no_load_speed};
+    torque = {a.stall_torque, 0.0};
+    return;
+  }
+  for (const auto& p : a.curve) speed.push_back(p.speed), torque.push_back(p.torque);
+}
+
+}  // namespace
+
+std::map<std::string, std::string> report_plots(const Report& r) {
+  const PayloadProblem& p = *r.problem;
+  const std::vector<double> t(p.samples.t.data(), p.samples.t.data() + p.samples.t.size());
+  const double peak_factor = p.task.peak_factor;
+  std::vector<ChartPanel> torques, points;
+  for (int j = 0; j < p.robot.dof(); ++j) {
+    const std::string name = std::to_string(j + 1) + " " + p.robot.joint(j).name;
+    const std::vector<double> tau = row_of(r.requirements.torque, j);
+    const std::vector<double> lim = row_of(r.peak_limit, j);
+    std::vector<double> neg(lim.size());
+    for (std::size_t k = 0; k < lim.size(); ++k) neg[k] = -lim[k];
+    torques.push_back({"joint " + name,
+                       "t (s)",
+                       "τ (N·m)",
+                       {{t, tau, "torque", "#1f77b4", false, false},
+                        {t, lim, "limit (" + p.limits.source(j) + ")", "#d62728", true, false},
+                        {t, neg, "", "#d62728", true, false}}});
+    std::vector<double> speed = row_of(p.samples.qd, j), abs_tau = tau;
+    for (auto& v : speed) v = std::abs(v);
+    for (auto& v : abs_tau) v = std::abs(v);
+    ChartPanel panel{"joint " + name,
+                     "|q̇| (rad/s)",
+                     "|τ| (N·m)",
+                     {{speed, abs_tau, "operating points", "#1f77b4", false, true}}};
+    const Actuator* chosen =
+        r.sizing.value ? r.sizing.value->result.joints[static_cast<std::size_t>(j)].chosen.actuator
+                       : nullptr;
+    const auto& own = p.robot.joint(j).actuator;
+    const Actuator* given = own ? &*own : nullptr;
+    for (const auto& [key, a, color] :
+         {std::tuple{"chosen", chosen, "#2ca02c"}, std::tuple{"given", given, "#7f7f7f"}}) {
+      if (!a) continue;
+      std::vector<double> envelope_speed, envelope_torque;
+      envelope_points(*a, envelope_speed, envelope_torque);
+      for (auto& v : envelope_torque) v /= peak_factor;
+      panel.series.push_back({envelope_speed, envelope_torque, std::string(key) + ": " + a->name,
+                              color, std::string(key) == "given", false});
+    }
+    points.push_back(panel);
+  }
+  std::map<std::string, std::string> out;
+  const std::string robot = p.robot.name();
+  out["torques.svg"] = charts_svg(robot + ": joint torques along the task", torques);
+  out["operating_points.svg"] =
+      charts_svg(robot + ": operating points against the envelopes", points);
+  ChartPanel duration{"payload limit (exact method)", "move duration (s)", "payload (kg)", {}};
+  if (r.optimize.value) {
+    const OptimizePayload& opt = *r.optimize.value;
+    ChartSeries s{{}, {}, "payload limit", "#1f77b4", false, false};
+    for (const DurationPoint& d : opt.sweep)
+      if (std::isfinite(d.payload_kg)) {
+        s.x.push_back(d.duration);
+        s.y.push_back(d.payload_kg);
+      }
+    duration.series.push_back(s);
+    duration.series.push_back({{s.x.empty() ? 0.0 : s.x.front(), s.x.empty() ? 1.0 : s.x.back()},
+                               {opt.rated.payload_kg, opt.rated.payload_kg},
+                               "rated (static)",
+                               "#7f7f7f",
+                               true,
+                               false});
+  }
+  out["payload_duration.svg"] = charts_svg(robot + ": payload against move duration", {duration});
+  out["workspace.svg"] = workspace_projections_svg(r.workspace, robot + ": workspace", r.tool_path);
+  return out;
+}
+
+}  // namespace armcap

@@ -1,0 +1,168 @@
+#include "armcap/report/result_json.hpp"
+
+#include <cmath>
+
+#include "armcap/core/number_text.hpp"
+
+namespace armcap {
+
+namespace {
+
+using nlohmann::json;
+
+json pose_json(const JointVector& q) {
+  return vector_json(Eigen::VectorXd(q));
+}
+
+// The keys every method reports about where its limit binds. An RMS limit binds over the whole
+// motion, so it has no instant and no pose.
+void add_limiting_point(json& out, const PayloadProblem& p, int joint, std::size_t sample,
+                        bool rms) {
+  if (joint < 0) {
+    out["limiting_joint"] = nullptr;
+    out["limiting_time_s"] = nullptr;
+    out["limiting_pose"] = nullptr;
+    return;
+  }
+  const Eigen::Index k = static_cast<Eigen::Index>(sample);
+  out["limiting_joint"] = joint + 1;
+  out["limiting_joint_name"] = p.robot.joint(joint).name;
+  out["limit_kind"] = rms ? "rms" : "peak";
+  out["limiting_time_s"] = rms ? json(nullptr) : json(p.samples.t(k));
+  out["limiting_pose"] = rms ? json(nullptr) : vector_json(p.samples.q.col(k));
+}
+
+json optimizer_json(const OptimizerReport& r) {
+  return {{"algorithm", r.algorithm},
+          {"evaluations", r.evaluations},
+          {"tolerance", r.tolerance},
+          {"stop_reason", r.stop_reason}};
+}
+
+json stepping_json(const PayloadProblem& p, const SteppingResult& r) {
+  json out = {{"payload_kg", r.payload_kg},
+              {"increment_kg", p.task.search.increment},
+              {"steps", r.steps},
+              {"reached_max", r.reached_max}};
+  add_limiting_point(out, p, r.failure.joint, r.failure.sample, false);
+  return out;
+}
+
+}  // namespace
+
+json payload_json(const PayloadProblem& p, const PaperPayload& r) {
+  json out = stepping_json(p, r.search);
+  out["m_lim_kg"] = r.search.m_lim_kg;
+  out["link_mass_kg"] = r.link_mass_kg;
+  out["reading"] = r.reading == PaperReading::AsPrinted ? "as-printed" : "cumulative";
+  out["reproduces"] =
+      "seed 001 (Cardoso et al.), Listing 1 and Table 8: the payload lumped into the last link";
+  return out;
+}
+
+json payload_json(const PayloadProblem& p, const IncrementPayload& r) {
+  return stepping_json(p, r.search);
+}
+
+json payload_json(const PayloadProblem& p, const ExactPayload& r) {
+  json out = {{"payload_kg", optional_number(r.limit.payload_kg)}};
+  add_limiting_point(out, p, r.limit.joint, r.limit.sample, r.limit.rms);
+  out["joints"] = utilization_json(p, r.joints);
+  return out;
+}
+
+json payload_json(const PayloadProblem& p, const OptimizePayload& r) {
+  json out = {{"payload_kg", r.motion.payload_kg},
+              {"exact_payload_kg", optional_number(r.exact_payload_kg)},
+              {"at_search_max", r.motion.at_bound},
+              {"optimizer", optimizer_json(r.motion.optimizer)}};
+  add_limiting_point(out, p, r.motion.at_bound ? -1 : r.motion.at.joint, r.motion.at.sample, false);
+  const RatedPayload& rated = r.rated;
+  out["rated"] = {{"region", pose_region_name(r.region_kind)},
+                  {"region_lower", pose_json(r.region.lower)},
+                  {"region_upper", pose_json(r.region.upper)},
+                  {"payload_kg", optional_number(rated.payload_kg)},
+                  {"pose", pose_json(rated.pose)},
+                  {"limiting_joint", rated.joint >= 0 ? json(rated.joint + 1) : nullptr},
+                  {"global", optimizer_json(rated.global)},
+                  {"local", optimizer_json(rated.local)},
+                  {"grid",
+                   {{"points", rated.grid_points},
+                    {"per_joint", rated.grid_per_joint},
+                    {"payload_kg", optional_number(rated.grid_payload_kg)},
+                    {"pose", pose_json(rated.grid_pose)}}}};
+  json sweep = json::array();
+  for (const DurationPoint& d : r.sweep)
+    sweep.push_back({{"time_scale", d.time_scale},
+                     {"duration_s", d.duration},
+                     {"payload_kg", optional_number(d.payload_kg)}});
+  out["duration"] = {{"sweep", sweep}, {"shortest", nullptr}};
+  if (r.shortest)
+    out["duration"]["shortest"] = {
+        {"payload_kg", r.target_kg},
+        {"time_scale", r.shortest->time_scale},
+        {"duration_s", r.shortest->duration},
+        {"algorithm", "bisection on the time scale"},
+        {"evaluations", r.shortest->evaluations},
+        {"stop_reason", "bracket narrower than the tolerance"},
+        {"tolerance",
+         "relative " + fixed(r.shortest->tolerance * 1e9, 0) + "e-9 on the time scale"}};
+  return out;
+}
+
+json utilization_json(const PayloadProblem& p, const std::vector<JointUtilization>& u) {
+  json joints = json::array();
+  for (const JointUtilization& j : u)
+    joints.push_back({{"joint", j.joint + 1},
+                      {"name", p.robot.joint(j.joint).name},
+                      {"limit_source", p.limits.source(j.joint)},
+                      {"checked", p.limits.checked(j.joint)},
+                      {"peak_torque_Nm", j.peak_torque},
+                      {"peak_utilization", optional_number(j.peak_utilization)},
+                      {"peak_time_s", p.samples.t(static_cast<Eigen::Index>(j.peak_sample))},
+                      {"utilization", vector_json(j.utilization)}});
+  return joints;
+}
+
+json sizing_json(const TaskSizing& s, const Robot& robot, const TrajectorySamples& samples) {
+  json joints = json::array();
+  for (int j = 0; j < robot.dof(); ++j) {
+    const JointSizing& js = s.result.joints[static_cast<std::size_t>(j)];
+    const JointRequirement& q = s.result.requirements.joints[static_cast<std::size_t>(j)];
+    const Actuator& a = *js.chosen.actuator;
+    json candidates = json::array();
+    for (const ActuatorFit& c : js.candidates)
+      candidates.push_back({{"actuator", c.actuator->name},
+                            {"utilization", optional_number(c.utilization())},
+                            {"feasible", c.feasible()}});
+    const auto& own = s.given[static_cast<std::size_t>(j)];
+    joints.push_back(
+        {{"joint", j + 1},
+         {"name", robot.joint(j).name},
+         {"peak_torque_Nm", q.peak_torque},
+         {"rms_torque_Nm", q.rms_torque},
+         {"peak_speed_rad_s", q.peak_speed},
+         {"peak_power_W", q.peak_power},
+         {"actuator", a.name},
+         {"actuator_mass_kg", a.mass ? json(*a.mass) : nullptr},
+         {"utilization", js.chosen.utilization()},
+         {"peak_utilization", js.chosen.peak_utilization},
+         {"rms_utilization", js.chosen.rms_utilization},
+         {"speed_utilization", js.chosen.speed_utilization},
+         {"peak_time_s", samples.t(static_cast<Eigen::Index>(js.chosen.peak_sample))},
+         {"given_actuator", own ? json(own->actuator->name) : nullptr},
+         {"given_utilization", own ? optional_number(own->utilization()) : json(nullptr)},
+         {"candidates", candidates}});
+  }
+  return {{"objective", sizing_objective_name(s.objective)},
+          {"catalog", s.catalog_file},
+          {"peak_factor", s.peak_factor},
+          {"continuous_factor", s.continuous_factor},
+          {"payload_kg", s.payload_kg},
+          {"passes", s.result.passes},
+          {"actuator_masses_added", s.result.actuator_masses_added},
+          {"total_actuator_mass_kg", s.total_actuator_mass_kg},
+          {"joints", joints}};
+}
+
+}  // namespace armcap
