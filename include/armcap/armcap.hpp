@@ -6,14 +6,17 @@
 #include "armcap/version.hpp"
 
 #include "armcap/core/error.hpp"
+#include "armcap/core/number_text.hpp"
 #include "armcap/core/units.hpp"
 
 #include "armcap/model/actuator.hpp"
+#include "armcap/model/joint_limits.hpp"
 #include "armcap/model/robot.hpp"
 #include "armcap/model/task.hpp"
 #include "armcap/model/torque_limits.hpp"
 
 #include "armcap/io/catalog_file.hpp"
+#include "armcap/io/output_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/task_file.hpp"
 #include "armcap/io/validate.hpp"
@@ -32,10 +35,16 @@
 #include "armcap/trajectory/trajectory.hpp"
 
 #include "armcap/capacity/payload_exact.hpp"
+#include "armcap/capacity/payload_methods.hpp"
 #include "armcap/capacity/payload_optimize.hpp"
+#include "armcap/capacity/payload_problem.hpp"
 #include "armcap/capacity/payload_stepping.hpp"
 
 #include "armcap/sizing/requirements.hpp"
 #include "armcap/sizing/sizing.hpp"
+#include "armcap/sizing/sizing_report.hpp"
 
+#include "armcap/report/json_values.hpp"
 #include "armcap/report/plots.hpp"
+#include "armcap/report/report.hpp"
+#include "armcap/report/result_json.hpp"

@@ -9,6 +9,7 @@
 #include "armcap/core/error.hpp"
 #include "armcap/kinematics/workspace.hpp"
 #include "armcap/report/plots.hpp"
+#include "armcap/report/result_json.hpp"
 #include "progress.hpp"
 #include "table.hpp"
 
@@ -83,15 +84,10 @@ int run_workspace(const WorkspaceCommandOptions& o, const GlobalOptions& g) {
     write_file_atomically(svg_path, workspace_projections_svg(ws, robot.name()));
 
   if (g.json) {
-    nlohmann::json out = {{"robot", robot.name()},
-                          {"sampling", o.random > 0 ? "random" : "grid"},
-                          {"poses", ws.poses},
-                          {"bounds", {{"min", vector_json(ws.min)}, {"max", vector_json(ws.max)}}},
-                          {"reach", ws.reach},
-                          {"horizontal_reach", ws.horizontal_reach},
-                          {"seconds", seconds}};
-    out["points"] = nlohmann::json::array();
-    for (const auto& p : ws.points) out["points"].push_back(vector_json(p));
+    nlohmann::json out = workspace_json(ws);
+    out["robot"] = robot.name();
+    out["sampling"] = o.random > 0 ? "random" : "grid";
+    out["seconds"] = seconds;
     std::cout << out.dump(2) << '\n';
     return 0;
   }

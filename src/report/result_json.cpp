@@ -165,4 +165,14 @@ json sizing_json(const TaskSizing& s, const Robot& robot, const TrajectorySample
           {"joints", joints}};
 }
 
+json workspace_json(const WorkspaceResult& ws) {
+  json out = {{"poses", ws.poses},
+              {"bounds", {{"min", vector_json(ws.min)}, {"max", vector_json(ws.max)}}},
+              {"reach", ws.reach},
+              {"horizontal_reach", ws.horizontal_reach}};
+  out["points"] = json::array();
+  for (const auto& p : ws.points) out["points"].push_back(vector_json(p));
+  return out;
+}
+
 }  // namespace armcap

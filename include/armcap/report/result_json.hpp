@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "armcap/capacity/payload_methods.hpp"
+#include "armcap/kinematics/workspace.hpp"
 #include "armcap/report/json_values.hpp"
 #include "armcap/sizing/sizing_report.hpp"
 
@@ -23,5 +24,9 @@ nlohmann::json utilization_json(const PayloadProblem& p, const std::vector<Joint
 /// The sizing's `joints` (the contract's keys) and its settings.
 nlohmann::json sizing_json(const TaskSizing& s, const Robot& robot,
                            const TrajectorySamples& samples);
+
+/// The sampled workspace: `poses`, `bounds` {min, max}, `reach`, `horizontal_reach` (m) and the
+/// kept `points`.
+nlohmann::json workspace_json(const WorkspaceResult& ws);
 
 }  // namespace armcap
