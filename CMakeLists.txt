@@ -6,6 +6,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Before any target: the installed package's include path is set from CMAKE_INSTALL_INCLUDEDIR.
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -150,7 +152,6 @@ if(ARMCAP_BUILD_TESTS)
 endif()
 
 # ---- install and CMake package -------------------------------------------
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS armcap EXPORT armcapTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

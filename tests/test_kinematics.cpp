@@ -105,7 +105,7 @@ TEST_CASE("a planar 2R arm: Jacobian determinant a1 a2 sin θ2 (Spong, Example 4
     const Jacobian J = jacob0(robot, q);
     const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
     CHECK(det == doctest::Approx(0.4 * 0.3 * std::sin(t2)).epsilon(1e-12));
-    const auto a = analyse_jacobian(J);
+    const auto a = analyze_jacobian(J);
     CHECK(a.singular == (t2 == 0.0));
   }
 }

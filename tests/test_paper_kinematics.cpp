@@ -244,7 +244,7 @@ TEST_CASE("seed 001, eq. (44): det of the position sub-Jacobian, and the singula
   for (const double t3 : {kDeg * 90, -kDeg * 90, kDeg * 270}) {
     JointVector q(4);
     q << 0.3, 0.7, t3, 0.0;
-    CHECK(analyse_jacobian(jacob0(sainsmart(), q)).singular);
+    CHECK(analyze_jacobian(jacob0(sainsmart(), q)).singular);
   }
   // Poses I, II, III, found numerically in the paper (printed to 4 decimals): the second
   // factor vanishes and the tool point is on the base axis. At the rounded angles the factor is
@@ -265,7 +265,7 @@ TEST_CASE("seed 001, eq. (44): det of the position sub-Jacobian, and the singula
         if (std::abs(root + 2 * k * kPi - p[1]) < std::abs(best - p[1])) best = root + 2 * k * kPi;
     CHECK(std::abs(best - p[1]) < 1e-3);
     q(2) = best;
-    CHECK(analyse_jacobian(jacob0(sainsmart(), q)).singular);
+    CHECK(analyze_jacobian(jacob0(sainsmart(), q)).singular);
   }
 }
 

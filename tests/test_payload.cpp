@@ -1,5 +1,5 @@
 // Payload limits: the exact method against hand-computed static cases, the stepping and the
-// optimiser against the exact method, seed 001's Table 8 through the paper's Listing 1, and the
+// optimizer against the exact method, seed 001's Table 8 through the paper's Listing 1, and the
 // rated payload against a grid of poses.
 
 #include <doctest/doctest.h>
@@ -160,7 +160,7 @@ TEST_CASE("exact: an RMS limit against the continuous rating, checked by direct 
   CHECK(std::sqrt(integral / samples.duration) == doctest::Approx(2.5).epsilon(1e-9));
 }
 
-TEST_CASE("exact against the optimiser and the stepping, with torque-speed envelopes") {
+TEST_CASE("exact against the optimizer and the stepping, with torque-speed envelopes") {
   const Robot robot = servo_arm(8.0, 6.0, std::nullopt);
   Task task = hold_task({0.0, 0.0}, {});
   task.trajectory.waypoints = {{-0.3, 0.2}, {1.2, -0.4}, {0.4, 0.9}};
@@ -237,7 +237,7 @@ TEST_CASE("seed 001 Table 8: Listing 1 reproduces m_lim, the exact method gives 
   }
 }
 
-TEST_CASE("rated payload: the optimiser's worst pose is the minimum of an independent grid") {
+TEST_CASE("rated payload: the optimizer's worst pose is the minimum of an independent grid") {
   std::mt19937 rng(5);
   for (int trial = 0; trial < 4; ++trial) {
     const Robot robot(test::random_arm(rng, 3, false));
@@ -271,7 +271,7 @@ TEST_CASE("rated payload: the optimiser's worst pose is the minimum of an indepe
     CAPTURE(trial);
     CHECK(rated.payload_kg <= grid + 1e-9);
     // The gap a grid step of 2/24 rad can leave: first order in the step, bounded loosely by the
-    // variation of the limit between neighbours.
+    // variation of the limit between neighbors.
     CHECK(grid - rated.payload_kg <= 0.02 * std::max(1.0, std::abs(grid)));
     CHECK(rated.payload_kg <= rated.grid_payload_kg + 1e-12);
   }

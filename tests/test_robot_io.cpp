@@ -118,8 +118,8 @@ TEST_CASE("rule: unknown field, with did-you-mean") {
   top["gravty"] = json::array({0, 0, -9.81});
   check_robot_error(top, "/gravty", "did you mean \"gravity\"");
   json far = base_robot();
-  far["colour"] = "red";
-  check_robot_error(far, "/colour", "unknown field \"colour\"");
+  far["color"] = "red";
+  check_robot_error(far, "/color", "unknown field \"color\"");
 }
 
 TEST_CASE("rule: wrong type") {
@@ -340,7 +340,7 @@ TEST_CASE("the bundled files load with the papers' figures") {
   const double masses[] = {0.08266, 0.0533, 0.15858, 0.1298};
   for (int i = 0; i < 4; ++i) CHECK(s5.joint(i).link.mass == doctest::Approx(masses[i]));
   CHECK(s5.joint(3).link.inertia(1, 1) == doctest::Approx(18e-5));
-  // Centres of mass at Table 7's distances l from each joint.
+  // Centers of mass at Table 7's distances l from each joint.
   CHECK(s5.joint(1).link.com.x() + s5.joint(1).dh.a == doctest::Approx(0.0515));
   CHECK(s5.joint(3).link.com.z() + s5.joint(3).dh.d == doctest::Approx(0.0956));
   // Section 3.5: DS3218 on the shoulder, 18 kgf*cm at 5 V (DSSERVO datasheet).
@@ -403,7 +403,7 @@ TEST_CASE("catalog rules") {
                     "/actuators/0/no_load_speed", "is a time, expected an angular velocity");
 }
 
-TEST_CASE("round trip: load, serialise, load gives the same robot") {
+TEST_CASE("round trip: load, serialize, load gives the same robot") {
   for (const char* file : {"robots/sainsmart_s5.json", "robots/ipn_anthropomorphic_4dof.json"}) {
     CAPTURE(file);
     const Robot first = load_robot(test::source_path(file), &bundled_catalog());

@@ -118,8 +118,8 @@ TEST_CASE("trapezoidal: never beyond its limits, and on them for the slowest joi
     if (std::abs(q1 - q0) > vmax * vmax / amax)
       CHECK(peak_v == doctest::Approx(vmax).epsilon(1e-9));
     check_derivatives([&](double t) { return p.at(t); }, p.T, {p.tb, p.T - p.tb});
-    // Synchronised to a longer time, still within both limits.
-    const TrapezoidalProfile slow = TrapezoidalProfile::synchronised(q0, q1, 1.5 * p.T, amax);
+    // Synchronized to a longer time, still within both limits.
+    const TrapezoidalProfile slow = TrapezoidalProfile::synchronized(q0, q1, 1.5 * p.T, amax);
     CHECK(slow.at(slow.T).q == doctest::Approx(q1).epsilon(1e-12));
     CHECK(std::abs(slow.at(slow.T / 2).qd) <= vmax * (1 + 1e-12));
   }
@@ -138,7 +138,7 @@ TEST_CASE("limit-timed trapezoids: the slowest joint sets the time, the others f
   const Eigen::Index last = t.t.size() - 1;
   CHECK(t.q(0, last) == doctest::Approx(2.0).epsilon(1e-12));
   CHECK(t.q(1, last) == doctest::Approx(0.5).epsilon(1e-12));
-  const TrajectorySummary peak = summarise(t);
+  const TrajectorySummary peak = summarize(t);
   CHECK(peak.peak_speed(0) == doctest::Approx(1.0).epsilon(1e-9));
   CHECK(peak.peak_speed(1) < 1.0);
   CHECK(peak.peak_acceleration.maxCoeff() <= 2.0 * (1 + 1e-12));
@@ -165,7 +165,7 @@ TEST_CASE(
   for (std::size_t s = 0; s < 4; ++s)
     CHECK(sp.q(0, static_cast<Eigen::Index>(400 * (s + 1))) ==
           doctest::Approx(wps[s + 1][0]).epsilon(1e-12));
-  // Continuity at a via point: the change across it from the neighbouring samples shrinks with
+  // Continuity at a via point: the change across it from the neighboring samples shrinks with
   // the sample spacing for a continuous quantity and stays for a jump (the rest-to-rest cubic's
   // q̈, the negative control).
   const auto jump = [&](TrajectoryProfile profile, int per,

@@ -19,7 +19,7 @@ inline constexpr unsigned kSeed = 20261214u;
 /// calls a peer library such as KDL makes too.
 inline const DynamicsTerms kRigidBody{true, false, false, false, 1e-3};
 
-/// Performs `calls` calls and returns a checksum of the results (so nothing is optimised away).
+/// Performs `calls` calls and returns a checksum of the results (so nothing is optimized away).
 using Runner = std::function<double(long long calls)>;
 
 struct Kernel {

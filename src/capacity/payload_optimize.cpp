@@ -17,7 +17,7 @@ namespace armcap {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Stands in for "unbounded" inside the optimisers, which need finite values.
+// Stands in for "unbounded" inside the optimizers, which need finite values.
 constexpr double kUnboundedKg = 1e9;
 
 // Runs `opt` from x and says what it did. Round-off and forced stops keep the best point found;
@@ -221,7 +221,7 @@ RatedPayload rated_payload(const DynamicsModel& model, const Payload& unit,
     while (i < d && ++index[i] == out.grid_per_joint) index[i++] = 0;
     if (i == d) break;
   }
-  // A grid pose below the optimiser's answer means the optimiser missed the basin: take it.
+  // A grid pose below the optimizer's answer means the optimizer missed the basin: take it.
   if (out.grid_payload_kg < out.payload_kg) {
     out.payload_kg = out.grid_payload_kg;
     out.pose = out.grid_pose;

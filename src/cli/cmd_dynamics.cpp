@@ -122,7 +122,7 @@ void add_dynamics_command(CLI::App& app, const GlobalOptions& global, Action& ru
                   "Payload mass (kg, or \"500 g\"), a point mass fixed to the last link frame")
       ->type_name("MASS");
   cmd->add_option("--payload-com", o->payload_com,
-                  "Payload centre of mass in the last link frame (m, or \"126 mm,0,0\")")
+                  "Payload center of mass in the last link frame (m, or \"126 mm,0,0\")")
       ->type_name("X,Y,Z");
   cmd->add_flag("--terms", o->terms,
                 "Also print M q̈, C q̇, g, friction and rotor inertia, and the matrices M and C");

@@ -26,7 +26,7 @@ int run_jacobian(const JacobianOptions& o, const GlobalOptions& g) {
   const JointVector q = parse_joint_list(o.q, robot, g.deg, "--q");
   warn_outside_limits(robot, q, g.deg, "--q");
   const Jacobian J = o.frame == "tool" ? jacobe(robot, q) : jacob0(robot, q);
-  const JacobianAnalysis a = analyse_jacobian(J);
+  const JacobianAnalysis a = analyze_jacobian(J);
   nlohmann::json out = {
       {"robot", robot.name()},
       {"frame", o.frame},

@@ -22,7 +22,7 @@ struct PayloadOptions {
   double time_scale = 1.0;
 };
 
-// The optimiser's phases, each with its own progress bar on a terminal's stderr.
+// The optimizer's phases, each with its own progress bar on a terminal's stderr.
 PhaseProgress phase_bars(std::optional<ProgressBar>& bar, std::string& phase) {
   return [&bar, &phase](const std::string& name, double f) {
     if (name != phase) bar.emplace(name), phase = name;
@@ -66,7 +66,7 @@ int run_payload(const PayloadOptions& o, const GlobalOptions& g) {
     out.update(payload_json(p, result));
     if (print) print_payload(std::cout, p, result);
   };
-  // Each joint's utilisation along the motion at the payload found.
+  // Each joint's utilization along the motion at the payload found.
   const auto utilization = [&](double payload_kg) {
     const std::vector<JointUtilization> u = joint_utilization(p, payload_kg);
     out["joints"] = utilization_json(p, u);
@@ -115,7 +115,7 @@ void add_payload_command(CLI::App& app, const GlobalOptions& global, Action& run
                   "rated payload, duration)")
       ->check(CLI::IsMember({"exact", "increment", "paper", "optimize"}));
   cmd->add_option("--reading", o->reading,
-                  "paper: how Listing 1's centre-of-mass update is read (default: the task's "
+                  "paper: how Listing 1's center-of-mass update is read (default: the task's "
                   "search.paper_reading, else as-printed)")
       ->check(CLI::IsMember({"as-printed", "cumulative"}));
   cmd->add_option("--time-scale", o->time_scale, "Stretch the task's timing by this factor")

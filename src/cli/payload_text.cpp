@@ -39,7 +39,7 @@ std::string optimizer_text(const OptimizerReport& r) {
 
 void print_utilization(std::ostream& out, const PayloadProblem& p,
                        const std::vector<JointUtilization>& u, double payload_kg) {
-  Table table({"joint", "limit from", "checked", "peak |τ|", "peak utilisation", "at t"});
+  Table table({"joint", "limit from", "checked", "peak |τ|", "peak utilization", "at t"});
   for (const JointUtilization& j : u)
     table.add_row({std::to_string(j.joint + 1) + " " + p.robot.joint(j.joint).name,
                    p.limits.source(j.joint), p.limits.checked(j.joint) ? "yes" : "no",
@@ -65,11 +65,11 @@ void print_payload(std::ostream& out, const PayloadProblem& p, const PaperPayloa
         << limiting_text(p, r.search.failure.joint, r.search.failure.sample, false) << ", "
         << fixed(r.search.failure.ratio * 100.0, 2) << " % of its limit\n";
   out << "\nThis reproduces the paper's method, not the physics: --method exact carries the "
-         "payload at its own centre of mass.\n";
+         "payload at its own center of mass.\n";
 }
 
 void print_payload(std::ostream& out, const PayloadProblem& p, const IncrementPayload& r) {
-  out << "mass stepping, the payload a separate body at its own centre of mass\n\n"
+  out << "mass stepping, the payload a separate body at its own center of mass\n\n"
       << "  payload: " << kg(r.search.payload_kg) << " (the last of "
       << r.search.steps - (r.search.reached_max ? 0 : 1) << " steps of "
       << kg(p.task.search.increment) << " that held)\n";

@@ -14,7 +14,7 @@ void print_payload(std::ostream& out, const PayloadProblem& p, const IncrementPa
 void print_payload(std::ostream& out, const PayloadProblem& p, const ExactPayload& r);
 void print_payload(std::ostream& out, const PayloadProblem& p, const OptimizePayload& r);
 
-/// Each joint's utilisation along the motion at `payload_kg`, as a table.
+/// Each joint's utilization along the motion at `payload_kg`, as a table.
 void print_utilization(std::ostream& out, const PayloadProblem& p,
                        const std::vector<JointUtilization>& u, double payload_kg);
 

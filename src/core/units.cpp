@@ -23,7 +23,7 @@ struct UnitSpec {
 };
 
 // Every accepted spelling. Variants with "·", "⋅", "²" and "°" are folded into these by
-// normalise_unit() before the look-up.
+// normalize_unit() before the look-up.
 constexpr UnitSpec kUnits[] = {
     {"m", Dimension::Length, 1.0},
     {"cm", Dimension::Length, 1e-2},
@@ -67,7 +67,7 @@ constexpr UnitSpec kUnits[] = {
     {"W", Dimension::Power, 1.0},
 };
 
-std::string normalise_unit(std::string_view raw) {
+std::string normalize_unit(std::string_view raw) {
   std::string out;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     const auto rest = raw.substr(i);
@@ -216,7 +216,7 @@ ParsedQuantity parse_quantity_text(std::string_view text) {
   if (ec != std::errc{} || stop == number_begin)
     throw std::invalid_argument("\"" + s + "\" does not start with a number");
   if (!std::isfinite(value)) throw std::invalid_argument("\"" + s + "\" is not a finite number");
-  const std::string unit = normalise_unit(trim(std::string_view(stop, end - stop)));
+  const std::string unit = normalize_unit(trim(std::string_view(stop, end - stop)));
   if (unit.empty())
     throw std::invalid_argument("\"" + s +
                                 "\" has no unit; write \"VALUE UNIT\" or give a plain SI number");

@@ -1,7 +1,7 @@
 // Christoffel symbols and the Coriolis matrix from the exact derivatives of the mass matrix.
 //
 // M(q) = Σ_b m_b J_vbᵀ J_vb + J_ωbᵀ I_b J_ωb over the bodies b (links and payload), J_vb the
-// Jacobian of b's centre of mass and I_b its inertia in base axes. The derivatives of the
+// Jacobian of b's center of mass and I_b its inertia in base axes. The derivatives of the
 // geometric Jacobian columns are closed-form: for a revolute joint k before j, ∂z_j/∂q_k =
 // z_k × z_j, and every point moved by joint k moves as z_k × (p − o_k).
 
@@ -18,8 +18,8 @@ namespace {
 struct BodyState {
   int last_joint;  // the body moves with joints 0..last_joint
   double m;
-  Eigen::Vector3d p;        // centre of mass, base frame
-  Eigen::Matrix3d inertia;  // about the centre of mass, base axes
+  Eigen::Vector3d p;        // center of mass, base frame
+  Eigen::Matrix3d inertia;  // about the center of mass, base axes
 };
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {

@@ -13,18 +13,18 @@ namespace armcap::detail {
 
 /// A rigid body's inertia about a frame origin: mass, first moment h = m·c and rotational
 /// inertia about the origin (parallel-axis theorem) — the form in which the Newton-Euler wrench
-/// and the composite-body sums need no centre-of-mass shifts (Featherstone §2.13).
+/// and the composite-body sums need no center-of-mass shifts (Featherstone §2.13).
 struct OriginInertia {
   double mass = 0.0;
   Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rotational = Eigen::Matrix3d::Zero();
 
-  /// From mass m, centre of mass c and inertia I_c about c: I_o = I_c + m (cᵀc 1 − c cᵀ).
+  /// From mass m, center of mass c and inertia I_c about c: I_o = I_c + m (cᵀc 1 − c cᵀ).
   static OriginInertia of_body(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& Ic);
 };
 
 /// One body of the chain. Body frames sit on the joint axes (frame_{i-1} · before_i ·
-/// motion_i(q)), with the link's centre of mass and inertia moved into them.
+/// motion_i(q)), with the link's center of mass and inertia moved into them.
 struct Body {
   Eigen::Matrix3d fixed_rotation;  // from the parent body frame to this joint's pre-motion frame
   Eigen::Vector3d fixed_translation;
@@ -34,7 +34,7 @@ struct Body {
   double offset;
   double mass;
   Eigen::Vector3d com;      // in this body frame
-  Eigen::Matrix3d inertia;  // about the centre of mass, this body frame's axes
+  Eigen::Matrix3d inertia;  // about the center of mass, this body frame's axes
   OriginInertia at_origin;  // the same, about this body frame's origin
   double viscous, coulomb;
   double reflected_inertia;  // N² J_m
@@ -105,14 +105,14 @@ void check_state(const DynamicsConstants& model, const JointVector& q, const Joi
 struct PayloadInBody {
   double mass;
   Eigen::Vector3d com;      // in the last body frame
-  Eigen::Matrix3d inertia;  // about the centre of mass, last body frame axes
+  Eigen::Matrix3d inertia;  // about the center of mass, last body frame axes
   OriginInertia at_origin;  // the same, about the last body frame's origin
 };
 PayloadInBody payload_in_body(const DynamicsModel& model, const Payload& payload);
 PayloadInBody payload_in_body(const DynamicsConstants& model, const Payload& payload);
 
 /// The joint torques a payload adds at the state of the last rnea call on `data` (same model,
-/// payload left out of that call). τ is affine in the payload's mass for a fixed centre of mass
+/// payload left out of that call). τ is affine in the payload's mass for a fixed center of mass
 /// and shape, τ(m) = τ(0) + m·τ₁, so with a payload of 1 kg this is τ₁: one backward pass
 /// instead of a second inverse dynamics. The payload is already in the last body frame (a loop
 /// over samples moves it there once).

@@ -56,7 +56,7 @@ DynamicsConstants derive_constants(const Robot& robot) {
     k.revolute_dh_chain =
         k.revolute_dh_chain && b.revolute && twist && b.fixed_translation.y() == 0.0;
     b.offset = j.dh.offset;
-    // The link's centre of mass and inertia move from the link frame (after `after`) into the
+    // The link's center of mass and inertia move from the link frame (after `after`) into the
     // body frame.
     b.mass = j.link.mass;
     b.com = p.after * j.link.com;

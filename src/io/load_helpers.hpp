@@ -33,7 +33,7 @@ double positive(const JsonNode& node, Dimension dim);
 /// A quantity that must be >= 0.
 double non_negative(const JsonNode& node, Dimension dim);
 
-/// An inertia tensor about the centre of mass: {"xx","yy","zz","xy","xz","yz"}, a principal
+/// An inertia tensor about the center of mass: {"xx","yy","zz","xy","xz","yz"}, a principal
 /// [xx, yy, zz] or a 3x3 array. Checks symmetry and positive semi-definiteness; principal
 /// moments that break the triangle inequality go to `warnings`.
 Eigen::Matrix3d inertia_tensor(const JsonNode& node, Warnings* warnings);

@@ -116,7 +116,7 @@ Eigen::VectorXd singular_values(const Eigen::MatrixXd& m) {
 
 }  // namespace
 
-JacobianAnalysis analyse_jacobian(const Jacobian& J) {
+JacobianAnalysis analyze_jacobian(const Jacobian& J) {
   JacobianAnalysis a;
   a.position_only = J.cols() < 6;
   const Eigen::MatrixXd part =

@@ -16,7 +16,7 @@ std::string degrees(double rad) {
   return s.str();
 }
 
-std::string millimetres(double m) {
+std::string millimeters(double m) {
   std::ostringstream s;
   s.precision(4);
   s << m * 1e3 << " mm";
@@ -48,8 +48,8 @@ std::string outside_limits_text(const Robot& robot, const OutsideLimits& o) {
     s << o.value << " rad = " << degrees(o.value) << " is outside its limits [" << degrees(o.lower)
       << ", " << degrees(o.upper) << "]";
   else
-    s << millimetres(o.value) << " is outside its limits [" << millimetres(o.lower) << ", "
-      << millimetres(o.upper) << "]";
+    s << millimeters(o.value) << " is outside its limits [" << millimeters(o.lower) << ", "
+      << millimeters(o.upper) << "]";
   return s.str();
 }
 

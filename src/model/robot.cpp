@@ -10,7 +10,7 @@ namespace armcap {
 namespace {
 
 // Written out rather than through AngleAxis, whose diagonal (1 − cos) + cos can miss 1 by an
-// ulp: the dynamics recognise an exact Rx(α) and apply it in 6 operations instead of 15.
+// ulp: the dynamics recognize an exact Rx(α) and apply it in 6 operations instead of 15.
 Eigen::Isometry3d rot_x(double angle) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   const double c = std::cos(angle), s = std::sin(angle);

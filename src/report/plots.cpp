@@ -9,7 +9,7 @@ namespace armcap {
 
 namespace {
 
-std::string metres(double v) {
+std::string meters(double v) {
   std::ostringstream out;
   out.precision(3);
   out << v << " m";
@@ -23,7 +23,7 @@ std::string workspace_projections_svg(const WorkspaceResult& ws, const std::stri
   constexpr double kPanel = 300, kMargin = 50, kTop = 60;
   detail::SvgWriter svg(3 * kPanel + 4 * kMargin, kPanel + kTop + kMargin);
   std::ostringstream heading;
-  heading << title << " — " << ws.poses << " poses, reach " << metres(ws.reach);
+  heading << title << " — " << ws.poses << " poses, reach " << meters(ws.reach);
   svg.text(kMargin, 28, heading.str(), 16, "start", "bold");
   struct Panel {
     const ProjectionRaster* raster;
@@ -56,8 +56,8 @@ std::string workspace_projections_svg(const WorkspaceResult& ws, const std::stri
     svg.text(x0 + kPanel / 2, y0 + kPanel + 20, std::string(panel.h) + " (m)", 12, "middle");
     svg.text(x0 - 8, y0 + kPanel / 2, std::string(panel.v), 12, "end");
     svg.text(x0, y0 - 6, std::string(panel.h) + panel.v + " projection", 12);
-    svg.text(x0, y0 + kPanel + 20, metres(-r.extent), 10);
-    svg.text(x0 + kPanel, y0 + kPanel + 20, metres(r.extent), 10, "end");
+    svg.text(x0, y0 + kPanel + 20, meters(-r.extent), 10);
+    svg.text(x0 + kPanel, y0 + kPanel + 20, meters(r.extent), 10, "end");
     if (!path.empty()) {
       std::ostringstream pts;
       const double scale = kPanel / (2 * r.extent);

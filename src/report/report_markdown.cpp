@@ -77,7 +77,7 @@ void sizing_section(std::ostringstream& md, const Robot& robot, const Outcome<Ta
   const TaskSizing& s = *o.value;
   md << "Chosen from `" << s.catalog_file << "` for the least "
      << sizing_objective_name(s.objective)
-     << "; utilisation is the largest of the peak torque against "
+     << "; utilization is the largest of the peak torque against "
      << "the torque-speed envelope, the RMS torque against the continuous rating and the peak "
      << "speed against the no-load speed, after the safety factors. ";
   md << (s.result.actuator_masses_added
@@ -85,7 +85,7 @@ void sizing_section(std::ostringstream& md, const Robot& robot, const Outcome<Ta
                    std::to_string(s.result.passes) + " wrist-to-base passes).\n\n"
              : "The link masses already include the actuators.\n\n");
   MarkdownTable t({"joint", "peak torque", "RMS torque", "peak speed", "peak power", "chosen",
-                   "utilisation", "robot's actuator", "its utilisation"});
+                   "utilization", "robot's actuator", "its utilization"});
   for (int j = 0; j < robot.dof(); ++j) {
     const JointSizing& js = s.result.joints[static_cast<std::size_t>(j)];
     const JointRequirement& q = s.result.requirements.joints[static_cast<std::size_t>(j)];

@@ -16,7 +16,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// A rigid body with a point mass joined to it: the combined centre and, by the parallel-axis
+// A rigid body with a point mass joined to it: the combined center and, by the parallel-axis
 // theorem, the inertia about it.
 void add_point_mass(RigidBody& body, double mass, const Eigen::Vector3d& at) {
   const double total = body.mass + mass;
@@ -28,7 +28,7 @@ void add_point_mass(RigidBody& body, double mass, const Eigen::Vector3d& at) {
   body.mass = total;
 }
 
-// The objective's key, smaller is better; ties go to the lower utilisation.
+// The objective's key, smaller is better; ties go to the lower utilization.
 double objective_key(const ActuatorFit& fit, SizingObjective objective) {
   switch (objective) {
     case SizingObjective::Mass:

@@ -1,6 +1,6 @@
 // Multi-segment motion through via points: linear segments at constant velocity joined by
 // parabolic blends of constant acceleration (Corke: mstraj; Spong, Hutchinson, Vidyasagar
-// section 5.6). Each blend is centred on its via point, so the path passes near the via points
+// section 5.6). Each blend is centered on its via point, so the path passes near the via points
 // and exactly through the first and last waypoints, at rest; the velocity is continuous.
 
 #include <algorithm>

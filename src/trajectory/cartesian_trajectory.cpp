@@ -155,7 +155,7 @@ void sample_cartesian(const TrajectorySpec& spec, const Robot& robot, double tim
     Eigen::MatrixXd A(n, n);
     A.topRows(3) = J.topRows<3>();
     A.bottomRows(n - 3) = constraints;
-    // One factorisation: its singular values judge the singularity, and it solves for the rates.
+    // One factorization: its singular values judge the singularity, and it solves for the rates.
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const Eigen::VectorXd sigma = svd.singularValues();
     if (sigma(n - 1) < kSingularTolerance * sigma(0))

@@ -99,7 +99,7 @@ TrapezoidalProfile TrapezoidalProfile::fastest(double q0, double q1, double vmax
   return {q0, q1, d / vmax + tb, tb};
 }
 
-TrapezoidalProfile TrapezoidalProfile::synchronised(double q0, double q1, double T, double amax) {
+TrapezoidalProfile TrapezoidalProfile::synchronized(double q0, double q1, double T, double amax) {
   const double d = std::abs(q1 - q0);
   if (d == 0.0) return {q0, q1, T, T / 3.0};
   // d = amax·tb·(T − tb): the smaller root is the blend of the slower profile.
@@ -298,7 +298,7 @@ void sample_trajectory(const TrajectorySpec& spec, const Robot* robot, double ti
           break;
         case TrajectoryProfile::Trapezoidal:
           p = (spec.durations.empty()
-                   ? TrapezoidalProfile::synchronised(
+                   ? TrapezoidalProfile::synchronized(
                          wp(s, j), wp(s + 1, j), T,
                          limit(spec.max_acceleration, j) / (time_scale * time_scale))
                    : TrapezoidalProfile::over(wp(s, j), wp(s + 1, j), T))
@@ -318,7 +318,7 @@ void sample_trajectory(const TrajectorySpec& spec, const Robot* robot, double ti
   if (robot) detail::check_joint_limits(*robot, out);
 }
 
-TrajectorySummary summarise(const TrajectorySamples& samples) {
+TrajectorySummary summarize(const TrajectorySamples& samples) {
   return {samples.qd.cwiseAbs().rowwise().maxCoeff(), samples.qdd.cwiseAbs().rowwise().maxCoeff()};
 }
 

@@ -5,10 +5,10 @@
 // Four answers to the same question:
 //  - paper (payload_stepping.hpp): seed 001's Listing 1 (Cardoso et al.), the payload lumped into
 //  the last link by
-//    moving its centre of mass, the mass stepped until a torque reaches the limit;
+//    moving its center of mass, the mass stepped until a torque reaches the limit;
 //  - increment (payload_stepping.hpp): the same stepping with the payload as a separate body (the
 //  link untouched);
-//  - exact (this header): τ(t) = τ₀(t) + m·τ₁(t) is affine in the payload mass for a fixed centre
+//  - exact (this header): τ(t) = τ₀(t) + m·τ₁(t) is affine in the payload mass for a fixed center
 //  of mass and
 //    shape, so the limit is a minimum of ratios over samples and joints (a quadratic for an RMS
 //    limit): two passes, no step size;
@@ -26,7 +26,7 @@
 
 namespace armcap {
 
-/// The payload's shape per kilogram: the task's centre of mass, and its inertia divided by its
+/// The payload's shape per kilogram: the task's center of mass, and its inertia divided by its
 /// mass (a point mass when the task gives no mass or no inertia), so m kg is m times this body.
 Payload unit_payload(const RigidBody& task_payload);
 /// `kg` kilograms of the unit payload's shape.
@@ -66,7 +66,7 @@ Eigen::MatrixXd torque_utilization(const PayloadTorques& torques, const Trajecto
                                    const TorqueLimits& limits, double payload_kg);
 
 /// The largest |τ_j| / limit_j over the checked joints and samples, by direct inverse dynamics
-/// with `payload` (nullptr: none), and where it occurs; the stepping methods and the optimiser
+/// with `payload` (nullptr: none), and where it occurs; the stepping methods and the optimizer
 /// judge a payload by it.
 struct PeakUtilization {
   double ratio = 0.0;

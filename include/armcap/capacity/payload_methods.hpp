@@ -27,7 +27,7 @@ struct IncrementPayload {
 };
 IncrementPayload increment_method(const PayloadProblem& p);
 
-/// The closed form from τ = τ₀ + m·τ₁, and every joint's utilisation at that payload.
+/// The closed form from τ = τ₀ + m·τ₁, and every joint's utilization at that payload.
 struct ExactPayload {
   PayloadLimit limit;
   std::vector<JointUtilization> joints;

@@ -1,6 +1,6 @@
 #pragma once
 // Payload questions the closed form does not answer, by NLopt (Johnson, The NLopt
-// nonlinear-optimization package): the fixed-trajectory limit as a constrained maximisation
+// nonlinear-optimization package): the fixed-trajectory limit as a constrained maximization
 // (a cross-check of the exact method by direct inverse dynamics), and the rated payload, the
 // limit at the worst static pose of a region; plus the limit against the move's duration.
 
@@ -12,7 +12,7 @@
 
 namespace armcap {
 
-/// What an optimiser did, so a reader can judge its answer.
+/// What an optimizer did, so a reader can judge its answer.
 struct OptimizerReport {
   std::string algorithm;  // NLopt's algorithm name
   int evaluations = 0;
@@ -20,7 +20,7 @@ struct OptimizerReport {
   std::string stop_reason;  // NLopt's result code, e.g. "XTOL_REACHED"
 };
 
-/// Maximise m over [0, upper_kg] subject to max_t,j |τ_j(t; m)| / limit_j(t) ≤ 1, each
+/// Maximize m over [0, upper_kg] subject to max_t,j |τ_j(t; m)| / limit_j(t) ≤ 1, each
 /// evaluation a full inverse-dynamics pass with the payload (COBYLA).
 struct OptimizedPayload {
   double payload_kg = 0.0;

@@ -1,7 +1,7 @@
 #pragma once
 // One payload question, set up once: a robot, a task and its sampled motion, the torque limits,
 // the payload's shape and the torques τ₀ + m·τ₁ along the samples, which every payload method
-// and the utilisation curves share.
+// and the utilization curves share.
 
 #include <vector>
 
@@ -36,13 +36,13 @@ class PayloadProblem {
 /// One joint along the motion at a given payload.
 struct JointUtilization {
   int joint = 0;                  // 0-based
-  double peak_torque = 0.0;       // |τ| where the utilisation peaks, N·m (N)
+  double peak_torque = 0.0;       // |τ| where the utilization peaks, N·m (N)
   double peak_utilization = 0.0;  // |τ| / limit, the largest over the samples (inf past no-load)
   std::size_t peak_sample = 0;
   Eigen::VectorXd utilization;  // at every sample
 };
 
-/// Every joint's utilisation along the motion with `payload_kg` (an unbounded payload is shown
+/// Every joint's utilization along the motion with `payload_kg` (an unbounded payload is shown
 /// unloaded), unchecked joints too.
 std::vector<JointUtilization> joint_utilization(const PayloadProblem& p, double payload_kg);
 

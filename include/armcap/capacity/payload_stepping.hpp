@@ -16,8 +16,8 @@ struct SteppingResult {
 };
 
 /// Seed 001's Listing 1: m4 starts at the last link's mass; each pass evaluates the last link
-/// as a body of mass m4 + dm with its centre of mass moved to l_eq = (m4·l4 + dm·lc)/(m4 + dm)
-/// (as printed: l4 stays the link's own centre and only one increment sits at the payload's
+/// as a body of mass m4 + dm with its center of mass moved to l_eq = (m4·l4 + dm·lc)/(m4 + dm)
+/// (as printed: l4 stays the link's own center and only one increment sits at the payload's
 /// lc; Cumulative: the whole added mass m4 − m4₀ sits at lc), its inertia unchanged; the loop
 /// runs while every checked torque stays below its limit, and m_lim = m4 after it is the last
 /// lumped mass that held. payload_kg = m_lim − m4₀.
@@ -26,7 +26,7 @@ SteppingResult paper_payload_search(const Robot& robot, const TrajectorySamples&
                                     const SearchSpec& search);
 
 /// The stepping done right: a separate payload body of k·dm kg (k = 1, 2, ...) at the task's
-/// centre of mass, the links untouched.
+/// center of mass, the links untouched.
 SteppingResult increment_payload_search(const DynamicsModel& model,
                                         const TrajectorySamples& samples, const Payload& unit,
                                         const TorqueLimits& limits, const SearchSpec& search);

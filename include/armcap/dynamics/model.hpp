@@ -7,7 +7,7 @@
 // Model and data apart (as Pinocchio): DynamicsModel holds the constants derived from a Robot
 // once, DynamicsData the buffers one evaluation needs, so a loop over samples allocates nothing.
 // Body frames sit on the joint axes (frame_{i-1} · before_i · motion_i(q)), with each link's
-// centre of mass and inertia moved into them at construction.
+// center of mass and inertia moved into them at construction.
 
 #include <Eigen/Core>
 #include <memory>
@@ -73,8 +73,8 @@ class DynamicsData {
   std::unique_ptr<detail::DynamicsBuffers> buffers_;
 };
 
-/// A payload: a rigid body fixed to the last link frame, with its mass, centre of mass and
-/// inertia about that centre (both in the last link frame). Never merged into the link.
+/// A payload: a rigid body fixed to the last link frame, with its mass, center of mass and
+/// inertia about that center (both in the last link frame). Never merged into the link.
 using Payload = RigidBody;
 
 }  // namespace armcap

@@ -45,7 +45,7 @@ struct JacobianAnalysis {
 };
 
 /// Rank, singular values, manipulability and condition number of J (Yoshikawa 1985).
-JacobianAnalysis analyse_jacobian(const Jacobian& J);
+JacobianAnalysis analyze_jacobian(const Jacobian& J);
 
 struct TwistSolution {
   JointVector qd;            // joint rates

@@ -40,7 +40,7 @@ struct JointLimits {
   std::optional<double> velocity;  // rad/s or m/s
 };
 
-/// A rigid body: mass, centre of mass in the owning frame, inertia tensor about the centre of
+/// A rigid body: mass, center of mass in the owning frame, inertia tensor about the center of
 /// mass in that frame's axes.
 struct RigidBody {
   double mass = 0.0;

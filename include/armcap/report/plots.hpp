@@ -1,5 +1,5 @@
 #pragma once
-// SVG plots of analysis results (serialisers of the result structs, no physics).
+// SVG plots of analysis results (serializers of the result structs, no physics).
 
 #include <string>
 #include <vector>

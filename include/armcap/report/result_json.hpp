@@ -14,11 +14,11 @@ namespace armcap {
 
 nlohmann::json payload_json(const PayloadProblem& p, const PaperPayload& r);
 nlohmann::json payload_json(const PayloadProblem& p, const IncrementPayload& r);
-/// With each joint's utilisation curve (`joints`); the sample times are the problem's.
+/// With each joint's utilization curve (`joints`); the sample times are the problem's.
 nlohmann::json payload_json(const PayloadProblem& p, const ExactPayload& r);
 nlohmann::json payload_json(const PayloadProblem& p, const OptimizePayload& r);
 
-/// `joints` of a payload result: each joint's limit source, peak torque and utilisation curve.
+/// `joints` of a payload result: each joint's limit source, peak torque and utilization curve.
 nlohmann::json utilization_json(const PayloadProblem& p, const std::vector<JointUtilization>& u);
 
 /// The sizing's `joints` (the contract's keys) and its settings.

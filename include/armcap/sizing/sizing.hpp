@@ -1,7 +1,7 @@
 #pragma once
 // Actuator sizing: for each joint, the catalog actuator that meets the task's peak torque along
 // its torque-speed envelope, its RMS torque against the continuous rating, and its peak speed,
-// with the task's safety factors, chosen to minimise an objective. When the robot's link masses
+// with the task's safety factors, chosen to minimize an objective. When the robot's link masses
 // do not include the actuators, each chosen actuator rides on the link before its joint and
 // changes the torques of the joints inside it, so the choice is iterated from the wrist to the
 // base until it no longer changes.
@@ -17,7 +17,7 @@ namespace armcap {
 
 enum class SizingObjective { Mass, Cost, Margin };
 
-/// How one actuator fares on one joint. Utilisations are fractions of what the factors allow.
+/// How one actuator fares on one joint. Utilizations are fractions of what the factors allow.
 struct ActuatorFit {
   const Actuator* actuator = nullptr;
   double peak_utilization = 0.0;   // max over samples |τ| / (envelope(|q̇|) / peak_factor)

@@ -46,7 +46,7 @@ struct TrapezoidalProfile {
   static TrapezoidalProfile fastest(double q0, double q1, double vmax, double amax);
   /// The profile over a given T ≥ the fastest one's, with acceleration amax: the cruise speed
   /// is lowered so all joints finish together.
-  static TrapezoidalProfile synchronised(double q0, double q1, double T, double amax);
+  static TrapezoidalProfile synchronized(double q0, double q1, double T, double amax);
 };
 
 struct LimitViolation {
@@ -80,7 +80,7 @@ void sample_trajectory(const TrajectorySpec& spec, const Robot* robot, double ti
 struct TrajectorySummary {
   Eigen::VectorXd peak_speed, peak_acceleration;
 };
-TrajectorySummary summarise(const TrajectorySamples& samples);
+TrajectorySummary summarize(const TrajectorySamples& samples);
 
 /// Weights of the samples for a mean over the motion's time (trapezoidal rule), summing to one,
 /// so an RMS does not depend on how densely each segment is sampled.
