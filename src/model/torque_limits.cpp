@@ -44,7 +44,7 @@ TorqueLimits::TorqueLimits(const Robot& robot, const Task& task) : peak_factor_(
       rms = actuator->continuous_torque() / task.continuous_factor;
     }
     constant_.push_back(constant);
-    actuators_.push_back(actuator);
+    actuators_.push_back(joint.actuator);
     rms_.push_back(rms);
     checked_.push_back(checked ? 1 : 0);
     sources_.push_back(source);

@@ -61,8 +61,9 @@ json report_json(const Report& r) {
   for (int j = 0; j < n; ++j) {
     sources.push_back(p.limits.source(j));
     const Actuator* chosen =
-        r.sizing.value ? r.sizing.value->result.joints[static_cast<std::size_t>(j)].chosen.actuator
-                       : nullptr;
+        r.sizing.value
+            ? r.sizing.value->result.joints[static_cast<std::size_t>(j)].chosen.actuator.get()
+            : nullptr;
     const auto& given = p.robot.joint(j).actuator;
     envelopes.push_back({{"joint", j + 1},
                          {"chosen", envelope_json(chosen)},

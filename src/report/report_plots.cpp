@@ -51,8 +51,9 @@ std::map<std::string, std::string> report_plots(const Report& r) {
                      "|τ| (N·m)",
                      {{speed, abs_tau, "operating points", "#1f77b4", false, true}}};
     const Actuator* chosen =
-        r.sizing.value ? r.sizing.value->result.joints[static_cast<std::size_t>(j)].chosen.actuator
-                       : nullptr;
+        r.sizing.value
+            ? r.sizing.value->result.joints[static_cast<std::size_t>(j)].chosen.actuator.get()
+            : nullptr;
     const auto& own = p.robot.joint(j).actuator;
     const Actuator* given = own ? &*own : nullptr;
     for (const auto& [key, a, color] :

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include "armcap/core/error.hpp"
@@ -49,14 +50,17 @@ std::string requirement_text(const JointRequirement& r) {
   return s.str();
 }
 
+// The catalog's entries, shared by the fits that name them.
+using CatalogEntries = std::vector<std::shared_ptr<const Actuator>>;
+
 JointSizing choose(const Robot& robot, int j, const TrajectorySamples& samples,
-                   const TaskRequirements& req, const ActuatorCatalog& catalog, const Task& task,
-                   SizingObjective objective) {
+                   const TaskRequirements& req, const ActuatorCatalog& catalog,
+                   const CatalogEntries& entries, const Task& task, SizingObjective objective) {
   JointSizing out;
   out.requirement = req.joints[static_cast<std::size_t>(j)];
   const ActuatorFit* best = nullptr;
   const ActuatorFit* closest = nullptr;
-  for (const Actuator& a : catalog.actuators)
+  for (const auto& a : entries)
     out.candidates.push_back(
         fit_actuator(a, j, samples, req, task.peak_factor, task.continuous_factor));
   for (const ActuatorFit& fit : out.candidates) {
@@ -94,11 +98,12 @@ double ActuatorFit::utilization() const {
   return std::max({peak_utilization, rms_utilization, speed_utilization});
 }
 
-ActuatorFit fit_actuator(const Actuator& actuator, int joint, const TrajectorySamples& samples,
-                         const TaskRequirements& requirements, double peak_factor,
-                         double continuous_factor) {
+ActuatorFit fit_actuator(std::shared_ptr<const Actuator> candidate, int joint,
+                         const TrajectorySamples& samples, const TaskRequirements& requirements,
+                         double peak_factor, double continuous_factor) {
   ActuatorFit fit;
-  fit.actuator = &actuator;
+  fit.actuator = std::move(candidate);
+  const Actuator& actuator = *fit.actuator;
   const JointRequirement& r = requirements.joints[static_cast<std::size_t>(joint)];
   for (Eigen::Index k = 0; k < samples.t.size(); ++k) {
     const double u = utilization_ratio(requirements.torque(joint, k),
@@ -137,6 +142,9 @@ SizingResult size_actuators(const Robot& robot, const TrajectorySamples& samples
   SizingResult out;
   out.actuator_masses_added = !robot.description().link_masses_include_actuators;
   out.joints.resize(static_cast<std::size_t>(n));
+  CatalogEntries entries;
+  for (const Actuator& a : catalog.actuators)
+    entries.push_back(std::make_shared<const Actuator>(a));
   std::vector<const Actuator*> chosen(static_cast<std::size_t>(n), nullptr);
   // The requirements of the arm as it is now: recomputed only when a chosen actuator's mass has
   // changed the arm (never when the link masses already include the actuators).
@@ -154,9 +162,10 @@ SizingResult size_actuators(const Robot& robot, const TrajectorySamples& samples
     bool changed = false;
     for (int j = n - 1; j >= 0; --j) {
       update_requirements();
-      JointSizing s = choose(robot, j, samples, out.requirements, catalog, task, objective);
-      changed = changed || s.chosen.actuator != chosen[static_cast<std::size_t>(j)];
-      chosen[static_cast<std::size_t>(j)] = s.chosen.actuator;
+      JointSizing s =
+          choose(robot, j, samples, out.requirements, catalog, entries, task, objective);
+      changed = changed || s.chosen.actuator.get() != chosen[static_cast<std::size_t>(j)];
+      chosen[static_cast<std::size_t>(j)] = s.chosen.actuator.get();
       out.joints[static_cast<std::size_t>(j)] = std::move(s);
     }
     if (!out.actuator_masses_added || !changed) break;

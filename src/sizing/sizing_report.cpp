@@ -19,8 +19,9 @@ std::vector<std::optional<ActuatorFit>> given_fits(const Robot& robot, const Tas
   std::vector<std::optional<ActuatorFit>> out;
   for (int j = 0; j < robot.dof(); ++j)
     out.push_back(given[static_cast<std::size_t>(j)]
-                      ? std::optional(fit_actuator(*given[static_cast<std::size_t>(j)], j, samples,
-                                                   req, task.peak_factor, task.continuous_factor))
+                      ? std::optional(fit_actuator(
+                            std::make_shared<const Actuator>(*given[static_cast<std::size_t>(j)]),
+                            j, samples, req, task.peak_factor, task.continuous_factor))
                       : std::nullopt);
   return out;
 }

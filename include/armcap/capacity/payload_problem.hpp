@@ -17,8 +17,8 @@ namespace armcap {
 class PayloadProblem {
  public:
   /// Samples the task's motion, its timing stretched by `time_scale`, and decomposes the torques.
-  /// Keeps its own copies of the robot and the task; it is not copied or moved, since the
-  /// limits refer to the robot it holds.
+  /// Keeps its own copies of the robot and the task. It holds the whole sampled motion, so it
+  /// is shared (by reference, or a shared_ptr as the report does), never copied.
   PayloadProblem(const Robot& robot, const Task& task, double time_scale = 1.0);
   PayloadProblem(const PayloadProblem&) = delete;
   PayloadProblem& operator=(const PayloadProblem&) = delete;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,9 +43,9 @@ class TorqueLimits {
   const std::string& joint_label(int j) const { return labels_[static_cast<std::size_t>(j)]; }
 
  private:
-  std::vector<double> constant_;            // the task's limit; NaN: the actuator's envelope
-  std::vector<const Actuator*> actuators_;  // into the robot, which outlives the limits
-  std::vector<double> rms_;                 // 0: not checked
+  std::vector<double> constant_;  // the task's limit; NaN: the actuator's envelope
+  std::vector<std::optional<Actuator>> actuators_;  // copies: the limits outlive any robot
+  std::vector<double> rms_;                         // 0: not checked
   std::vector<char> checked_;
   std::vector<std::string> sources_;
   std::vector<std::string> labels_;

@@ -6,6 +6,7 @@
 // changes the torques of the joints inside it, so the choice is iterated from the wrist to the
 // base until it no longer changes.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,7 @@ enum class SizingObjective { Mass, Cost, Margin };
 
 /// How one actuator fares on one joint. Utilizations are fractions of what the factors allow.
 struct ActuatorFit {
-  const Actuator* actuator = nullptr;
+  std::shared_ptr<const Actuator> actuator;  // the candidate, kept alive by the fit
   double peak_utilization = 0.0;   // max over samples |τ| / (envelope(|q̇|) / peak_factor)
   double rms_utilization = 0.0;    // RMS τ / (continuous torque / continuous_factor)
   double speed_utilization = 0.0;  // peak |q̇| / no-load speed
@@ -28,9 +29,9 @@ struct ActuatorFit {
   bool feasible() const { return utilization() <= 1.0; }
 };
 
-ActuatorFit fit_actuator(const Actuator& actuator, int joint, const TrajectorySamples& samples,
-                         const TaskRequirements& requirements, double peak_factor,
-                         double continuous_factor);
+ActuatorFit fit_actuator(std::shared_ptr<const Actuator> candidate, int joint,
+                         const TrajectorySamples& samples, const TaskRequirements& requirements,
+                         double peak_factor, double continuous_factor);
 
 struct JointSizing {
   JointRequirement requirement;

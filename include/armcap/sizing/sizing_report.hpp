@@ -24,8 +24,8 @@ struct TaskSizing {
   double total_actuator_mass_kg = 0.0;  // of the chosen actuators
 };
 
-/// Sizes the task's joints from `catalog` (which, like `robot`, must outlive the result: the fits
-/// point to their actuators). Throws NoAnswerError when a joint has no fitting actuator.
+/// Sizes the task's joints from `catalog`. Throws NoAnswerError when a joint has no fitting
+/// actuator.
 TaskSizing size_task(const Robot& robot, const Task& task, const TrajectorySamples& samples,
                      const ActuatorCatalog& catalog, SizingObjective objective);
 
