@@ -76,7 +76,7 @@ target_compile_options(armcap PRIVATE ${ARMCAP_WARNINGS})
 target_precompile_headers(armcap PRIVATE ${ARMCAP_COMMON_HEADERS})
 set_target_properties(armcap PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The dynamics recursions are chains of dependent 3-vector operations; GCC's straight-line
-# vectoriser packs them into two-wide registers at the cost of shuffles on the critical path,
+# vectorizer packs them into two-wide registers at the cost of shuffles on the critical path,
 # which made rnea 12% slower in wall time (reports/BENCHMARKS.md, 2026-12-15).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/dynamics/rnea.cpp

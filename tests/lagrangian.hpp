@@ -160,7 +160,7 @@ struct LagrangianModel {
   Eigen::VectorXd g;
 };
 
-/// M by polarisation of the (exactly quadratic) kinetic energy, ∂M/∂q_k by dual numbers,
+/// M by polarization of the (exactly quadratic) kinetic energy, ∂M/∂q_k by dual numbers,
 /// C_kj = Σ_i ½(∂_i M_kj + ∂_j M_ki − ∂_k M_ij) q̇_i, g = ∂P/∂q.
 inline LagrangianModel euler_lagrange(const RobotDescription& d, const RigidBody* payload,
                                       const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {

@@ -85,7 +85,7 @@ Runner trajectory_runner(const Robot& robot) {
 }
 
 // One call = one pose of a grid walk whose last joint takes 50 values and whose first joint
-// takes calls / 50, the others one: the amortised prefix products stay the same share for
+// takes calls / 50, the others one: the amortized prefix products stay the same share for
 // every N (N a multiple of 50).
 Runner workspace_runner(const Robot& robot) {
   return [&robot](long long calls) {

@@ -45,6 +45,8 @@ int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
             << fixed(target.y(), 6) << ", " << fixed(target.z(), 6)
             << ") m\nmethod: " << result.method << "\n";
   for (const auto& n : result.notes) std::cout << "note: " << n << "\n";
+  if (result.closed_form_needs_pitch)
+    std::cout << "note: --pitch gives the wrist pitch and the closed-form solutions\n";
   std::vector<std::string> header = {"#", "branch"};
   for (int i = 0; i < robot.dof(); ++i) header.push_back(robot.joint(i).name);
   header.push_back("residual");

@@ -140,7 +140,7 @@ void add_solution(IkResult& result, const Robot& robot, const Eigen::Vector3d& t
   result.solutions.push_back({q, residual, inside_limits(robot, q), std::move(branch)});
 }
 
-// Seed 001 eqs. (10)-(21), generalised: waist angle from atan2, then the law of cosines in the
+// Seed 001 eqs. (10)-(21), generalized: waist angle from atan2, then the law of cosines in the
 // arm's plane for the elbow, both signs, and the shoulder from the two angles α and β.
 IkResult closed_form(const Robot& robot, const PlanarArm& arm, const Eigen::Vector3d& target,
                      const IkOptions& options) {
@@ -292,10 +292,12 @@ IkResult inverse_kinematics(const Robot& robot, const Eigen::Vector3d& target,
   if (arm && (!arm->pitching_wrist || options.wrist_pitch))
     return closed_form(robot, *arm, target, options);
   IkResult result = levenberg_marquardt(robot, target, options);
-  if (arm)
+  if (arm) {
+    result.closed_form_needs_pitch = true;
     result.notes.push_back(
-        "the wrist pitch moves the tool point and was not given (--pitch), so the closed form "
-        "does not apply; solved numerically");
+        "the wrist pitch moves the tool point and was not given, so the closed form does not "
+        "apply; solved numerically");
+  }
   return result;
 }
 

@@ -80,7 +80,7 @@ void Robot::check_joint_vector(const JointVector& v, const char* what) const {
   if (v.size() != dof())
     throw ArgumentError(what, "needs " + std::to_string(dof()) + " values (one per joint of \"" +
                                   name() + "\"), got " + std::to_string(v.size()));
-  if (v.allFinite()) return;  // the common case, vectorised; find the culprit only on failure
+  if (v.allFinite()) return;  // the common case, vectorized; find the culprit only on failure
   for (int i = 0; i < v.size(); ++i)
     if (!std::isfinite(v(i)))
       throw ArgumentError(what, "value " + std::to_string(i + 1) + " is not a finite number");

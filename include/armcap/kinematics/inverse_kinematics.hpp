@@ -40,6 +40,8 @@ struct IkResult {
   std::string method;  // "closed-form (...)" or "levenberg-marquardt"
   std::vector<IkSolution> solutions;
   std::vector<std::string> notes;  // free joints kept, on-axis targets
+  /// The closed form would apply had the wrist pitch been given (IkOptions::wrist_pitch).
+  bool closed_form_needs_pitch = false;
 };
 
 /// All solutions reaching `target` (base frame, m). Throws NoAnswerError, saying by how much it
