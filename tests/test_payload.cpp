@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "armcap/capacity/payload_optimize.hpp"
 #include "armcap/capacity/payload_stepping.hpp"
@@ -373,4 +374,36 @@ TEST_CASE("payload command: the paper's figure, the exact answer, and errors") {
   CHECK(run_cli("payload " + robot + " " + row1 + " --time-scale 0").exit_code == 2);
   r = run_cli("payload " + robot + " " + row1 + " --method optimize --scales 1,nan");
   CHECK(r.exit_code == 2);
+}
+
+TEST_CASE("optimize on a Cartesian task re-solves the line at every time scale") {
+  const std::string robot = test::source_path("robots/sainsmart_s5.json");
+  const std::string line = test::source_path("robots/tasks/sainsmart_straight_line.json");
+  const auto r = run_cli("--json payload " + robot + " " + line + " --method optimize");
+  REQUIRE_MESSAGE(r.exit_code == 0, r.output);
+  const auto opt = nlohmann::json::parse(r.output);
+  // Time scale 1 is the task itself: the sweep's point equals the exact method on it.
+  bool found = false;
+  for (const auto& point : opt["duration"]["sweep"])
+    if (point["time_scale"].get<double>() == 1.0) {
+      found = true;
+      CHECK(point["payload_kg"].get<double>() ==
+            doctest::Approx(opt["exact_payload_kg"].get<double>()).epsilon(1e-12));
+    }
+  CHECK(found);
+  // The shortest duration for the task's 50 g carries it: the exact method on the motion
+  // re-timed by that scale gives at least 50 g, and a 1 % faster motion less.
+  const auto& shortest = opt["duration"]["shortest"];
+  REQUIRE(shortest.is_object());
+  const double k = shortest["time_scale"].get<double>();
+  const auto at = [&](double scale) {
+    std::ostringstream option;
+    option.precision(17);
+    option << " --time-scale " << scale;
+    const auto e = run_cli("--json payload " + robot + " " + line + option.str());
+    REQUIRE(e.exit_code == 0);
+    return nlohmann::json::parse(e.output)["payload_kg"].get<double>();
+  };
+  CHECK(at(k) >= 0.05 * (1 - 1e-6));
+  CHECK(at(k * 0.99) < 0.05);
 }

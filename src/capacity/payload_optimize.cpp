@@ -107,7 +107,7 @@ double exact_limit_at_scale(const DynamicsModel& model, const TrajectorySpec& sp
                             const Payload& unit, const TorqueLimits& limits, double scale,
                             TrajectorySamples& samples, PayloadTorques& torques) {
   DynamicsData data;
-  sample_trajectory(spec, nullptr, scale, samples);
+  sample_trajectory(spec, &model.robot(), scale, samples);
   payload_torques(model, data, samples, unit, torques);
   try {
     return exact_payload_limit(torques, samples, limits).payload_kg;
@@ -286,7 +286,7 @@ ShortestDuration shortest_duration(const DynamicsModel& model, const TrajectoryS
       (holds(mid) ? slow : fast) = mid;
     }
   }
-  sample_trajectory(spec, nullptr, slow, samples);
+  sample_trajectory(spec, &model.robot(), slow, samples);
   out.time_scale = slow;
   out.duration = samples.duration;
   return out;
