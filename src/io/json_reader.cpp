@@ -1,7 +1,10 @@
 #include "io/json_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -43,16 +46,94 @@ std::string type_name(const nlohmann::json& v) {
   }
 }
 
+// Refuses duplicate keys while parsing, naming the key's JSON Pointer (the parsed document
+// would silently keep the last value). The parser reports each container's start and end, each
+// key and each primitive value, so a stack of frames knows the path at every key.
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(std::string path) : path_(std::move(path)) {}
+
+  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        count_element();
+        frames_.push_back({event == Event::array_start, -1, "", {}});
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        if (!frames_.empty()) frames_.pop_back();
+        break;
+      case Event::key: {
+        Frame& top = frames_.back();
+        top.key = parsed.get<std::string>();
+        if (!top.keys.insert(top.key).second)
+          throw InputError(path_, pointer(), "the key \"" + top.key + "\" appears twice");
+        break;
+      }
+      case Event::value:
+        count_element();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    long long index;  // the current element, arrays
+    std::string key;  // the current key, objects
+    std::set<std::string> keys;
+  };
+
+  void count_element() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+
+  std::string pointer() const {
+    std::string out;
+    for (const Frame& f : frames_)
+      out += "/" + (f.array ? std::to_string(f.index) : escape_pointer_token(f.key));
+    return out;
+  }
+
+  std::string path_;
+  std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 nlohmann::json read_json_file(const std::string& path) {
+  // Checked before opening: a FIFO would block the open, a device or a directory has no end.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw InputError(path, "", "cannot open file: no such file");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(path, "", "is not a regular file (a directory, device or pipe)");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(path, "", "cannot read file");
+  if (size > kMaxInputFileBytes)
+    throw InputError(path, "",
+                     "is " + std::to_string(size / (1024 * 1024)) + " MiB, more than the " +
+                         std::to_string(kMaxInputFileBytes / (1024 * 1024)) +
+                         " MiB an input file may have");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "cannot read file");
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (in.bad() || static_cast<std::uintmax_t>(in.gcount()) != size)
+    throw InputError(path, "", "cannot read file");
+  // The parser would stop at a NUL byte and ignore what follows it.
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n');
+    throw InputError(path, "",
+                     "not valid JSON: a NUL byte at line " + std::to_string(line) + " (byte " +
+                         std::to_string(nul + 1) + ")");
+  }
   try {
-    return nlohmann::json::parse(text.str(), nullptr, true, /*ignore_comments=*/true);
+    return nlohmann::json::parse(text, DuplicateKeyCheck(path), true, /*ignore_comments=*/true);
   } catch (const nlohmann::json::exception& e) {  // syntax errors and number overflow
     // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C: ..."
     std::string what = e.what();

@@ -3,6 +3,7 @@
 // report exactly where the bad value is.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -15,8 +16,14 @@
 
 namespace armcap::detail {
 
-/// Reads and parses a JSON file (comments allowed); throws InputError naming the file and,
-/// for syntax errors, the line and column.
+/// The largest input file read (robot, task, catalog): far above any real description, small
+/// enough that a wrong file is refused at once instead of read whole.
+inline constexpr std::uintmax_t kMaxInputFileBytes = 16 * 1024 * 1024;
+
+/// Reads and parses a JSON file (comments allowed). Throws InputError naming the file when it
+/// is not a regular file, is larger than kMaxInputFileBytes, holds a NUL byte, is not valid JSON
+/// (with the line and column of a syntax error) or repeats a key in an object (with the key's
+/// JSON Pointer).
 nlohmann::json read_json_file(const std::string& path);
 
 class JsonNode {
