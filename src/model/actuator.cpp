@@ -28,6 +28,11 @@ double Actuator::continuous_torque() const {
   return rated_torque ? *rated_torque : kContinuousFractionOfStall * stall_torque;
 }
 
+std::vector<TorqueSpeedPoint> Actuator::envelope() const {
+  if (!curve.empty()) return curve;
+  return {{0.0, stall_torque}, {no_load_speed, 0.0}};
+}
+
 const Actuator* ActuatorCatalog::find(std::string_view name) const {
   const auto it = std::find_if(actuators.begin(), actuators.end(),
                                [&](const Actuator& a) { return a.name == name; });

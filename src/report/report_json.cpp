@@ -28,12 +28,8 @@ json task_json(const Task& task, const TrajectorySamples& samples) {
 json envelope_json(const Actuator* a) {
   if (!a) return nullptr;
   json speed = json::array(), torque = json::array();
-  if (a->curve.empty()) {
-    speed = {0.0, a->no_load_speed};
-    torque = {a->stall_torque, 0.0};
-  } else {
-    for (const auto& p : a->curve) speed.push_back(p.speed), torque.push_back(p.torque);
-  }
+  for (const TorqueSpeedPoint& p : a->envelope())
+    speed.push_back(p.speed), torque.push_back(p.torque);
   return {{"actuator", a->name}, {"speed_rad_s", speed}, {"torque_Nm", torque}};
 }
 

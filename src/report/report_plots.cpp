@@ -14,16 +14,6 @@ std::vector<double> row_of(const Eigen::MatrixXd& m, int j) {
   return {r.data(), r.data() + r.size()};
 }
 
-// An actuator's torque-speed envelope as points (speed rad/s, torque N·m).
-void envelope_points(const Actuator& a, std::vector<double>& speed, std::vector<double>& torque) {
-  if (a.curve.empty()) {
-    speed = {0.0, a.no_load_speed};
-    torque = {a.stall_torque, 0.0};
-    return;
-  }
-  for (const auto& p : a.curve) speed.push_back(p.speed), torque.push_back(p.torque);
-}
-
 }  // namespace
 
 std::map<std::string, std::string> report_plots(const Report& r) {
@@ -60,8 +50,10 @@ std::map<std::string, std::string> report_plots(const Report& r) {
          {std::tuple{"chosen", chosen, "#2ca02c"}, std::tuple{"given", given, "#7f7f7f"}}) {
       if (!a) continue;
       std::vector<double> envelope_speed, envelope_torque;
-      envelope_points(*a, envelope_speed, envelope_torque);
-      for (auto& v : envelope_torque) v /= peak_factor;
+      for (const TorqueSpeedPoint& e : a->envelope()) {
+        envelope_speed.push_back(e.speed);
+        envelope_torque.push_back(e.torque / peak_factor);
+      }
       panel.series.push_back({envelope_speed, envelope_torque, std::string(key) + ": " + a->name,
                               color, std::string(key) == "given", false});
     }

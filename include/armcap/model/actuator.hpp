@@ -26,7 +26,7 @@ struct Actuator {
   double gear_ratio = 1.0;
   std::optional<double> rotor_inertia;  // kg·m², at the motor side of the gear
   std::vector<TorqueSpeedPoint> curve;  // empty: the straight line stall -> no-load
-  std::optional<double> cost;           // price in the catalog's currency, for --objective cost
+  std::optional<double> cost;           // price in the catalog's currency, for the cost objective
 
   /// Peak torque the actuator can deliver at the given output speed (N·m), from the curve
   /// when one is given, else from the line (0, stall_torque) -> (no_load_speed, 0).
@@ -35,6 +35,9 @@ struct Actuator {
   /// The torque it may deliver continuously (N·m): the rated torque when the vendor gives one,
   /// else kContinuousFractionOfStall of the stall torque.
   double continuous_torque() const;
+  /// The envelope's corner points, by rising speed: the curve when one is given, else the
+  /// line's two ends (0, stall_torque) and (no_load_speed, 0).
+  std::vector<TorqueSpeedPoint> envelope() const;
 };
 
 /// Continuous torque of an actuator whose datasheet gives only a stall torque: ROBOTIS,
