@@ -16,6 +16,7 @@
 #include "armcap/model/torque_limits.hpp"
 
 #include "armcap/io/catalog_file.hpp"
+#include "armcap/io/json_values.hpp"
 #include "armcap/io/output_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/task_file.hpp"
@@ -44,7 +45,6 @@
 #include "armcap/sizing/sizing.hpp"
 #include "armcap/sizing/sizing_report.hpp"
 
-#include "armcap/report/json_values.hpp"
 #include "armcap/report/plots.hpp"
 #include "armcap/report/report.hpp"
 #include "armcap/report/result_json.hpp"

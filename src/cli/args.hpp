@@ -8,9 +8,9 @@
 
 #include "armcap/core/number_text.hpp"
 #include "armcap/core/units.hpp"
+#include "armcap/io/json_values.hpp"
 #include "armcap/io/output_file.hpp"
 #include "armcap/model/robot.hpp"
-#include "armcap/report/json_values.hpp"
 #include "command.hpp"
 
 namespace armcap::cli {

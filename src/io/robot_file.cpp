@@ -9,6 +9,7 @@
 
 #include "armcap/core/error.hpp"
 #include "armcap/io/catalog_file.hpp"
+#include "armcap/io/json_values.hpp"
 #include "core/text_distance.hpp"
 #include "io/load_helpers.hpp"
 
@@ -142,10 +143,6 @@ nlohmann::json actuator_to_json(const Actuator& a) {
       out["torque_speed_curve"].push_back({{"speed", p.speed}, {"torque", p.torque}});
   }
   return out;
-}
-
-nlohmann::json vector_json(const Eigen::Vector3d& v) {
-  return {v.x(), v.y(), v.z()};
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "armcap/report/report.hpp"
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "armcap/core/error.hpp"
 #include "armcap/io/output_file.hpp"

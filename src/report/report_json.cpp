@@ -1,5 +1,7 @@
 // report.json: the report's every number, from the Report struct.
 
+#include <nlohmann/json.hpp>
+
 #include "armcap/io/robot_file.hpp"
 #include "armcap/report/report.hpp"
 #include "armcap/report/result_json.hpp"

@@ -1,6 +1,7 @@
 #include "armcap/report/result_json.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "armcap/core/number_text.hpp"
 

@@ -2,12 +2,12 @@
 // Every analysis result as JSON, in one place: the payload methods, the sizing and the design
 // report write their keys here (README, "JSON output"), SI units and radians throughout.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <vector>
 
 #include "armcap/capacity/payload_methods.hpp"
+#include "armcap/io/json_values.hpp"
 #include "armcap/kinematics/workspace.hpp"
-#include "armcap/report/json_values.hpp"
 #include "armcap/sizing/sizing_report.hpp"
 
 namespace armcap {

@@ -3,7 +3,7 @@
 // rows, and numbers that are not finite as null.
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 namespace armcap {
 

@@ -1,6 +1,7 @@
-#include "armcap/report/json_values.hpp"
+#include "armcap/io/json_values.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 namespace armcap {
 
