@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "args.hpp"
@@ -17,8 +18,8 @@ namespace {
 
 struct PayloadOptions {
   RobotArgument robot;
-  std::string task, method = "exact", reading, region = "task",
-                    scales = "0.25,0.5,0.75,1,1.5,2,3,4", for_payload;
+  std::string task, method = "exact", reading, region = "task", for_payload;
+  std::optional<std::string> scales;  // none: the library's default sweep
   double time_scale = 1.0;
 };
 
@@ -84,8 +85,10 @@ int run_payload(const PayloadOptions& o, const GlobalOptions& g) {
   } else {
     OptimizeSettings settings;
     settings.region = o.region == "limits" ? PoseRegionKind::JointLimits : PoseRegionKind::Task;
-    const Eigen::VectorXd scales = parse_number_list(o.scales, "--scales");
-    settings.scales.assign(scales.data(), scales.data() + scales.size());
+    if (o.scales) {
+      const Eigen::VectorXd scales = parse_number_list(*o.scales, "--scales");
+      settings.scales.assign(scales.data(), scales.data() + scales.size());
+    }
     if (!o.for_payload.empty())
       settings.for_payload =
           parse_quantity_argument(o.for_payload, Dimension::Mass, "--for-payload");
@@ -124,8 +127,13 @@ void add_payload_command(CLI::App& app, const GlobalOptions& global, Action& run
                   "optimize: poses for the rated payload, the box the task spans or the joint "
                   "limits")
       ->check(CLI::IsMember({"task", "limits"}));
+  std::ostringstream default_scales;
+  for (const double k : OptimizeSettings().scales)
+    default_scales << (default_scales.tellp() > 0 ? "," : "") << k;
   cmd->add_option("--scales", o->scales,
-                  "optimize: time scales of the task's own timing for the payload-duration sweep")
+                  "optimize: time scales of the task's own timing for the payload-duration sweep "
+                  "(default " +
+                      default_scales.str() + ")")
       ->type_name("LIST");
   cmd->add_option("--for-payload", o->for_payload,
                   "optimize: the payload whose shortest feasible duration is wanted (default: the "
