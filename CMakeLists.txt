@@ -21,6 +21,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.70 REQUIRED)  # header-only: Boost.Odeint for the simulator
+# URDF robots. urdfdom_model brings TinyXML, its XML parser, which armcap also calls to report
+# the line of a syntax error (urdfdom does not).
+find_package(urdfdom REQUIRED)
 
 set(ARMCAP_WARNINGS -Wall -Wextra -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
@@ -71,7 +74,7 @@ target_include_directories(armcap PUBLIC
 # The layers' internal headers (src/<layer>/*.hpp), never installed.
 target_include_directories(armcap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(armcap PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                             PRIVATE NLopt::nlopt Boost::headers)
+                             PRIVATE NLopt::nlopt Boost::headers urdfdom::urdfdom_model)
 target_compile_options(armcap PRIVATE ${ARMCAP_WARNINGS})
 target_precompile_headers(armcap PRIVATE ${ARMCAP_COMMON_HEADERS})
 set_target_properties(armcap PROPERTIES POSITION_INDEPENDENT_CODE ON)

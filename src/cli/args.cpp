@@ -55,10 +55,20 @@ double quantity_text(const std::string& text, std::initializer_list<Dimension> d
 }  // namespace
 
 void RobotArgument::add_to(CLI::App& cmd) {
-  cmd.add_option("robot", file, "Robot file (robots/*.json)")->required()->type_name("ROBOT");
+  cmd.add_option("robot", file,
+                 "Robot: a robot file (robots/*.json), a URDF file (*.urdf) or an overlay robot "
+                 "file naming a URDF")
+      ->required()
+      ->type_name("ROBOT");
   cmd.add_option("--catalog", catalog,
                  "Actuator catalog (default: actuators.json beside the robot)")
       ->type_name("FILE");
+  cmd.add_option("--tip", chain.tip,
+                 "URDF robots: the chain's last link (a link after a fixed joint is a point on "
+                 "the chain; default: the last moving link, when the movable joints do not branch)")
+      ->type_name("LINK");
+  cmd.add_option("--base", chain.base, "URDF robots: the chain's first link (default: the root)")
+      ->type_name("LINK");
 }
 
 void add_task_argument(CLI::App& cmd, std::string& file) {
@@ -66,9 +76,9 @@ void add_task_argument(CLI::App& cmd, std::string& file) {
 }
 
 Robot RobotArgument::load() const {
-  if (catalog.empty()) return load_robot(file);
+  if (catalog.empty()) return load_robot(file, nullptr, nullptr, chain);
   const ActuatorCatalog c = load_catalog(catalog);
-  return load_robot(file, &c);
+  return load_robot(file, &c, nullptr, chain);
 }
 
 std::string RobotArgument::catalog_file() const {

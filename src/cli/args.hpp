@@ -10,15 +10,17 @@
 #include "armcap/core/units.hpp"
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/output_file.hpp"
+#include "armcap/io/urdf_file.hpp"
 #include "armcap/model/robot.hpp"
 #include "command.hpp"
 
 namespace armcap::cli {
 
-/// ROBOT and --catalog, shared by every command that reads a robot.
+/// ROBOT, --catalog, --tip and --base, shared by every command that reads a robot.
 struct RobotArgument {
   std::string file;
   std::string catalog;
+  UrdfChain chain;  // --tip, --base
   void add_to(CLI::App& cmd);
   Robot load() const;
   /// The catalog: --catalog, else actuators.json beside the robot file.

@@ -18,6 +18,7 @@ struct ValidateOptions {
   std::vector<std::string> files;
   std::string catalog;
   std::string robot;
+  UrdfChain chain;
 };
 
 int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
@@ -26,11 +27,12 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
     catalog = std::make_unique<ActuatorCatalog>(load_catalog(options.catalog));
   std::unique_ptr<Robot> robot;
   if (!options.robot.empty())
-    robot = std::make_unique<Robot>(load_robot(options.robot, catalog.get()));
+    robot =
+        std::make_unique<Robot>(load_robot(options.robot, catalog.get(), nullptr, options.chain));
 
   std::vector<ValidationResult> results;
   for (const auto& f : options.files)
-    results.push_back(validate_file(f, catalog.get(), robot.get()));
+    results.push_back(validate_file(f, catalog.get(), robot.get(), options.chain));
   const bool all_ok =
       std::all_of(results.begin(), results.end(), [](const auto& r) { return r.ok; });
 
@@ -41,7 +43,8 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
                               {"kind", file_kind_name(r.kind)},
                               {"ok", r.ok},
                               {"errors", r.errors},
-                              {"warnings", r.warnings}});
+                              {"warnings", r.warnings},
+                              {"lumped", r.lumped}});
     std::cout << out.dump(2) << '\n';
   } else {
     Table table({"file", "kind", "result"});
@@ -55,6 +58,8 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
     table.print(std::cout);
   }
   for (const auto& r : results) {
+    if (!global.json)
+      for (const auto& l : r.lumped) std::cout << r.file << ": " << l << '\n';
     for (const auto& e : r.errors) std::cerr << "error: " << e << '\n';
     for (const auto& w : r.warnings) std::cerr << "warning: " << w << '\n';
   }
@@ -68,7 +73,9 @@ void add_validate_command(CLI::App& app, const GlobalOptions& global, Action& ru
   CLI::App* cmd = app.add_subcommand("validate", "Check robot, task and actuator-catalog files");
   cmd->footer(
       "Each file's kind comes from its \"schema\" (armcap.robot/1, armcap.task/1, "
-      "armcap.catalog/1).\n"
+      "armcap.catalog/1); a *.urdf file is a robot.\n"
+      "For a URDF robot (or an overlay) it lists what it lumped: links merged into one body,\n"
+      "joints off the chain held still.\n"
       "Robots that name catalog actuators use actuators.json beside them unless --catalog is "
       "given.\n"
       "Tasks are checked against --robot, or against the robot they name in \"robot\".\n"
@@ -80,6 +87,10 @@ void add_validate_command(CLI::App& app, const GlobalOptions& global, Action& ru
       ->type_name("FILE");
   cmd->add_option("--robot", options->robot, "Robot to check task files against")
       ->type_name("FILE");
+  cmd->add_option("--tip", options->chain.tip, "URDF robots: the chain's last link")
+      ->type_name("LINK");
+  cmd->add_option("--base", options->chain.base, "URDF robots: the chain's first link")
+      ->type_name("LINK");
   cmd->callback([&run, &global, options] {
     run = [&global, options] { return run_validate(*options, global); };
   });

@@ -16,12 +16,9 @@
 
 namespace armcap::detail {
 
-/// The largest input file read (robot, task, catalog): far above any real description, small
-/// enough that a wrong file is refused at once instead of read whole.
-inline constexpr std::uintmax_t kMaxInputFileBytes = 16 * 1024 * 1024;
-
-/// Reads and parses a JSON file (comments allowed). Throws InputError naming the file when it
-/// is not a regular file, is larger than kMaxInputFileBytes, holds a NUL byte, is not valid JSON
+/// Reads (read_input_file) and parses a JSON file (comments allowed). Throws InputError naming
+/// the file when it is not a regular file, is larger than kMaxInputFileBytes, holds a NUL byte,
+/// is not valid JSON
 /// (with the line and column of a syntax error) or repeats a key in an object (with the key's
 /// JSON Pointer).
 nlohmann::json read_json_file(const std::string& path);

@@ -48,6 +48,14 @@ Eigen::Vector3d position(const JsonNode& node) {
           length(node.at(std::size_t{2}))};
 }
 
+PoseDescription pose(const JsonNode& node) {
+  node.expect_object({"xyz", "rpy"});
+  PoseDescription p;
+  if (const auto x = node.find("xyz")) p.xyz = position(*x);
+  if (const auto r = node.find("rpy")) p.rpy = r->vector3(Dimension::Angle);
+  return p;
+}
+
 RigidBody rigid_body(const JsonNode& node, Warnings* warnings) {
   node.expect_object({"mass", "com", "inertia"});
   RigidBody body;

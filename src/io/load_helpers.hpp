@@ -25,6 +25,8 @@ double length(const JsonNode& node);
 double mass(const JsonNode& node);
 /// A position [x, y, z] of lengths, each within ±kMaxLength.
 Eigen::Vector3d position(const JsonNode& node);
+/// A pose {"xyz": position, "rpy": angles}, either part optional (zero).
+PoseDescription pose(const JsonNode& node);
 /// A rigid body {"mass", "com", "inertia"} (link or payload); inertia warnings go to `warnings`.
 RigidBody rigid_body(const JsonNode& node, Warnings* warnings);
 

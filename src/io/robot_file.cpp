@@ -2,6 +2,7 @@
 
 #include "armcap/io/robot_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "armcap/core/error.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/json_values.hpp"
+#include "armcap/io/urdf_file.hpp"
 #include "core/text_distance.hpp"
 #include "io/load_helpers.hpp"
 
@@ -52,14 +54,20 @@ class CatalogSource {
   std::unique_ptr<ActuatorCatalog> loaded_;
 };
 
-JointLimits joint_limits(const std::optional<JsonNode>& node, JointType type) {
+JointLimits joint_limits(const std::optional<JsonNode>& node, JointType type, bool continuous,
+                         std::optional<double>& effort) {
   const Dimension position = type == JointType::Revolute ? Dimension::Angle : Dimension::Length;
   const Dimension speed =
       type == JointType::Revolute ? Dimension::AngularVelocity : Dimension::LinearVelocity;
-  JointLimits limits{-kPi, kPi, std::nullopt};
+  JointLimits limits{-kPi, kPi, std::nullopt, continuous};
   if (!node) return limits;
-  node->expect_object({"position", "velocity"});
-  if (const auto p = node->find("position")) {
+  node->expect_object({"position", "velocity", "effort"});
+  if (const auto e = node->find("effort"))
+    effort =
+        detail::positive(*e, type == JointType::Revolute ? Dimension::Torque : Dimension::Force);
+  if (const auto p = node->find("position"); p && continuous) {
+    p->fail("a continuous joint has no position limits");
+  } else if (p) {
     p->expect_array(2, 2);
     limits.lower = type == JointType::Revolute ? p->at(std::size_t{0}).quantity(position)
                                                : detail::length(p->at(std::size_t{0}));
@@ -103,16 +111,40 @@ Friction friction(const JsonNode& node, JointType type) {
   return f;
 }
 
+// URDF semantics: the joint frame is the parent link frame moved by `origin`, the motion about
+// or along `axis` in that frame.
+JointOrigin joint_origin(const JsonNode& node, const std::optional<JsonNode>& axis) {
+  const PoseDescription pose = detail::pose(node);
+  JointOrigin o{pose.xyz, pose.rpy, Eigen::Vector3d::UnitZ()};
+  if (axis) {
+    o.axis = axis->vector3(Dimension::Dimensionless);
+    if (!(o.axis.norm() > 1e-9)) axis->fail("must be a non-zero direction");
+  }
+  return o;
+}
+
 JointDescription joint(const JsonNode& node, CatalogSource& catalogs, Warnings* warnings) {
-  node.expect_object({"name", "type", "dh", "limits", "link", "friction", "actuator"});
+  node.expect_object(
+      {"name", "type", "dh", "origin", "axis", "limits", "link", "friction", "actuator"});
   JointDescription j;
   j.name = node.at("name").string();
   if (j.name.empty()) node.at("name").fail("must not be empty");
-  if (const auto t = node.find("type"))
-    j.type = detail::choice(*t, {"revolute", "prismatic"}) == "revolute" ? JointType::Revolute
-                                                                         : JointType::Prismatic;
-  j.dh = dh_parameters(node.at("dh"), j.type);
-  j.limits = joint_limits(node.find("limits"), j.type);
+  bool continuous = false;
+  if (const auto t = node.find("type")) {
+    const std::string type = detail::choice(*t, {"revolute", "continuous", "prismatic"});
+    j.type = type == "prismatic" ? JointType::Prismatic : JointType::Revolute;
+    continuous = type == "continuous";
+  }
+  const auto origin = node.find("origin");
+  const auto axis = node.find("axis");
+  if (origin) {
+    if (node.find("dh")) node.at("dh").fail("a joint gives either \"dh\" or \"origin\", not both");
+    j.origin = joint_origin(*origin, axis);
+  } else {
+    if (axis) axis->fail("\"axis\" goes with \"origin\"; a DH joint moves about its z axis");
+    j.dh = dh_parameters(node.at("dh"), j.type);
+  }
+  j.limits = joint_limits(node.find("limits"), j.type, continuous, j.effort_limit);
   if (const auto l = node.find("link")) j.link = detail::rigid_body(*l, warnings);
   if (const auto f = node.find("friction")) j.friction = friction(*f, j.type);
   if (const auto a = node.find("actuator")) {
@@ -145,12 +177,77 @@ nlohmann::json actuator_to_json(const Actuator& a) {
   return out;
 }
 
+Robot built(RobotDescription d, const std::string& path) {
+  try {
+    return Robot(std::move(d));
+  } catch (const InputError& e) {  // invariants the loader did not already check
+    throw InputError(path, e.path(), e.message());
+  }
+}
+
+// An overlay names a URDF and adds what the vendor's file lacks: the chain, held joints,
+// actuators by joint name, a tool point.
+Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource& catalogs,
+                   const UrdfChain& given) {
+  root.expect_object({"schema", "name", "source", "urdf", "tip", "base", "frozen", "actuators",
+                      "tool", "gravity", "link_masses_include_actuators"});
+  UrdfChain chain = given;
+  if (const auto t = root.find("tip"); t && chain.tip.empty()) chain.tip = t->string();
+  if (const auto b = root.find("base"); b && chain.base.empty()) chain.base = b->string();
+  if (const auto f = root.find("frozen")) {
+    f->expect_object({});
+    for (const auto& [name, value] : f->json().items())
+      chain.frozen[name] = f->at(name).quantity({Dimension::Angle, Dimension::Length});
+  }
+  const std::string urdf = detail::sibling_path(path, root.at("urdf").string());
+  RobotDescription d = urdf_description(urdf, chain);
+  if (const auto n = root.find("name")) d.name = n->string();
+  if (const auto s = root.find("source")) d.source = s->string() + " (" + d.source + ")";
+  if (const auto g = root.find("gravity")) d.gravity = g->vector3(Dimension::LinearAcceleration);
+  if (const auto t = root.find("tool")) {
+    const Eigen::Isometry3d tool = pose_transform(d.tool) * pose_transform(detail::pose(*t));
+    d.tool = transform_pose(tool);
+  }
+  if (const auto a = root.find("actuators")) {
+    a->expect_object({});
+    for (const auto& [name, value] : a->json().items()) {
+      const JsonNode node = a->at(name);
+      const auto joint = std::find_if(d.joints.begin(), d.joints.end(),
+                                      [&](const JointDescription& j) { return j.name == name; });
+      if (joint == d.joints.end()) {
+        std::vector<std::string> names;
+        for (const auto& j : d.joints) names.push_back(j.name);
+        node.fail("no joint \"" + name + "\" on the chain" + detail::did_you_mean(name, names));
+      }
+      if (node.json().is_string()) {
+        joint->actuator = catalogs.lookup(node);
+      } else {
+        joint->actuator = detail::actuator(node);
+        joint->actuator_inline = true;
+      }
+    }
+  }
+  if (const auto m = root.find("link_masses_include_actuators"))
+    d.link_masses_include_actuators = m->boolean();
+  return built(std::move(d), path);
+}
+
 }  // namespace
 
-Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnings* warnings) {
+Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnings* warnings,
+                 const UrdfChain& chain) {
+  if (is_urdf_path(path)) return built(urdf_description(path, chain), path);
   const nlohmann::json doc = detail::read_json_file(path);
   const JsonNode root(doc, path);
-  root.expect_object({"schema", "name", "source", "convention", "gravity", "joints", "tool",
+  CatalogSource catalogs(path, catalog);
+  if (root.json().is_object() && root.has("urdf")) {
+    detail::expect_schema(root, kRobotSchema);
+    return load_overlay(root, path, catalogs, chain);
+  }
+  if (!chain.tip.empty() || !chain.base.empty())
+    throw ArgumentError(chain.tip.empty() ? "base" : "tip",
+                        "chooses a chain of a URDF robot; " + path + " is a robot file");
+  root.expect_object({"schema", "name", "source", "convention", "gravity", "base", "joints", "tool",
                       "link_masses_include_actuators"});
   detail::expect_schema(root, kRobotSchema);
   RobotDescription d;
@@ -166,25 +263,17 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
   }
   const JsonNode joints = root.at("joints");
   const std::size_t n = joints.expect_array(1, kMaxJoints);
-  CatalogSource catalogs(path, catalog);
   std::set<std::string> names;
   for (std::size_t i = 0; i < n; ++i) {
     d.joints.push_back(joint(joints.at(i), catalogs, warnings));
     if (!names.insert(d.joints.back().name).second)
       joints.at(i).at("name").fail("joint name \"" + d.joints.back().name + "\" is used twice");
   }
-  if (const auto t = root.find("tool")) {
-    t->expect_object({"xyz", "rpy"});
-    if (const auto x = t->find("xyz")) d.tool.xyz = detail::position(*x);
-    if (const auto r = t->find("rpy")) d.tool.rpy = r->vector3(Dimension::Angle);
-  }
+  if (const auto t = root.find("tool")) d.tool = detail::pose(*t);
+  if (const auto b = root.find("base")) d.base = detail::pose(*b);
   if (const auto m = root.find("link_masses_include_actuators"))
     d.link_masses_include_actuators = m->boolean();
-  try {
-    return Robot(std::move(d));
-  } catch (const InputError& e) {  // invariants the loader did not already check
-    throw InputError(path, e.path(), e.message());
-  }
+  return built(std::move(d), path);
 }
 
 nlohmann::json robot_to_json(const Robot& robot) {
@@ -197,30 +286,37 @@ nlohmann::json robot_to_json(const Robot& robot) {
       {"gravity", vector_json(d.gravity)},
       {"link_masses_include_actuators", d.link_masses_include_actuators},
       {"tool", {{"xyz", vector_json(d.tool.xyz)}, {"rpy", vector_json(d.tool.rpy)}}}};
+  if (d.base.xyz != Eigen::Vector3d::Zero() || d.base.rpy != Eigen::Vector3d::Zero())
+    out["base"] = {{"xyz", vector_json(d.base.xyz)}, {"rpy", vector_json(d.base.rpy)}};
   out["joints"] = nlohmann::json::array();
   for (const auto& j : d.joints) {
     const Eigen::Matrix3d& I = j.link.inertia;
-    nlohmann::json dh = {
-        {"a", j.dh.a}, {"alpha", j.dh.alpha}, {"d", j.dh.d}, {"offset", j.dh.offset}};
-    if (j.type == JointType::Prismatic) dh["theta"] = j.dh.theta;
-    nlohmann::json limits = {{"position", {j.limits.lower, j.limits.upper}}};
+    nlohmann::json limits;
+    if (!j.limits.continuous) limits["position"] = {j.limits.lower, j.limits.upper};
     if (j.limits.velocity) limits["velocity"] = *j.limits.velocity;
-    nlohmann::json js = {
-        {"name", j.name},
-        {"type", j.type == JointType::Revolute ? "revolute" : "prismatic"},
-        {"dh", dh},
-        {"limits", limits},
-        {"link",
-         {{"mass", j.link.mass},
-          {"com", vector_json(j.link.com)},
-          {"inertia",
-           {{"xx", I(0, 0)},
-            {"yy", I(1, 1)},
-            {"zz", I(2, 2)},
-            {"xy", I(0, 1)},
-            {"xz", I(0, 2)},
-            {"yz", I(1, 2)}}}}},
-        {"friction", {{"viscous", j.friction.viscous}, {"coulomb", j.friction.coulomb}}}};
+    if (j.effort_limit) limits["effort"] = *j.effort_limit;
+    nlohmann::json js = {{"name", j.name},
+                         {"type", j.type == JointType::Prismatic ? "prismatic"
+                                  : j.limits.continuous          ? "continuous"
+                                                                 : "revolute"}};
+    if (j.origin) {
+      js["origin"] = {{"xyz", vector_json(j.origin->xyz)}, {"rpy", vector_json(j.origin->rpy)}};
+      js["axis"] = vector_json(j.origin->axis);
+    } else {
+      js["dh"] = {{"a", j.dh.a}, {"alpha", j.dh.alpha}, {"d", j.dh.d}, {"offset", j.dh.offset}};
+      if (j.type == JointType::Prismatic) js["dh"]["theta"] = j.dh.theta;
+    }
+    if (!limits.empty()) js["limits"] = limits;
+    js["link"] = {{"mass", j.link.mass},
+                  {"com", vector_json(j.link.com)},
+                  {"inertia",
+                   {{"xx", I(0, 0)},
+                    {"yy", I(1, 1)},
+                    {"zz", I(2, 2)},
+                    {"xy", I(0, 1)},
+                    {"xz", I(0, 2)},
+                    {"yz", I(1, 2)}}}};
+    js["friction"] = {{"viscous", j.friction.viscous}, {"coulomb", j.friction.coulomb}};
     if (j.actuator)
       js["actuator"] =
           j.actuator_inline ? actuator_to_json(*j.actuator) : nlohmann::json(j.actuator->name);

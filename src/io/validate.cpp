@@ -16,6 +16,7 @@ namespace armcap {
 namespace {
 
 FileKind detect_kind(const std::string& path) {
+  if (is_urdf_path(path)) return FileKind::Robot;
   const nlohmann::json doc = detail::read_json_file(path);
   if (doc.is_array()) return FileKind::Catalog;
   const detail::JsonNode root(doc, path);
@@ -49,14 +50,14 @@ const char* file_kind_name(FileKind kind) {
 }
 
 ValidationResult validate_file(const std::string& path, const ActuatorCatalog* catalog,
-                               const Robot* robot) {
+                               const Robot* robot, const UrdfChain& chain) {
   ValidationResult result;
   result.file = path;
   try {
     result.kind = detect_kind(path);
     switch (result.kind) {
       case FileKind::Robot:
-        load_robot(path, catalog, &result.warnings);
+        result.lumped = load_robot(path, catalog, &result.warnings, chain).description().notes;
         break;
       case FileKind::Task:
         load_task(path, robot, &result.warnings);

@@ -105,7 +105,8 @@ double reach_bound(const Robot& robot) {
   double bound = robot.tool().translation().norm();
   for (int i = 0; i < robot.dof(); ++i) {
     const auto& j = robot.joint(i);
-    bound += std::hypot(j.dh.a, j.dh.d);
+    const JointPlacement& p = robot.placement(i);
+    bound += p.before.translation().norm() + p.after.translation().norm();
     if (j.type == JointType::Prismatic)
       bound += std::max(std::abs(j.limits.lower), std::abs(j.limits.upper)) + std::abs(j.dh.offset);
   }

@@ -30,7 +30,7 @@ std::vector<OutsideLimits> joints_outside_limits(const Robot& robot, const Joint
   for (int i = 0; i < robot.dof() && i < q.size(); ++i) {
     const JointLimits& l = robot.joint(i).limits;
     const double v = q(i);
-    if (v >= l.lower && v <= l.upper) continue;
+    if (l.continuous || (v >= l.lower && v <= l.upper)) continue;
     const double as_degrees = v * kPi / 180.0;
     const bool revolute = robot.joint(i).type == JointType::Revolute;
     out.push_back(

@@ -43,6 +43,22 @@ JointPlacement dh_placement(const JointDescription& j, DhConvention convention) 
   return {rot_x(p.alpha) * trans(p.a, 0, 0), z_constant, false};
 }
 
+// URDF-style: the child frame is T(origin) · Rot(axis, q). With R_a taking z onto the axis,
+// Rot(axis, q) = R_a · Rz(q) · R_aᵀ, so the motion about z sits between T(origin)·R_a and R_aᵀ.
+// R_a is the shortest rotation from z to the axis: the identity for the common axis z.
+JointPlacement origin_placement(const JointOrigin& o) {
+  const Eigen::Matrix3d align =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), o.axis).toRotationMatrix();
+  const bool along_z = o.axis == Eigen::Vector3d::UnitZ();
+  Eigen::Isometry3d before = pose_transform({o.xyz, o.rpy});
+  Eigen::Isometry3d after = Eigen::Isometry3d::Identity();
+  if (!along_z) {
+    before.linear() = before.linear() * align;
+    after.linear() = align.transpose();
+  }
+  return {before, after, false};
+}
+
 bool all_finite(const Eigen::MatrixXd& m) {
   return m.allFinite();
 }
@@ -90,6 +106,18 @@ Eigen::Matrix3d parallel_axis_inertia(double mass, const Eigen::Vector3d& offset
   return mass * (offset.squaredNorm() * Eigen::Matrix3d::Identity() - offset * offset.transpose());
 }
 
+Eigen::Isometry3d pose_transform(const PoseDescription& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  // Zero angles give the exact identity, which the dynamics recognize.
+  if (pose.rpy != Eigen::Vector3d::Zero()) t.linear() = rpy_to_rotation(pose.rpy);
+  t.translation() = pose.xyz;
+  return t;
+}
+
+PoseDescription transform_pose(const Eigen::Isometry3d& t) {
+  return {t.translation(), rotation_to_rpy(t.linear())};
+}
+
 Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy) {
   return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
@@ -108,23 +136,38 @@ Robot::Robot(RobotDescription description) : description_(std::move(description)
         "a robot has 1 to " + std::to_string(kMaxJoints) + " joints, got " +
             std::to_string(joints.size()));
   check(all_finite(description_.gravity), "/gravity", "must be finite");
+  check(all_finite(description_.base.xyz) && all_finite(description_.base.rpy), "/base",
+        "must be finite");
   for (std::size_t i = 0; i < joints.size(); ++i) {
-    const auto& j = joints[i];
+    auto& j = description_.joints[i];
     const std::string at = "/joints/" + std::to_string(i);
     const DhParameters& p = j.dh;
     check(std::isfinite(p.a) && std::isfinite(p.alpha) && std::isfinite(p.d) &&
               std::isfinite(p.theta) && std::isfinite(p.offset),
           at + "/dh", "must be finite");
+    if (j.origin) {
+      check(all_finite(j.origin->xyz) && all_finite(j.origin->rpy), at + "/origin",
+            "must be finite");
+      const double norm = j.origin->axis.norm();
+      check(std::isfinite(norm) && norm > 1e-9, at + "/axis",
+            "must be a finite, non-zero direction");
+      if (norm != 1.0) j.origin->axis /= norm;
+    }
     check(j.limits.lower < j.limits.upper, at + "/limits/position",
           "lower limit must be below upper");
     check(std::isfinite(j.link.mass) && j.link.mass >= 0.0, at + "/link/mass",
           "must be a non-negative mass");
     check(all_finite(j.link.com) && all_finite(j.link.inertia), at + "/link", "must be finite");
-    placements_.push_back(dh_placement(j, description_.convention));
+    placements_.push_back(j.origin ? origin_placement(*j.origin)
+                                   : dh_placement(j, description_.convention));
   }
-  tool_ = Eigen::Isometry3d::Identity();
-  tool_.linear() = rpy_to_rotation(description_.tool.rpy);
-  tool_.translation() = description_.tool.xyz;
+  if (description_.base.xyz != Eigen::Vector3d::Zero() ||
+      description_.base.rpy != Eigen::Vector3d::Zero()) {
+    JointPlacement& first = placements_.front();
+    first.before = pose_transform(description_.base) * first.before;
+    first.before_is_identity = false;
+  }
+  tool_ = pose_transform(description_.tool);
 }
 
 }  // namespace armcap

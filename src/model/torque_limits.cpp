@@ -31,9 +31,12 @@ TorqueLimits::TorqueLimits(const Robot& robot, const Task& task) : peak_factor_(
     if (!task.torque_limits.empty()) {
       constant = task.torque_limits[static_cast<std::size_t>(j)];
       source = "task";
+    } else if (!actuator && joint.effort_limit) {
+      constant = *joint.effort_limit;
+      source = "effort limit";
     } else if (checked && !actuator) {
       throw InputError(task.file, "/torque_limits",
-                       who + " has no actuator in robot \"" + robot.name() +
+                       who + " has no actuator and no effort limit in robot \"" + robot.name() +
                            "\", so the task must give torque_limits");
     }
     double rms = 0.0;

@@ -1,5 +1,6 @@
 // report.md: the design report for people, rendered from the Report struct.
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -37,25 +38,53 @@ struct MarkdownTable {
   }
 };
 
+std::string vector_text(const Eigen::Vector3d& v, int digits) {
+  return "(" + fixed(v.x(), digits) + ", " + fixed(v.y(), digits) + ", " + fixed(v.z(), digits) +
+         ")";
+}
+
+std::string range_text(const JointDescription& j) {
+  constexpr double kDeg = 180.0 / kPi;
+  if (j.limits.continuous) return "continuous";
+  if (j.type == JointType::Revolute)
+    return fixed(j.limits.lower * kDeg, 1) + "° to " + fixed(j.limits.upper * kDeg, 1) + "°";
+  return fixed(j.limits.lower, 4) + " m to " + fixed(j.limits.upper, 4) + " m";
+}
+
+// DH chains as the DH table; chains with URDF-style joint frames by origin and axis.
 void robot_section(std::ostringstream& md, const Robot& robot) {
   const RobotDescription& d = robot.description();
-  md << "## Robot\n\n"
-     << d.name << ", " << (d.convention == DhConvention::Standard ? "standard" : "modified")
-     << " Denavit-Hartenberg parameters; link masses "
-     << (d.link_masses_include_actuators ? "include" : "exclude") << " the actuators.\n\n";
-  MarkdownTable t({"joint", "type", "a", "α", "d", "offset", "range", "link mass", "actuator"});
+  const bool dh = std::none_of(d.joints.begin(), d.joints.end(),
+                               [](const JointDescription& j) { return j.origin.has_value(); });
+  md << "## Robot\n\n" << d.name << ", ";
+  if (dh)
+    md << (d.convention == DhConvention::Standard ? "standard" : "modified")
+       << " Denavit-Hartenberg parameters";
+  else
+    md << "joint frames by origin and axis";
+  md << "; link masses " << (d.link_masses_include_actuators ? "include" : "exclude")
+     << " the actuators.\n\n";
+  MarkdownTable t(dh ? std::vector<std::string>{"joint", "type", "a", "α", "d", "offset", "range",
+                                                "link mass", "actuator"}
+                     : std::vector<std::string>{"joint", "type", "origin (m)", "rpy (°)", "axis",
+                                                "range", "link mass", "actuator"});
   constexpr double kDeg = 180.0 / kPi;
   int number = 0;
   for (const JointDescription& j : d.joints) {
     const bool revolute = j.type == JointType::Revolute;
-    const auto joint_value = [&](double v) {
-      return revolute ? fixed(v * kDeg, 1) + "°" : fixed(v, 4) + " m";
-    };
-    t.row({std::to_string(++number) + " " + j.name, revolute ? "revolute" : "prismatic",
-           num(j.dh.a, 4, "m"), fixed(j.dh.alpha * kDeg, 1) + "°", num(j.dh.d, 4, "m"),
-           joint_value(j.dh.offset),
-           joint_value(j.limits.lower) + " to " + joint_value(j.limits.upper),
-           num(j.link.mass, 5, "kg"), j.actuator ? j.actuator->name : "—"});
+    std::vector<std::string> row{std::to_string(++number) + " " + j.name,
+                                 revolute ? "revolute" : "prismatic"};
+    if (j.origin) {
+      row.insert(row.end(), {vector_text(j.origin->xyz, 4), vector_text(j.origin->rpy * kDeg, 1),
+                             vector_text(j.origin->axis, 3)});
+    } else {
+      row.insert(row.end(),
+                 {num(j.dh.a, 4, "m"), fixed(j.dh.alpha * kDeg, 1) + "°", num(j.dh.d, 4, "m"),
+                  revolute ? fixed(j.dh.offset * kDeg, 1) + "°" : fixed(j.dh.offset, 4) + " m"});
+    }
+    row.insert(row.end(),
+               {range_text(j), num(j.link.mass, 5, "kg"), j.actuator ? j.actuator->name : "—"});
+    t.row(row);
   }
   md << t.out.str() << '\n';
 }

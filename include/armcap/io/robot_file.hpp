@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "armcap/io/urdf_file.hpp"
 #include "armcap/model/actuator.hpp"
 #include "armcap/model/robot.hpp"
 
@@ -17,10 +18,13 @@ inline constexpr const char* kRobotSchema = "armcap.robot/1";
 /// the triangle inequality, as classic published models do).
 using Warnings = std::vector<std::string>;
 
-/// Loads a robot. Actuator names are looked up in `catalog`, or when it is null in
-/// `actuators.json` beside the robot file (only if the robot names any).
+/// Loads a robot: a robot file (DH or origin-and-axis joints), a URDF file (*.urdf), or an
+/// overlay robot file naming a URDF. Actuator names are looked up in `catalog`, or when it is
+/// null in `actuators.json` beside the robot file (only if the robot names any). `chain` picks
+/// a URDF's chain (and overrides an overlay's tip and base); it is an ArgumentError for a
+/// robot file, which has one chain.
 Robot load_robot(const std::string& path, const ActuatorCatalog* catalog = nullptr,
-                 Warnings* warnings = nullptr);
+                 Warnings* warnings = nullptr, const UrdfChain& chain = {});
 
 /// The robot as a robot file (SI numbers), loadable again by load_robot.
 nlohmann::json robot_to_json(const Robot& robot);

@@ -17,10 +17,13 @@ struct ValidationResult {
   bool ok = false;
   std::vector<std::string> errors;
   Warnings warnings;
+  /// For a URDF robot: what the model merged and held (RobotDescription::notes).
+  std::vector<std::string> lumped;
 };
 
-/// Checks one file of any kind; never throws for bad input.
+/// Checks one file of any kind (a *.urdf file is a robot); never throws for bad input. `chain`
+/// picks the chain of URDF robots and overlays.
 ValidationResult validate_file(const std::string& path, const ActuatorCatalog* catalog = nullptr,
-                               const Robot* robot = nullptr);
+                               const Robot* robot = nullptr, const UrdfChain& chain = {});
 
 }  // namespace armcap

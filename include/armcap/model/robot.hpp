@@ -3,8 +3,9 @@
 //
 // Internally a joint is a fixed transform, a motion along or about its local z axis, and a
 // fixed transform (frame_i = frame_{i-1} · before_i · motion_i(q_i) · after_i). Standard and
-// modified Denavit-Hartenberg are two ways of filling `before` and `after`, so no algorithm
-// depends on which convention the file used.
+// modified Denavit-Hartenberg, and URDF-style origin and axis, are three ways of filling
+// `before` and `after`, so no algorithm depends on which form the file used. The robot's base
+// transform is folded into the first joint's `before`: every frame is in the world.
 
 #include <Eigen/Geometry>
 #include <optional>
@@ -34,10 +35,21 @@ struct DhParameters {
   double offset = 0.0;
 };
 
+/// A joint frame as URDF gives it: link i's frame is link i-1's frame · T(xyz) · R(rpy) ·
+/// motion(q) about or along `axis` (a unit vector in the frame after the origin).
+struct JointOrigin {
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  // m
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // rad: R = Rz(yaw)·Ry(pitch)·Rx(roll)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+};
+
 struct JointLimits {
   double lower;                    // rad or m
   double upper;                    // rad or m
   std::optional<double> velocity;  // rad/s or m/s
+  /// A revolute joint that turns without end (URDF "continuous"): lower and upper are -π and π,
+  /// one turn for samplers and optimizers, and no value is outside its limits.
+  bool continuous = false;
 };
 
 /// A rigid body: mass, center of mass in the owning frame, inertia tensor about the center of
@@ -60,18 +72,25 @@ struct Friction {
 struct JointDescription {
   std::string name;
   JointType type = JointType::Revolute;
-  DhParameters dh;
+  DhParameters dh;                    // used when `origin` is empty
+  std::optional<JointOrigin> origin;  // the URDF-style frame, instead of `dh`
   JointLimits limits;
+  /// The joint's torque (force) limit when neither an actuator nor the task gives one: a URDF
+  /// `<limit effort>`.
+  std::optional<double> effort_limit;
   RigidBody link;  // the link this joint moves, in this joint's link frame
   Friction friction;
   std::optional<Actuator> actuator;  // resolved from the catalog or given inline
   bool actuator_inline = false;      // true when the robot file held the object itself
 };
 
-struct ToolDescription {
-  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  // m, in the last link frame
+/// A frame's pose: translation, then rotation.
+struct PoseDescription {
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  // m
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // rad: R = Rz(yaw)·Ry(pitch)·Rx(roll)
 };
+/// The tool point in the last link frame.
+using ToolDescription = PoseDescription;
 
 struct RobotDescription {
   std::string name;
@@ -80,6 +99,10 @@ struct RobotDescription {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
   std::vector<JointDescription> joints;
   ToolDescription tool;
+  PoseDescription base;  // the base frame (joint 1's parent frame) in the world
+  /// How the model was derived from its file, for people (a URDF's merged bodies and held
+  /// joints); empty for a robot file in armcap's own form.
+  std::vector<std::string> notes;
   bool link_masses_include_actuators = true;
 };
 
@@ -121,6 +144,11 @@ Eigen::Isometry3d link_transform(const Robot& robot, int i, double q);
 /// t ← t · link_transform(robot, i, q), with the motion applied to t's columns directly (one
 /// sin/cos pair, no 4x4 product for the motion).
 void append_link(const Robot& robot, int i, double q, Eigen::Isometry3d& t);
+
+/// The transform T(xyz)·R(rpy) of a pose.
+Eigen::Isometry3d pose_transform(const PoseDescription& pose);
+/// The pose of a transform: pose_transform's inverse.
+PoseDescription transform_pose(const Eigen::Isometry3d& t);
 
 /// Rotation from roll, pitch, yaw (rad): Rz(yaw)·Ry(pitch)·Rx(roll).
 Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy);

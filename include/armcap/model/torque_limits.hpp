@@ -1,6 +1,7 @@
 #pragma once
 // The torque each joint may use along a task: the task's constant limit, or the actuator's
-// torque-speed envelope at the joint's speed, divided by the peak factor; and, when the task
+// torque-speed envelope at the joint's speed, or the joint's effort limit when it has no
+// actuator, divided by the peak factor; and, when the task
 // asks, the continuous (RMS) limit from the actuator's rating, divided by the continuous factor.
 
 #include <cmath>
@@ -37,7 +38,8 @@ class TorqueLimits {
   /// Whether joint j's RMS torque is limited, and to what (N·m).
   bool has_rms(int j) const { return rms_[static_cast<std::size_t>(j)] > 0.0; }
   double rms(int j) const { return rms_[static_cast<std::size_t>(j)]; }
-  /// Where joint j's peak limit comes from, for reports: "task" or the actuator's name.
+  /// Where joint j's peak limit comes from, for reports: "task", the actuator's name or
+  /// "effort limit".
   const std::string& source(int j) const { return sources_[static_cast<std::size_t>(j)]; }
   /// "joint 2 (shoulder)", for messages.
   const std::string& joint_label(int j) const { return labels_[static_cast<std::size_t>(j)]; }

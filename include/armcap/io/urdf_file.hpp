@@ -1,0 +1,35 @@
+#pragma once
+// Robots from URDF files, parsed by urdfdom. A URDF is a tree of links joined by joints; armcap
+// models one serial chain of it, from a base link to a tip link. Bodies off the chain ride
+// rigidly on the chain link they hang from (their joints held still), bodies past the tip ride
+// on the tip, and fixed joints merge their links' inertias. Meshes are never opened.
+
+#include <map>
+#include <string>
+
+#include "armcap/model/robot.hpp"
+
+namespace armcap {
+
+/// Which chain of the tree becomes the robot, and where the joints that do not move are held.
+struct UrdfChain {
+  std::string tip;   // empty: the last moving link, when the movable joints form one chain
+  std::string base;  // empty: the tree's root link
+  /// Joint name -> value (rad or m) for joints held still; a held joint on the chain becomes a
+  /// fixed one. Joints off the chain not named here are held at 0 (mimic joints follow).
+  std::map<std::string, double> frozen;
+};
+
+/// Whether `path` names a URDF file (by its extension, .urdf or .xacro).
+bool is_urdf_path(const std::string& path);
+
+/// The chain's robot: joints from the URDF's revolute, continuous and prismatic joints on the
+/// chain (origin and axis as given, position and velocity limits, effort as the joint's torque
+/// limit, damping and friction as viscous and Coulomb friction), link bodies merged by the
+/// parallel-axis rule, the tip link's origin as the tool point, and `notes` saying what was
+/// merged and held. Throws InputError naming the file and the element: malformed XML (with its
+/// line), a xacro file, a link with two parents, a floating or planar joint on the chain, a
+/// zero axis, a negative mass, an unknown or branching tip.
+RobotDescription urdf_description(const std::string& path, const UrdfChain& chain = {});
+
+}  // namespace armcap

@@ -1,0 +1,19 @@
+#pragma once
+// Reading an input file (robot, task, catalog, URDF) whole, within bounds.
+
+#include <cstdint>
+#include <string>
+
+namespace armcap::detail {
+
+/// The largest input file read: far above any real description, small enough that a wrong
+/// file is refused at once instead of read whole.
+inline constexpr std::uintmax_t kMaxInputFileBytes = 16 * 1024 * 1024;
+
+/// The file's bytes. Throws InputError naming the file when it does not exist, is not a regular
+/// file (checked before opening: a FIFO would block the open, a device or a directory has no
+/// end), is larger than kMaxInputFileBytes or holds a NUL byte (which a parser would take for
+/// the end): "not valid <format>: a NUL byte at line L".
+std::string read_input_file(const std::string& path, const char* format);
+
+}  // namespace armcap::detail
