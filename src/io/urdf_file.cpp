@@ -82,9 +82,8 @@ class ChainBuilder {
     }
     d.tool = transform_pose(tip_in_last_);
     d.notes = notes_;
-    if (ground_links_ > 0)
-      d.notes.push_back(std::to_string(ground_links_) + " link(s) fixed to the base " + base->name +
-                        " carry no joint's load");
+    if (!ground_links_.empty())
+      d.notes.push_back("fixed to the base, moved by no joint: " + ground_links_);
     return d;
   }
 
