@@ -266,10 +266,12 @@ class ChainBuilder {
         continue;
       }
       if (movable(j) && segment >= 0 && on_chain_.count(&j) == 0)
-        notes_.push_back(
-            "joint " + j.name + " (off the chain) held at " + std::to_string(held_value(j)) +
-            (j.type == Joint::PRISMATIC ? " m" : " rad") + "; link " + child->name + " rides on " +
-            joints_[static_cast<std::size_t>(segment)].name + "'s link");
+        notes_.push_back("joint " + j.name + " (off the chain) held at " +
+                         (j.type == Joint::PRISMATIC
+                              ? fixed(held_value(j) * 1e3, 1) + " mm"
+                              : fixed(held_value(j) * 180.0 / kPi, 1) + "°") +
+                         "; link " + child->name + " rides on " +
+                         joints_[static_cast<std::size_t>(segment)].name + "'s link");
       ride(child, segment, in_segment * joint_motion(j));
     }
   }
