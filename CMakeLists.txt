@@ -130,6 +130,24 @@ if(ARMCAP_BUILD_BENCH AND orocos_kdl_FOUND)
     endforeach()
   endforeach()
 endif()
+if(ARMCAP_BUILD_BENCH)
+  # A second engine for URDF robots: DART reads the same files by its own parser. Built with
+  # the Release programs when DART is installed (Debian libdart-dev, libdart-utils-urdf-dev).
+  find_package(DART 6.10 QUIET COMPONENTS utils-urdf)
+  if(DART_FOUND)
+    add_executable(armcap-dart-check tests/dart/dart_agreement.cpp)
+    set_target_properties(armcap-dart-check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+    target_link_libraries(armcap-dart-check PRIVATE armcap dart dart-utils-urdf)
+    target_compile_options(armcap-dart-check PRIVATE ${ARMCAP_WARNINGS})
+    set(ARMCAP_URDF_DIR ${CMAKE_CURRENT_SOURCE_DIR}/robots/urdf)
+    add_test(NAME "dart agrees: SO-101" COMMAND armcap-dart-check
+             ${ARMCAP_URDF_DIR}/so101_new_calib.urdf gripper_frame_link)
+    add_test(NAME "dart agrees: OpenManipulator-X" COMMAND armcap-dart-check
+             ${ARMCAP_URDF_DIR}/open_manipulator_x.urdf end_effector_link)
+    add_test(NAME "dart agrees: awkward arm with a payload" COMMAND armcap-dart-check
+             ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/awkward_arm.urdf tool_link 0.2)
+  endif()
+endif()
 if(ARMCAP_BUILD_TESTS)
   find_package(doctest REQUIRED)
   file(GLOB ARMCAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)

@@ -44,7 +44,8 @@ struct DynamicsConstants {
   Robot robot;
   std::vector<Body> bodies;
   Eigen::Vector3d gravity;
-  /// Last link frame expressed in the last body frame (where payloads are given).
+  /// The payload frame (the robot's payload_frame in its last link frame) expressed in the
+  /// last body frame.
   Eigen::Matrix3d last_link_rotation;
   Eigen::Vector3d last_link_translation;
   /// Whether any joint has friction / a reflected rotor inertia (lets rnea skip the terms).

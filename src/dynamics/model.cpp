@@ -73,8 +73,9 @@ DynamicsConstants derive_constants(const Robot& robot) {
     k.bodies.push_back(b);
     previous_after = p.after;
   }
-  k.last_link_rotation = previous_after.linear();
-  k.last_link_translation = previous_after.translation();
+  const Eigen::Isometry3d payload_frame = previous_after * robot.payload_frame();
+  k.last_link_rotation = payload_frame.linear();
+  k.last_link_translation = payload_frame.translation();
   return k;
 }
 

@@ -271,6 +271,7 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
   }
   if (const auto t = root.find("tool")) d.tool = detail::pose(*t);
   if (const auto b = root.find("base")) d.base = detail::pose(*b);
+  if (const auto f = root.find("payload_frame")) d.payload_frame = detail::pose(*f);
   if (const auto m = root.find("link_masses_include_actuators"))
     d.link_masses_include_actuators = m->boolean();
   return built(std::move(d), path);
@@ -278,6 +279,12 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
 
 nlohmann::json robot_to_json(const Robot& robot) {
   const RobotDescription& d = robot.description();
+  const auto pose_json = [](const PoseDescription& p) {
+    return nlohmann::json{{"xyz", vector_json(p.xyz)}, {"rpy", vector_json(p.rpy)}};
+  };
+  const auto identity = [](const PoseDescription& p) {
+    return p.xyz == Eigen::Vector3d::Zero() && p.rpy == Eigen::Vector3d::Zero();
+  };
   nlohmann::json out = {
       {"schema", kRobotSchema},
       {"name", d.name},
@@ -285,9 +292,9 @@ nlohmann::json robot_to_json(const Robot& robot) {
       {"convention", d.convention == DhConvention::Standard ? "standard" : "modified"},
       {"gravity", vector_json(d.gravity)},
       {"link_masses_include_actuators", d.link_masses_include_actuators},
-      {"tool", {{"xyz", vector_json(d.tool.xyz)}, {"rpy", vector_json(d.tool.rpy)}}}};
-  if (d.base.xyz != Eigen::Vector3d::Zero() || d.base.rpy != Eigen::Vector3d::Zero())
-    out["base"] = {{"xyz", vector_json(d.base.xyz)}, {"rpy", vector_json(d.base.rpy)}};
+      {"tool", pose_json(d.tool)}};
+  if (!identity(d.base)) out["base"] = pose_json(d.base);
+  if (!identity(d.payload_frame)) out["payload_frame"] = pose_json(d.payload_frame);
   out["joints"] = nlohmann::json::array();
   for (const auto& j : d.joints) {
     const Eigen::Matrix3d& I = j.link.inertia;
@@ -300,7 +307,7 @@ nlohmann::json robot_to_json(const Robot& robot) {
                                   : j.limits.continuous          ? "continuous"
                                                                  : "revolute"}};
     if (j.origin) {
-      js["origin"] = {{"xyz", vector_json(j.origin->xyz)}, {"rpy", vector_json(j.origin->rpy)}};
+      js["origin"] = pose_json({j.origin->xyz, j.origin->rpy});
       js["axis"] = vector_json(j.origin->axis);
     } else {
       js["dh"] = {{"a", j.dh.a}, {"alpha", j.dh.alpha}, {"d", j.dh.d}, {"offset", j.dh.offset}};

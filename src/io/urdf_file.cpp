@@ -80,7 +80,9 @@ class ChainBuilder {
       j.link = merged(bodies_[k]);
       d.joints.push_back(j);
     }
+    // The tip link's frame is the tool point and where payloads are given.
     d.tool = transform_pose(tip_in_last_);
+    d.payload_frame = d.tool;
     d.notes = notes_;
     if (!ground_links_.empty())
       d.notes.push_back("fixed to the base, moved by no joint: " + ground_links_);

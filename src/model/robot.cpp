@@ -136,8 +136,10 @@ Robot::Robot(RobotDescription description) : description_(std::move(description)
         "a robot has 1 to " + std::to_string(kMaxJoints) + " joints, got " +
             std::to_string(joints.size()));
   check(all_finite(description_.gravity), "/gravity", "must be finite");
-  check(all_finite(description_.base.xyz) && all_finite(description_.base.rpy), "/base",
-        "must be finite");
+  for (const auto& [pose, at] : {std::pair{&description_.base, "/base"},
+                                 std::pair{&description_.payload_frame, "/payload_frame"},
+                                 std::pair{&description_.tool, "/tool"}})
+    check(all_finite(pose->xyz) && all_finite(pose->rpy), at, "must be finite");
   for (std::size_t i = 0; i < joints.size(); ++i) {
     auto& j = description_.joints[i];
     const std::string at = "/joints/" + std::to_string(i);
@@ -168,6 +170,7 @@ Robot::Robot(RobotDescription description) : description_(std::move(description)
     first.before_is_identity = false;
   }
   tool_ = pose_transform(description_.tool);
+  payload_frame_ = pose_transform(description_.payload_frame);
 }
 
 }  // namespace armcap

@@ -99,6 +99,9 @@ struct RobotDescription {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
   std::vector<JointDescription> joints;
   ToolDescription tool;
+  /// Where payloads are given, in the last link frame: the identity for robot files, the tip
+  /// link's frame for a URDF chain that ends in fixed joints.
+  PoseDescription payload_frame;
   PoseDescription base;  // the base frame (joint 1's parent frame) in the world
   /// How the model was derived from its file, for people (a URDF's merged bodies and held
   /// joints); empty for a robot file in armcap's own form.
@@ -129,6 +132,8 @@ class Robot {
   const Eigen::Vector3d& gravity() const { return description_.gravity; }
   /// Last link frame -> tool point.
   const Eigen::Isometry3d& tool() const { return tool_; }
+  /// Last link frame -> the frame payloads are given in.
+  const Eigen::Isometry3d& payload_frame() const { return payload_frame_; }
   /// Checks a joint vector has dof() finite entries; throws InputError naming `what`.
   void check_joint_vector(const JointVector& v, const char* what) const;
 
@@ -136,6 +141,7 @@ class Robot {
   RobotDescription description_;
   std::vector<JointPlacement> placements_;
   Eigen::Isometry3d tool_;
+  Eigen::Isometry3d payload_frame_;
 };
 
 /// Link i's frame relative to link i-1's frame at joint value q: before · motion(q) · after.
