@@ -195,7 +195,7 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
   if (const auto t = root.find("tip"); t && chain.tip.empty()) chain.tip = t->string();
   if (const auto b = root.find("base"); b && chain.base.empty()) chain.base = b->string();
   if (const auto f = root.find("frozen")) {
-    f->expect_object({});
+    if (!f->json().is_object()) f->fail("must be an object of joint name: value");
     for (const auto& [name, value] : f->json().items())
       chain.frozen[name] = f->at(name).quantity({Dimension::Angle, Dimension::Length});
   }
@@ -209,7 +209,7 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
     d.tool = transform_pose(tool);
   }
   if (const auto a = root.find("actuators")) {
-    a->expect_object({});
+    if (!a->json().is_object()) a->fail("must be an object of joint name: actuator");
     for (const auto& [name, value] : a->json().items()) {
       const JsonNode node = a->at(name);
       const auto joint = std::find_if(d.joints.begin(), d.joints.end(),
