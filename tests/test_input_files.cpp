@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "armcap/io/robot_file.hpp"
+#include "io/input_file.hpp"
 #include "io/json_reader.hpp"
 #include "support.hpp"
 

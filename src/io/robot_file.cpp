@@ -248,7 +248,7 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
     throw ArgumentError(chain.tip.empty() ? "base" : "tip",
                         "chooses a chain of a URDF robot; " + path + " is a robot file");
   root.expect_object({"schema", "name", "source", "convention", "gravity", "base", "joints", "tool",
-                      "link_masses_include_actuators"});
+                      "payload_frame", "link_masses_include_actuators"});
   detail::expect_schema(root, kRobotSchema);
   RobotDescription d;
   d.name = root.at("name").string();

@@ -1,0 +1,216 @@
+// URDF robots: what the loader refuses (each error names the file and the element), that the
+// description's form does not change the dynamics (dummy fixed links, a round trip through
+// armcap JSON), what the URDF says is used, and the OpenManipulator-X's stated reach. Agreement
+// with an independent engine is DART's (tests/dart, run by ctest in the Release build).
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "armcap/dynamics/model.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/io/urdf_file.hpp"
+#include "armcap/kinematics/kinematics.hpp"
+#include "armcap/model/torque_limits.hpp"
+#include "support.hpp"
+
+using namespace armcap;
+using armcap::test::check_input_error;
+using armcap::test::ScratchDir;
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE_MESSAGE(at != std::string::npos, from);
+  return text.replace(at, from.size(), to);
+}
+
+const std::string& awkward_text() {
+  static const std::string text = read_text(test::source_path("tests/data/awkward_arm.urdf"));
+  return text;
+}
+
+// A two-joint arm; each error test breaks one thing in it.
+const char* kSmallArm = R"(<?xml version="1.0"?>
+<robot name="small">
+  <link name="base"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="l1"/>
+    <origin xyz="0 0 0.1"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="2" velocity="3"/>
+  </joint>
+  <link name="l1">
+    <inertial><mass value="0.2"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial>
+  </link>
+  <joint name="j2" type="revolute">
+    <parent link="l1"/><child link="l2"/>
+    <origin xyz="0.1 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="2" velocity="3"/>
+  </joint>
+  <link name="l2">
+    <inertial><origin xyz="0.05 0 0"/><mass value="0.1"/><inertia ixx="1e-5" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial>
+  </link>
+</robot>
+)";
+
+void check_urdf_error(const std::string& text, const std::string& element,
+                      const std::string& message, const UrdfChain& chain = {}) {
+  ScratchDir dir;
+  const std::string file = dir.write("arm.urdf", text);
+  check_input_error([&] { load_robot(file, nullptr, nullptr, chain); }, element, message);
+}
+
+// Torques at a few random states.
+std::vector<JointVector> torques(const Robot& robot) {
+  const DynamicsModel model(robot);
+  DynamicsData data;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<JointVector> out;
+  for (int s = 0; s < 50; ++s) {
+    JointVector q(robot.dof()), qd(robot.dof()), qdd(robot.dof());
+    for (int i = 0; i < robot.dof(); ++i) {
+      q(i) = 0.05 * u(rng);  // inside every joint's range, the slide's included
+      qd(i) = u(rng);
+      qdd(i) = 3.0 * u(rng);
+    }
+    out.push_back(rnea(model, data, q, qd, qdd));
+  }
+  return out;
+}
+
+double largest_difference(const std::vector<JointVector>& a, const std::vector<JointVector>& b) {
+  double worst = 0.0;
+  for (std::size_t s = 0; s < a.size(); ++s)
+    worst = std::max(worst, (a[s] - b[s]).cwiseAbs().maxCoeff());
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("bad URDF files are refused, naming the file and the element") {
+  // An attribute value whose closing quote is missing, on line 6.
+  check_urdf_error(replaced(kSmallArm, "<origin xyz=\"0 0 0.1\"/>", "<origin xyz=\"0 0 0.1/>"),
+                   "line 6", "not valid XML");
+  check_urdf_error(replaced(kSmallArm, "<robot name=\"small\">",
+                            "<robot name=\"small\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">"),
+                   "", "xacro");
+  check_urdf_error(
+      replaced(kSmallArm, "name=\"j2\" type=\"revolute\"", "name=\"j2\" type=\"floating\""),
+      "joint j2", "floating");
+  check_urdf_error(replaced(kSmallArm, "<mass value=\"0.2\"/>", "<mass value=\"-0.2\"/>"),
+                   "link l1", "negative");
+  check_urdf_error(replaced(kSmallArm, "<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 0 0\"/>"),
+                   "joint j2", "zero <axis>");
+  // l2 gets a second parent joint.
+  check_urdf_error(replaced(kSmallArm, "</robot>", R"(<joint name="j3" type="fixed">
+    <parent link="base"/><child link="l2"/></joint></robot>)"),
+                   "", "not a valid URDF");
+  check_urdf_error(kSmallArm, "tip", "no link \"l3\"", {"l3", "", {}});
+  check_urdf_error(kSmallArm, "base", "no link \"bsae\" in the file; did you mean \"base\"?",
+                   {"", "bsae", {}});
+  check_input_error([&] { load_robot(test::source_path("tests/data/awkward_arm.urdf")); }, "tip",
+                    "candidate tips are side_link, link4");
+}
+
+TEST_CASE("a tip or base is only for URDF robots") {
+  check_input_error(
+      [&] {
+        load_robot(test::source_path("robots/sainsmart_s5.json"), nullptr, nullptr,
+                   {"link3", "", {}});
+      },
+      "tip", "chooses a chain of a URDF robot");
+}
+
+TEST_CASE("dummy fixed links change nothing") {
+  // A massless link on a fixed joint with no offset inside the chain, and one with an offset
+  // compensated by the next joint's origin.
+  ScratchDir dir;
+  const std::string plain = dir.write("plain.urdf", awkward_text());
+  std::string dummy = replaced(awkward_text(), R"(<joint name="bracket" type="fixed">
+    <parent link="link1"/>)",
+                               R"(<joint name="dummy" type="fixed">
+    <parent link="link1"/><child link="dummy_link"/><origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+  <link name="dummy_link"/>
+  <joint name="bracket" type="fixed">
+    <parent link="dummy_link"/>)");
+  const std::string with_dummy = dir.write("dummy.urdf", dummy);
+  const UrdfChain chain{"tool_link", "", {}};
+  const Robot a = load_robot(plain, nullptr, nullptr, chain);
+  const Robot b = load_robot(with_dummy, nullptr, nullptr, chain);
+  REQUIRE(a.dof() == 4);
+  REQUIRE(b.dof() == 4);
+  CHECK(largest_difference(torques(a), torques(b)) < 1e-12);
+}
+
+TEST_CASE("a URDF robot written as armcap JSON and read back has the same dynamics") {
+  ScratchDir dir;
+  const Robot urdf = load_robot(test::source_path("tests/data/awkward_arm.urdf"), nullptr, nullptr,
+                                {"tool_link", "", {}});
+  const Robot json = load_robot(dir.write_json("awkward.json", robot_to_json(urdf)));
+  CHECK(largest_difference(torques(urdf), torques(json)) < 1e-12);
+  JointVector q(4);
+  q << 0.3, -1.2, 0.04, 0.7;
+  CHECK((fkine(urdf, q).matrix() - fkine(json, q).matrix()).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK(json.joint(1).limits.continuous);
+  CHECK(json.joint(2).type == JointType::Prismatic);
+}
+
+TEST_CASE("what the URDF says is used: limits, effort, damping and friction") {
+  const Robot r = load_robot(test::source_path("tests/data/awkward_arm.urdf"), nullptr, nullptr,
+                             {"tool_link", "", {}});
+  // Numbers from tests/data/awkward_arm.urdf.
+  CHECK(r.joint(0).limits.lower == -2.5);
+  CHECK(r.joint(0).limits.upper == 2.5);
+  CHECK(*r.joint(0).limits.velocity == 3.0);
+  CHECK(*r.joint(0).effort_limit == 6.0);
+  CHECK(r.joint(0).friction.viscous == 0.05);
+  CHECK(r.joint(0).friction.coulomb == 0.02);
+  CHECK(r.joint(1).limits.continuous);
+  CHECK(r.joint(2).type == JointType::Prismatic);
+  CHECK(r.joint(2).limits.upper == 0.1);
+  // The effort is the joint's torque limit when it has no actuator and the task gives none.
+  Task task;
+  const TorqueLimits limits(r, task);
+  CHECK(limits.peak(0, 0.0) == 6.0);
+  CHECK(limits.source(0) == "effort limit");
+  // Masses: link1 + bracket_link; link4 + tool_link + camera_link (past the tip).
+  CHECK(r.joint(0).link.mass == doctest::Approx(0.35 + 0.12).epsilon(1e-15));
+  CHECK(r.joint(3).link.mass == doctest::Approx(0.09 + 0.01 + 0.03).epsilon(1e-15));
+}
+
+TEST_CASE("the OpenManipulator-X reaches 0.380 m from joint 1, as ROBOTIS states") {
+  const Robot omx = load_robot(test::source_path("robots/open_manipulator_x.json"));
+  // Joint 1's axis is the vertical line 12 mm in front of the base origin (its URDF origin).
+  const auto reach = [&](const JointVector& q) {
+    const Eigen::Vector3d p = fkine(omx, q).translation();
+    return std::hypot(p.x() - 0.012, p.y());
+  };
+  // Stretched out: joint 2 lays link 3 (24 mm forward, 128 mm up) flat, joint 3 undoes it.
+  const double lay = std::atan2(0.128, 0.024);
+  JointVector q(4);
+  q << 0.0, lay, -lay, 0.0;
+  CHECK(reach(q) == doctest::Approx(0.380).epsilon(0.001));
+  std::mt19937_64 rng(3);
+  double farthest = 0.0;
+  for (int s = 0; s < 20000; ++s) {
+    for (int i = 0; i < 4; ++i)
+      q(i) = std::uniform_real_distribution<double>(omx.joint(i).limits.lower,
+                                                    omx.joint(i).limits.upper)(rng);
+    farthest = std::max(farthest, reach(q));
+  }
+  CHECK(farthest <= 0.3803);
+}
