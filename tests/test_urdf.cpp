@@ -109,7 +109,7 @@ TEST_CASE("bad URDF files are refused, naming the file and the element") {
                    "", "xacro");
   check_urdf_error(
       replaced(kSmallArm, "name=\"j2\" type=\"revolute\"", "name=\"j2\" type=\"floating\""),
-      "joint j2", "floating");
+      "joint j2", "floating", {"l2", "", {}});
   check_urdf_error(replaced(kSmallArm, "<mass value=\"0.2\"/>", "<mass value=\"-0.2\"/>"),
                    "link l1", "negative");
   check_urdf_error(replaced(kSmallArm, "<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 0 0\"/>"),
