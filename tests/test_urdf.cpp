@@ -117,7 +117,7 @@ TEST_CASE("bad URDF files are refused, naming the file and the element") {
   // l2 gets a second parent joint.
   check_urdf_error(replaced(kSmallArm, "</robot>", R"(<joint name="j3" type="fixed">
     <parent link="base"/><child link="l2"/></joint></robot>)"),
-                   "", "not a valid URDF");
+                   "link l2", "has two parents, joints j2 and j3");
   check_urdf_error(kSmallArm, "tip", "no link \"l3\"", {"l3", "", {}});
   check_urdf_error(kSmallArm, "base", "no link \"bsae\" in the file; did you mean \"base\"?",
                    {"", "bsae", {}});

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -322,6 +323,20 @@ void check_xml(const std::string& path, const std::string& text) {
   if (root->Attribute("xmlns:xacro") || text.find("<xacro:") != std::string::npos)
     throw InputError(path, "",
                      "is a xacro file; expand it first: xacro FILE.urdf.xacro > FILE.urdf");
+  // urdfdom keeps the last of two parent joints silently; a tree has one.
+  std::map<std::string, std::string> parent_joint;
+  for (const TiXmlElement* j = root->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* link = child ? child->Attribute("link") : nullptr;
+    const char* name = j->Attribute("name");
+    if (!link || !name) continue;  // urdfdom names what is missing
+    const auto [at, fresh] = parent_joint.emplace(link, name);
+    if (!fresh)
+      throw InputError(
+          path, "link " + std::string(link),
+          "has two parents, joints " + at->second + " and " + name + "; a URDF is a tree");
+  }
 }
 
 }  // namespace
