@@ -119,8 +119,8 @@ TEST_CASE("bad URDF files are refused, naming the file and the element") {
     <parent link="base"/><child link="l2"/></joint></robot>)"),
                    "link l2", "has two parents, joints j2 and j3");
   check_urdf_error(kSmallArm, "tip", "no link \"l3\"", {"l3", "", {}});
-  check_urdf_error(kSmallArm, "base", "no link \"bsae\" in the file; did you mean \"base\"?",
-                   {"", "bsae", {}});
+  check_urdf_error(kSmallArm, "base", "no link \"bse\" in the file (did you mean \"base\"?)",
+                   {"", "bse", {}});
   check_input_error([&] { load_robot(test::source_path("tests/data/awkward_arm.urdf")); }, "tip",
                     "candidate tips are side_link, link4");
 }
