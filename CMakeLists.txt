@@ -146,6 +146,12 @@ if(ARMCAP_BUILD_BENCH)
              ${ARMCAP_URDF_DIR}/open_manipulator_x.urdf end_effector_link)
     add_test(NAME "dart agrees: awkward arm with a payload" COMMAND armcap-dart-check
              ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/awkward_arm.urdf tool_link 0.2)
+    # DH robots through `armcap convert --to urdf`, which DART then reads.
+    foreach(robot sainsmart_s5 puma560)
+      add_test(NAME "dart agrees: ${robot} as URDF"
+               COMMAND sh -c "$<TARGET_FILE:armcap_cli> convert ${CMAKE_CURRENT_SOURCE_DIR}/robots/${robot}.json --to urdf --out ${robot}.urdf && $<TARGET_FILE:armcap-dart-check> ${robot}.urdf tool_link 0.3"
+               WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    endforeach()
   endif()
 endif()
 if(ARMCAP_BUILD_TESTS)

@@ -214,3 +214,21 @@ TEST_CASE("the OpenManipulator-X reaches 0.380 m from joint 1, as ROBOTIS states
   }
   CHECK(farthest <= 0.3803);
 }
+
+TEST_CASE("DH robots written as URDF and read back have the same dynamics and tool pose") {
+  for (const char* name : {"sainsmart_s5", "ipn_anthropomorphic_4dof", "puma560"}) {
+    CAPTURE(name);
+    ScratchDir dir;
+    const Robot dh = load_robot(test::source_path("robots/" + std::string(name) + ".json"));
+    const Robot urdf = load_robot(dir.write("arm.urdf", robot_to_urdf(dh)), nullptr, nullptr,
+                                  {"tool_link", "", {}});
+    REQUIRE(urdf.dof() == dh.dof());
+    CHECK(largest_difference(torques(dh), torques(urdf)) < 1e-12);
+    JointVector q = JointVector::Constant(dh.dof(), 0.3);
+    CHECK((fkine(dh, q).matrix() - fkine(urdf, q).matrix()).cwiseAbs().maxCoeff() < 1e-12);
+    for (int i = 0; i < dh.dof(); ++i) {
+      CHECK(urdf.joint(i).limits.lower == dh.joint(i).limits.lower);
+      CHECK(urdf.joint(i).friction.viscous == dh.joint(i).friction.viscous);
+    }
+  }
+}

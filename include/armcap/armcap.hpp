@@ -11,6 +11,7 @@
 
 #include "armcap/model/actuator.hpp"
 #include "armcap/model/joint_limits.hpp"
+#include "armcap/model/origin_form.hpp"
 #include "armcap/model/robot.hpp"
 #include "armcap/model/task.hpp"
 #include "armcap/model/torque_limits.hpp"
@@ -20,6 +21,7 @@
 #include "armcap/io/output_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/task_file.hpp"
+#include "armcap/io/urdf_file.hpp"
 #include "armcap/io/validate.hpp"
 
 #include "armcap/kinematics/accuracy.hpp"

@@ -76,10 +76,13 @@ int main(int argc, char** argv) {
       std::cerr << "DART could not read " << file << '\n';
       return 2;
     }
-    // DART 6.12 takes only the mass from that default and leaves a unit moment on links without
-    // <inertial>.
-    for (std::size_t b = 0; b < skeleton->getNumBodyNodes(); ++b)
-      if (skeleton->getBodyNode(b)->getMass() == 0.0) skeleton->getBodyNode(b)->setInertia(nothing);
+    // DART 6.12 takes only the mass from that default and leaves its unit moment on links
+    // without <inertial>.
+    for (std::size_t b = 0; b < skeleton->getNumBodyNodes(); ++b) {
+      dart::dynamics::BodyNode* body = skeleton->getBodyNode(b);
+      if (body->getMass() == 0.0 && body->getInertia().getMoment().isIdentity(0.0))
+        body->setInertia(nothing);
+    }
     skeleton->setGravity(Eigen::Vector3d(0, 0, -9.81));
     std::vector<std::size_t> dofs;
     for (int i = 0; i < n; ++i)

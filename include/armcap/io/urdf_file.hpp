@@ -32,4 +32,11 @@ bool is_urdf_path(const std::string& path);
 /// zero axis, a negative mass, an unknown or branching tip.
 RobotDescription urdf_description(const std::string& path, const UrdfChain& chain = {});
 
+/// The robot as a URDF document: links base_link, link1..linkN and tool_link (the tool point,
+/// where a payload goes when the file is read back with tip tool_link), joints by origin and
+/// axis (origin_form), inertials, position and velocity limits, the effort limit (the
+/// actuator's stall torque, else the joint's effort limit, else 0: none), damping and friction.
+/// Meant for RViz, MoveIt, Gazebo, DART or Pinocchio, and for reading back.
+std::string robot_to_urdf(const Robot& robot);
+
 }  // namespace armcap

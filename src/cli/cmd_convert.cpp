@@ -1,0 +1,55 @@
+// armcap convert ROBOT --to urdf|json : any robot out as URDF or as an armcap robot file.
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "args.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/io/urdf_file.hpp"
+
+namespace armcap::cli {
+
+namespace {
+
+struct ConvertOptions {
+  RobotArgument robot;
+  std::string to, out;
+};
+
+int run_convert(const ConvertOptions& o) {
+  const Robot robot = o.robot.load();
+  const std::string text =
+      o.to == "urdf" ? robot_to_urdf(robot) : robot_to_json(robot).dump(2) + "\n";
+  if (o.out.empty())
+    std::cout << text;
+  else
+    write_file_atomically(o.out, text);
+  return 0;
+}
+
+}  // namespace
+
+void add_convert_command(CLI::App& app, const GlobalOptions&, Action& run) {
+  auto o = std::make_shared<ConvertOptions>();
+  CLI::App* cmd = app.add_subcommand("convert", "Write a robot as URDF or as an armcap robot file");
+  cmd->footer(
+      "--to urdf writes links base_link, link1..linkN and tool_link (the tool point), joints by\n"
+      "origin and axis, inertials, limits (effort: the actuator's stall torque), damping and\n"
+      "friction: the arm opens in RViz, MoveIt, Gazebo, DART or Pinocchio. A DH robot's link\n"
+      "frames become its joints' frames (URDF puts a link's frame on its joint); torques, mass\n"
+      "matrix and tool pose are unchanged. Read back, a payload goes in tool_link's frame.\n"
+      "--to json writes an armcap robot file, SI units: a URDF robot (or overlay) in the\n"
+      "origin-and-axis form, with its actuators, held joints folded in.\n\n"
+      "Examples:\n"
+      "  armcap convert robots/sainsmart_s5.json --to urdf --out s5.urdf\n"
+      "  armcap convert robots/open_manipulator_x.json --to json");
+  o->robot.add_to(*cmd);
+  cmd->add_option("--to", o->to, "Output format")
+      ->required()
+      ->check(CLI::IsMember({"urdf", "json"}))
+      ->type_name("urdf|json");
+  cmd->add_option("--out", o->out, "Output file (default: standard output)")->type_name("FILE");
+  cmd->callback([&run, o] { run = [o] { return run_convert(*o); }; });
+}
+
+}  // namespace armcap::cli

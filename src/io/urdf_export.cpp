@@ -1,0 +1,123 @@
+// Writing a robot as URDF.
+
+#include <cmath>
+#include <sstream>
+
+#include "armcap/io/urdf_file.hpp"
+#include "armcap/model/origin_form.hpp"
+
+namespace armcap {
+
+namespace {
+
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// An XML comment may not hold "--".
+std::string comment_text(std::string text) {
+  for (auto at = text.find("--"); at != std::string::npos; at = text.find("--", at))
+    text.replace(at, 2, "- -");
+  return xml_escaped(text);
+}
+
+// A number as written: -0 as 0.
+double shown(double v) {
+  return v == 0.0 ? 0.0 : v;
+}
+
+class UrdfWriter {
+ public:
+  UrdfWriter() { out_.precision(17); }
+
+  std::string write(const Robot& robot) {
+    const RobotDescription& d = robot.description();
+    out_ << "<?xml version=\"1.0\"?>\n<!-- " << comment_text(d.name)
+         << ", written by armcap from its robot description.";
+    if (!d.source.empty()) out_ << "\n     Source: " << comment_text(d.source);
+    if (d.gravity != Eigen::Vector3d(0.0, 0.0, -9.81))
+      out_ << "\n     Gravity in the base frame: (" << d.gravity.x() << ", " << d.gravity.y()
+           << ", " << d.gravity.z() << ") m/s^2 (URDF has no place for it).";
+    out_ << " -->\n<robot name=\"" << xml_escaped(d.name) << "\">\n";
+    out_ << "  <link name=\"base_link\"/>\n";
+    std::string parent = "base_link";
+    for (int i = 0; i < robot.dof(); ++i) {
+      const std::string child = "link" + std::to_string(i + 1);
+      joint(robot.joint(i), parent, child);
+      link(child, robot.joint(i).link);
+      parent = child;
+    }
+    out_ << "  <joint name=\"tool\" type=\"fixed\">\n    <parent link=\"" << parent
+         << "\"/>\n    <child link=\"tool_link\"/>\n";
+    origin(transform_pose(robot.tool()));
+    out_ << "  </joint>\n  <link name=\"tool_link\"/>\n</robot>\n";
+    return out_.str();
+  }
+
+ private:
+  void origin(const PoseDescription& p) {
+    out_ << "    <origin xyz=\"" << shown(p.xyz.x()) << ' ' << shown(p.xyz.y()) << ' '
+         << shown(p.xyz.z()) << "\" rpy=\"" << shown(p.rpy.x()) << ' ' << shown(p.rpy.y()) << ' '
+         << shown(p.rpy.z()) << "\"/>\n";
+  }
+
+  void joint(const JointDescription& j, const std::string& parent, const std::string& child) {
+    const char* type = j.type == JointType::Prismatic ? "prismatic"
+                       : j.limits.continuous          ? "continuous"
+                                                      : "revolute";
+    out_ << "  <joint name=\"" << xml_escaped(j.name) << "\" type=\"" << type << "\">\n"
+         << "    <parent link=\"" << parent << "\"/>\n    <child link=\"" << child << "\"/>\n";
+    origin({j.origin->xyz, j.origin->rpy});
+    out_ << "    <axis xyz=\"" << j.origin->axis.x() << ' ' << j.origin->axis.y() << ' '
+         << j.origin->axis.z() << "\"/>\n";
+    const double effort = j.actuator ? j.actuator->stall_torque : j.effort_limit.value_or(0.0);
+    const double velocity =
+        j.actuator ? j.actuator->no_load_speed : j.limits.velocity.value_or(0.0);
+    out_ << "    <limit";
+    if (!j.limits.continuous)
+      out_ << " lower=\"" << j.limits.lower << "\" upper=\"" << j.limits.upper << "\"";
+    out_ << " effort=\"" << effort << "\" velocity=\"" << velocity << "\"/>\n";
+    if (j.friction.viscous != 0.0 || j.friction.coulomb != 0.0)
+      out_ << "    <dynamics damping=\"" << j.friction.viscous << "\" friction=\""
+           << j.friction.coulomb << "\"/>\n";
+    out_ << "  </joint>\n";
+  }
+
+  void link(const std::string& name, const RigidBody& b) {
+    const Eigen::Matrix3d& I = b.inertia;
+    out_ << "  <link name=\"" << name << "\">\n    <inertial>\n      <origin xyz=\"" << b.com.x()
+         << ' ' << b.com.y() << ' ' << b.com.z() << "\" rpy=\"0 0 0\"/>\n      <mass value=\""
+         << b.mass << "\"/>\n      <inertia ixx=\"" << I(0, 0) << "\" ixy=\"" << I(0, 1)
+         << "\" ixz=\"" << I(0, 2) << "\" iyy=\"" << I(1, 1) << "\" iyz=\"" << I(1, 2)
+         << "\" izz=\"" << I(2, 2) << "\"/>\n    </inertial>\n  </link>\n";
+  }
+
+  std::ostringstream out_;
+};
+
+}  // namespace
+
+std::string robot_to_urdf(const Robot& robot) {
+  return UrdfWriter().write(origin_form(robot));
+}
+
+}  // namespace armcap
