@@ -15,6 +15,7 @@
 #include "support.hpp"
 
 using namespace armcap;
+using armcap::test::check_input_error;
 
 namespace {
 
@@ -234,5 +235,66 @@ TEST_CASE("accuracy: worst case and RMS equal a brute-force enumeration; first o
     CHECK(r.rms_norm == doctest::Approx(std::sqrt(sum / (1 << n))).epsilon(1e-12));
     CHECK(r.linear_norm ==
           doctest::Approx(r.worst_norm).epsilon(1e-2));  // 1 mrad: first order holds
+  }
+}
+
+TEST_CASE("inverse kinematics by geometry: the OpenManipulator-X from its URDF, with the pitch") {
+  const Robot omx = load_robot(test::source_path("robots/urdf/open_manipulator_x.urdf"), nullptr,
+                               nullptr, {"end_effector_link", "", {}});
+  REQUIRE(has_closed_form_ik(omx));
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 100; ++trial) {
+    const JointVector q = test::random_configuration(rng, omx);
+    // The pitch from forward kinematics alone: the last link, from joint 4's axis (the origin of
+    // link 5's frame) to the tool point, against the arm's horizontal direction, which the
+    // waist (about z, the arm along x at 0 in the URDF) turns to (cos q1, sin q1, 0).
+    const std::vector<Eigen::Isometry3d> frames = link_frames(omx, q);
+    const Eigen::Vector3d last = frames.back().translation() - frames[4].translation();
+    IkOptions options;
+    options.wrist_pitch =
+        std::atan2(last.z(), last.x() * std::cos(q(0)) + last.y() * std::sin(q(0)));
+    const Eigen::Vector3d x = frames.back().translation();
+    const IkResult r = inverse_kinematics(omx, x, options);
+    CHECK(r.method.find("closed-form") != std::string::npos);
+    bool found_original = false;
+    for (const auto& s : r.solutions) {
+      CHECK((fkine(omx, s.q).translation() - x).norm() < 1e-9);
+      if ((s.q - q).cwiseAbs().maxCoeff() < 1e-6) found_original = true;
+    }
+    CHECK_MESSAGE(found_original, "trial " << trial);
+  }
+}
+
+TEST_CASE("inverse kinematics: a pitch where it cannot apply is refused, never ignored") {
+  const Robot s5 = load_robot(test::source_path("robots/sainsmart_s5.json"));
+  IkOptions options;
+  options.wrist_pitch = 0.3;
+  check_input_error([&] { inverse_kinematics(s5, Eigen::Vector3d(0.1, 0.1, 0.15), options); },
+                    "pitch", "does not move the tool point");
+  const Robot puma = load_robot(test::source_path("robots/puma560.json"));
+  check_input_error([&] { inverse_kinematics(puma, Eigen::Vector3d(0.5, 0.2, 0.3), options); },
+                    "pitch", "does not have that shape");
+  options.wrist_pitch.reset();
+  options.orientation = Eigen::Matrix3d::Identity();
+  check_input_error([&] { inverse_kinematics(s5, Eigen::Vector3d(0.1, 0.1, 0.15), options); },
+                    "rpy", "needs six joints");
+}
+
+TEST_CASE("inverse kinematics of a full pose on the PUMA 560: every solution checked by FK") {
+  const Robot puma = load_robot(test::source_path("robots/puma560.json"));
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 10; ++trial) {
+    const JointVector q = test::random_configuration(rng, puma);
+    const Eigen::Isometry3d pose = fkine(puma, q);
+    IkOptions options;
+    options.orientation = pose.linear();
+    const IkResult r = inverse_kinematics(puma, pose.translation(), options);
+    REQUIRE(!r.solutions.empty());
+    for (const auto& s : r.solutions) {
+      const Eigen::Isometry3d reached = fkine(puma, s.q);
+      CHECK((reached.translation() - pose.translation()).norm() < 1e-9);
+      CHECK(Eigen::AngleAxisd(reached.linear().transpose() * pose.linear()).angle() < 1e-9);
+      CHECK(s.orientation_residual < 1e-9);
+    }
   }
 }

@@ -15,7 +15,7 @@ namespace {
 
 struct IkCommandOptions {
   RobotArgument robot;
-  std::string xyz, units = "m", pitch, q0;
+  std::string xyz, units = "m", pitch, rpy, q0;
 };
 
 int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
@@ -25,6 +25,12 @@ int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
   IkOptions options;
   if (!o.pitch.empty())
     options.wrist_pitch = parse_joint_value(o.pitch, JointType::Revolute, g.deg, "--pitch");
+  if (!o.rpy.empty()) {
+    // Angles as for --pitch: radians, degrees with --deg, or with their unit.
+    const Eigen::Vector3d rpy =
+        parse_quantity_list(o.rpy, Dimension::Angle, 3, "--rpy", g.deg ? kPi / 180.0 : 1.0);
+    options.orientation = rpy_to_rotation(rpy);
+  }
   if (!o.q0.empty()) options.current = parse_joint_list(o.q0, robot, g.deg, "--q0");
   const IkResult result = inverse_kinematics(robot, target, options);
   if (g.json) {
@@ -33,11 +39,14 @@ int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
                           {"method", result.method},
                           {"notes", result.notes}};
     out["solutions"] = nlohmann::json::array();
-    for (const auto& s : result.solutions)
+    for (const auto& s : result.solutions) {
       out["solutions"].push_back({{"q", vector_json(s.q)},
                                   {"residual", s.residual},
                                   {"within_limits", s.within_limits},
                                   {"branch", s.branch}});
+      if (options.orientation)
+        out["solutions"].back()["orientation_residual"] = s.orientation_residual;
+    }
     std::cout << out.dump(2) << '\n';
     return 0;
   }
@@ -50,6 +59,7 @@ int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
   std::vector<std::string> header = {"#", "branch"};
   for (int i = 0; i < robot.dof(); ++i) header.push_back(robot.joint(i).name);
   header.push_back("residual");
+  if (options.orientation) header.push_back("rotation residual");
   header.push_back("limits");
   Table table(header);
   for (std::size_t k = 0; k < result.solutions.size(); ++k) {
@@ -60,6 +70,12 @@ int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
     res.precision(2);
     res << std::scientific << s.residual << " m";
     row.push_back(res.str());
+    if (options.orientation) {
+      std::ostringstream turned;
+      turned.precision(2);
+      turned << std::scientific << s.orientation_residual << " rad";
+      row.push_back(turned.str());
+    }
     row.push_back(s.within_limits ? "inside" : "OUTSIDE");
     table.add_row(row);
   }
@@ -83,15 +99,27 @@ void add_ik_command(CLI::App& app, const GlobalOptions& global, Action& run) {
   cmd->add_option("--units", o->units, "Unit of --xyz's plain numbers")
       ->check(CLI::IsMember({"m", "cm", "mm"}));
   cmd->add_option("--pitch", o->pitch,
-                  "Wrist pitch θ2+θ3+θ4 for arms whose wrist pitch moves the point (rad, \"30 "
-                  "deg\", or degrees with --deg)")
+                  "For 4-joint arms whose wrist pitches the tool point: the last link's angle "
+                  "above the horizontal in the arm's plane (rad, \"30 deg\", or degrees with "
+                  "--deg); refused for any other arm")
       ->type_name("ANGLE");
+  cmd->add_option("--rpy", o->rpy,
+                  "Full pose, for arms of six or more joints: the tool's roll, pitch, yaw in the "
+                  "base frame (R = Rz(yaw)·Ry(pitch)·Rx(roll), as a robot's \"tool\"; rad, or "
+                  "degrees with --deg)")
+      ->type_name("R,P,Y");
   cmd->add_option("--q0", o->q0, "Current joint values, kept for joints the target leaves free")
       ->type_name("LIST");
   cmd->footer(
+      "The closed form is chosen from the joint axes: a vertical waist, shoulder and elbow in\n"
+      "the vertical plane through it, and a wrist that rolls about the forearm or pitches in\n"
+      "that plane (--pitch). Other arms are solved numerically from several seeds; every\n"
+      "solution is checked by forward kinematics.\n"
       "Exit code 3 when the point is out of reach, with the distance by which it misses.\n\n"
       "Example (seed 001, Example 2):\n"
-      "  armcap ik robots/sainsmart_s5.json --xyz 10,10,15 --units cm");
+      "  armcap ik robots/sainsmart_s5.json --xyz 10,10,15 --units cm\n"
+      "  armcap ik robots/open_manipulator_x.json --xyz 0.2,0.05,0.1 --deg --pitch -30\n"
+      "  armcap ik robots/puma560.json --xyz 0.5,0.2,0.3 --deg --rpy 0,90,0");
   cmd->callback([&run, &global, o] { run = [&global, o] { return run_ik(*o, global); }; });
 }
 

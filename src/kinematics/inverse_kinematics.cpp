@@ -1,6 +1,7 @@
 #include "armcap/kinematics/inverse_kinematics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -19,83 +20,99 @@ bool is_zero(double x) {
   return std::abs(x) < kStructureTolerance;
 }
 
-// The arm reduced to its vertical plane. The waist (joint 1) turns the plane; in it, with u
-// along frame 1's x axis and v along its y axis (= ±base z), the elbow sits at L2·u(θ2) and the
-// tool point at L2·u(θ2) + L3·u(θ2 + θ3 + δ3) [+ L4·u(θ2 + θ3 + θ4 + δ4)], θ the DH angles.
+// The arm reduced to its vertical plane, found from the joint axes and origins at q = 0 (so
+// neither the file's form nor its convention matters). The waist (joint 1) turns about a
+// vertical axis through (cx, cy) and turns the plane with it; joints 2, 3 (and a pitching
+// joint 4) turn about axes normal to the plane. In the plane, u is horizontal (pointing to the
+// tool's side at q = 0) and v is the world z: a point's angle grows with `turn[k] · q_k` for
+// each joint k that moves it, from its value at q = 0.
 struct PlanarArm {
-  double a1, d1;
-  double up;  // +1 when frame 1's y axis is the base z axis, -1 when it is -z
-  double L2;
-  double L3, delta3;
-  bool pitching_wrist = false;  // joint 4 moves the point in the plane
-  double L4 = 0.0, delta4 = 0.0;
-  bool free_wrist = false;  // a fourth joint that does not move the point
+  double cx, cy;                 // the waist axis
+  double waist_turn;             // +1 when joint 1 turns the plane counterclockwise seen from above
+  double azimuth0;               // the direction of u at q = 0
+  double su, sv;                 // the shoulder axis in the plane
+  double L2, angle2;             // shoulder -> elbow: length and angle at q = 0
+  double L3, angle3;             // elbow -> wrist point (the tool point without a pitching wrist)
+  std::array<double, 4> turn{};  // in-plane sense of joints 2, 3, 4 (index 1..3)
+  bool pitching_wrist = false;   // joint 4 moves the point in the plane
+  double L4 = 0.0, angle4 = 0.0;  // wrist -> tool point
+  bool free_wrist = false;        // a fourth joint that does not move the point
 };
 
-// Point `p` (in the frame that precedes a rotation about z) must lie in the arm's plane
-// (z = 0); returns its in-plane length and angle.
-std::optional<std::pair<double, double>> in_plane(const Eigen::Vector3d& p) {
-  if (!is_zero(p.z())) return std::nullopt;
-  double length = std::hypot(p.x(), p.y());
-  if (is_zero(length)) return std::pair{0.0, 0.0};
-  return std::pair{length, std::atan2(p.y(), p.x())};
-}
+struct Axis {
+  Eigen::Vector3d direction, point;
+};
 
 std::optional<PlanarArm> planar_arm(const Robot& robot) {
   const int n = robot.dof();
-  if (n < 3 || n > 4 || robot.description().convention != DhConvention::Standard)
-    return std::nullopt;
+  if (n < 3 || n > 4) return std::nullopt;
   for (int i = 0; i < n; ++i)
     if (robot.joint(i).type != JointType::Revolute) return std::nullopt;
-  const DhParameters& j1 = robot.joint(0).dh;
-  const DhParameters& j2 = robot.joint(1).dh;
-  const DhParameters& j3 = robot.joint(2).dh;
-  if (!is_zero(std::abs(std::sin(j1.alpha)) - 1.0)) return std::nullopt;  // waist turns the plane
-  if (!is_zero(std::sin(j2.alpha)) || std::cos(j2.alpha) < 0 || !is_zero(j2.d) || is_zero(j2.a))
-    return std::nullopt;  // shoulder and elbow axes parallel, no sideways offset
-  PlanarArm arm{j1.a, j1.d, std::sin(j1.alpha) > 0 ? 1.0 : -1.0, j2.a, 0.0, 0.0};
-  const Eigen::Vector3d tool = robot.tool().translation();
-  if (!is_zero(j3.d)) return std::nullopt;
-  if (is_zero(std::sin(j3.alpha))) {
-    // Elbow link in the plane (the anthropomorphic arm of seed 000).
-    if (std::cos(j3.alpha) < 0) return std::nullopt;
-    if (n == 3) {
-      const auto p = in_plane(Eigen::Vector3d(j3.a, 0, 0) + tool);
-      if (!p) return std::nullopt;
-      std::tie(arm.L3, arm.delta3) = *p;
-    } else {
-      const DhParameters& j4 = robot.joint(3).dh;
-      if (!is_zero(j4.d)) return std::nullopt;
-      arm.L3 = j3.a;
-      const Eigen::Vector3d p4 = Eigen::Vector3d(j4.a, 0, 0) +
-                                 Eigen::AngleAxisd(j4.alpha, Eigen::Vector3d::UnitX()) * tool;
-      const auto p = in_plane(p4);
-      if (!p) return std::nullopt;
-      std::tie(arm.L4, arm.delta4) = *p;
-      arm.pitching_wrist = arm.L4 > 0.0;
-      arm.free_wrist = !arm.pitching_wrist;
-    }
-  } else if (is_zero(std::abs(std::sin(j3.alpha)) - 1.0)) {
-    // The forearm runs along z3 (the SainSmart arm of seed 001); a wrist roll about it.
-    if (!is_zero(j3.a)) return std::nullopt;
-    double along = tool.z();
-    if (n == 3) {
-      if (!is_zero(tool.x()) || !is_zero(tool.y())) return std::nullopt;
-    } else {
-      const DhParameters& j4 = robot.joint(3).dh;
-      const Eigen::Vector3d t4 = Eigen::AngleAxisd(j4.alpha, Eigen::Vector3d::UnitX()) * tool;
-      if (!is_zero(j4.a) || !is_zero(t4.x()) || !is_zero(t4.y())) return std::nullopt;
-      along = j4.d + t4.z();
-      arm.free_wrist = true;
-    }
-    // z3 = Rz(θ3)·Rx(α3)·ẑ points along u(θ3 - π/2) when sin α3 = 1, u(θ3 + π/2) when -1.
-    arm.delta3 = std::sin(j3.alpha) > 0 ? -kPi / 2 : kPi / 2;
-    arm.L3 = std::abs(along);
-    if (along < 0) arm.delta3 += kPi;
-  } else {
-    return std::nullopt;
+  std::vector<Axis> axes;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < n; ++i) {
+    const JointPlacement& p = robot.placement(i);
+    const Eigen::Isometry3d frame = p.before_is_identity ? t : t * p.before;
+    axes.push_back({frame.linear().col(2), frame.translation()});
+    append_link(robot, i, 0.0, t);
   }
-  if (is_zero(arm.L3)) return std::nullopt;
+  const Eigen::Vector3d tool = (t * robot.tool()).translation();
+  const double scale = std::max(1.0, tool.norm());
+  const auto small = [&](double x) { return std::abs(x) < kStructureTolerance * scale; };
+  const auto parallel = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return a.cross(b).norm() < kStructureTolerance;
+  };
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  if (!parallel(axes[0].direction, z)) return std::nullopt;  // the waist turns about the vertical
+  Eigen::Vector3d normal = axes[1].direction;
+  if (!is_zero(normal.z()) || !parallel(axes[2].direction, normal)) return std::nullopt;
+  PlanarArm arm{};
+  arm.cx = axes[0].point.x();
+  arm.cy = axes[0].point.y();
+  const Eigen::Vector3d centre(arm.cx, arm.cy, 0.0);
+  Eigen::Vector3d u = z.cross(normal);
+  if ((tool - centre).dot(u) < 0.0) {
+    normal = -normal;
+    u = -u;
+  }
+  arm.waist_turn = axes[0].direction.z() > 0 ? 1.0 : -1.0;
+  arm.azimuth0 = std::atan2(u.y(), u.x());
+  // A point's place in the plane; nullopt when it lies off the plane through the waist axis.
+  const auto in_plane = [&](const Eigen::Vector3d& x,
+                            bool project) -> std::optional<Eigen::Vector2d> {
+    const double off = normal.dot(x - centre);
+    if (!project && !small(off)) return std::nullopt;
+    return Eigen::Vector2d(u.dot(x - centre), x.z());
+  };
+  if (!in_plane(tool, false)) return std::nullopt;
+  const Eigen::Vector2d S = *in_plane(axes[1].point, true), E = *in_plane(axes[2].point, true);
+  Eigen::Vector2d wrist = *in_plane(tool, false);
+  for (int k = 1; k < n; ++k)
+    arm.turn[static_cast<std::size_t>(k)] =
+        axes[static_cast<std::size_t>(k)].direction.dot(normal) > 0 ? 1.0 : -1.0;
+  if (n == 4) {
+    const Axis& a4 = axes[3];
+    if (a4.direction.cross(tool - a4.point).norm() < kStructureTolerance * scale) {
+      arm.free_wrist = true;  // the tool point lies on joint 4's axis: a roll
+    } else if (parallel(a4.direction, normal)) {
+      const Eigen::Vector2d W = *in_plane(a4.point, true);
+      const Eigen::Vector2d last = wrist - W;
+      arm.pitching_wrist = true;
+      arm.L4 = last.norm();
+      arm.angle4 = std::atan2(last.y(), last.x());
+      wrist = W;
+    } else {
+      return std::nullopt;
+    }
+  }
+  const Eigen::Vector2d upper = E - S, fore = wrist - E;
+  arm.su = S.x();
+  arm.sv = S.y();
+  arm.L2 = upper.norm();
+  arm.angle2 = std::atan2(upper.y(), upper.x());
+  arm.L3 = fore.norm();
+  arm.angle3 = std::atan2(fore.y(), fore.x());
+  if (small(arm.L2) || small(arm.L3)) return std::nullopt;
   return arm;
 }
 
@@ -130,18 +147,23 @@ std::string format_point(const Eigen::Vector3d& p) {
 }
 
 void add_solution(IkResult& result, const Robot& robot, const Eigen::Vector3d& target,
-                  JointVector q, std::string branch) {
+                  JointVector q, std::string branch,
+                  const std::optional<Eigen::Matrix3d>& orientation = std::nullopt) {
   for (int i = 0; i < robot.dof(); ++i)
     if (robot.joint(i).type == JointType::Revolute)
       q(i) = wrap_into_limits(q(i), robot.joint(i).limits);
   for (const auto& s : result.solutions)
     if ((s.q - q).cwiseAbs().maxCoeff() < 1e-9) return;
-  const double residual = (fkine(robot, q).translation() - target).norm();
-  result.solutions.push_back({q, residual, inside_limits(robot, q), std::move(branch)});
+  const Eigen::Isometry3d t = fkine(robot, q);
+  const double residual = (t.translation() - target).norm();
+  const double turned =
+      orientation ? Eigen::AngleAxisd(*orientation * t.linear().transpose()).angle() : 0.0;
+  result.solutions.push_back({q, residual, inside_limits(robot, q), std::move(branch), turned});
 }
 
-// Seed 001 eqs. (10)-(21), generalized: waist angle from atan2, then the law of cosines in the
-// arm's plane for the elbow, both signs, and the shoulder from the two angles α and β.
+// Seed 001 eqs. (10)-(21), generalized: waist angle from the target's azimuth about the waist
+// axis, then the law of cosines in the arm's plane for the elbow, both signs, and the shoulder
+// from the two angles α and β.
 IkResult closed_form(const Robot& robot, const PlanarArm& arm, const Eigen::Vector3d& target,
                      const IkOptions& options) {
   IkResult result;
@@ -149,38 +171,38 @@ IkResult closed_form(const Robot& robot, const PlanarArm& arm, const Eigen::Vect
                                      : "closed-form (waist, shoulder, elbow)";
   const int n = robot.dof();
   JointVector current = options.current.value_or(JointVector::Zero(n));
-  const auto offset = [&](int i) { return robot.joint(i).dh.offset; };
-  const double r = std::hypot(target.x(), target.y());
+  const double dx = target.x() - arm.cx, dy = target.y() - arm.cy;
+  const double r = std::hypot(dx, dy);
   const double scale = std::max({1.0, arm.L2 + arm.L3 + arm.L4});
   struct Waist {
-    double theta1;
+    double q1;
     double u;
     const char* label;
   };
   std::vector<Waist> waists;
   if (r < 1e-12 * scale) {
-    // On the base axis every waist angle reaches the point (seed 001, after eq. 8).
-    waists.push_back({current(0) + offset(0), -arm.a1, "on the base axis"});
+    // On the waist axis every waist angle reaches the point (seed 001, after eq. 8).
+    waists.push_back({current(0), 0.0, "on the base axis"});
     result.notes.push_back(
         "the target is on the base axis: any waist angle reaches it; joint 1 kept at " +
         std::to_string(current(0)) + " rad");
   } else {
-    const double theta1 = std::atan2(target.y(), target.x());
-    waists.push_back({theta1, r - arm.a1, "waist front"});
-    waists.push_back({theta1 + kPi, -r - arm.a1, "waist turned by pi"});
+    const double phi = std::atan2(dy, dx) - arm.azimuth0;
+    waists.push_back({arm.waist_turn * phi, r, "waist front"});
+    waists.push_back({arm.waist_turn * (phi + kPi), -r, "waist turned by pi"});
   }
   if (arm.free_wrist)
     result.notes.push_back("joint " + std::to_string(n) +
                            " does not move the tool point; kept at " +
                            std::to_string(current(n - 1)) + " rad");
+  const double s2 = arm.turn[1], s3 = arm.turn[2], s4 = arm.turn[3];
   double miss = std::numeric_limits<double>::infinity();
   for (const Waist& w : waists) {
-    double wu = w.u;
-    double wv = arm.up * (target.z() - arm.d1);
+    double wu = w.u - arm.su;
+    double wv = target.z() - arm.sv;
     if (arm.pitching_wrist) {
-      const double phi = *options.wrist_pitch + arm.delta4;
-      wu -= arm.L4 * std::cos(phi);
-      wv -= arm.L4 * std::sin(phi);
+      wu -= arm.L4 * std::cos(*options.wrist_pitch);
+      wv -= arm.L4 * std::sin(*options.wrist_pitch);
     }
     const double distance = std::hypot(wu, wv);
     const double gap = annulus_miss(distance, arm.L2, arm.L3);
@@ -191,16 +213,18 @@ IkResult closed_form(const Robot& robot, const PlanarArm& arm, const Eigen::Vect
         1.0);
     const double gamma = std::acos(D);  // angle of the forearm relative to the upper arm
     for (const double g : {gamma, -gamma}) {
-      const double theta2 =
+      // In-plane angles of the upper arm and the forearm.
+      const double A2 =
           std::atan2(wv, wu) - std::atan2(arm.L3 * std::sin(g), arm.L2 + arm.L3 * std::cos(g));
+      const double A3 = A2 + g;
       JointVector q = current;
-      q(0) = w.theta1 - offset(0);
-      q(1) = theta2 - offset(1);
-      q(2) = g - arm.delta3 - offset(2);
-      if (arm.pitching_wrist) q(3) = *options.wrist_pitch - theta2 - (g - arm.delta3) - offset(3);
-      // Elbow above or below the line from the shoulder to the wrist point, in base heights.
-      const double eu = arm.L2 * std::cos(theta2), eh = arm.up * arm.L2 * std::sin(theta2);
-      const double cross = wu * eh - arm.up * wv * eu;
+      q(0) = w.q1;
+      q(1) = s2 * (A2 - arm.angle2);
+      q(2) = s3 * ((A3 - arm.angle3) - (A2 - arm.angle2));
+      if (arm.pitching_wrist) q(3) = s4 * ((*options.wrist_pitch - arm.angle4) - (A3 - arm.angle3));
+      // Elbow above or below the line from the shoulder to the wrist point.
+      const double eu = arm.L2 * std::cos(A2), ev = arm.L2 * std::sin(A2);
+      const double cross = wu * ev - wv * eu;
       const std::string elbow = std::abs(wu) < 1e-12 * scale ? (g >= 0 ? "elbow +" : "elbow -")
                                 : cross * wu > 0             ? "elbow up"
                                                              : "elbow down";
@@ -223,12 +247,29 @@ JointVector clamp_to_limits(const Robot& robot, JointVector q) {
   return q;
 }
 
+// The error a step must remove: the position's, and for a full pose the rotation vector of
+// R_target·Rᵀ (world frame), the angular rows of the geometric Jacobian's velocity.
+Eigen::VectorXd pose_error(const Robot& robot, const JointVector& q, const Eigen::Vector3d& target,
+                           const std::optional<Eigen::Matrix3d>& orientation) {
+  const Eigen::Isometry3d t = fkine(robot, q);
+  Eigen::VectorXd e(orientation ? 6 : 3);
+  e.head<3>() = target - t.translation();
+  if (orientation) {
+    const Eigen::AngleAxisd rotation(*orientation * t.linear().transpose());
+    e.tail<3>() = rotation.angle() * rotation.axis();
+  }
+  return e;
+}
+
 // Damped least squares with Marquardt's adaptive λ, projected onto the joint limits.
 IkResult levenberg_marquardt(const Robot& robot, const Eigen::Vector3d& target,
                              const IkOptions& options) {
   IkResult result;
-  result.method = "levenberg-marquardt (position only, joint limits honoured)";
+  const bool full = options.orientation.has_value();
+  result.method = full ? "levenberg-marquardt (position and orientation, joint limits honoured)"
+                       : "levenberg-marquardt (position only, joint limits honoured)";
   const int n = robot.dof();
+  const int rows = full ? 6 : 3;
   std::vector<JointVector> seeds;
   if (options.current) seeds.push_back(clamp_to_limits(robot, *options.current));
   seeds.push_back(clamp_to_limits(robot, JointVector::Zero(n)));
@@ -243,17 +284,17 @@ IkResult levenberg_marquardt(const Robot& robot, const Eigen::Vector3d& target,
   double best = std::numeric_limits<double>::infinity();
   for (const JointVector& seed : seeds) {
     JointVector q = seed;
-    Eigen::Vector3d error = target - fkine(robot, q).translation();
+    Eigen::VectorXd error = pose_error(robot, q, target, options.orientation);
     double lambda = 1e-3;
     for (int it = 0; it < options.max_iterations && error.norm() > options.tolerance; ++it) {
-      const Eigen::Matrix<double, 3, Eigen::Dynamic> Jv = jacob0(robot, q).topRows<3>();
-      const Eigen::MatrixXd JtJ = Jv.transpose() * Jv;
+      const Eigen::MatrixXd J = jacob0(robot, q).topRows(rows);
+      const Eigen::MatrixXd JtJ = J.transpose() * J;
       const Eigen::VectorXd step = (JtJ + lambda * (JtJ.diagonal().asDiagonal().toDenseMatrix() +
                                                     Eigen::MatrixXd::Identity(n, n)))
                                        .ldlt()
-                                       .solve(Jv.transpose() * error);
+                                       .solve(J.transpose() * error);
       const JointVector trial = clamp_to_limits(robot, q + step);
-      const Eigen::Vector3d trial_error = target - fkine(robot, trial).translation();
+      const Eigen::VectorXd trial_error = pose_error(robot, trial, target, options.orientation);
       if (trial_error.norm() < error.norm()) {
         q = trial;
         error = trial_error;
@@ -264,13 +305,14 @@ IkResult levenberg_marquardt(const Robot& robot, const Eigen::Vector3d& target,
       }
     }
     best = std::min(best, error.norm());
-    if (error.norm() <= options.tolerance) add_solution(result, robot, target, q, "numerical");
+    if (error.norm() <= options.tolerance)
+      add_solution(result, robot, target, q, "numerical", options.orientation);
   }
   if (result.solutions.empty()) {
     std::ostringstream out;
-    out << "target " << format_point(target)
+    out << "target " << format_point(target) << (full ? " with the given orientation" : "")
         << " is out of reach within the joint limits: the closest pose found misses it by " << best
-        << " m";
+        << (full ? " (m and rad)" : " m");
     throw NoAnswerError(out.str());
   }
   return result;
@@ -282,13 +324,40 @@ bool has_closed_form_ik(const Robot& robot) {
   return planar_arm(robot).has_value();
 }
 
+std::optional<JointVector> wrist_pitch_weights(const Robot& robot) {
+  const auto arm = planar_arm(robot);
+  if (!arm || !arm->pitching_wrist) return std::nullopt;
+  JointVector w = JointVector::Zero(robot.dof());
+  for (int k = 1; k < 4; ++k) w(k) = arm->turn[static_cast<std::size_t>(k)];
+  return w;
+}
+
 IkResult inverse_kinematics(const Robot& robot, const Eigen::Vector3d& target,
                             const IkOptions& options) {
   if (!target.allFinite()) throw ArgumentError("xyz", "target coordinates must be finite");
   if (options.current) robot.check_joint_vector(*options.current, "q0");
   if (options.wrist_pitch && !std::isfinite(*options.wrist_pitch))
     throw ArgumentError("pitch", "must be a finite angle");
+  if (options.orientation) {
+    if (!options.orientation->allFinite())
+      throw ArgumentError("rpy", "the orientation must be finite");
+    if (robot.dof() < 6)
+      throw ArgumentError("rpy",
+                          "a full pose (position and orientation) needs six joints; robot \"" +
+                              robot.name() + "\" has " + std::to_string(robot.dof()));
+    if (options.wrist_pitch)
+      throw ArgumentError("pitch", "goes with a tool position; --rpy gives the whole orientation");
+    return levenberg_marquardt(robot, target, options);
+  }
   const auto arm = planar_arm(robot);
+  if (options.wrist_pitch && !(arm && arm->pitching_wrist))
+    throw ArgumentError("pitch",
+                        "applies to 4-joint arms whose fourth joint pitches the tool point in the "
+                        "arm's vertical plane; robot \"" +
+                            robot.name() + "\" " +
+                            (arm ? "has a wrist that does not move the tool point"
+                                 : "does not have that shape (a vertical waist, then joints "
+                                   "turning in the vertical plane through it)"));
   if (arm && (!arm->pitching_wrist || options.wrist_pitch))
     return closed_form(robot, *arm, target, options);
   IkResult result = levenberg_marquardt(robot, target, options);

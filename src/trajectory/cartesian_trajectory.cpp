@@ -58,12 +58,11 @@ Eigen::MatrixXd constraint_rows(const Robot& robot, const Jacobian& J, bool pitc
       rows.push_back(e);
     }
   if (pitch) {
-    if (n != 4 || !has_closed_form_ik(robot))
+    const auto weights = wrist_pitch_weights(robot);
+    if (!weights)
       throw InputError("", "/trajectory/wrist_pitch",
                        "applies to the 4-joint arm shape with a pitching wrist only");
-    Eigen::RowVectorXd e = Eigen::RowVectorXd::Zero(n);
-    e.tail(3).setOnes();  // θ2 + θ3 + θ4
-    rows.push_back(e);
+    rows.push_back(weights->transpose());  // the pitch's rate, held at 0
   }
   if (static_cast<int>(rows.size()) + 3 != n)
     throw InputError("", "/trajectory/space",

@@ -1,13 +1,16 @@
 #pragma once
 // Inverse kinematics: every joint solution that puts the tool point at a target.
 //
-// For the 4-joint arm shape of both bundled papers (a waist whose axis is the base z axis,
-// then shoulder and elbow moving in the vertical plane through it, then a wrist that either
-// rolls about the forearm or pitches in that plane) a closed-form geometric solution gives all
-// branches: elbow up / down and the waist turned by π. Any other chain is solved numerically by
-// damped least squares (Levenberg-Marquardt) from several seeds.
+// For the 3- and 4-joint arm shape of both bundled papers and of the OpenManipulator-X (a waist
+// turning about a vertical axis, then shoulder and elbow moving in the vertical plane through
+// it, then a wrist that either rolls about the forearm or pitches in that plane) a closed-form
+// geometric solution gives all branches: elbow up / down and the waist turned by π. The shape
+// is recognized from the joint axes and origins, whatever the robot file's form (DH in either
+// convention, origin and axis, URDF). Any other chain is solved numerically by damped least
+// squares (Levenberg-Marquardt) from several seeds.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,9 +20,13 @@
 namespace armcap {
 
 struct IkOptions {
-  /// Pitch of the last link in the arm's vertical plane (rad, θ2 + θ3 + θ4 of the DH angles),
-  /// needed by the closed form when a pitching wrist moves the tool point.
+  /// Pitch of the last link (from the wrist axis to the tool point) above the horizontal, in
+  /// the arm's vertical plane (rad; θ2 + θ3 + θ4 for the IPN arm's DH angles), needed by the
+  /// closed form when a pitching wrist moves the tool point. An ArgumentError for any other arm.
   std::optional<double> wrist_pitch;
+  /// The tool's orientation in the base frame, for a full pose (arms of six or more joints):
+  /// solved by damped least squares on the position and orientation error.
+  std::optional<Eigen::Matrix3d> orientation;
   /// Joint values to keep where the target leaves them free (the waist on the base axis, a
   /// wrist roll that does not move the point). Zero when not given.
   std::optional<JointVector> current;
@@ -31,9 +38,10 @@ struct IkOptions {
 
 struct IkSolution {
   JointVector q;
-  double residual;     // m, |fk(q) - target|
-  bool within_limits;  // every joint inside its position limits
-  std::string branch;  // "elbow up, waist front" ..., or "numerical"
+  double residual;                    // m, |fk(q) - target|
+  bool within_limits;                 // every joint inside its position limits
+  std::string branch;                 // "elbow up, waist front" ..., or "numerical"
+  double orientation_residual = 0.0;  // rad, fk(q)'s orientation to the target's (full pose)
 };
 
 struct IkResult {
@@ -51,5 +59,9 @@ IkResult inverse_kinematics(const Robot& robot, const Eigen::Vector3d& target,
 
 /// The closed form applies to this robot (see the header comment); exposed for tests.
 bool has_closed_form_ik(const Robot& robot);
+
+/// For an arm with the closed form and a pitching wrist, w with wrist pitch = w·q + a constant
+/// (each entry ±1 or 0); empty for any other arm.
+std::optional<JointVector> wrist_pitch_weights(const Robot& robot);
 
 }  // namespace armcap
