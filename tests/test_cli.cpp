@@ -191,3 +191,47 @@ TEST_CASE(
     CHECK(r.output.find(c.text) != std::string::npos);
   }
 }
+
+TEST_CASE("URDF robots on the command line: --tip, convert, validate --strict, ik --pitch") {
+  const std::string omx = kRobots + "/urdf/open_manipulator_x.urdf";
+  // Without --tip the chain runs to the last moving link: the left finger (the right one is a
+  // mimic joint, held), so five joints.
+  auto r = run_cli("fk " + omx + " --q 0,0,0,0");
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("needs 5 values") != std::string::npos);
+  // The awkward test arm branches: the candidates are named.
+  r = run_cli("fk " + armcap::test::source_path("tests/data/awkward_arm.urdf") + " --q 0,0,0,0");
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("candidate tips are side_link, link4") != std::string::npos);
+  // The tip at the gripper's center: x = 12 + 24 + 124 + 126 mm, z = 59.5 + 128 mm (the URDF's
+  // joint origins).
+  r = run_cli("fk " + omx + " --tip end_effector_link --q 0,0,0,0 --json");
+  REQUIRE(r.exit_code == 0);
+  const json fk = json::parse(r.output);
+  CHECK(fk["position"][0].get<double>() == doctest::Approx(0.286).epsilon(1e-12));
+  CHECK(fk["position"][2].get<double>() == doctest::Approx(0.1875).epsilon(1e-12));
+  CHECK(run_cli("fk " + omx + " --tip no_such_link --q 0,0,0,0").exit_code == 2);
+  // Placeholder efforts warn; --strict makes them errors.
+  r = run_cli("validate " + omx);
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.find("every joint has the effort limit 1000.000 N·m") != std::string::npos);
+  CHECK(run_cli("validate --strict " + omx).exit_code == 2);
+  // convert: a URDF that armcap reads back to the same tool point.
+  ScratchDir dir;
+  const std::string out = dir.path("omx.urdf");
+  REQUIRE(
+      run_cli("convert " + kRobots + "/open_manipulator_x.json --to urdf --out " + out).exit_code ==
+      0);
+  r = run_cli("fk " + out + " --tip tool_link --q 0,0,0,0 --json");
+  REQUIRE(r.exit_code == 0);
+  CHECK(json::parse(r.output)["position"][0].get<double>() ==
+        doctest::Approx(0.286).epsilon(1e-12));
+  CHECK(run_cli("convert " + kRobots + "/sainsmart_s5.json --to yaml").exit_code == 2);
+  // --pitch: the closed form on the OpenManipulator-X, refused on the S5's rolling wrist.
+  r = run_cli("ik " + kRobots + "/open_manipulator_x.json --xyz 0.2,0.05,0.1 --deg --pitch -30");
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.find("closed-form") != std::string::npos);
+  r = run_cli("ik " + kRobots + "/sainsmart_s5.json --xyz 0.1,0.1,0.15 --deg --pitch -30");
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("--pitch") != std::string::npos);
+}

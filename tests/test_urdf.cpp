@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -12,6 +13,7 @@
 
 #include "armcap/dynamics/model.hpp"
 #include "armcap/dynamics/rnea.hpp"
+#include "armcap/dynamics/robot_lint.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/urdf_file.hpp"
 #include "armcap/kinematics/kinematics.hpp"
@@ -231,4 +233,45 @@ TEST_CASE("DH robots written as URDF and read back have the same dynamics and to
       CHECK(urdf.joint(i).friction.viscous == dh.joint(i).friction.viscous);
     }
   }
+}
+
+TEST_CASE("lint: each suspicious description named, with its numbers") {
+  const auto lint = [](const std::string& text, const UrdfChain& chain = {}) {
+    ScratchDir dir;
+    return lint_robot(load_robot(dir.write("arm.urdf", text), nullptr, nullptr, chain));
+  };
+  const auto has = [](const std::vector<std::string>& found, const std::string& text) {
+    return std::any_of(found.begin(), found.end(),
+                       [&](const std::string& f) { return f.find(text) != std::string::npos; });
+  };
+  // The small arm: efforts 2 N·m on both joints.
+  std::vector<std::string> found = lint(kSmallArm);
+  CHECK(has(found, "every joint has the effort limit 2.000 N·m"));
+  // Link 2 (0.1 kg, 5 cm out) held horizontal by joint 2 needs 0.1 · 9.81 · 0.05 = 0.04905 N·m;
+  // below 0.04 N·m the arm cannot hold itself up.
+  found = lint(replaced(replaced(kSmallArm, "effort=\"2\"", "effort=\"3\""), "effort=\"2\"",
+                        "effort=\"0.04\""));
+  CHECK(!has(found, "every joint"));
+  CHECK(has(found,
+            "joint 2 (j2): holding the arm up at its zero pose takes 0.049 N·m, more than "
+            "its limit of 0.040 N·m"));
+  found = lint(replaced(kSmallArm, "<mass value=\"0.1\"/>", "<mass value=\"1e-7\"/>"));
+  CHECK(has(found, "joint 2 (j2): its link's mass 1.00e-07 kg is near zero"));
+  found = lint(replaced(kSmallArm, "<origin xyz=\"0.05 0 0\"/>", "<origin xyz=\"1.5 0 0\"/>"));
+  CHECK(has(found, "joint 2 (j2): its link's center of mass is 1.500 m from the joint"));
+}
+
+TEST_CASE("lint: placeholder efforts and velocities against the actuators (the bundled SO-101)") {
+  const std::vector<std::string> found =
+      lint_robot(load_robot(test::source_path("robots/so101.json")));
+  // so101_new_calib.urdf: effort="10", velocity="10" on every joint; the STS3215-C001 stalls at
+  // 19.5 kgf·cm = 1.912 N·m and runs at 52.1 rpm = 5.456 rad/s unloaded.
+  const auto count = [&](const std::string& text) {
+    return std::count_if(found.begin(), found.end(),
+                         [&](const std::string& f) { return f.find(text) != std::string::npos; });
+  };
+  CHECK(count("every joint has the effort limit 10.000 N·m") == 1);
+  CHECK(count("more than 3 times the stall torque of its STS3215-C001 (1.912 N·m)") == 5);
+  CHECK(count("velocity limit 10.000 rad/s is above the no-load speed of its STS3215-C001 (5.456 "
+              "rad/s)") == 5);
 }

@@ -33,6 +33,7 @@
 #include "armcap/dynamics/crba.hpp"
 #include "armcap/dynamics/model.hpp"
 #include "armcap/dynamics/rnea.hpp"
+#include "armcap/dynamics/robot_lint.hpp"
 #include "armcap/dynamics/simulate.hpp"
 
 #include "armcap/trajectory/trajectory.hpp"

@@ -4,6 +4,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "armcap/dynamics/robot_lint.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/validate.hpp"
@@ -19,6 +20,7 @@ struct ValidateOptions {
   std::string catalog;
   std::string robot;
   UrdfChain chain;
+  bool strict = false;
 };
 
 int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
@@ -31,8 +33,17 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
         std::make_unique<Robot>(load_robot(options.robot, catalog.get(), nullptr, options.chain));
 
   std::vector<ValidationResult> results;
-  for (const auto& f : options.files)
-    results.push_back(validate_file(f, catalog.get(), robot.get(), options.chain));
+  for (const auto& f : options.files) {
+    ValidationResult r = validate_file(f, catalog.get(), robot.get(), options.chain);
+    if (r.robot)
+      for (const std::string& w : lint_robot(*r.robot)) r.warnings.push_back(f + ": " + w);
+    if (options.strict && !r.warnings.empty()) {
+      r.errors.insert(r.errors.end(), r.warnings.begin(), r.warnings.end());
+      r.warnings.clear();
+      r.ok = false;
+    }
+    results.push_back(std::move(r));
+  }
   const bool all_ok =
       std::all_of(results.begin(), results.end(), [](const auto& r) { return r.ok; });
 
@@ -76,6 +87,10 @@ void add_validate_command(CLI::App& app, const GlobalOptions& global, Action& ru
       "armcap.catalog/1); a *.urdf file is a robot.\n"
       "For a URDF robot (or an overlay) it lists what it lumped: links merged into one body,\n"
       "joints off the chain held still.\n"
+      "Robots are linted: placeholder effort limits (one value on every joint, or more than 3\n"
+      "times the actuator's stall torque), velocity limits above the actuator's no-load speed,\n"
+      "near-massless links, an arm its limits cannot hold up at its zero pose, a center of mass\n"
+      "more than 1 m from its joint, inertias no rigid body has. --strict makes them errors.\n"
       "Robots that name catalog actuators use actuators.json beside them unless --catalog is "
       "given.\n"
       "Tasks are checked against --robot, or against the robot they name in \"robot\".\n"
@@ -87,6 +102,7 @@ void add_validate_command(CLI::App& app, const GlobalOptions& global, Action& ru
       ->type_name("FILE");
   cmd->add_option("--robot", options->robot, "Robot to check task files against")
       ->type_name("FILE");
+  cmd->add_flag("--strict", options->strict, "Warnings are errors (exit code 2)");
   cmd->add_option("--tip", options->chain.tip, "URDF robots: the chain's last link")
       ->type_name("LINK");
   cmd->add_option("--base", options->chain.base, "URDF robots: the chain's first link")

@@ -1,6 +1,5 @@
 #include "io/load_helpers.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -10,15 +9,6 @@
 #include "core/text_distance.hpp"
 
 namespace armcap::detail {
-
-namespace {
-std::string format_moments(const Eigen::Vector3d& m) {
-  std::ostringstream out;
-  out.precision(4);
-  out << "(" << m.x() << ", " << m.y() << ", " << m.z() << ") kg·m²";
-  return out.str();
-}
-}  // namespace
 
 void expect_schema(const JsonNode& root, const char* expected) {
   const JsonNode schema = root.at("schema");
@@ -110,17 +100,14 @@ Eigen::Matrix3d inertia_tensor(const JsonNode& node, Warnings* warnings) {
     for (std::size_t k = 0; k < 3; ++k)
       I(static_cast<int>(k), static_cast<int>(k)) = node.at(k).quantity(Dimension::Inertia);
   }
-  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+  const Eigen::Vector3d moments = principal_moments(I);
   const double scale = std::max(I.cwiseAbs().maxCoeff(), 1e-300);
   if (moments.minCoeff() < -1e-12 * scale)
     node.fail("inertia tensor must be positive semi-definite; its principal moments are " +
-              format_moments(moments));
-  const double slack = 1e-9 * scale;
-  if (warnings && (moments(0) + moments(1) < moments(2) - slack ||
-                   moments(0) + moments(2) < moments(1) - slack ||
-                   moments(1) + moments(2) < moments(0) - slack))
+              moments_text(moments));
+  if (warnings && breaks_triangle_inequality(moments))
     warnings->push_back(node.file() + ": " + node.path() + ": principal moments " +
-                        format_moments(moments) +
+                        moments_text(moments) +
                         " break the triangle inequality (no rigid body has them); accepted");
   return I;
 }

@@ -188,7 +188,7 @@ Robot built(RobotDescription d, const std::string& path) {
 // An overlay names a URDF and adds what the vendor's file lacks: the chain, held joints,
 // actuators by joint name, a tool point.
 Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource& catalogs,
-                   const UrdfChain& given) {
+                   const UrdfChain& given, Warnings* warnings) {
   root.expect_object({"schema", "name", "source", "urdf", "tip", "base", "frozen", "actuators",
                       "tool", "gravity", "link_masses_include_actuators"});
   UrdfChain chain = given;
@@ -200,7 +200,7 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
       chain.frozen[name] = f->at(name).quantity({Dimension::Angle, Dimension::Length});
   }
   const std::string urdf = detail::sibling_path(path, root.at("urdf").string());
-  RobotDescription d = urdf_description(urdf, chain);
+  RobotDescription d = urdf_description(urdf, chain, warnings);
   if (const auto n = root.find("name")) d.name = n->string();
   if (const auto s = root.find("source")) d.source = s->string() + " (" + d.source + ")";
   if (const auto g = root.find("gravity")) d.gravity = g->vector3(Dimension::LinearAcceleration);
@@ -236,13 +236,13 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
 
 Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnings* warnings,
                  const UrdfChain& chain) {
-  if (is_urdf_path(path)) return built(urdf_description(path, chain), path);
+  if (is_urdf_path(path)) return built(urdf_description(path, chain, warnings), path);
   const nlohmann::json doc = detail::read_json_file(path);
   const JsonNode root(doc, path);
   CatalogSource catalogs(path, catalog);
   if (root.json().is_object() && root.has("urdf")) {
     detail::expect_schema(root, kRobotSchema);
-    return load_overlay(root, path, catalogs, chain);
+    return load_overlay(root, path, catalogs, chain, warnings);
   }
   if (!chain.tip.empty() || !chain.base.empty())
     throw ArgumentError(chain.tip.empty() ? "base" : "tip",

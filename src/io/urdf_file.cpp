@@ -63,8 +63,9 @@ bool movable(const Joint& j) {
 
 class ChainBuilder {
  public:
-  ChainBuilder(std::string path, const urdf::ModelInterface& model, const UrdfChain& chain)
-      : path_(std::move(path)), model_(model), chain_(chain) {}
+  ChainBuilder(std::string path, const urdf::ModelInterface& model, const UrdfChain& chain,
+               std::vector<std::string>* warnings)
+      : path_(std::move(path)), model_(model), chain_(chain), warnings_(warnings) {}
 
   RobotDescription build() {
     const urdf::LinkConstSharedPtr base = base_link();
@@ -100,6 +101,9 @@ class ChainBuilder {
 
   [[noreturn]] void fail(const std::string& element, const std::string& message) const {
     throw InputError(path_, element, message);
+  }
+  void warn(const std::string& element, const std::string& message) const {
+    if (warnings_) warnings_->push_back(path_ + ": " + element + ": " + message);
   }
 
   urdf::LinkConstSharedPtr link_named(const std::string& name, const char* option) const {
@@ -196,7 +200,10 @@ class ChainBuilder {
         j.limits.upper = u.limits->upper;
       }
       if (u.limits->velocity > 0.0) j.limits.velocity = u.limits->velocity;
-      if (u.limits->effort > 0.0) j.effort_limit = u.limits->effort;
+      if (u.limits->effort > 0.0)
+        j.effort_limit = u.limits->effort;
+      else
+        warn("joint " + u.name, "effort=\"0\": no torque limit from the file");
     } else if (u.type != Joint::CONTINUOUS) {
       fail("joint " + u.name, "has no <limit>, which a revolute or prismatic joint needs");
     }
@@ -256,6 +263,16 @@ class ChainBuilder {
         Eigen::Matrix3d I;
         I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
         if (!I.allFinite()) fail("link " + link->name, "has a non-finite <inertia>");
+        const Eigen::Vector3d moments = principal_moments(I);
+        if (moments.minCoeff() < -1e-12 * std::max(I.cwiseAbs().maxCoeff(), 1e-300))
+          fail("link " + link->name,
+               "<inertia> must be positive semi-definite; its principal "
+               "moments are " +
+                   moments_text(moments));
+        if (breaks_triangle_inequality(moments))
+          warn("link " + link->name, "principal moments " + moments_text(moments) +
+                                         " break the triangle inequality (no rigid body has "
+                                         "them); accepted");
         bodies_[static_cast<std::size_t>(segment)].push_back(
             {link->name, in.mass, frame.translation(),
              frame.linear() * I * frame.linear().transpose()});
@@ -301,6 +318,7 @@ class ChainBuilder {
   std::string path_;
   const urdf::ModelInterface& model_;
   const UrdfChain& chain_;
+  std::vector<std::string>* warnings_;
   std::vector<JointDescription> joints_;
   std::set<const Joint*> on_chain_;
   std::vector<std::vector<Part>> bodies_;
@@ -346,7 +364,8 @@ bool is_urdf_path(const std::string& path) {
   return ext == ".urdf" || ext == ".xacro";
 }
 
-RobotDescription urdf_description(const std::string& path, const UrdfChain& chain) {
+RobotDescription urdf_description(const std::string& path, const UrdfChain& chain,
+                                  std::vector<std::string>* warnings) {
   const std::string text = detail::read_input_file(path, "XML");
   check_xml(path, text);
   urdf::ModelInterfaceSharedPtr model;
@@ -359,7 +378,7 @@ RobotDescription urdf_description(const std::string& path, const UrdfChain& chai
       throw InputError(path, "", "not a valid URDF: " + why);
     }
   }
-  return ChainBuilder(path, *model, chain).build();
+  return ChainBuilder(path, *model, chain, warnings).build();
 }
 
 }  // namespace armcap

@@ -57,7 +57,9 @@ ValidationResult validate_file(const std::string& path, const ActuatorCatalog* c
     result.kind = detect_kind(path);
     switch (result.kind) {
       case FileKind::Robot:
-        result.lumped = load_robot(path, catalog, &result.warnings, chain).description().notes;
+        result.robot =
+            std::make_shared<const Robot>(load_robot(path, catalog, &result.warnings, chain));
+        result.lumped = result.robot->description().notes;
         break;
       case FileKind::Task:
         load_task(path, robot, &result.warnings);

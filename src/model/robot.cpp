@@ -1,6 +1,8 @@
 #include "armcap/model/robot.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "armcap/core/error.hpp"
@@ -116,6 +118,22 @@ Eigen::Isometry3d pose_transform(const PoseDescription& pose) {
 
 PoseDescription transform_pose(const Eigen::Isometry3d& t) {
   return {t.translation(), rotation_to_rpy(t.linear())};
+}
+
+Eigen::Vector3d principal_moments(const Eigen::Matrix3d& inertia) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
+}
+
+bool breaks_triangle_inequality(const Eigen::Vector3d& m) {
+  const double slack = 1e-9 * std::max(m.cwiseAbs().maxCoeff(), 1e-300);
+  return m(0) + m(1) < m(2) - slack || m(0) + m(2) < m(1) - slack || m(1) + m(2) < m(0) - slack;
+}
+
+std::string moments_text(const Eigen::Vector3d& m) {
+  std::ostringstream out;
+  out.precision(4);
+  out << "(" << m.x() << ", " << m.y() << ", " << m.z() << ") kg·m²";
+  return out.str();
 }
 
 Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy) {

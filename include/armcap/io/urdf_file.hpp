@@ -6,6 +6,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "armcap/model/robot.hpp"
 
@@ -30,7 +31,10 @@ bool is_urdf_path(const std::string& path);
 /// merged and held. Throws InputError naming the file and the element: malformed XML (with its
 /// line), a xacro file, a link with two parents, a floating or planar joint on the chain, a
 /// zero axis, a negative mass, an unknown or branching tip.
-RobotDescription urdf_description(const std::string& path, const UrdfChain& chain = {});
+/// Legal but suspicious values (a link's principal moments that break the triangle inequality,
+/// effort="0") go to `warnings`, each naming the file and the element.
+RobotDescription urdf_description(const std::string& path, const UrdfChain& chain = {},
+                                  std::vector<std::string>* warnings = nullptr);
 
 /// The robot as a URDF document: links base_link, link1..linkN and tool_link (the tool point,
 /// where a payload goes when the file is read back with tip tool_link), joints by origin and

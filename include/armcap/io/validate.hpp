@@ -1,6 +1,7 @@
 #pragma once
 // Checking a robot, task or catalog file of any kind, told apart by its "schema".
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct ValidationResult {
   Warnings warnings;
   /// For a URDF robot: what the model merged and held (RobotDescription::notes).
   std::vector<std::string> lumped;
+  /// The robot a robot file described, for checks above this layer (lint_robot).
+  std::shared_ptr<const Robot> robot;
 };
 
 /// Checks one file of any kind (a *.urdf file is a robot); never throws for bad input. `chain`

@@ -64,6 +64,14 @@ struct RigidBody {
 /// m (rᵀr 1 − r rᵀ).
 Eigen::Matrix3d parallel_axis_inertia(double mass, const Eigen::Vector3d& offset);
 
+/// Principal moments of a symmetric inertia tensor, ascending (kg·m²).
+Eigen::Vector3d principal_moments(const Eigen::Matrix3d& inertia);
+/// Whether principal moments break the triangle inequality (each at most the sum of the other
+/// two, within 1e-9 of the largest): no rigid body has them.
+bool breaks_triangle_inequality(const Eigen::Vector3d& moments);
+/// "(1e-05, 1e-05, 3e-05) kg·m²", for messages.
+std::string moments_text(const Eigen::Vector3d& moments);
+
 struct Friction {
   double viscous = 0.0;  // N·m·s/rad (N·s/m for prismatic)
   double coulomb = 0.0;  // N·m (N for prismatic)

@@ -1,0 +1,80 @@
+#include "armcap/dynamics/robot_lint.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "armcap/core/number_text.hpp"
+#include "armcap/dynamics/model.hpp"
+#include "armcap/dynamics/rnea.hpp"
+
+namespace armcap {
+
+namespace {
+
+constexpr double kPlaceholderFactor = 3.0;
+constexpr double kNearMassless = 1e-6;    // kg
+constexpr double kFarCenterOfMass = 1.0;  // m
+
+std::string joint_label(const Robot& robot, int i) {
+  return "joint " + std::to_string(i + 1) + " (" + robot.joint(i).name + ")";
+}
+
+std::string effort_unit(const JointDescription& j) {
+  return j.type == JointType::Revolute ? " N·m" : " N";
+}
+
+// The torque a joint may use at rest: its actuator's stall torque, else its effort limit.
+std::optional<double> holding_limit(const JointDescription& j) {
+  if (j.actuator) return j.actuator->stall_torque;
+  return j.effort_limit;
+}
+
+}  // namespace
+
+std::vector<std::string> lint_robot(const Robot& robot) {
+  std::vector<std::string> found;
+  const int n = robot.dof();
+  bool same_effort = n > 1;
+  for (int i = 0; i < n; ++i) {
+    const auto& e = robot.joint(i).effort_limit;
+    same_effort = same_effort && e && *e == *robot.joint(0).effort_limit;
+  }
+  if (same_effort)
+    found.push_back("every joint has the effort limit " + fixed(*robot.joint(0).effort_limit, 3) +
+                    effort_unit(robot.joint(0)) +
+                    ": a placeholder? Give each joint an actuator or its real limit");
+  for (int i = 0; i < n; ++i) {
+    const JointDescription& j = robot.joint(i);
+    const std::string who = joint_label(robot, i);
+    if (j.actuator && j.effort_limit &&
+        *j.effort_limit > kPlaceholderFactor * j.actuator->stall_torque)
+      found.push_back(who + ": effort limit " + fixed(*j.effort_limit, 3) + effort_unit(j) +
+                      " is more than 3 times the stall torque of its " + j.actuator->name + " (" +
+                      fixed(j.actuator->stall_torque, 3) + effort_unit(j) +
+                      "); the actuator's envelope is used");
+    if (j.actuator && j.limits.velocity && *j.limits.velocity > j.actuator->no_load_speed * 1.0001)
+      found.push_back(who + ": velocity limit " + fixed(*j.limits.velocity, 3) +
+                      " rad/s is above the no-load speed of its " + j.actuator->name + " (" +
+                      fixed(j.actuator->no_load_speed, 3) + " rad/s)");
+    if (j.link.mass <= kNearMassless)
+      found.push_back(who + ": its link's mass " + scientific(j.link.mass, 2) +
+                      " kg is near zero (a link left out of the CAD export?)");
+    const double reach = (robot.placement(i).after * j.link.com).norm();
+    if (reach > kFarCenterOfMass)
+      found.push_back(who + ": its link's center of mass is " + fixed(reach, 3) +
+                      " m from the joint (a unit slip, mm read as m?)");
+  }
+  const DynamicsModel model(robot);
+  DynamicsData data;
+  const JointVector hold = gravity_torque(model, data, JointVector::Zero(n));
+  for (int i = 0; i < n; ++i) {
+    const auto limit = holding_limit(robot.joint(i));
+    if (limit && std::abs(hold(i)) > *limit)
+      found.push_back(joint_label(robot, i) + ": holding the arm up at its zero pose takes " +
+                      fixed(std::abs(hold(i)), 3) + effort_unit(robot.joint(i)) +
+                      ", more than its limit of " + fixed(*limit, 3) + effort_unit(robot.joint(i)));
+  }
+  return found;
+}
+
+}  // namespace armcap
