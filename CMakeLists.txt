@@ -15,6 +15,7 @@ endif()
 option(ARMCAP_BUILD_TESTS "Build the doctest suite" ON)
 option(ARMCAP_BUILD_BENCH "Build armcap-bench" ON)
 option(ARMCAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARMCAP_FUZZ "Build the libFuzzer target over the file loaders (clang only)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -180,6 +181,26 @@ if(ARMCAP_BUILD_TESTS)
                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     endif()
   endforeach()
+endif()
+
+# ---- fuzzing ---------------------------------------------------------------
+if(ARMCAP_FUZZ)
+  # The loaders and the layers below them, compiled again with the fuzzer's coverage
+  # instrumentation and the sanitizers: build only this target (armcap-fuzz-loaders).
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ARMCAP_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  file(GLOB ARMCAP_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/src/model/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+  add_executable(armcap-fuzz-loaders tests/fuzz/fuzz_loaders.cpp ${ARMCAP_FUZZ_SOURCES})
+  set_target_properties(armcap-fuzz-loaders PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_include_directories(armcap-fuzz-loaders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+                             ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  target_link_libraries(armcap-fuzz-loaders PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json
+                                                    urdfdom::urdfdom_model)
+  target_compile_options(armcap-fuzz-loaders PRIVATE ${ARMCAP_WARNINGS} -O1 -g1
+                         -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+  target_link_options(armcap-fuzz-loaders PRIVATE -fsanitize=fuzzer,address,undefined)
 endif()
 
 # ---- install and CMake package -------------------------------------------

@@ -120,6 +120,10 @@ TEST_CASE("bad URDF files are refused, naming the file and the element") {
   check_urdf_error(replaced(kSmallArm, "</robot>", R"(<joint name="j3" type="fixed">
     <parent link="base"/><child link="l2"/></joint></robot>)"),
                    "link l2", "has two parents, joints j2 and j3");
+  // j2 hangs l2 below itself: a loop, which urdfdom itself lets through.
+  check_urdf_error(replaced(kSmallArm, "<parent link=\"l1\"/><child link=\"l2\"/>",
+                            "<parent link=\"l2\"/><child link=\"l2\"/>"),
+                   "joint j2", "closes a loop");
   check_urdf_error(kSmallArm, "tip", "no link \"l3\"", {"l3", "", {}});
   check_urdf_error(kSmallArm, "base", "no link \"bse\" in the file (did you mean \"base\"?)",
                    {"", "bse", {}});

@@ -196,8 +196,8 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
   if (const auto b = root.find("base"); b && chain.base.empty()) chain.base = b->string();
   if (const auto f = root.find("frozen")) {
     if (!f->json().is_object()) f->fail("must be an object of joint name: value");
-    for (const auto& [name, value] : f->json().items())
-      chain.frozen[name] = f->at(name).quantity({Dimension::Angle, Dimension::Length});
+    for (const auto& item : f->json().items())
+      chain.frozen[item.key()] = f->at(item.key()).quantity({Dimension::Angle, Dimension::Length});
   }
   const std::string urdf = detail::sibling_path(path, root.at("urdf").string());
   RobotDescription d = urdf_description(urdf, chain, warnings);
@@ -210,7 +210,8 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
   }
   if (const auto a = root.find("actuators")) {
     if (!a->json().is_object()) a->fail("must be an object of joint name: actuator");
-    for (const auto& [name, value] : a->json().items()) {
+    for (const auto& item : a->json().items()) {
+      const std::string& name = item.key();
       const JsonNode node = a->at(name);
       const auto joint = std::find_if(d.joints.begin(), d.joints.end(),
                                       [&](const JointDescription& j) { return j.name == name; });

@@ -328,8 +328,10 @@ class ChainBuilder {
 };
 
 // Well-formed XML first, by TinyXML (the parser urdfdom itself uses), for the line of a
-// syntax error, which urdfdom does not report.
-void check_xml(const std::string& path, const std::string& text) {
+// syntax error, which urdfdom does not report. Returns the document without what armcap never
+// reads (visuals, collisions, materials, simulator extensions): a broken mesh scale or color
+// then does not refuse an arm whose kinematics and inertias are sound.
+std::string checked_xml(const std::string& path, const std::string& text) {
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error())
@@ -341,20 +343,44 @@ void check_xml(const std::string& path, const std::string& text) {
   if (root->Attribute("xmlns:xacro") || text.find("<xacro:") != std::string::npos)
     throw InputError(path, "",
                      "is a xacro file; expand it first: xacro FILE.urdf.xacro > FILE.urdf");
-  // urdfdom keeps the last of two parent joints silently; a tree has one.
-  std::map<std::string, std::string> parent_joint;
+  // urdfdom keeps the last of two parent joints silently, and loops a joint chain back on
+  // itself without a word (dropping the loop's links, and leaking them): a tree has neither.
+  struct Parent {
+    std::string joint, link;
+  };
+  std::map<std::string, Parent> parent_of;
   for (const TiXmlElement* j = root->FirstChildElement("joint"); j;
        j = j->NextSiblingElement("joint")) {
     const TiXmlElement* child = j->FirstChildElement("child");
+    const TiXmlElement* parent = j->FirstChildElement("parent");
     const char* link = child ? child->Attribute("link") : nullptr;
+    const char* up = parent ? parent->Attribute("link") : nullptr;
     const char* name = j->Attribute("name");
-    if (!link || !name) continue;  // urdfdom names what is missing
-    const auto [at, fresh] = parent_joint.emplace(link, name);
+    if (!link || !up || !name) continue;  // urdfdom names what is missing
+    const auto [at, fresh] = parent_of.emplace(link, Parent{name, up});
     if (!fresh)
       throw InputError(
           path, "link " + std::string(link),
-          "has two parents, joints " + at->second + " and " + name + "; a URDF is a tree");
+          "has two parents, joints " + at->second.joint + " and " + name + "; a URDF is a tree");
   }
+  for (const auto& [link, parent] : parent_of) {
+    std::set<std::string> seen{link};
+    for (auto up = parent_of.find(parent.link); up != parent_of.end();
+         up = parent_of.find(up->second.link))
+      if (!seen.insert(up->first).second)
+        throw InputError(
+            path, "joint " + up->second.joint,
+            "closes a loop: link " + up->first + " is its own ancestor; a URDF is a tree");
+  }
+  TiXmlElement* robot = doc.RootElement();
+  for (const char* unused : {"material", "gazebo", "transmission"})
+    while (TiXmlElement* e = robot->FirstChildElement(unused)) robot->RemoveChild(e);
+  for (TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link"))
+    for (const char* unused : {"visual", "collision"})
+      while (TiXmlElement* e = l->FirstChildElement(unused)) l->RemoveChild(e);
+  TiXmlPrinter printer;
+  doc.Accept(&printer);
+  return printer.CStr();
 }
 
 }  // namespace
@@ -367,11 +393,11 @@ bool is_urdf_path(const std::string& path) {
 RobotDescription urdf_description(const std::string& path, const UrdfChain& chain,
                                   std::vector<std::string>* warnings) {
   const std::string text = detail::read_input_file(path, "XML");
-  check_xml(path, text);
+  const std::string kinematics = checked_xml(path, text);
   urdf::ModelInterfaceSharedPtr model;
   {
     CapturedLog log;
-    model = urdf::parseURDF(text);
+    model = urdf::parseURDF(kinematics);
     if (!model) {
       std::string why = log.errors.empty() ? "urdfdom refused the file" : log.errors.back();
       for (std::size_t i = 0; i + 1 < log.errors.size(); ++i) why += "; " + log.errors[i];

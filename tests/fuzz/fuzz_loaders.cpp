@@ -1,0 +1,52 @@
+// libFuzzer target over the file loaders: robot files (armcap JSON, overlays, URDF), task files
+// and actuator catalogs. Any input must end in a loaded object or an InputError; a crash, a
+// leak, a sanitizer report or any other exception is a finding.
+//
+// Input starting with '<' (after blanks) is written as a .urdf file, anything else as .json
+// (then read as a robot, a task and a catalog): the loaders read files, as the program does.
+
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <fstream>
+#include <string>
+
+#include "armcap/core/error.hpp"
+#include "armcap/io/catalog_file.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/io/task_file.hpp"
+
+namespace {
+
+template <typename Load>
+void expect_loaded_or_refused(Load load) {
+  try {
+    load();
+  } catch (const armcap::InputError&) {  // the answer to bad input
+  } catch (const armcap::NoAnswerError&) {
+  }
+}
+
+std::string scratch(const char* extension) {
+  return "/dev/shm/armcap-fuzz-" + std::to_string(::getpid()) + extension;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  const auto first = text.find_first_not_of(" \t\r\n");
+  const bool xml = first != std::string::npos && text[first] == '<';
+  const std::string path = scratch(xml ? ".urdf" : ".json");
+  std::ofstream(path, std::ios::binary) << text;
+  if (xml) {
+    expect_loaded_or_refused([&] { armcap::load_robot(path); });
+  } else {
+    expect_loaded_or_refused([&] { armcap::load_robot(path); });
+    expect_loaded_or_refused([&] { armcap::load_task(path); });
+    expect_loaded_or_refused([&] { armcap::load_catalog(path); });
+  }
+  ::unlink(path.c_str());
+  return 0;
+}
