@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "armcap/core/error.hpp"
@@ -15,6 +16,14 @@ namespace armcap::test {
 
 inline std::string source_path(const std::string& relative) {
   return std::string(ARMCAP_SOURCE_DIR) + "/" + relative;
+}
+
+/// A text file's contents.
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 /// A directory of scratch files, removed when the test ends.

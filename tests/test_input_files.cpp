@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "armcap/io/robot_file.hpp"
+#include "armcap/io/task_file.hpp"
 #include "io/input_file.hpp"
 #include "io/json_reader.hpp"
 #include "support.hpp"
@@ -61,4 +62,14 @@ TEST_CASE("only regular files of at most the stated size are read") {
   std::ofstream(big).close();
   std::filesystem::resize_file(big, armcap::detail::kMaxInputFileBytes + 1);  // sparse
   check_input_error([&] { armcap::load_robot(big); }, "", "more than the 16 MiB");
+}
+
+TEST_CASE("a path the system cannot look up is an input error, never an exception") {
+  // Found by the fuzzer: a task naming a robot by a 5000-character path.
+  ScratchDir dir;
+  const std::string task =
+      dir.write("task.json",
+                R"({"schema": "armcap.task/1", "name": "t", "robot": ")" + std::string(5000, 'p') +
+                    R"(", "trajectory": {"waypoints": [[0], [1]], "durations": [1]}})");
+  check_input_error([&] { armcap::load_task(task); }, "/robot", "no robot file");
 }

@@ -17,13 +17,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -65,7 +58,7 @@ TEST_CASE("report command: report.json, report.md and plots from one set of resu
   REQUIRE(r.exit_code == 0);
   CHECK(r.output.find("[#") == std::string::npos);  // no progress bar when stderr is no terminal
 
-  const std::string text = read(out + "/report.json");
+  const std::string text = armcap::test::read_file(out + "/report.json");
   const json report = json::parse(text);
   CHECK(json::parse(report.dump()) == report);
   CHECK(report["schema"] == "armcap.report/1");
@@ -83,14 +76,14 @@ TEST_CASE("report command: report.json, report.md and plots from one set of resu
   CHECK(report["payload"]["paper"].contains("m_lim_kg"));
 
   for (const json& name : report["plots"]) {
-    const std::string svg = read(out + "/" + name.get<std::string>());
+    const std::string svg = armcap::test::read_file(out + "/" + name.get<std::string>());
     CAPTURE(name);
     CHECK(svg.find("<svg") != std::string::npos);
     CHECK(armcap::test::xml_problem(svg) == "");
   }
 
   // The Markdown shows the JSON's numbers, with their units.
-  const std::string md = read(out + "/report.md");
+  const std::string md = armcap::test::read_file(out + "/report.md");
   for (const json& j : report["sizing"]["joints"]) {
     CHECK(md.find(fixed(j["peak_torque_Nm"].get<double>(), 4) + " N·m") != std::string::npos);
     CHECK(md.find(fixed(j["rms_torque_Nm"].get<double>(), 4) + " N·m") != std::string::npos);

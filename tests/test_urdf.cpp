@@ -26,13 +26,6 @@ using armcap::test::ScratchDir;
 
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
   REQUIRE_MESSAGE(at != std::string::npos, from);
@@ -40,7 +33,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 }
 
 const std::string& awkward_text() {
-  static const std::string text = read_text(test::source_path("tests/data/awkward_arm.urdf"));
+  static const std::string text =
+      armcap::test::read_file(test::source_path("tests/data/awkward_arm.urdf"));
   return text;
 }
 
@@ -125,6 +119,7 @@ TEST_CASE("bad URDF files are refused, naming the file and the element") {
                             "<parent link=\"l2\"/><child link=\"l2\"/>"),
                    "joint j2", "closes a loop");
   check_urdf_error(kSmallArm, "tip", "no link \"l3\"", {"l3", "", {}});
+  check_urdf_error(kSmallArm, "frozen", "no joint \"j4\"", {"", "", {{"j4", 0.0}}});
   check_urdf_error(kSmallArm, "base", "no link \"bse\" in the file (did you mean \"base\"?)",
                    {"", "bse", {}});
   check_input_error([&] { load_robot(test::source_path("tests/data/awkward_arm.urdf")); }, "tip",

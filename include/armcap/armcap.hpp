@@ -13,6 +13,7 @@
 #include "armcap/model/joint_limits.hpp"
 #include "armcap/model/origin_form.hpp"
 #include "armcap/model/robot.hpp"
+#include "armcap/model/supply.hpp"
 #include "armcap/model/task.hpp"
 #include "armcap/model/torque_limits.hpp"
 

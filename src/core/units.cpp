@@ -65,6 +65,11 @@ constexpr UnitSpec kUnits[] = {
     {"kg*m^2/s", Dimension::RotaryDamping, 1.0},
     {"N*s/m", Dimension::LinearDamping, 1.0},
     {"W", Dimension::Power, 1.0},
+    {"A", Dimension::Current, 1.0},
+    {"mA", Dimension::Current, 1e-3},
+    {"C", Dimension::Charge, 1.0},
+    {"Ah", Dimension::Charge, 3600.0},
+    {"mAh", Dimension::Charge, 3.6},
 };
 
 std::string normalize_unit(std::string_view raw) {
@@ -151,6 +156,10 @@ std::string_view dimension_name(Dimension d) {
       return "linear viscous friction";
     case Dimension::Power:
       return "power";
+    case Dimension::Current:
+      return "current";
+    case Dimension::Charge:
+      return "charge";
   }
   return "quantity";
 }
@@ -195,6 +204,10 @@ std::string_view si_unit(Dimension d) {
       return "N·s/m";
     case Dimension::Power:
       return "W";
+    case Dimension::Current:
+      return "A";
+    case Dimension::Charge:
+      return "C";
   }
   return "";
 }

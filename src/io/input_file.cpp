@@ -8,6 +8,11 @@
 
 namespace armcap::detail {
 
+bool path_exists(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec) && !ec;
+}
+
 std::string read_input_file(const std::string& path, const char* format) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);

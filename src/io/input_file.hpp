@@ -10,6 +10,10 @@ namespace armcap::detail {
 /// file is refused at once instead of read whole.
 inline constexpr std::uintmax_t kMaxInputFileBytes = 16 * 1024 * 1024;
 
+/// Whether something exists at `path`; false, never an exception, for a path the system cannot
+/// look up (too long, a component not a directory).
+bool path_exists(const std::string& path);
+
 /// The file's bytes. Throws InputError naming the file when it does not exist, is not a regular
 /// file (checked before opening: a FIFO would block the open, a device or a directory has no
 /// end), is larger than kMaxInputFileBytes or holds a NUL byte (which a parser would take for

@@ -46,6 +46,16 @@ PoseDescription pose(const JsonNode& node) {
   return p;
 }
 
+Supply supply(const JsonNode& node) {
+  node.expect_object({"voltage", "current_limit", "capacity", "regeneration"});
+  Supply s;
+  s.voltage = positive(node.at("voltage"), Dimension::Voltage);
+  if (const auto c = node.find("current_limit")) s.current_limit = positive(*c, Dimension::Current);
+  if (const auto c = node.find("capacity")) s.capacity = positive(*c, Dimension::Charge);
+  if (const auto r = node.find("regeneration")) s.regeneration = r->boolean();
+  return s;
+}
+
 RigidBody rigid_body(const JsonNode& node, Warnings* warnings) {
   node.expect_object({"mass", "com", "inertia"});
   RigidBody body;

@@ -27,6 +27,8 @@ double mass(const JsonNode& node);
 Eigen::Vector3d position(const JsonNode& node);
 /// A pose {"xyz": position, "rpy": angles}, either part optional (zero).
 PoseDescription pose(const JsonNode& node);
+/// A supply {"voltage", "current_limit", "capacity", "regeneration"}; voltage required.
+Supply supply(const JsonNode& node);
 /// A rigid body {"mass", "com", "inertia"} (link or payload); inertia warnings go to `warnings`.
 RigidBody rigid_body(const JsonNode& node, Warnings* warnings);
 

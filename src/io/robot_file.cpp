@@ -13,6 +13,7 @@
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/urdf_file.hpp"
 #include "core/text_distance.hpp"
+#include "io/input_file.hpp"
 #include "io/load_helpers.hpp"
 
 namespace armcap {
@@ -40,7 +41,7 @@ class CatalogSource {
     if (given_) return *given_;
     if (!loaded_) {
       const std::string path = detail::sibling_path(robot_file_, "actuators.json");
-      if (!std::filesystem::exists(path))
+      if (!detail::path_exists(path))
         requester.fail(
             "names a catalog actuator, but there is no " + path +
             "; load it with a catalog that has the actuator, or give the actuator inline");
@@ -190,7 +191,7 @@ Robot built(RobotDescription d, const std::string& path) {
 Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource& catalogs,
                    const UrdfChain& given, Warnings* warnings) {
   root.expect_object({"schema", "name", "source", "urdf", "tip", "base", "frozen", "actuators",
-                      "tool", "gravity", "link_masses_include_actuators"});
+                      "tool", "gravity", "supply", "link_masses_include_actuators"});
   UrdfChain chain = given;
   if (const auto t = root.find("tip"); t && chain.tip.empty()) chain.tip = t->string();
   if (const auto b = root.find("base"); b && chain.base.empty()) chain.base = b->string();
@@ -230,6 +231,7 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
   }
   if (const auto m = root.find("link_masses_include_actuators"))
     d.link_masses_include_actuators = m->boolean();
+  if (const auto s = root.find("supply")) d.supply = detail::supply(*s);
   return built(std::move(d), path);
 }
 
@@ -249,7 +251,7 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
     throw ArgumentError(chain.tip.empty() ? "base" : "tip",
                         "chooses a chain of a URDF robot; " + path + " is a robot file");
   root.expect_object({"schema", "name", "source", "convention", "gravity", "base", "joints", "tool",
-                      "payload_frame", "link_masses_include_actuators"});
+                      "payload_frame", "supply", "link_masses_include_actuators"});
   detail::expect_schema(root, kRobotSchema);
   RobotDescription d;
   d.name = root.at("name").string();
@@ -273,6 +275,7 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
   if (const auto t = root.find("tool")) d.tool = detail::pose(*t);
   if (const auto b = root.find("base")) d.base = detail::pose(*b);
   if (const auto f = root.find("payload_frame")) d.payload_frame = detail::pose(*f);
+  if (const auto s = root.find("supply")) d.supply = detail::supply(*s);
   if (const auto m = root.find("link_masses_include_actuators"))
     d.link_masses_include_actuators = m->boolean();
   return built(std::move(d), path);
@@ -296,6 +299,11 @@ nlohmann::json robot_to_json(const Robot& robot) {
       {"tool", pose_json(d.tool)}};
   if (!identity(d.base)) out["base"] = pose_json(d.base);
   if (!identity(d.payload_frame)) out["payload_frame"] = pose_json(d.payload_frame);
+  if (d.supply) {
+    out["supply"] = {{"voltage", d.supply->voltage}, {"regeneration", d.supply->regeneration}};
+    if (d.supply->current_limit) out["supply"]["current_limit"] = *d.supply->current_limit;
+    if (d.supply->capacity) out["supply"]["capacity"] = *d.supply->capacity;
+  }
   out["joints"] = nlohmann::json::array();
   for (const auto& j : d.joints) {
     const Eigen::Matrix3d& I = j.link.inertia;

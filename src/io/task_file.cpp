@@ -8,6 +8,7 @@
 
 #include "armcap/io/task_file.hpp"
 #include "armcap/model/joint_limits.hpp"
+#include "io/input_file.hpp"
 #include "io/load_helpers.hpp"
 
 namespace armcap {
@@ -235,7 +236,7 @@ Task load_task(const std::string& path, const Robot* robot, Warnings* warnings) 
   if (const auto r = root.find("robot")) {
     task.robot_file = detail::sibling_path(path, r->string());
     if (!robot) {
-      if (!std::filesystem::exists(*task.robot_file)) r->fail("no robot file " + *task.robot_file);
+      if (!detail::path_exists(*task.robot_file)) r->fail("no robot file " + *task.robot_file);
       named_robot = std::make_unique<Robot>(load_robot(*task.robot_file));
       robot = named_robot.get();
     }

@@ -5,39 +5,17 @@
 
 #include "armcap/io/urdf_file.hpp"
 #include "armcap/model/origin_form.hpp"
+#include "core/xml_text.hpp"
 
 namespace armcap {
 
 namespace {
 
-std::string xml_escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // An XML comment may not hold "--".
 std::string comment_text(std::string text) {
   for (auto at = text.find("--"); at != std::string::npos; at = text.find("--", at))
     text.replace(at, 2, "- -");
-  return xml_escaped(text);
+  return detail::xml_escape(text);
 }
 
 // A number as written: -0 as 0.
@@ -57,7 +35,7 @@ class UrdfWriter {
     if (d.gravity != Eigen::Vector3d(0.0, 0.0, -9.81))
       out_ << "\n     Gravity in the base frame: (" << d.gravity.x() << ", " << d.gravity.y()
            << ", " << d.gravity.z() << ") m/s^2 (URDF has no place for it).";
-    out_ << " -->\n<robot name=\"" << xml_escaped(d.name) << "\">\n";
+    out_ << " -->\n<robot name=\"" << detail::xml_escape(d.name) << "\">\n";
     out_ << "  <link name=\"base_link\"/>\n";
     std::string parent = "base_link";
     for (int i = 0; i < robot.dof(); ++i) {
@@ -84,7 +62,7 @@ class UrdfWriter {
     const char* type = j.type == JointType::Prismatic ? "prismatic"
                        : j.limits.continuous          ? "continuous"
                                                       : "revolute";
-    out_ << "  <joint name=\"" << xml_escaped(j.name) << "\" type=\"" << type << "\">\n"
+    out_ << "  <joint name=\"" << detail::xml_escape(j.name) << "\" type=\"" << type << "\">\n"
          << "    <parent link=\"" << parent << "\"/>\n    <child link=\"" << child << "\"/>\n";
     origin({j.origin->xyz, j.origin->rpy});
     out_ << "    <axis xyz=\"" << j.origin->axis.x() << ' ' << j.origin->axis.y() << ' '

@@ -68,6 +68,13 @@ class ChainBuilder {
       : path_(std::move(path)), model_(model), chain_(chain), warnings_(warnings) {}
 
   RobotDescription build() {
+    for (const auto& held_joint : chain_.frozen)
+      if (!model_.getJoint(held_joint.first)) {
+        std::vector<std::string> names;
+        for (const auto& j : model_.joints_) names.push_back(j.first);
+        fail("frozen", "no joint \"" + held_joint.first + "\" in the file" +
+                           detail::did_you_mean(held_joint.first, names));
+      }
     const urdf::LinkConstSharedPtr base = base_link();
     const urdf::LinkConstSharedPtr tip = tip_link(base);
     chain_links(base, tip);

@@ -2,32 +2,6 @@
 
 namespace armcap::detail {
 
-std::string xml_escape(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 SvgWriter::SvgWriter(double width, double height) {
   out_.precision(6);
   out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

@@ -5,10 +5,9 @@
 #include <string>
 #include <string_view>
 
-namespace armcap::detail {
+#include "core/xml_text.hpp"
 
-/// Escapes text for XML character data and attribute values.
-std::string xml_escape(std::string_view text);
+namespace armcap::detail {
 
 class SvgWriter {
  public:

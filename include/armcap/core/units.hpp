@@ -25,6 +25,8 @@ enum class Dimension {
   RotaryDamping,  // N·m·s/rad, viscous friction of a revolute joint
   LinearDamping,  // N·s/m, viscous friction of a prismatic joint
   Power,
+  Current,  // A
+  Charge,   // C (a battery's capacity; 1 mAh = 3.6 C)
 };
 
 /// Standard gravity, used by kgf (ISO 80000-4).

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "armcap/model/actuator.hpp"
+#include "armcap/model/supply.hpp"
 
 namespace armcap {
 
@@ -115,6 +116,7 @@ struct RobotDescription {
   /// joints); empty for a robot file in armcap's own form.
   std::vector<std::string> notes;
   bool link_masses_include_actuators = true;
+  std::optional<Supply> supply;  // what the servos run from, when the file says
 };
 
 /// The fixed parts of one joint: frame_i = frame_{i-1} · before · motion(q) · after.
