@@ -17,12 +17,14 @@ namespace {
 
 struct TrajectoryOptions {
   std::string task, robot, out;
+  UrdfChain chain;  // --tip, --base for a URDF --robot
   double time_scale = 1.0;
 };
 
 int run_trajectory(const TrajectoryOptions& o, const GlobalOptions& g) {
   std::unique_ptr<Robot> robot;
-  if (!o.robot.empty()) robot = std::make_unique<Robot>(load_robot(o.robot));
+  if (!o.robot.empty())
+    robot = std::make_unique<Robot>(load_robot(o.robot, nullptr, nullptr, o.chain));
   const Task task = load_task(o.task, robot.get());
   if (!robot && task.robot_file) robot = std::make_unique<Robot>(load_robot(*task.robot_file));
   const TrajectorySamples s = sample_trajectory(task.trajectory, robot.get(), o.time_scale);
@@ -102,6 +104,9 @@ void add_trajectory_command(CLI::App& app, const GlobalOptions& global, Action& 
   cmd->add_option("--robot", o->robot,
                   "Robot to check joint counts and limits against (default: the task's \"robot\")")
       ->type_name("ROBOT");
+  cmd->add_option("--tip", o->chain.tip, "URDF robots: the chain's last link")->type_name("LINK");
+  cmd->add_option("--base", o->chain.base, "URDF robots: the chain's first link")
+      ->type_name("LINK");
   cmd->add_option("--out", o->out, "Write every sample to a CSV file")->type_name("F.csv");
   cmd->add_option("--time-scale", o->time_scale, "Stretch every duration by this factor")
       ->check(CLI::Range(1e-3, 1e3));
