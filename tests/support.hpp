@@ -70,7 +70,8 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-/// Runs the armcap program with `arguments` (a shell-quoted string).
-CommandResult run_cli(const std::string& arguments);
+/// Runs the armcap program with `arguments` (a shell-quoted string), after `shell_setup` (shell
+/// commands such as a ulimit) when given.
+CommandResult run_cli(const std::string& arguments, const std::string& shell_setup = "");
 
 }  // namespace armcap::test

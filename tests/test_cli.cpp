@@ -145,6 +145,26 @@ TEST_CASE("workspace: files written whole, or not at all") {
   CHECK(!std::filesystem::exists(huge));
   CHECK(!std::filesystem::exists(huge + ".partial"));
   CHECK(run_cli("workspace " + s5 + " --out " + dir.path("ws.txt")).exit_code == 2);
+  // A full disk, as a file-size limit (its signal ignored, so writes fail with EFBIG): exit 2,
+  // and neither the file nor the temporary is left.
+  const std::string full = dir.path("full.csv");
+  const auto disk_full =
+      run_cli("workspace " + s5 + " --samples 6 --out " + full, "trap '' XFSZ; ulimit -f 8");
+  CHECK(disk_full.exit_code == 2);
+  CHECK(disk_full.output.find("writing failed") != std::string::npos);
+  CHECK(!std::filesystem::exists(full));
+  CHECK(!std::filesystem::exists(full + ".partial"));
+  // An existing directory as the output: exit 2 naming it, nothing left beside it.
+  const std::string taken = dir.path("taken.csv");
+  std::filesystem::create_directory(taken);
+  for (const std::string& command :
+       {"workspace " + s5 + " --samples 6 --out " + taken,
+        "trajectory " + kRobots + "/tasks/sainsmart_pick_place.json --out " + taken}) {
+    const auto r = run_cli(command);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find(taken + ": is a directory") != std::string::npos);
+    CHECK(!std::filesystem::exists(taken + ".partial"));
+  }
 }
 
 TEST_CASE(

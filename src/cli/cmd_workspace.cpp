@@ -1,9 +1,9 @@
 // armcap workspace ROBOT : the reachable set of the tool point, by sampling.
 
 #include <chrono>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "args.hpp"
 #include "armcap/core/error.hpp"
@@ -46,40 +46,33 @@ int run_workspace(const WorkspaceCommandOptions& o, const GlobalOptions& g) {
   options.grid = o.samples;
   options.random = o.random;
   options.seed = o.seed;
-  // Points go to a temporary file renamed at the end, so an error leaves no partial file.
-  std::ofstream csv;
-  const std::string csv_temporary = csv_path + ".partial";
+  // Points stream into a temporary file renamed at the end, so an error leaves no partial file.
+  std::unique_ptr<OutputFile> csv;
   PoseVisitor visit;
   if (!csv_path.empty()) {
-    csv.open(csv_temporary);
-    if (!csv) throw InputError(csv_path, "", "cannot write file");
-    csv.precision(9);
-    csv << "x_m,y_m,z_m";
+    csv = std::make_unique<OutputFile>(csv_path);
+    std::ofstream& out = csv->stream();
+    out.precision(9);
+    out << "x_m,y_m,z_m";
     for (int i = 0; i < robot.dof(); ++i)
-      csv << ",q" << i + 1 << (robot.joint(i).type == JointType::Revolute ? "_rad" : "_m");
-    csv << '\n';
-    visit = [&csv](const Eigen::Vector3d& p, const JointVector& q) {
-      csv << p.x() << ',' << p.y() << ',' << p.z();
-      for (int i = 0; i < q.size(); ++i) csv << ',' << q(i);
-      csv << '\n';
+      out << ",q" << i + 1 << (robot.joint(i).type == JointType::Revolute ? "_rad" : "_m");
+    out << '\n';
+    visit = [&out](const Eigen::Vector3d& p, const JointVector& q) {
+      out << p.x() << ',' << p.y() << ',' << p.z();
+      for (int i = 0; i < q.size(); ++i) out << ',' << q(i);
+      out << '\n';
     };
   }
   const auto start = std::chrono::steady_clock::now();
   WorkspaceResult ws;
-  try {
+  {
     ProgressBar bar("workspace");
     options.progress = bar.callback();
     ws = sample_workspace(robot, options, visit);
-  } catch (...) {
-    if (!csv_path.empty()) std::filesystem::remove(csv_temporary);
-    throw;
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!csv_path.empty()) {
-    csv.close();
-    std::filesystem::rename(csv_temporary, csv_path);
-  }
+  if (csv) csv->commit();
   if (!svg_path.empty())
     write_file_atomically(svg_path, workspace_projections_svg(ws, robot.name()));
 
