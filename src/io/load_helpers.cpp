@@ -111,8 +111,7 @@ Eigen::Matrix3d inertia_tensor(const JsonNode& node, Warnings* warnings) {
       I(static_cast<int>(k), static_cast<int>(k)) = node.at(k).quantity(Dimension::Inertia);
   }
   const Eigen::Vector3d moments = principal_moments(I);
-  const double scale = std::max(I.cwiseAbs().maxCoeff(), 1e-300);
-  if (moments.minCoeff() < -1e-12 * scale)
+  if (!is_positive_semidefinite(I, moments))
     node.fail("inertia tensor must be positive semi-definite; its principal moments are " +
               moments_text(moments));
   if (warnings && breaks_triangle_inequality(moments))

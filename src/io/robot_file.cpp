@@ -112,15 +112,22 @@ Friction friction(const JsonNode& node, JointType type) {
   return f;
 }
 
+// A joint's actuator: a catalog name, or an actuator object given inline.
+void set_actuator(JointDescription& j, const JsonNode& node, CatalogSource& catalogs) {
+  if (node.json().is_string()) {
+    j.actuator = catalogs.lookup(node);
+  } else {
+    j.actuator = detail::actuator(node);
+    j.actuator_inline = true;
+  }
+}
+
 // URDF semantics: the joint frame is the parent link frame moved by `origin`, the motion about
-// or along `axis` in that frame.
+// or along `axis` in that frame (a zero axis is refused by the Robot, at the same pointer).
 JointOrigin joint_origin(const JsonNode& node, const std::optional<JsonNode>& axis) {
   const PoseDescription pose = detail::pose(node);
   JointOrigin o{pose.xyz, pose.rpy, Eigen::Vector3d::UnitZ()};
-  if (axis) {
-    o.axis = axis->vector3(Dimension::Dimensionless);
-    if (!(o.axis.norm() > 1e-9)) axis->fail("must be a non-zero direction");
-  }
+  if (axis) o.axis = axis->vector3(Dimension::Dimensionless);
   return o;
 }
 
@@ -148,14 +155,7 @@ JointDescription joint(const JsonNode& node, CatalogSource& catalogs, Warnings* 
   j.limits = joint_limits(node.find("limits"), j.type, continuous, j.effort_limit);
   if (const auto l = node.find("link")) j.link = detail::rigid_body(*l, warnings);
   if (const auto f = node.find("friction")) j.friction = friction(*f, j.type);
-  if (const auto a = node.find("actuator")) {
-    if (a->json().is_string()) {
-      j.actuator = catalogs.lookup(*a);
-    } else {
-      j.actuator = detail::actuator(*a);
-      j.actuator_inline = true;
-    }
-  }
+  if (const auto a = node.find("actuator")) set_actuator(j, *a, catalogs);
   return j;
 }
 
@@ -221,12 +221,7 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
         for (const auto& j : d.joints) names.push_back(j.name);
         node.fail("no joint \"" + name + "\" on the chain" + detail::did_you_mean(name, names));
       }
-      if (node.json().is_string()) {
-        joint->actuator = catalogs.lookup(node);
-      } else {
-        joint->actuator = detail::actuator(node);
-        joint->actuator_inline = true;
-      }
+      set_actuator(*joint, node, catalogs);
     }
   }
   if (const auto m = root.find("link_masses_include_actuators"))
@@ -286,9 +281,6 @@ nlohmann::json robot_to_json(const Robot& robot) {
   const auto pose_json = [](const PoseDescription& p) {
     return nlohmann::json{{"xyz", vector_json(p.xyz)}, {"rpy", vector_json(p.rpy)}};
   };
-  const auto identity = [](const PoseDescription& p) {
-    return p.xyz == Eigen::Vector3d::Zero() && p.rpy == Eigen::Vector3d::Zero();
-  };
   nlohmann::json out = {
       {"schema", kRobotSchema},
       {"name", d.name},
@@ -297,8 +289,8 @@ nlohmann::json robot_to_json(const Robot& robot) {
       {"gravity", vector_json(d.gravity)},
       {"link_masses_include_actuators", d.link_masses_include_actuators},
       {"tool", pose_json(d.tool)}};
-  if (!identity(d.base)) out["base"] = pose_json(d.base);
-  if (!identity(d.payload_frame)) out["payload_frame"] = pose_json(d.payload_frame);
+  if (!is_identity(d.base)) out["base"] = pose_json(d.base);
+  if (!is_identity(d.payload_frame)) out["payload_frame"] = pose_json(d.payload_frame);
   if (d.supply) {
     out["supply"] = {{"voltage", d.supply->voltage}, {"regeneration", d.supply->regeneration}};
     if (d.supply->current_limit) out["supply"]["current_limit"] = *d.supply->current_limit;

@@ -271,7 +271,7 @@ class ChainBuilder {
         I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
         if (!I.allFinite()) fail("link " + link->name, "has a non-finite <inertia>");
         const Eigen::Vector3d moments = principal_moments(I);
-        if (moments.minCoeff() < -1e-12 * std::max(I.cwiseAbs().maxCoeff(), 1e-300))
+        if (!is_positive_semidefinite(I, moments))
           fail("link " + link->name,
                "<inertia> must be positive semi-definite; its principal "
                "moments are " +

@@ -1,6 +1,7 @@
 #include "armcap/model/robot.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -108,6 +109,10 @@ Eigen::Matrix3d parallel_axis_inertia(double mass, const Eigen::Vector3d& offset
   return mass * (offset.squaredNorm() * Eigen::Matrix3d::Identity() - offset * offset.transpose());
 }
 
+bool is_identity(const PoseDescription& pose) {
+  return pose.xyz == Eigen::Vector3d::Zero() && pose.rpy == Eigen::Vector3d::Zero();
+}
+
 Eigen::Isometry3d pose_transform(const PoseDescription& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   // Zero angles give the exact identity, which the dynamics recognize.
@@ -122,6 +127,10 @@ PoseDescription transform_pose(const Eigen::Isometry3d& t) {
 
 Eigen::Vector3d principal_moments(const Eigen::Matrix3d& inertia) {
   return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
+}
+
+bool is_positive_semidefinite(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& moments) {
+  return moments.minCoeff() >= -1e-12 * std::max(inertia.cwiseAbs().maxCoeff(), 1e-300);
 }
 
 bool breaks_triangle_inequality(const Eigen::Vector3d& m) {
@@ -181,8 +190,7 @@ Robot::Robot(RobotDescription description) : description_(std::move(description)
     placements_.push_back(j.origin ? origin_placement(*j.origin)
                                    : dh_placement(j, description_.convention));
   }
-  if (description_.base.xyz != Eigen::Vector3d::Zero() ||
-      description_.base.rpy != Eigen::Vector3d::Zero()) {
+  if (!is_identity(description_.base)) {
     JointPlacement& first = placements_.front();
     first.before = pose_transform(description_.base) * first.before;
     first.before_is_identity = false;

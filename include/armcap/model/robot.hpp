@@ -67,6 +67,9 @@ Eigen::Matrix3d parallel_axis_inertia(double mass, const Eigen::Vector3d& offset
 
 /// Principal moments of a symmetric inertia tensor, ascending (kg·m²).
 Eigen::Vector3d principal_moments(const Eigen::Matrix3d& inertia);
+/// Whether principal moments are those of a positive semi-definite tensor (none below -1e-12 of
+/// the tensor's largest entry).
+bool is_positive_semidefinite(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& moments);
 /// Whether principal moments break the triangle inequality (each at most the sum of the other
 /// two, within 1e-9 of the largest): no rigid body has them.
 bool breaks_triangle_inequality(const Eigen::Vector3d& moments);
@@ -161,6 +164,8 @@ Eigen::Isometry3d link_transform(const Robot& robot, int i, double q);
 /// sin/cos pair, no 4x4 product for the motion).
 void append_link(const Robot& robot, int i, double q, Eigen::Isometry3d& t);
 
+/// Whether a pose is exactly the identity (zero translation and angles).
+bool is_identity(const PoseDescription& pose);
 /// The transform T(xyz)·R(rpy) of a pose.
 Eigen::Isometry3d pose_transform(const PoseDescription& pose);
 /// The pose of a transform: pose_transform's inverse.
