@@ -39,6 +39,7 @@
 #include "armcap/dynamics/robot_lint.hpp"
 #include "armcap/dynamics/simulate.hpp"
 
+#include "armcap/trajectory/time_optimal.hpp"
 #include "armcap/trajectory/trajectory.hpp"
 
 #include "armcap/capacity/payload_exact.hpp"

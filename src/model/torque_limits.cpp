@@ -61,4 +61,24 @@ double TorqueLimits::peak(int j, double speed) const {
   return raw / peak_factor_;
 }
 
+PeakEnvelope TorqueLimits::peak_envelope(int j) const {
+  const std::size_t i = static_cast<std::size_t>(j);
+  PeakEnvelope out;
+  if (!std::isnan(constant_[i]) || !actuators_[i]) {
+    out.lines.push_back({(std::isnan(constant_[i]) ? 0.0 : constant_[i]) / peak_factor_, 0.0});
+    return out;
+  }
+  const std::vector<TorqueSpeedPoint> corners = actuators_[i]->envelope();
+  // peak_torque_at holds the first corner's torque at lower speeds and nothing beyond the last.
+  if (corners.front().speed > 0.0)
+    out.lines.push_back({corners.front().torque / peak_factor_, 0.0});
+  for (std::size_t k = 1; k < corners.size(); ++k) {
+    const TorqueSpeedPoint &p = corners[k - 1], &q = corners[k];
+    const double slope = (p.torque - q.torque) / (q.speed - p.speed);
+    out.lines.push_back({(p.torque + slope * p.speed) / peak_factor_, slope / peak_factor_});
+  }
+  out.max_speed = corners.back().speed;
+  return out;
+}
+
 }  // namespace armcap

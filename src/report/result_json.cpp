@@ -258,4 +258,43 @@ json power_json(const PowerResult& r, const Robot& robot) {
             {"runtime_cycles", b.runtime_cycles ? json(*b.runtime_cycles) : nullptr}}}};
 }
 
+json timing_json(const TimeOptimalTiming& r, const Robot& robot) {
+  json segments = json::array();
+  for (std::size_t i = 0; i < r.motion.durations.size(); ++i) {
+    const int j = r.segment_limiting_joint[i];
+    segments.push_back({{"duration_s", r.motion.durations[i]},
+                        {"uniform_duration_s", r.uniform_segment_durations[i]},
+                        {"limiting_joint", j >= 0 ? json(j + 1) : json()},
+                        {"limiting_joint_name", j >= 0 ? json(robot.joint(j).name) : json()},
+                        {"hold", j < 0}});
+  }
+  json joint = json::array(), limit = json::array(), utilization = json::array();
+  for (const ActiveLimit& a : r.active) {
+    joint.push_back(a.joint + 1);
+    limit.push_back(timing_limit_name(a.limit));
+    utilization.push_back(a.utilization);
+  }
+  return {{"duration_s", r.duration},
+          {"uniform_duration_s", r.uniform_duration},
+          {"uniform_time_scale", r.uniform_time_scale},
+          {"ratio", r.duration / r.uniform_duration},
+          {"segments", segments},
+          {"max_utilization", r.max.utilization},
+          {"max_utilization_at",
+           {{"joint", r.max.joint + 1},
+            {"limit", timing_limit_name(r.max.limit)},
+            {"t_s", r.motion.t(static_cast<Eigen::Index>(r.max_sample))}}},
+          {"grid_points", r.grid_points},
+          {"samples", r.motion.t.size()},
+          {"active_share", r.active_share},
+          {"iterations", r.iterations},
+          {"envelope_gap", r.envelope_gap},
+          {"t", vector_json(r.motion.t)},
+          {"s", vector_json(r.s)},
+          {"q", matrix_json(r.motion.q.transpose())},
+          {"qd", matrix_json(r.motion.qd.transpose())},
+          {"qdd", matrix_json(r.motion.qdd.transpose())},
+          {"active", {{"joint", joint}, {"limit", limit}, {"utilization", utilization}}}};
+}
+
 }  // namespace armcap

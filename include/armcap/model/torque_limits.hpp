@@ -24,6 +24,18 @@ inline double utilization_ratio(double tau, double allowed) {
                        : (need > 0.0 ? std::numeric_limits<double>::infinity() : 0.0);
 }
 
+/// A peak limit as straight lines in the speed: |τ| ≤ intercept − slope·|q̇| for every line,
+/// at speeds up to max_speed. The lines are the envelope's pieces extended: for a concave
+/// envelope (the stall-to-no-load line, most datasheet curves) their minimum is the envelope;
+/// for one that bends up it lies below it, so holding every line is never beyond the envelope.
+struct EnvelopeLine {
+  double intercept, slope;  // N·m, N·m·s/rad (N, N·s/m for prismatic joints)
+};
+struct PeakEnvelope {
+  std::vector<EnvelopeLine> lines;
+  double max_speed = std::numeric_limits<double>::infinity();  // rad/s (m/s)
+};
+
 class TorqueLimits {
  public:
   /// The limits `task` sets for `robot`'s joints. Throws InputError (naming the task file) when
@@ -36,6 +48,8 @@ class TorqueLimits {
   bool checked(int j) const { return checked_[static_cast<std::size_t>(j)] != 0; }
   /// Peak torque joint j may use at output speed |q̇| (N·m, N for prismatic joints).
   double peak(int j, double speed) const;
+  /// Joint j's peak limit as lines in the speed, for solvers that keep it as constraints.
+  PeakEnvelope peak_envelope(int j) const;
   /// Joint j's continuous rating divided by the continuous factor (N·m): what its RMS torque
   /// over the cycle may be; 0 when it has no actuator to rate it.
   double rms(int j) const { return rms_[static_cast<std::size_t>(j)]; }

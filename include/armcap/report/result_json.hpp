@@ -5,6 +5,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <vector>
 
+#include "armcap/capacity/fastest_motion.hpp"
 #include "armcap/capacity/payload_methods.hpp"
 #include "armcap/io/json_values.hpp"
 #include "armcap/kinematics/workspace.hpp"
@@ -25,6 +26,11 @@ nlohmann::json utilization_json(const PayloadProblem& p, const std::vector<Joint
 /// The sizing's `joints` (the contract's keys) and its settings.
 nlohmann::json sizing_json(const TaskSizing& s, const Robot& robot,
                            const TrajectorySamples& samples);
+
+/// The time-optimal timing: `duration_s`, `uniform_duration_s`, `segments`, `max_utilization` and
+/// the re-timed motion `t`, `q`, `qd`, `qdd` (the contract's keys), with each sample's active
+/// limit and how the envelope was linearized.
+nlohmann::json timing_json(const TimeOptimalTiming& r, const Robot& robot);
 
 /// The power analysis: `supply`, `joints` and `bus` (the contract's keys, A, W, J, h).
 nlohmann::json power_json(const PowerResult& r, const Robot& robot);

@@ -1,0 +1,44 @@
+#include "armcap/capacity/fastest_motion.hpp"
+
+#include <limits>
+
+#include "armcap/capacity/payload_exact.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/dynamics/model.hpp"
+#include "armcap/model/actuator_masses.hpp"
+#include "armcap/model/torque_limits.hpp"
+
+namespace armcap {
+
+TimeOptimalTiming fastest_motion(const Robot& robot, const Task& task, double payload_kg,
+                                 const TimingOptions& options) {
+  const Robot moving = with_own_actuator_masses(robot);
+  const TorqueLimits limits = in_file(task.file, [&] { return TorqueLimits(moving, task); });
+  const DynamicsModel model(moving);
+  const Payload payload = scaled_payload(unit_payload(task.payload.body), payload_kg);
+  return in_file(task.file, [&] {
+    return time_optimal_timing(model, task.trajectory, limits,
+                               payload_kg > 0.0 ? &payload : nullptr, options);
+  });
+}
+
+std::vector<CycleTimePoint> cycle_time_vs_payload(const Robot& robot, const Task& task,
+                                                  const std::vector<double>& payloads_kg,
+                                                  const TimingOptions& options) {
+  std::vector<CycleTimePoint> out;
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  for (const double kg : payloads_kg) {
+    CycleTimePoint point{kg, none, none, ""};
+    try {
+      const TimeOptimalTiming timing = fastest_motion(robot, task, kg, options);
+      point.optimal_cycle = timing.duration + task.trajectory.rest;
+      point.uniform_cycle = timing.uniform_duration + task.trajectory.rest;
+    } catch (const NoAnswerError& e) {
+      point.reason = e.what();
+    }
+    out.push_back(point);
+  }
+  return out;
+}
+
+}  // namespace armcap

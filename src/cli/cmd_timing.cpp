@@ -1,0 +1,138 @@
+// armcap timing ROBOT TASK : the fastest timing of the task's path within the servos' limits.
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "args.hpp"
+#include "armcap/capacity/fastest_motion.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/io/task_file.hpp"
+#include "armcap/report/result_json.hpp"
+#include "table.hpp"
+
+namespace armcap::cli {
+
+namespace {
+
+struct TimingCommandOptions {
+  RobotArgument robot;
+  std::string task, payload, out;
+  int grid_points = TimingOptions{}.grid_points;
+};
+
+std::string timing_csv(const TimeOptimalTiming& r) {
+  std::ostringstream csv;
+  csv.precision(12);
+  const Eigen::Index n = r.motion.q.rows();
+  csv << "t_s,s_s";
+  for (const char* name : {"q", "qd", "qdd"})
+    for (Eigen::Index j = 0; j < n; ++j) csv << ',' << name << j + 1;
+  csv << ",active_joint,active_limit,utilization\n";
+  for (Eigen::Index k = 0; k < r.motion.t.size(); ++k) {
+    csv << r.motion.t(k) << ',' << r.s(k);
+    for (const Eigen::MatrixXd* m : {&r.motion.q, &r.motion.qd, &r.motion.qdd})
+      for (Eigen::Index j = 0; j < n; ++j) csv << ',' << (*m)(j, k);
+    const ActiveLimit& a = r.active[static_cast<std::size_t>(k)];
+    csv << ',' << a.joint + 1 << ',' << timing_limit_name(a.limit) << ',' << a.utilization << '\n';
+  }
+  return csv.str();
+}
+
+void print_timing(std::ostream& out, const Robot& robot, const TimeOptimalTiming& r) {
+  out << "fastest timing: " << fixed(r.duration, 4)
+      << " s; best uniform time scaling: " << fixed(r.uniform_duration, 4)
+      << " s (every duration × " << fixed(r.uniform_time_scale, 4) << "); ratio "
+      << fixed(r.duration / r.uniform_duration, 3) << "\n\n";
+  Table table({"segment", "uniform", "fastest", "limiting joint"});
+  for (std::size_t i = 0; i < r.motion.durations.size(); ++i) {
+    const int j = r.segment_limiting_joint[i];
+    table.add_row({std::to_string(i + 1), fixed(r.uniform_segment_durations[i], 4) + " s",
+                   fixed(r.motion.durations[i], 4) + " s",
+                   j >= 0 ? std::to_string(j + 1) + " " + robot.joint(j).name
+                          : "none: a hold keeps its duration"});
+  }
+  table.print(out);
+  // Which limit is active (within 1 %) along the path, by share of the samples where it moves.
+  std::vector<std::vector<int>> count(static_cast<std::size_t>(robot.dof()),
+                                      std::vector<int>(3, 0));
+  for (const ActiveLimit& a : r.active)
+    if (a.joint >= 0 && a.utilization >= 0.99)
+      ++count[static_cast<std::size_t>(a.joint)][static_cast<std::size_t>(a.limit)];
+  const double samples = static_cast<double>(r.active.size());
+  out << "\na limit is active (≥ 99 %) at " << fixed(100.0 * r.active_share, 1)
+      << " % of the grid points where the arm moves; of all " << r.active.size()
+      << " samples (grid points and midpoints):";
+  for (int j = 0; j < robot.dof(); ++j)
+    for (const TimingLimit l :
+         {TimingLimit::Torque, TimingLimit::Velocity, TimingLimit::Acceleration}) {
+      const int c = count[static_cast<std::size_t>(j)][static_cast<std::size_t>(l)];
+      if (c > 0)
+        out << "\n  joint " << j + 1 << " (" << robot.joint(j).name << ") " << timing_limit_name(l)
+            << ": " << fixed(100.0 * c / samples, 1) << " %";
+    }
+  const Eigen::Index k = static_cast<Eigen::Index>(r.max_sample);
+  out << "\nlargest utilization by full inverse dynamics at every sample: "
+      << fixed(r.max.utilization, 6) << " (joint " << r.max.joint + 1 << " "
+      << timing_limit_name(r.max.limit) << ", t = " << fixed(r.motion.t(k), 4) << " s)\n"
+      << r.grid_points << " grid points, limits held at both ends and the middle of every "
+      << "interval; speed-dependent limits linearized in " << r.iterations << " pass(es), within "
+      << scientific(r.envelope_gap, 1) << " of the exact envelope at the solution\n";
+}
+
+int run_timing(const TimingCommandOptions& o, const GlobalOptions& g) {
+  const Robot named = o.robot.load();
+  const Task task = load_task(o.task, &named);
+  const Robot robot = robot_at_task_supply(o.robot, named, task);
+  const double payload_kg = o.payload.empty()
+                                ? task.payload.body.mass
+                                : parse_quantity_argument(o.payload, Dimension::Mass, "--payload");
+  TimingOptions options;
+  options.grid_points = o.grid_points;
+  const TimeOptimalTiming r = fastest_motion(robot, task, payload_kg, options);
+  if (!o.out.empty()) write_file_atomically(o.out, timing_csv(r));
+  if (g.json) {
+    nlohmann::json out = timing_json(r, robot);
+    out["robot"] = robot.name();
+    out["task"] = task.name;
+    out["payload_kg"] = payload_kg;
+    print_json(out);
+    return 0;
+  }
+  std::cout << robot.name() << ", task \"" << task.name << "\", payload " << fixed(payload_kg, 4)
+            << " kg\n";
+  print_timing(std::cout, robot, r);
+  if (!o.out.empty()) std::cout << "wrote " << o.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_timing_command(CLI::App& app, const GlobalOptions& global, Action& run) {
+  auto o = std::make_shared<TimingCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "timing",
+      "The fastest timing of the task's path within every joint's torque-speed envelope, velocity "
+      "and acceleration limits (TOPP-RA)");
+  o->robot.add_to(*cmd);
+  add_task_argument(*cmd, o->task);
+  cmd->add_option("--payload", o->payload,
+                  "Payload carried, of the task's payload shape (default: the task's payload)")
+      ->type_name("KG");
+  cmd->add_option("--grid", o->grid_points, "Grid points along the path (3 a segment at least)")
+      ->check(CLI::Range(3, kMaxGridPoints));
+  cmd->add_option("--out", o->out,
+                  "Write the re-timed motion to a CSV file: t, s, q, q̇, q̈ and the active limit")
+      ->type_name("F.csv");
+  cmd->footer(
+      "The path is the task's own (s: the task's time); only its timing s(t) changes. Along it\n"
+      "τ = a(s)·s̈ + b(s)·ṡ² + c(s) + f(s)·ṡ, and the fastest s(t) within the limits is found by\n"
+      "reachability analysis (Pham and Pham 2018), the limits held at both ends and the middle of\n"
+      "every grid interval, and the envelope's speed dependence linearized from the safe side and\n"
+      "iterated. The timing is re-checked by full inverse dynamics at every sample.\n\n"
+      "Example:\n"
+      "  armcap timing robots/sainsmart_s5.json robots/tasks/sainsmart_pick_place.json");
+  cmd->callback([&run, &global, o] { run = [&global, o] { return run_timing(*o, global); }; });
+}
+
+}  // namespace armcap::cli

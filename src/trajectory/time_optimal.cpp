@@ -1,0 +1,467 @@
+// Time-optimal path parameterization by reachability analysis (Pham and Pham 2018): a backward
+// pass computes at every grid point the controllable set of x = ṡ² (those from which the end can
+// still be reached within the limits), a forward pass then takes the largest x reachable within
+// it, point by point, which is the fastest timing on the grid (Pham and Pham, Theorem 3).
+
+#include "armcap/trajectory/time_optimal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "armcap/core/error.hpp"
+#include "armcap/core/number_text.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "trajectory/path_dynamics.hpp"
+#include "trajectory/stage_lp.hpp"
+
+namespace armcap {
+
+const char* timing_limit_name(TimingLimit limit) {
+  switch (limit) {
+    case TimingLimit::Torque:
+      return "torque";
+    case TimingLimit::Velocity:
+      return "velocity";
+    case TimingLimit::Acceleration:
+      return "acceleration";
+  }
+  return "torque";
+}
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// The fastest a timing may run anywhere, as a multiple of the best uniform scaling's ṡ: it bounds
+/// x where the path stands still (q' = 0), which no limit does; well above the ṡ the grid admits
+/// next to such points, which grows as the square root of the grid points (about 30 at 1,000).
+constexpr double kMaxSpeedUp = 1e3;
+/// The utilization at which a limit counts as active.
+constexpr double kActive = 0.99;
+
+struct Row {
+  double p, r, w;  // p·u + r·x ≤ w, x = ṡ² at the row's point
+};
+
+/// Everything the passes need, built once: the path's dynamics and every joint's limits.
+struct Problem {
+  Problem(const TorqueLimits& l, detail::PathDynamics p, detail::KinematicLimits k)
+      : limits(l), path(std::move(p)), kinematic(std::move(k)) {}
+
+  const TorqueLimits& limits;
+  detail::PathDynamics path;
+  detail::KinematicLimits kinematic;
+  std::vector<PeakEnvelope> envelopes;  // per joint; empty lines: the torque is not checked
+  std::vector<double> speed_bound;      // per joint: velocity limit and the envelope's end
+  int joints = 0;
+  Eigen::Index points = 0;
+  std::vector<Row> rows;               // of every point, for the current linearization
+  std::vector<std::size_t> row_begin;  // point k's rows: [row_begin[k], row_begin[k + 1])
+  Eigen::VectorXd x_bound;             // per point: the velocity limits' bound on x
+  /// Per collocation interval (k to k + 1): inside a segment that does not move, a hold, which
+  /// keeps the task's duration (any would do: no limit depends on it).
+  std::vector<char> hold_intervals;
+  bool holds(Eigen::Index k) const { return hold_intervals[static_cast<std::size_t>(k)] != 0; }
+
+  double s(Eigen::Index k) const { return path.path.t(k); }
+};
+
+// The limits at point k as rows in (u, x), with ṡ linearized at ȳ (> 0): a term m·ṡ that
+// tightens a limit (m > 0) is bounded by the tangent of √x at ȳ², one that loosens it by
+// min(x/ȳ, ȳ), which √x never falls below.
+void point_rows(Problem& pb, Eigen::Index k, double ybar) {
+  const auto add = [&](double p, double r, double w, double m) {
+    if (m > 0.0) {
+      pb.rows.push_back({p, r + m / (2.0 * ybar), w - 0.5 * m * ybar});
+    } else if (m < 0.0) {
+      pb.rows.push_back({p, r + m / ybar, w});
+      pb.rows.push_back({p, r, w - m * ybar});
+    } else {
+      pb.rows.push_back({p, r, w});
+    }
+  };
+  const detail::PathDynamics& d = pb.path;
+  for (int j = 0; j < pb.joints; ++j) {
+    const double dq = d.path.qd(j, k), ddq = d.path.qdd(j, k);
+    for (const EnvelopeLine& line : pb.envelopes[static_cast<std::size_t>(j)].lines) {
+      // |τ| ≤ intercept − slope·|q'|·ṡ, τ = a u + b x + c + f ṡ.
+      const double speed_term = line.slope * std::abs(dq);
+      add(d.a(j, k), d.b(j, k), line.intercept - d.c(j, k), d.f(j, k) + speed_term);
+      add(-d.a(j, k), -d.b(j, k), line.intercept + d.c(j, k), speed_term - d.f(j, k));
+    }
+    const double amax = pb.kinematic.acceleration[static_cast<std::size_t>(j)];
+    if (std::isfinite(amax)) {
+      pb.rows.push_back({dq, ddq, amax});
+      pb.rows.push_back({-dq, -ddq, amax});
+    }
+  }
+}
+
+void linearize(Problem& pb, const Eigen::VectorXd& ybar) {
+  pb.rows.clear();
+  for (Eigen::Index k = 0; k < pb.points; ++k) {
+    pb.row_begin[static_cast<std::size_t>(k)] = pb.rows.size();
+    point_rows(pb, k, ybar(k));
+  }
+  pb.row_begin[static_cast<std::size_t>(pb.points)] = pb.rows.size();
+}
+
+// Stage i spans points 2i, 2i + 1 (its midpoint) and 2i + 2, over (u, x_i): x at the point a
+// distance d along is x_i + 2·d·u, so a row p·u + r·x ≤ w there is (p + 2dr)·u + r·x_i ≤ w.
+void stage_program(const Problem& pb, Eigen::Index i, double x_low, double x_high, double next_low,
+                   double next_high, detail::StageLp& lp) {
+  const Eigen::Index k0 = 2 * i;
+  const double delta = pb.s(k0 + 2) - pb.s(k0);
+  lp.reset(x_low, x_high);
+  for (Eigen::Index k = k0; k <= k0 + 2; ++k) {
+    const double two_d = 2.0 * (pb.s(k) - pb.s(k0));
+    for (std::size_t r = pb.row_begin[static_cast<std::size_t>(k)];
+         r < pb.row_begin[static_cast<std::size_t>(k + 1)]; ++r) {
+      const Row& row = pb.rows[r];
+      lp.add(row.p + two_d * row.r, row.r, row.w);
+    }
+    lp.add(two_d, 1.0, pb.x_bound(k));
+  }
+  lp.add(2.0 * delta, 1.0, next_high);
+  lp.add(-2.0 * delta, -1.0, -next_low);
+}
+
+/// x_i and the s̈ of interval i, for the grid points.
+struct Profile {
+  Eigen::VectorXd x, u;
+};
+
+// The backward pass: the controllable sets [low_i, high_i]. Returns the first stage (from the
+// end) whose set is empty, or -1.
+Eigen::Index controllable_sets(const Problem& pb, double start_cap, double end_cap, double cap,
+                               Eigen::VectorXd& low, Eigen::VectorXd& high) {
+  const Eigen::Index N = (pb.points - 1) / 2;
+  low.resize(N + 1);
+  high.resize(N + 1);
+  low(N) = 0.0;
+  high(N) = end_cap;
+  detail::StageLp lp;
+  for (Eigen::Index i = N - 1; i >= 0; --i) {
+    stage_program(pb, i, 0.0, i == 0 ? start_cap : cap, low(i + 1), high(i + 1), lp);
+    high(i) = lp.max_x();
+    low(i) = lp.min_x();
+    if (std::isnan(high(i)) || std::isnan(low(i))) return i;
+  }
+  return -1;
+}
+
+// The forward pass: from the largest controllable x_0, at each stage the largest u that keeps
+// the next point controllable.
+Profile fastest_profile(const Problem& pb, const Eigen::VectorXd& low, const Eigen::VectorXd& high,
+                        double cap) {
+  const Eigen::Index N = (pb.points - 1) / 2;
+  Profile out{Eigen::VectorXd(N + 1), Eigen::VectorXd(N)};
+  out.x(0) = high(0);
+  detail::StageLp lp;
+  for (Eigen::Index i = 0; i < N; ++i) {
+    stage_program(pb, i, 0.0, cap, low(i + 1), high(i + 1), lp);
+    const auto [lowest, highest] = lp.u_range(out.x(i));
+    const double u = highest >= lowest ? highest : 0.5 * (lowest + highest);
+    const double delta = pb.s(2 * i + 2) - pb.s(2 * i);
+    out.u(i) = u;
+    out.x(i + 1) = std::max(0.0, out.x(i) + 2.0 * delta * u);
+  }
+  return out;
+}
+
+// ṡ at every collocation point (grid points and midpoints) of a profile.
+Eigen::VectorXd point_speeds(const Problem& pb, const Profile& pr) {
+  Eigen::VectorXd y(pb.points);
+  const Eigen::Index N = pr.u.size();
+  for (Eigen::Index i = 0; i < N; ++i) {
+    const double half = pb.s(2 * i + 1) - pb.s(2 * i);
+    y(2 * i) = std::sqrt(pr.x(i));
+    y(2 * i + 1) = std::sqrt(std::max(0.0, pr.x(i) + 2.0 * half * pr.u(i)));
+  }
+  y(2 * N) = std::sqrt(pr.x(N));
+  return y;
+}
+
+// The time at every collocation point: with s̈ constant between two points, ṡ is linear in t and
+// the time is the distance over the mean speed; within a hold, the task's own time.
+Eigen::VectorXd point_times(const Problem& pb, const Eigen::VectorXd& y) {
+  Eigen::VectorXd t(pb.points);
+  t(0) = 0.0;
+  for (Eigen::Index k = 1; k < pb.points; ++k) {
+    const double ds = pb.s(k) - pb.s(k - 1);
+    t(k) = t(k - 1) + (pb.holds(k - 1) ? ds : 2.0 * ds / (y(k - 1) + y(k)));
+  }
+  return t;
+}
+
+// Whether the path run uniformly at ṡ = y is within every exact limit at every point.
+bool uniform_feasible(const Problem& pb, double y) {
+  const detail::PathDynamics& d = pb.path;
+  for (Eigen::Index k = 0; k < pb.points; ++k)
+    for (int j = 0; j < pb.joints; ++j) {
+      const std::size_t jj = static_cast<std::size_t>(j);
+      const double speed = std::abs(d.path.qd(j, k)) * y;
+      if (speed > pb.speed_bound[jj] * (1 + 1e-12)) return false;
+      if (std::abs(d.path.qdd(j, k)) * y * y > pb.kinematic.acceleration[jj] * (1 + 1e-12))
+        return false;
+      if (pb.envelopes[jj].lines.empty()) continue;
+      const double tau = d.b(j, k) * y * y + d.c(j, k) + d.f(j, k) * y;
+      if (std::abs(tau) > pb.limits.peak(j, speed) * (1 + 1e-12)) return false;
+    }
+  return true;
+}
+
+// The joint that holds the pose at point k least well: the largest |c| / peak limit at rest.
+std::string static_overload(const Problem& pb, Eigen::Index k) {
+  int worst = -1;
+  double ratio = 0.0;
+  for (int j = 0; j < pb.joints; ++j) {
+    if (pb.envelopes[static_cast<std::size_t>(j)].lines.empty()) continue;
+    const double r = utilization_ratio(pb.path.c(j, k), pb.limits.peak(j, 0.0));
+    if (r > ratio) ratio = r, worst = j;
+  }
+  const std::string where = "at t = " + fixed(pb.s(k), 4) + " s of the task's path";
+  if (worst < 0 || ratio <= 1.0)
+    return where + " no timing keeps every limit (velocity or acceleration limits too tight)";
+  return where + " " + pb.limits.joint_label(worst) + " cannot hold the pose: it needs " +
+         fixed(std::abs(pb.path.c(worst, k)), 4) + " N·m at rest, " + fixed(ratio * 100, 1) +
+         " % of its limit";
+}
+
+// The largest uniform ṡ (1/time scale) within the limits, by bisection: the feasible speeds are
+// taken to be those below a threshold, as slowing down approaches the static case.
+double best_uniform_speed(const Problem& pb) {
+  double y = 1.0;
+  if (uniform_feasible(pb, y)) {
+    while (y < 1e6 && uniform_feasible(pb, 2.0 * y)) y *= 2.0;
+    if (y >= 1e6) return y;
+  } else {
+    while (!uniform_feasible(pb, y)) {
+      y *= 0.5;
+      if (y < 1e-6) {
+        Eigen::Index worst = 0;
+        double most = -1.0;
+        for (Eigen::Index k = 0; k < pb.points; ++k)
+          for (int j = 0; j < pb.joints; ++j)
+            if (!pb.envelopes[static_cast<std::size_t>(j)].lines.empty()) {
+              const double r = utilization_ratio(pb.path.c(j, k), pb.limits.peak(j, 0.0));
+              if (r > most) most = r, worst = k;
+            }
+        throw NoAnswerError("even a million times slower the path is beyond the limits: " +
+                            static_overload(pb, worst));
+      }
+    }
+  }
+  double fast = 2.0 * y;
+  while (fast - y > 1e-12 * fast) {
+    const double mid = 0.5 * (y + fast);
+    (uniform_feasible(pb, mid) ? y : fast) = mid;
+  }
+  return y;
+}
+
+// The limit the state uses most, by full inverse dynamics.
+ActiveLimit worst_limit(const Problem& pb, const DynamicsModel& model, DynamicsData& data,
+                        const JointVector& q, const JointVector& qd, const JointVector& qdd,
+                        const Payload* payload) {
+  const JointVector tau = rnea(model, data, q, qd, qdd, payload);
+  ActiveLimit worst;
+  const auto consider = [&](int j, TimingLimit limit, double utilization) {
+    if (utilization > worst.utilization || worst.joint < 0) worst = {j, limit, utilization};
+  };
+  for (int j = 0; j < pb.joints; ++j) {
+    const std::size_t jj = static_cast<std::size_t>(j);
+    if (!pb.envelopes[jj].lines.empty())
+      consider(j, TimingLimit::Torque, utilization_ratio(tau(j), pb.limits.peak(j, qd(j))));
+    if (std::isfinite(pb.kinematic.velocity[jj]))
+      consider(j, TimingLimit::Velocity, std::abs(qd(j)) / pb.kinematic.velocity[jj]);
+    if (std::isfinite(pb.kinematic.acceleration[jj]))
+      consider(j, TimingLimit::Acceleration, std::abs(qdd(j)) / pb.kinematic.acceleration[jj]);
+  }
+  return worst;
+}
+
+// The largest gap between the linearized and the exact speed terms at the solution, as a
+// fraction of the line's limit at rest.
+double linearization_gap(const Problem& pb, const Eigen::VectorXd& ybar, const Eigen::VectorXd& y) {
+  double gap = 0.0;
+  for (Eigen::Index k = 0; k < pb.points; ++k)
+    for (int j = 0; j < pb.joints; ++j)
+      for (const EnvelopeLine& line : pb.envelopes[static_cast<std::size_t>(j)].lines) {
+        const double speed_term = line.slope * std::abs(pb.path.path.qd(j, k));
+        for (const double m : {pb.path.f(j, k) + speed_term, speed_term - pb.path.f(j, k)}) {
+          const double yb = ybar(k), x = y(k) * y(k);
+          const double bound = m > 0.0 ? 0.5 * yb + 0.5 * x / yb : std::min(x / yb, yb);
+          if (line.intercept > 0.0)
+            gap = std::max(gap, std::abs(m * (bound - y(k))) / line.intercept);
+        }
+      }
+  return gap;
+}
+
+}  // namespace
+
+TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const TrajectorySpec& spec,
+                                      const TorqueLimits& limits, const Payload* payload,
+                                      const TimingOptions& options) {
+  const Robot& robot = model.robot();
+  Problem pb(limits, detail::path_dynamics(model, spec, payload, options.grid_points),
+             detail::kinematic_limits(robot, spec));
+  pb.joints = robot.dof();
+  pb.points = pb.path.path.t.size();
+  for (int j = 0; j < pb.joints; ++j) {
+    pb.envelopes.push_back(limits.checked(j) ? limits.peak_envelope(j)
+                                             : PeakEnvelope{{}, kInfinity});
+    pb.speed_bound.push_back(std::min(pb.kinematic.velocity[static_cast<std::size_t>(j)],
+                                      pb.envelopes.back().max_speed));
+  }
+  pb.row_begin.resize(static_cast<std::size_t>(pb.points) + 1);
+  pb.x_bound.resize(pb.points);
+  const Eigen::Index N = (pb.points - 1) / 2;
+  double largest_rate = 0.0;
+  for (Eigen::Index k = 0; k < pb.points; ++k)
+    largest_rate = std::max(largest_rate, pb.path.path.qd.col(k).cwiseAbs().maxCoeff());
+
+  const double y_uniform = best_uniform_speed(pb);
+  const double cap = std::pow(kMaxSpeedUp * y_uniform, 2);
+  for (Eigen::Index k = 0; k < pb.points; ++k) {
+    double bound = cap;
+    for (int j = 0; j < pb.joints; ++j) {
+      const double rate = std::abs(pb.path.path.qd(j, k));
+      if (rate > 0.0)
+        bound = std::min(bound, std::pow(pb.speed_bound[static_cast<std::size_t>(j)] / rate, 2));
+    }
+    pb.x_bound(k) = bound;
+  }
+  // Where the path itself is at rest (q' = 0) ṡ may start or end above zero: the arm is at rest.
+  const auto at_rest = [&](Eigen::Index k) {
+    return pb.path.path.qd.col(k).cwiseAbs().maxCoeff() <= 1e-9 * largest_rate;
+  };
+  const double start_cap = at_rest(0) ? cap : 0.0, end_cap = at_rest(pb.points - 1) ? cap : 0.0;
+  const Eigen::Index per = pb.path.points_per_segment - 1;
+  std::vector<char> segment_holds;
+  pb.hold_intervals.assign(static_cast<std::size_t>(pb.points - 1), 0);
+  for (int seg = 0; seg < pb.path.segments; ++seg) {
+    bool still = true;
+    for (Eigen::Index k = seg * per; k <= (seg + 1) * per && still; ++k) still = at_rest(k);
+    segment_holds.push_back(still ? 1 : 0);
+    for (Eigen::Index k = seg * per; k < (seg + 1) * per; ++k)
+      pb.hold_intervals[static_cast<std::size_t>(k)] = still ? 1 : 0;
+  }
+
+  TimeOptimalTiming out;
+  // The first pass linearizes at the uniform speed, at which the uniform timing is feasible; each
+  // later one at the previous solution, which stays feasible, so the duration never grows.
+  Eigen::VectorXd ybar = Eigen::VectorXd::Constant(pb.points, y_uniform);
+  Eigen::VectorXd low, high, y, t, best_ybar;
+  Profile best;
+  double duration = kInfinity;
+  const double floor = 1e-3 * y_uniform;
+  for (int pass = 1; pass <= options.max_iterations; ++pass) {
+    linearize(pb, ybar);
+    const Eigen::Index failed = controllable_sets(pb, start_cap, end_cap, cap, low, high);
+    if (failed >= 0) {
+      if (pass == 1)
+        throw NoAnswerError("no timing follows the path: " + static_overload(pb, 2 * failed));
+      break;  // rounding at a linearization point: keep the previous pass
+    }
+    const Profile profile = fastest_profile(pb, low, high, cap);
+    y = point_speeds(pb, profile);
+    t = point_times(pb, y);
+    const double T = t(pb.points - 1);
+    out.iterations = pass;
+    if (!(T < duration)) break;  // no gain: the previous pass stands
+    const bool converged = duration - T <= options.tolerance * T;
+    best = profile;
+    best_ybar = ybar;
+    duration = T;
+    if (converged) break;
+    for (Eigen::Index k = 0; k < pb.points; ++k) ybar(k) = std::max(y(k), floor);
+  }
+  if (!std::isfinite(duration))
+    throw NoAnswerError("no timing follows the path: it would stand still " +
+                        static_overload(pb, 0));
+  y = point_speeds(pb, best);
+  t = point_times(pb, y);
+  out.duration = t(pb.points - 1);
+  out.envelope_gap = linearization_gap(pb, best_ybar, y);
+  out.grid_points = static_cast<int>(N + 1);
+
+  // The motion at every collocation point, and its re-check by full inverse dynamics.
+  TrajectorySamples& m = out.motion;
+  const detail::PathDynamics& d = pb.path;
+  m.t = t;
+  m.q = d.path.q;
+  m.qd.resize(pb.joints, pb.points);
+  m.qdd.resize(pb.joints, pb.points);
+  out.s = d.path.t;
+  out.sdot = y;
+  for (Eigen::Index k = 1; k + 1 < pb.points; ++k)
+    if (pb.holds(k - 1) && pb.holds(k)) out.sdot(k) = 1.0;
+  out.sddot.resize(pb.points);
+  for (Eigen::Index k = 0; k < pb.points; ++k) {
+    const Eigen::Index i = std::min(k / 2, N - 1);
+    const double u = pb.holds(std::min(k, pb.points - 2)) ? 0.0 : best.u(i);
+    out.sddot(k) = u;
+    m.qd.col(k) = d.path.qd.col(k) * y(k);
+    m.qdd.col(k) = d.path.qd.col(k) * u + d.path.qdd.col(k) * (y(k) * y(k));
+  }
+  DynamicsData data;
+  out.active.resize(static_cast<std::size_t>(pb.points));
+  for (Eigen::Index k = 0; k < pb.points; ++k) {
+    const JointVector q = m.q.col(k), qd = m.qd.col(k);
+    ActiveLimit worst = worst_limit(pb, model, data, q, qd, m.qdd.col(k), payload);
+    if (k % 2 == 0 && k > 0 && k < pb.points - 1) {  // a grid point also ends the interval before
+      const JointVector qdd =
+          d.path.qd.col(k) * best.u(k / 2 - 1) + d.path.qdd.col(k) * (y(k) * y(k));
+      const ActiveLimit before = worst_limit(pb, model, data, q, qd, qdd, payload);
+      if (before.utilization > worst.utilization) worst = before;
+    }
+    out.active[static_cast<std::size_t>(k)] = worst;
+    if (worst.utilization > out.max.utilization || k == 0) {
+      out.max = worst;
+      out.max_sample = static_cast<std::size_t>(k);
+    }
+  }
+
+  for (int seg = 0; seg < d.segments; ++seg) {
+    const Eigen::Index first = seg * per, last = first + per;
+    m.durations.push_back(t(last) - t(first));
+    const double own = pb.s(last) - pb.s(first);
+    out.uniform_segment_durations.push_back(
+        segment_holds[static_cast<std::size_t>(seg)] ? own : own / y_uniform);
+    std::vector<int> active_count(static_cast<std::size_t>(pb.joints), 0);
+    int closest = 0;
+    double closest_utilization = -1.0;
+    for (Eigen::Index k = first; k <= last; ++k) {
+      const ActiveLimit& a = out.active[static_cast<std::size_t>(k)];
+      if (a.joint < 0) continue;
+      if (a.utilization >= kActive) ++active_count[static_cast<std::size_t>(a.joint)];
+      if (a.utilization > closest_utilization)
+        closest_utilization = a.utilization, closest = a.joint;
+    }
+    const auto most = std::max_element(active_count.begin(), active_count.end());
+    out.segment_limiting_joint.push_back(
+        segment_holds[static_cast<std::size_t>(seg)]
+            ? -1
+            : (*most > 0 ? static_cast<int>(most - active_count.begin()) : closest));
+  }
+  // The share of the moving grid points with an active limit: 1 for an exact time-optimal timing.
+  int moving = 0, active = 0;
+  for (Eigen::Index k = 0; k < pb.points; k += 2)
+    if (!at_rest(k)) {
+      ++moving;
+      if (out.active[static_cast<std::size_t>(k)].utilization >= kActive) ++active;
+    }
+  out.active_share = moving > 0 ? static_cast<double>(active) / moving : 1.0;
+  m.duration = out.duration;
+  m.rest = spec.rest;
+  out.uniform_time_scale = 1.0 / y_uniform;
+  out.uniform_duration = 0.0;
+  for (const double T : out.uniform_segment_durations) out.uniform_duration += T;
+  return out;
+}
+
+}  // namespace armcap
