@@ -1,0 +1,263 @@
+// The time-optimal timing against closed forms (bang-bang, the trapezoid), against a brute-force
+// dynamic-programming search written here, and its properties on the bundled arms: never slower
+// than the uniform scaling, the path unchanged, some limit active almost everywhere, every sample
+// within its limits by an inverse-dynamics pass of this file's own.
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "armcap/capacity/fastest_motion.hpp"
+#include "armcap/capacity/payload_exact.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/io/task_file.hpp"
+#include "armcap/model/actuator_masses.hpp"
+#include "armcap/trajectory/time_optimal.hpp"
+#include "planar_arm.hpp"
+#include "support.hpp"
+
+using namespace armcap;
+using armcap::test::planar_arm;
+using armcap::test::source_path;
+
+namespace {
+
+constexpr double kL = 0.3, kLc = 0.15, kMass = 0.5, kIzz = 0.002;
+// The link's inertia about its joint: m·lc² + Izz.
+constexpr double kJointInertia = kMass * kLc * kLc + kIzz;
+
+// One link turning about z: horizontal (gravity along the axis: no gravity torque) or a vertical
+// pendulum (gravity along -y, q measured from the horizontal).
+RobotDescription one_link(bool vertical) {
+  const double l = kL, lc = kLc, m = kMass, I = kIzz;
+  RobotDescription d = planar_arm(1, &l, &lc, &m, &I);
+  if (!vertical) d.gravity = Eigen::Vector3d(0, 0, -9.81);
+  return d;
+}
+
+// A rest-to-rest quintic from q0 to q1 (its duration only names s: the timing replaces it).
+Task quintic_task(double q0, double q1) {
+  Task task;
+  task.name = "move";
+  task.trajectory.profile = TrajectoryProfile::Quintic;
+  task.trajectory.waypoints = {{q0}, {q1}};
+  task.trajectory.durations = {1.0};
+  return task;
+}
+
+TimeOptimalTiming timing_of(const Robot& robot, const Task& task, int grid = 1000) {
+  const DynamicsModel model(robot);
+  const TorqueLimits limits(robot, task);
+  TimingOptions options;
+  options.grid_points = grid;
+  return time_optimal_timing(model, task.trajectory, limits, nullptr, options);
+}
+
+}  // namespace
+
+TEST_CASE("a horizontal link under a constant torque limit moves bang-bang") {
+  // Accelerating at τ/I for half the angle and braking for the other half: T = 2·sqrt(θ·I/τ).
+  const Robot robot(one_link(false));
+  Task task = quintic_task(0.0, 1.2);
+  const double tau = 0.5;
+  task.torque_limits = {tau};
+  const double exact = 2.0 * std::sqrt(1.2 * kJointInertia / tau);
+  const TimeOptimalTiming at_1000 = timing_of(robot, task, 1000);
+  const TimeOptimalTiming at_2000 = timing_of(robot, task, 2000);
+  // The grid only restricts the timing (limits at three points of every interval, s̈ constant
+  // in each): never faster than the exact optimum, within 0.2 % at 1,000 points, and the error
+  // falls with the grid spacing (first order: it about halves).
+  CHECK(at_1000.duration >= exact * (1 - 1e-12));
+  CHECK(at_1000.duration <= exact * 1.002);
+  CHECK(at_2000.duration - exact <= 0.6 * (at_1000.duration - exact));
+  CHECK(at_1000.max.utilization <= 1 + 1e-6);
+  // The peak joint acceleration is τ/I: bang-bang, not the quintic's shape.
+  CHECK(at_1000.motion.qdd.cwiseAbs().maxCoeff() ==
+        doctest::Approx(tau / kJointInertia).epsilon(1e-6));
+}
+
+TEST_CASE("with a velocity limit the timing is the trapezoid's closed form") {
+  // Accelerate at α = τ/I to v, cruise, brake: T = θ/v + v/α when θ > v²/α.
+  RobotDescription d = one_link(false);
+  const double v = 3.0, tau = 0.5, theta = 1.2, alpha = tau / kJointInertia;
+  d.joints[0].limits.velocity = v;
+  const Robot robot(d);
+  Task task = quintic_task(0.0, theta);
+  task.torque_limits = {tau};
+  REQUIRE(theta > v * v / alpha);
+  const double exact = theta / v + v / alpha;
+  const TimeOptimalTiming r = timing_of(robot, task, 1000);
+  CHECK(r.duration >= exact * (1 - 1e-12));
+  CHECK(r.duration <= exact * 1.002);
+  CHECK(r.motion.qd.cwiseAbs().maxCoeff() <= v * (1 + 1e-9));
+  CHECK(r.motion.qd.cwiseAbs().maxCoeff() >= v * (1 - 1e-6));  // it cruises at the limit
+}
+
+namespace {
+
+// The fastest rest-to-rest motion of a 1-joint arm from q0 to q1 by dynamic programming over a
+// grid of (q, q̇²): between neighbouring positions the acceleration is constant, and a step is
+// allowed when the torque, I·q̈ + B·q̇ + G·cos q, is within the envelope at both of its ends. Steps
+// that would need more than the stall torque plus gravity and friction are not tried.
+double brute_force_fastest(double q0, double q1, double inertia, double viscous,
+                           double gravity_moment, const Actuator& servo, int positions,
+                           int speeds) {
+  const double dq = (q1 - q0) / positions, top = servo.no_load_speed * servo.no_load_speed;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double most =
+      (servo.stall_torque + gravity_moment + viscous * servo.no_load_speed) / inertia;
+  const int band = static_cast<int>(std::ceil(2 * dq * most / (top / speeds))) + 1;
+  std::vector<double> best(static_cast<std::size_t>(speeds) + 1, inf), next(best.size()),
+      x(best.size()), v(best.size());
+  for (int a = 0; a <= speeds; ++a) {
+    x[static_cast<std::size_t>(a)] = top * a / speeds;
+    v[static_cast<std::size_t>(a)] = std::sqrt(x[static_cast<std::size_t>(a)]);
+  }
+  best[0] = 0.0;
+  const auto within = [&](double gravity, double speed, double acceleration) {
+    const double tau = inertia * acceleration + viscous * speed + gravity;
+    return std::abs(tau) <= servo.peak_torque_at(speed);
+  };
+  for (int i = 0; i < positions; ++i) {
+    std::fill(next.begin(), next.end(), inf);
+    const double ga = gravity_moment * std::cos(q0 + i * dq),
+                 gb = gravity_moment * std::cos(q0 + (i + 1) * dq);
+    for (int a = 0; a <= speeds; ++a) {
+      const std::size_t ia = static_cast<std::size_t>(a);
+      if (!std::isfinite(best[ia])) continue;
+      for (int b = std::max(0, a - band); b <= std::min(speeds, a + band); ++b) {
+        const std::size_t ib = static_cast<std::size_t>(b);
+        if (v[ia] + v[ib] == 0.0) continue;
+        const double acceleration = (x[ib] - x[ia]) / (2 * dq);
+        if (!within(ga, v[ia], acceleration) || !within(gb, v[ib], acceleration)) continue;
+        next[ib] = std::min(next[ib], best[ia] + 2 * dq / (v[ia] + v[ib]));
+      }
+    }
+    best.swap(next);
+  }
+  return best[0];
+}
+
+}  // namespace
+
+TEST_CASE("a vertical pendulum on a servo with friction agrees with a brute-force search") {
+  // The torque-speed envelope and viscous friction make the limits depend on ṡ, which the
+  // timing linearizes; the search takes them exactly, on its own grid. Both restrict the exact
+  // problem to a grid (limits at the ends of each step, constant acceleration within it), so both
+  // converge to its optimum from above at first order; the search's error at 200 positions and
+  // 4,000 speed levels is about 1.5 % (0.1538 s, against 0.1530 s at 200 x 32,000 and 0.1519 s
+  // extrapolated), the timing's at 1,000 points about 0.2 % (0.15176 s; 0.15153 s at 8,000).
+  RobotDescription d = one_link(true);
+  Actuator servo;
+  servo.name = "servo";
+  servo.stall_torque = 3.0;
+  servo.no_load_speed = 8.0;
+  d.joints[0].actuator = servo;
+  d.joints[0].friction.viscous = 0.03;
+  const Robot robot(d);
+  const double q0 = -0.2, q1 = 0.4;
+  const Task task = quintic_task(q0, q1);
+  const TimeOptimalTiming r = timing_of(robot, task, 1000);
+  const auto search = [&](int positions, int speeds) {
+    return brute_force_fastest(q0, q1, kJointInertia, 0.03, kMass * 9.81 * kLc, servo, positions,
+                               speeds);
+  };
+  const double coarse = search(100, 2000), fine = search(200, 4000);
+  CHECK(r.max.utilization <= 1 + 1e-6);
+  CHECK(r.envelope_gap <= 1e-6);
+  // The search approaches the timing from above as its grid is refined, and ends within 2 %.
+  CHECK(r.duration < fine);
+  CHECK(fine < coarse);
+  CHECK(fine - r.duration < 0.7 * (coarse - r.duration));
+  CHECK(r.duration > fine * 0.98);
+}
+
+namespace {
+
+struct BundledTask {
+  const char* robot;
+  const char* task;
+};
+
+// Full inverse dynamics at every sample of the timing, with this file's reading of the limits.
+double largest_utilization(const Robot& moving, const Task& task, const TimeOptimalTiming& r,
+                           const Payload* payload) {
+  const DynamicsModel model(moving);
+  DynamicsData data;
+  const TorqueLimits limits(moving, task);
+  double worst = 0.0;
+  for (Eigen::Index k = 0; k < r.motion.t.size(); ++k) {
+    const JointVector q = r.motion.q.col(k), qd = r.motion.qd.col(k), qdd = r.motion.qdd.col(k);
+    const JointVector tau = rnea(model, data, q, qd, qdd, payload);
+    for (int j = 0; j < moving.dof(); ++j) {
+      if (limits.checked(j))
+        worst = std::max(worst, utilization_ratio(tau(j), limits.peak(j, qd(j))));
+      if (const auto& v = moving.joint(j).limits.velocity)
+        worst = std::max(worst, std::abs(qd(j)) / *v);
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("on the bundled arms: faster than uniform, the same path, limits active, all within") {
+  for (const BundledTask& b :
+       {BundledTask{"sainsmart_s5.json", "sainsmart_pick_place.json"},
+        BundledTask{"sainsmart_s5.json", "cardoso_table8_link2.json"},
+        BundledTask{"sainsmart_s5.json", "sainsmart_straight_line.json"},
+        BundledTask{"open_manipulator_x.json", "open_manipulator_x_pick_place.json"},
+        BundledTask{"so101.json", "so101_pick_place.json"},
+        BundledTask{"ipn_anthropomorphic_4dof.json", "ipn_reach_hold.json"}}) {
+    CAPTURE(b.task);
+    const Robot robot = load_robot(source_path(std::string("robots/") + b.robot));
+    const Task task = load_task(source_path(std::string("robots/tasks/") + b.task), &robot);
+    const TimeOptimalTiming r = fastest_motion(robot, task, task.payload.body.mass);
+    CHECK(r.duration <= r.uniform_duration);
+    CHECK(r.active_share >= 0.95);
+    const Robot moving = with_own_actuator_masses(robot);
+    const Payload payload = scaled_payload(unit_payload(task.payload.body), task.payload.body.mass);
+    CHECK(largest_utilization(moving, task, r, task.payload.carried() ? &payload : nullptr) <=
+          1 + 1e-6);
+
+    // The path: every sample's q is the task's at s, sampled on its own (the task's time k·dt
+    // hits every sample's s when the grid is uniform per segment, as for these equal segments).
+    const TrajectorySamples own = sample_trajectory(task.trajectory, &robot);
+    double off = 0.0;
+    std::size_t compared = 0;
+    for (Eigen::Index k = 0; k < r.s.size(); ++k)
+      for (Eigen::Index i = 0; i < own.t.size(); ++i)
+        if (std::abs(own.t(i) - r.s(k)) <= 1e-12) {
+          off = std::max(off, (own.q.col(i) - r.motion.q.col(k)).cwiseAbs().maxCoeff());
+          ++compared;
+        }
+    CHECK(compared >= own.durations.size() + 1);  // at least every waypoint
+    CHECK(off <= 1e-9);
+
+    // The timing is consistent: q̇ integrated over t gives back q, to the grid's accuracy.
+    double drift = 0.0;
+    Eigen::VectorXd q = r.motion.q.col(0);
+    for (Eigen::Index k = 1; k < r.motion.t.size(); ++k) {
+      q +=
+          0.5 * (r.motion.t(k) - r.motion.t(k - 1)) * (r.motion.qd.col(k - 1) + r.motion.qd.col(k));
+      drift = std::max(drift, (q - r.motion.q.col(k)).cwiseAbs().maxCoeff());
+    }
+    CHECK(drift <= 1e-3);
+  }
+}
+
+TEST_CASE("a pose the arm cannot hold has no timing; a grid beyond the limits is refused") {
+  const Robot robot(one_link(true));
+  Task task = quintic_task(-0.5, 1.0);
+  task.torque_limits = {0.5 * kMass * 9.81 * kLc};  // half of what holding it level takes
+  CHECK_THROWS_AS(timing_of(robot, task), NoAnswerError);
+  task.torque_limits = {1.0};
+  CHECK_THROWS_AS(timing_of(robot, task, kMaxGridPoints + 1), ArgumentError);
+  CHECK_THROWS_AS(timing_of(robot, task, 2), ArgumentError);
+}
