@@ -10,6 +10,7 @@
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/kinematics/kinematics.hpp"
 #include "armcap/kinematics/workspace.hpp"
+#include "armcap/trajectory/time_optimal.hpp"
 #include "armcap/trajectory/trajectory.hpp"
 
 namespace armcap::bench {
@@ -145,6 +146,45 @@ Runner rated_payload_runner(const Robot& robot) {
   };
 }
 
+// One call = the time-optimal timing of a quintic between two drawn poses on 1,000 grid points:
+// the path's dynamics, the uniform scaling, `passes` passes of the linearized envelope (at most;
+// the default ends when the duration settles) and the re-check. Each joint gets a servo whose
+// envelope the task's own 2 s timing just meets (stall torque 1.5 times its peak torque, no-load
+// speed 3 times its peak speed), so torque, speed dependence and the iterations are all exercised.
+Runner time_optimal_runner(const Robot& robot, int passes) {
+  Task task = payload_task(robot, random_states(robot, 2, kSeed));
+  task.torque_limits.clear();
+  task.trajectory.samples_per_segment = 200;
+  const TrajectorySamples uniform = sample_trajectory(task.trajectory);
+  const DynamicsModel bare(robot);
+  DynamicsData data;
+  RobotDescription d = robot.description();
+  for (int j = 0; j < robot.dof(); ++j) {
+    double torque = 0.0;
+    for (Eigen::Index k = 0; k < uniform.t.size(); ++k) {
+      const JointVector q = uniform.q.col(k), qd = uniform.qd.col(k), qdd = uniform.qdd.col(k);
+      torque = std::max(torque, std::abs(rnea(bare, data, q, qd, qdd)(j)));
+    }
+    Actuator servo;
+    servo.name = "bench servo";
+    servo.stall_torque = 1.5 * torque + 1e-3;
+    servo.no_load_speed = 3.0 * uniform.qd.row(j).cwiseAbs().maxCoeff() + 1e-3;
+    d.joints[static_cast<std::size_t>(j)].actuator = servo;
+  }
+  auto served = std::make_shared<Robot>(d);
+  auto model = std::make_shared<DynamicsModel>(*served);
+  auto limits = std::make_shared<TorqueLimits>(*served, task);
+  auto spec = std::make_shared<TrajectorySpec>(task.trajectory);
+  TimingOptions options;
+  options.max_iterations = passes;
+  return [model, limits, spec, options](long long calls) {
+    double sum = 0.0;
+    for (long long c = 0; c < calls; ++c)
+      sum += time_optimal_timing(*model, *spec, *limits, nullptr, options).duration;
+    return sum;
+  };
+}
+
 }  // namespace
 
 std::vector<JointVector> random_states(const Robot& robot, std::size_t count, unsigned seed) {
@@ -170,6 +210,10 @@ const std::vector<Kernel>& kernels() {
       {"workspace", "workspace pose (grid walk)", workspace_runner},
       {"payload_exact", "exact payload limit, 10,000-sample trajectory", payload_exact_runner, 200},
       {"rated_payload", "rated payload over the joint-limit box", rated_payload_runner, 5},
+      {"time_optimal", "time-optimal timing, 1,000 grid points",
+       [](const Robot& r) { return time_optimal_runner(r, TimingOptions{}.max_iterations); }, 200},
+      {"time_optimal_1pass", "time-optimal timing, 1,000 grid points, one pass",
+       [](const Robot& r) { return time_optimal_runner(r, 1); }, 200},
   };
   return all;
 }

@@ -24,33 +24,39 @@ PathDynamics path_dynamics(const DynamicsModel& model, const TrajectorySpec& spe
     throw ArgumentError("grid_points", "must be between " + std::to_string(2 * out.segments + 1) +
                                            " (3 a segment) and " + std::to_string(kMaxGridPoints) +
                                            ", got " + std::to_string(grid_points));
-  // Grid points per segment, both ends included; every midpoint is sampled too.
+  // Grid points per segment, both ends included.
   const int per = std::max(3, (grid_points - 1 + out.segments - 1) / out.segments + 1);
-  out.points_per_segment = 2 * per - 1;
-  const long long points = 1LL + out.segments * (out.points_per_segment - 1LL);
+  out.grid_per_segment = per;
+  const long long points = 1LL + out.segments * (per - 1LL);
   if (points > max_samples(static_cast<std::size_t>(n)))
     throw ArgumentError("grid_points",
-                        "needs " + std::to_string(points) +
-                            " samples (grid points and midpoints), " + "beyond the " +
+                        "needs " + std::to_string(points) + " samples, beyond the " +
                             std::to_string(max_samples(static_cast<std::size_t>(n))) +
                             " a motion of " + std::to_string(n) + " joints may have");
   TrajectorySpec sampled = spec;
   sampled.dt.reset();
-  sampled.samples_per_segment = out.points_per_segment;
+  sampled.samples_per_segment = per;
   out.path = sample_trajectory(sampled, &robot, 1.0);
 
-  const Eigen::Index N = out.path.t.size();
-  out.a.resize(n, N);
-  out.b.resize(n, N);
-  out.c.resize(n, N);
-  out.f.resize(n, N);
+  const Eigen::Index N = out.path.t.size(), C = 2 * N - 1;
+  out.s.resize(C);
+  out.dq.resize(n, C);
+  out.ddq.resize(n, C);
+  out.a.resize(n, C);
+  out.b.resize(n, C);
+  out.c.resize(n, C);
+  out.f.resize(n, C);
   DynamicsData data;
   DynamicsTerms inertial;
   inertial.gravity = false;
   inertial.friction = false;
   const JointVector zero = JointVector::Zero(n);
-  for (Eigen::Index k = 0; k < N; ++k) {
-    const JointVector q = out.path.q.col(k), dq = out.path.qd.col(k), ddq = out.path.qdd.col(k);
+  for (Eigen::Index i = 0; i < N; ++i) {
+    const Eigen::Index k = 2 * i;
+    const JointVector q = out.path.q.col(i), dq = out.path.qd.col(i), ddq = out.path.qdd.col(i);
+    out.s(k) = out.path.t(i);
+    out.dq.col(k) = dq;
+    out.ddq.col(k) = ddq;
     out.a.col(k) = rnea(model, data, q, zero, dq, payload, inertial);
     out.b.col(k) = rnea(model, data, q, dq, ddq, payload, inertial);
     out.c.col(k) = gravity_torque(model, data, q, payload);
@@ -62,6 +68,10 @@ PathDynamics path_dynamics(const DynamicsModel& model, const TrajectorySpec& spe
       out.f(j, k) = friction.viscous * v;
     }
   }
+  for (Eigen::Index k = 1; k < C; k += 2)
+    for (Eigen::MatrixXd* m : {&out.dq, &out.ddq, &out.a, &out.b, &out.c, &out.f})
+      m->col(k) = 0.5 * (m->col(k - 1) + m->col(k + 1));
+  for (Eigen::Index k = 1; k < C; k += 2) out.s(k) = 0.5 * (out.s(k - 1) + out.s(k + 1));
   return out;
 }
 

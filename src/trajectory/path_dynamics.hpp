@@ -11,19 +11,24 @@
 
 namespace armcap::detail {
 
-/// At collocation point k (a column) and joint j (a row), the torque along the path as a
-/// function of the timing: τ = a·s̈ + b·ṡ² + c + f·ṡ, where s is the task's time at scale 1.
+/// The path at its grid points, and at the collocation points (the grid points, even columns,
+/// and the intervals' midpoints, odd columns) the torque as a function of the timing:
+/// τ = a·s̈ + b·ṡ² + c + f·ṡ, per joint (a row), s being the task's time at scale 1. At the grid
+/// points the coefficients come from inverse dynamics; at a midpoint they are the mean of its
+/// interval's ends.
 struct PathDynamics {
-  TrajectorySamples path;   // q(s), q'(s), q''(s) in q, qd, qdd; t holds s
+  TrajectorySamples path;   // q(s), q'(s), q''(s) in q, qd, qdd at the grid points; t holds s
+  Eigen::VectorXd s;        // the collocation points
+  Eigen::MatrixXd dq, ddq;  // q'(s), q''(s)
   Eigen::MatrixXd a, b, c;  // M q' (+ rotor), M q'' + C(q, q') q' (+ rotor), g + Coulomb
   Eigen::MatrixXd f;        // viscous friction · q'
   int segments = 0;
-  int points_per_segment = 0;  // collocation points of a segment, both ends included
+  int grid_per_segment = 0;  // grid points of a segment, both ends included
 };
 
-/// The path of `spec` sampled at 2·(grid points per segment) − 1 points a segment (the grid
-/// points and the intervals' midpoints), and its dynamics with `payload`. Throws ArgumentError
-/// ("grid_points") when the grid is beyond kMaxGridPoints or the samples beyond the motion limit.
+/// The path of `spec` on about `grid_points` grid points (the same number in every segment), and
+/// its dynamics with `payload`. Throws ArgumentError ("grid_points") when the grid is beyond
+/// kMaxGridPoints or the motion's sample limit, or has fewer than 3 points a segment.
 PathDynamics path_dynamics(const DynamicsModel& model, const TrajectorySpec& spec,
                            const Payload* payload, int grid_points);
 

@@ -65,7 +65,7 @@ struct Problem {
   std::vector<char> hold_intervals;
   bool holds(Eigen::Index k) const { return hold_intervals[static_cast<std::size_t>(k)] != 0; }
 
-  double s(Eigen::Index k) const { return path.path.t(k); }
+  double s(Eigen::Index k) const { return path.s(k); }
 };
 
 // The limits at point k as rows in (u, x), with ṡ linearized at ȳ (> 0): a term m·ṡ that
@@ -84,7 +84,7 @@ void point_rows(Problem& pb, Eigen::Index k, double ybar) {
   };
   const detail::PathDynamics& d = pb.path;
   for (int j = 0; j < pb.joints; ++j) {
-    const double dq = d.path.qd(j, k), ddq = d.path.qdd(j, k);
+    const double dq = d.dq(j, k), ddq = d.ddq(j, k);
     for (const EnvelopeLine& line : pb.envelopes[static_cast<std::size_t>(j)].lines) {
       // |τ| ≤ intercept − slope·|q'|·ṡ, τ = a u + b x + c + f ṡ.
       const double speed_term = line.slope * std::abs(dq);
@@ -133,17 +133,19 @@ struct Profile {
   Eigen::VectorXd x, u;
 };
 
-// The backward pass: the controllable sets [low_i, high_i]. Returns the first stage (from the
-// end) whose set is empty, or -1.
+// The backward pass: the controllable sets [low_i, high_i], each stage's program kept in
+// `stages` for the forward pass. Returns the first stage (from the end) whose set is empty, or -1.
 Eigen::Index controllable_sets(const Problem& pb, double start_cap, double end_cap, double cap,
-                               Eigen::VectorXd& low, Eigen::VectorXd& high) {
+                               Eigen::VectorXd& low, Eigen::VectorXd& high,
+                               std::vector<detail::StageLp>& stages) {
   const Eigen::Index N = (pb.points - 1) / 2;
   low.resize(N + 1);
   high.resize(N + 1);
+  stages.resize(static_cast<std::size_t>(N));
   low(N) = 0.0;
   high(N) = end_cap;
-  detail::StageLp lp;
   for (Eigen::Index i = N - 1; i >= 0; --i) {
+    detail::StageLp& lp = stages[static_cast<std::size_t>(i)];
     stage_program(pb, i, 0.0, i == 0 ? start_cap : cap, low(i + 1), high(i + 1), lp);
     high(i) = lp.max_x();
     low(i) = lp.min_x();
@@ -153,16 +155,14 @@ Eigen::Index controllable_sets(const Problem& pb, double start_cap, double end_c
 }
 
 // The forward pass: from the largest controllable x_0, at each stage the largest u that keeps
-// the next point controllable.
-Profile fastest_profile(const Problem& pb, const Eigen::VectorXd& low, const Eigen::VectorXd& high,
-                        double cap) {
+// the next point controllable (the stage's program holds the next set's bounds).
+Profile fastest_profile(const Problem& pb, const Eigen::VectorXd& high,
+                        const std::vector<detail::StageLp>& stages) {
   const Eigen::Index N = (pb.points - 1) / 2;
   Profile out{Eigen::VectorXd(N + 1), Eigen::VectorXd(N)};
   out.x(0) = high(0);
-  detail::StageLp lp;
   for (Eigen::Index i = 0; i < N; ++i) {
-    stage_program(pb, i, 0.0, cap, low(i + 1), high(i + 1), lp);
-    const auto [lowest, highest] = lp.u_range(out.x(i));
+    const auto [lowest, highest] = stages[static_cast<std::size_t>(i)].u_range(out.x(i));
     const double u = highest >= lowest ? highest : 0.5 * (lowest + highest);
     const double delta = pb.s(2 * i + 2) - pb.s(2 * i);
     out.u(i) = u;
@@ -196,23 +196,6 @@ Eigen::VectorXd point_times(const Problem& pb, const Eigen::VectorXd& y) {
   return t;
 }
 
-// Whether the path run uniformly at ṡ = y is within every exact limit at every point.
-bool uniform_feasible(const Problem& pb, double y) {
-  const detail::PathDynamics& d = pb.path;
-  for (Eigen::Index k = 0; k < pb.points; ++k)
-    for (int j = 0; j < pb.joints; ++j) {
-      const std::size_t jj = static_cast<std::size_t>(j);
-      const double speed = std::abs(d.path.qd(j, k)) * y;
-      if (speed > pb.speed_bound[jj] * (1 + 1e-12)) return false;
-      if (std::abs(d.path.qdd(j, k)) * y * y > pb.kinematic.acceleration[jj] * (1 + 1e-12))
-        return false;
-      if (pb.envelopes[jj].lines.empty()) continue;
-      const double tau = d.b(j, k) * y * y + d.c(j, k) + d.f(j, k) * y;
-      if (std::abs(tau) > pb.limits.peak(j, speed) * (1 + 1e-12)) return false;
-    }
-  return true;
-}
-
 // The joint that holds the pose at point k least well: the largest |c| / peak limit at rest.
 std::string static_overload(const Problem& pb, Eigen::Index k) {
   int worst = -1;
@@ -230,43 +213,56 @@ std::string static_overload(const Problem& pb, Eigen::Index k) {
          " % of its limit";
 }
 
-// The largest uniform ṡ (1/time scale) within the limits, by bisection: the feasible speeds are
-// taken to be those below a threshold, as slowing down approaches the static case.
-double best_uniform_speed(const Problem& pb) {
-  double y = 1.0;
-  if (uniform_feasible(pb, y)) {
-    while (y < 1e6 && uniform_feasible(pb, 2.0 * y)) y *= 2.0;
-    if (y >= 1e6) return y;
-  } else {
-    while (!uniform_feasible(pb, y)) {
-      y *= 0.5;
-      if (y < 1e-6) {
-        Eigen::Index worst = 0;
-        double most = -1.0;
-        for (Eigen::Index k = 0; k < pb.points; ++k)
-          for (int j = 0; j < pb.joints; ++j)
-            if (!pb.envelopes[static_cast<std::size_t>(j)].lines.empty()) {
-              const double r = utilization_ratio(pb.path.c(j, k), pb.limits.peak(j, 0.0));
-              if (r > most) most = r, worst = k;
-            }
-        throw NoAnswerError("even a million times slower the path is beyond the limits: " +
-                            static_overload(pb, worst));
-      }
-    }
-  }
-  double fast = 2.0 * y;
-  while (fast - y > 1e-12 * fast) {
-    const double mid = 0.5 * (y + fast);
-    (uniform_feasible(pb, mid) ? y : fast) = mid;
-  }
-  return y;
+// The smallest y ≥ 0 at which A·y² + B·y + C turns positive (0 when it already is at 0, infinite
+// when it never does).
+double first_crossing(double A, double B, double C) {
+  if (C > 0.0) return 0.0;
+  if (A == 0.0) return B > 0.0 ? -C / B : kInfinity;
+  const double D = B * B - 4.0 * A * C;
+  if (D < 0.0) return kInfinity;  // A < 0 and the parabola stays below zero
+  // The roots without cancellation (Press et al., Numerical Recipes, §5.6).
+  const double q = -0.5 * (B + std::copysign(std::sqrt(D), B));
+  double r1 = q / A, r2 = q != 0.0 ? C / q : r1;
+  if (r1 > r2) std::swap(r1, r2);
+  if (A > 0.0) return std::max(r2, 0.0);            // positive beyond the larger root
+  return r2 > 0.0 ? std::max(r1, 0.0) : kInfinity;  // positive between the roots
 }
 
-// The limit the state uses most, by full inverse dynamics.
-ActiveLimit worst_limit(const Problem& pb, const DynamicsModel& model, DynamicsData& data,
-                        const JointVector& q, const JointVector& qd, const JointVector& qdd,
-                        const Payload* payload) {
-  const JointVector tau = rnea(model, data, q, qd, qdd, payload);
+// The largest uniform ṡ (1/time scale) up to which every slower uniform ṡ keeps every limit at
+// every point: at u = 0 each limit is a quadratic in ṡ, whose first crossing bounds it. Throws
+// NoAnswerError where the arm cannot hold a pose of the path at all.
+double best_uniform_speed(const Problem& pb) {
+  const detail::PathDynamics& d = pb.path;
+  double best = kInfinity;
+  Eigen::Index where = 0;
+  for (Eigen::Index k = 0; k < pb.points; ++k)
+    for (int j = 0; j < pb.joints; ++j) {
+      const std::size_t jj = static_cast<std::size_t>(j);
+      const double rate = std::abs(d.dq(j, k));
+      double y = rate > 0.0 ? pb.speed_bound[jj] / rate : kInfinity;
+      if (d.ddq(j, k) != 0.0)
+        y = std::min(y, std::sqrt(pb.kinematic.acceleration[jj] / std::abs(d.ddq(j, k))));
+      for (const EnvelopeLine& line : pb.envelopes[jj].lines) {
+        const double speed_term = line.slope * rate;
+        y = std::min(y,
+                     first_crossing(d.b(j, k), d.f(j, k) + speed_term, d.c(j, k) - line.intercept));
+        y = std::min(
+            y, first_crossing(-d.b(j, k), speed_term - d.f(j, k), -d.c(j, k) - line.intercept));
+      }
+      if (y < best) best = y, where = k;
+    }
+  if (!(best > 0.0))
+    throw NoAnswerError("no timing follows the path: " + static_overload(pb, where));
+  if (!std::isfinite(best))
+    throw NoAnswerError(
+        "the fastest timing is unbounded: no torque, velocity or acceleration limit depends on the "
+        "timing along this path");
+  return best;
+}
+
+// The limit a state uses most, given its torques.
+ActiveLimit worst_limit(const Problem& pb, const JointVector& tau, const JointVector& qd,
+                        const JointVector& qdd) {
   ActiveLimit worst;
   const auto consider = [&](int j, TimingLimit limit, double utilization) {
     if (utilization > worst.utilization || worst.joint < 0) worst = {j, limit, utilization};
@@ -290,7 +286,7 @@ double linearization_gap(const Problem& pb, const Eigen::VectorXd& ybar, const E
   for (Eigen::Index k = 0; k < pb.points; ++k)
     for (int j = 0; j < pb.joints; ++j)
       for (const EnvelopeLine& line : pb.envelopes[static_cast<std::size_t>(j)].lines) {
-        const double speed_term = line.slope * std::abs(pb.path.path.qd(j, k));
+        const double speed_term = line.slope * std::abs(pb.path.dq(j, k));
         for (const double m : {pb.path.f(j, k) + speed_term, speed_term - pb.path.f(j, k)}) {
           const double yb = ybar(k), x = y(k) * y(k);
           const double bound = m > 0.0 ? 0.5 * yb + 0.5 * x / yb : std::min(x / yb, yb);
@@ -310,7 +306,7 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
   Problem pb(limits, detail::path_dynamics(model, spec, payload, options.grid_points),
              detail::kinematic_limits(robot, spec));
   pb.joints = robot.dof();
-  pb.points = pb.path.path.t.size();
+  pb.points = pb.path.s.size();
   for (int j = 0; j < pb.joints; ++j) {
     pb.envelopes.push_back(limits.checked(j) ? limits.peak_envelope(j)
                                              : PeakEnvelope{{}, kInfinity});
@@ -318,29 +314,13 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
                                       pb.envelopes.back().max_speed));
   }
   pb.row_begin.resize(static_cast<std::size_t>(pb.points) + 1);
-  pb.x_bound.resize(pb.points);
-  const Eigen::Index N = (pb.points - 1) / 2;
-  double largest_rate = 0.0;
-  for (Eigen::Index k = 0; k < pb.points; ++k)
-    largest_rate = std::max(largest_rate, pb.path.path.qd.col(k).cwiseAbs().maxCoeff());
-
-  const double y_uniform = best_uniform_speed(pb);
-  const double cap = std::pow(kMaxSpeedUp * y_uniform, 2);
-  for (Eigen::Index k = 0; k < pb.points; ++k) {
-    double bound = cap;
-    for (int j = 0; j < pb.joints; ++j) {
-      const double rate = std::abs(pb.path.path.qd(j, k));
-      if (rate > 0.0)
-        bound = std::min(bound, std::pow(pb.speed_bound[static_cast<std::size_t>(j)] / rate, 2));
-    }
-    pb.x_bound(k) = bound;
-  }
+  const Eigen::Index N = (pb.points - 1) / 2;  // grid intervals
+  const double largest_rate = pb.path.dq.cwiseAbs().maxCoeff();
   // Where the path itself is at rest (q' = 0) ṡ may start or end above zero: the arm is at rest.
   const auto at_rest = [&](Eigen::Index k) {
-    return pb.path.path.qd.col(k).cwiseAbs().maxCoeff() <= 1e-9 * largest_rate;
+    return pb.path.dq.col(k).cwiseAbs().maxCoeff() <= 1e-9 * largest_rate;
   };
-  const double start_cap = at_rest(0) ? cap : 0.0, end_cap = at_rest(pb.points - 1) ? cap : 0.0;
-  const Eigen::Index per = pb.path.points_per_segment - 1;
+  const Eigen::Index per = 2 * (pb.path.grid_per_segment - 1);  // collocation intervals a segment
   std::vector<char> segment_holds;
   pb.hold_intervals.assign(static_cast<std::size_t>(pb.points - 1), 0);
   for (int seg = 0; seg < pb.path.segments; ++seg) {
@@ -351,23 +331,38 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
       pb.hold_intervals[static_cast<std::size_t>(k)] = still ? 1 : 0;
   }
 
+  const double y_uniform = largest_rate > 0.0 ? best_uniform_speed(pb) : 1.0;
+  const double cap = std::pow(kMaxSpeedUp * y_uniform, 2);
+  pb.x_bound.resize(pb.points);
+  for (Eigen::Index k = 0; k < pb.points; ++k) {
+    double bound = cap;
+    for (int j = 0; j < pb.joints; ++j) {
+      const double rate = std::abs(pb.path.dq(j, k));
+      if (rate > 0.0)
+        bound = std::min(bound, std::pow(pb.speed_bound[static_cast<std::size_t>(j)] / rate, 2));
+    }
+    pb.x_bound(k) = bound;
+  }
+  const double start_cap = at_rest(0) ? cap : 0.0, end_cap = at_rest(pb.points - 1) ? cap : 0.0;
+
   TimeOptimalTiming out;
   // The first pass linearizes at the uniform speed, at which the uniform timing is feasible; each
   // later one at the previous solution, which stays feasible, so the duration never grows.
   Eigen::VectorXd ybar = Eigen::VectorXd::Constant(pb.points, y_uniform);
   Eigen::VectorXd low, high, y, t, best_ybar;
+  std::vector<detail::StageLp> stages;
   Profile best;
   double duration = kInfinity;
   const double floor = 1e-3 * y_uniform;
   for (int pass = 1; pass <= options.max_iterations; ++pass) {
     linearize(pb, ybar);
-    const Eigen::Index failed = controllable_sets(pb, start_cap, end_cap, cap, low, high);
+    const Eigen::Index failed = controllable_sets(pb, start_cap, end_cap, cap, low, high, stages);
     if (failed >= 0) {
       if (pass == 1)
         throw NoAnswerError("no timing follows the path: " + static_overload(pb, 2 * failed));
       break;  // rounding at a linearization point: keep the previous pass
     }
-    const Profile profile = fastest_profile(pb, low, high, cap);
+    const Profile profile = fastest_profile(pb, high, stages);
     y = point_speeds(pb, profile);
     t = point_times(pb, y);
     const double T = t(pb.points - 1);
@@ -380,63 +375,66 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
     if (converged) break;
     for (Eigen::Index k = 0; k < pb.points; ++k) ybar(k) = std::max(y(k), floor);
   }
-  if (!std::isfinite(duration))
-    throw NoAnswerError("no timing follows the path: it would stand still " +
-                        static_overload(pb, 0));
   y = point_speeds(pb, best);
   t = point_times(pb, y);
   out.duration = t(pb.points - 1);
   out.envelope_gap = linearization_gap(pb, best_ybar, y);
   out.grid_points = static_cast<int>(N + 1);
 
-  // The motion at every collocation point, and its re-check by full inverse dynamics.
+  // The motion at the grid points, and its re-check by full inverse dynamics.
   TrajectorySamples& m = out.motion;
   const detail::PathDynamics& d = pb.path;
-  m.t = t;
   m.q = d.path.q;
-  m.qd.resize(pb.joints, pb.points);
-  m.qdd.resize(pb.joints, pb.points);
+  m.t.resize(N + 1);
+  m.qd.resize(pb.joints, N + 1);
+  m.qdd.resize(pb.joints, N + 1);
   out.s = d.path.t;
-  out.sdot = y;
-  for (Eigen::Index k = 1; k + 1 < pb.points; ++k)
-    if (pb.holds(k - 1) && pb.holds(k)) out.sdot(k) = 1.0;
-  out.sddot.resize(pb.points);
-  for (Eigen::Index k = 0; k < pb.points; ++k) {
-    const Eigen::Index i = std::min(k / 2, N - 1);
-    const double u = pb.holds(std::min(k, pb.points - 2)) ? 0.0 : best.u(i);
-    out.sddot(k) = u;
-    m.qd.col(k) = d.path.qd.col(k) * y(k);
-    m.qdd.col(k) = d.path.qd.col(k) * u + d.path.qdd.col(k) * (y(k) * y(k));
-  }
+  out.sdot.resize(N + 1);
+  out.sddot.resize(N + 1);
   DynamicsData data;
-  out.active.resize(static_cast<std::size_t>(pb.points));
-  for (Eigen::Index k = 0; k < pb.points; ++k) {
-    const JointVector q = m.q.col(k), qd = m.qd.col(k);
-    ActiveLimit worst = worst_limit(pb, model, data, q, qd, m.qdd.col(k), payload);
-    if (k % 2 == 0 && k > 0 && k < pb.points - 1) {  // a grid point also ends the interval before
-      const JointVector qdd =
-          d.path.qd.col(k) * best.u(k / 2 - 1) + d.path.qdd.col(k) * (y(k) * y(k));
-      const ActiveLimit before = worst_limit(pb, model, data, q, qd, qdd, payload);
+  out.active.resize(static_cast<std::size_t>(N + 1));
+  for (Eigen::Index i = 0; i <= N; ++i) {
+    const Eigen::Index k = 2 * i;
+    // In a hold nothing moves whatever ṡ is: the task's own time runs there.
+    const bool inside_hold = k > 0 && k + 1 < pb.points && pb.holds(k - 1) && pb.holds(k);
+    const double u = pb.holds(std::min(k, pb.points - 2)) ? 0.0 : best.u(std::min(i, N - 1));
+    m.t(i) = t(k);
+    out.sdot(i) = inside_hold ? 1.0 : y(k);
+    out.sddot(i) = u;
+    m.qd.col(i) = d.dq.col(k) * y(k);
+    m.qdd.col(i) = d.dq.col(k) * u + d.ddq.col(k) * (y(k) * y(k));
+    const JointVector q = m.q.col(i), qd = m.qd.col(i), qdd = m.qdd.col(i);
+    const JointVector tau = rnea(model, data, q, qd, qdd, payload);
+    ActiveLimit worst = worst_limit(pb, tau, qd, qdd);
+    if (i > 0 && i < N && !pb.holds(k - 1)) {
+      // The grid point also ends the interval before, at its s̈: inverse dynamics is linear in
+      // q̈, and q̈ differs by q'·Δs̈, so τ differs by exactly a·Δs̈ (a = M q', rotors included).
+      const double du = best.u(i - 1) - u;
+      const JointVector arriving = qdd + d.dq.col(k) * du;
+      const JointVector tau_arriving = tau + d.a.col(k) * du;
+      const ActiveLimit before = worst_limit(pb, tau_arriving, qd, arriving);
       if (before.utilization > worst.utilization) worst = before;
     }
-    out.active[static_cast<std::size_t>(k)] = worst;
-    if (worst.utilization > out.max.utilization || k == 0) {
+    out.active[static_cast<std::size_t>(i)] = worst;
+    if (worst.utilization > out.max.utilization || i == 0) {
       out.max = worst;
-      out.max_sample = static_cast<std::size_t>(k);
+      out.max_sample = static_cast<std::size_t>(i);
     }
   }
 
+  const Eigen::Index grid_per = d.grid_per_segment - 1;
+  int moving = 0, active = 0;
   for (int seg = 0; seg < d.segments; ++seg) {
-    const Eigen::Index first = seg * per, last = first + per;
-    m.durations.push_back(t(last) - t(first));
-    const double own = pb.s(last) - pb.s(first);
-    out.uniform_segment_durations.push_back(
-        segment_holds[static_cast<std::size_t>(seg)] ? own : own / y_uniform);
+    const Eigen::Index first = seg * grid_per, last = first + grid_per;
+    const bool hold = segment_holds[static_cast<std::size_t>(seg)] != 0;
+    m.durations.push_back(m.t(last) - m.t(first));
+    const double own = out.s(last) - out.s(first);
+    out.uniform_segment_durations.push_back(hold ? own : own / y_uniform);
     std::vector<int> active_count(static_cast<std::size_t>(pb.joints), 0);
     int closest = 0;
     double closest_utilization = -1.0;
-    for (Eigen::Index k = first; k <= last; ++k) {
-      const ActiveLimit& a = out.active[static_cast<std::size_t>(k)];
+    for (Eigen::Index i = first; i <= last; ++i) {
+      const ActiveLimit& a = out.active[static_cast<std::size_t>(i)];
       if (a.joint < 0) continue;
       if (a.utilization >= kActive) ++active_count[static_cast<std::size_t>(a.joint)];
       if (a.utilization > closest_utilization)
@@ -444,16 +442,13 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
     }
     const auto most = std::max_element(active_count.begin(), active_count.end());
     out.segment_limiting_joint.push_back(
-        segment_holds[static_cast<std::size_t>(seg)]
-            ? -1
-            : (*most > 0 ? static_cast<int>(most - active_count.begin()) : closest));
+        hold ? -1 : (*most > 0 ? static_cast<int>(most - active_count.begin()) : closest));
   }
   // The share of the moving grid points with an active limit: 1 for an exact time-optimal timing.
-  int moving = 0, active = 0;
-  for (Eigen::Index k = 0; k < pb.points; k += 2)
-    if (!at_rest(k)) {
+  for (Eigen::Index i = 0; i <= N; ++i)
+    if (!at_rest(2 * i)) {
       ++moving;
-      if (out.active[static_cast<std::size_t>(k)].utilization >= kActive) ++active;
+      if (out.active[static_cast<std::size_t>(i)].utilization >= kActive) ++active;
     }
   out.active_share = moving > 0 ? static_cast<double>(active) / moving : 1.0;
   m.duration = out.duration;

@@ -13,10 +13,12 @@
 // iterated with ȳ at the previous solution: each pass is feasible for the exact limits and no
 // slower than the one before.
 //
-// Soundness: the limits are imposed at both ends and at the midpoint of every interval, with the
-// interval's own s̈, and the output samples are exactly those points, so every output sample is
-// within its limits up to rounding (re-checked by full inverse dynamics: max_utilization).
-// Between samples the torques are those of a smooth path within one interval's acceleration.
+// Soundness: the limits are imposed at both ends of every grid interval, with the interval's
+// own s̈, so the motion is within them at every grid point under the s̈ of either interval, which
+// are the output samples (re-checked by full inverse dynamics: max_utilization). They are also
+// imposed at every interval's midpoint, with the path's coefficients interpolated from its ends:
+// where the path stops (q' = 0) no limit bounds ṡ at the stop itself, and the midpoint keeps the
+// torque between it and its neighbours near theirs.
 
 #include <Eigen/Core>
 #include <string>
@@ -35,7 +37,7 @@ struct TimingOptions {
   /// Passes of the linearized envelope; they end once the duration changes by less than
   /// `tolerance` (relative).
   int max_iterations = 30;
-  double tolerance = 1e-9;
+  double tolerance = 1e-6;
 };
 
 /// The most grid points a timing may use.
@@ -53,13 +55,13 @@ struct ActiveLimit {
 };
 
 struct TimeOptimalTiming {
-  /// The re-timed motion at the grid points and the intervals' midpoints (2N + 1 samples): t,
-  /// q = the path at s, q̇ = q'·ṡ, q̈ = q'·s̈ + q''·ṡ², with s̈ the following interval's (the
-  /// last sample: the last interval's); durations per segment; the task's rest.
+  /// The re-timed motion at the grid points: t, q = the path at s, q̇ = q'·ṡ,
+  /// q̈ = q'·s̈ + q''·ṡ², with s̈ the following interval's (the last sample: the last interval's);
+  /// durations per segment; the task's rest.
   TrajectorySamples motion;
   Eigen::VectorXd s, sdot, sddot;  // the path parameter at each sample (s, 1/s, 1/s²)
-  /// Per sample, by full inverse dynamics with the payload: the limit it uses most (at a grid
-  /// point, under both neighbouring intervals' s̈).
+  /// Per sample, by full inverse dynamics with the payload: the limit it uses most, under the s̈
+  /// of either interval it joins (the output's q̈ is the following one's).
   std::vector<ActiveLimit> active;
   ActiveLimit max;  // the largest over the samples: max.utilization is at most 1 up to rounding
   std::size_t max_sample = 0;
