@@ -1,6 +1,7 @@
 #include "armcap/capacity/payload_problem.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "armcap/core/error.hpp"
 #include "armcap/model/actuator_masses.hpp"
@@ -25,6 +26,16 @@ PayloadProblem::PayloadProblem(const Robot& robot_in, const Task& task_in, doubl
       time_scale(scale),
       samples(in_file(task.file,
                       [&] { return sample_trajectory(task.trajectory, &robot, time_scale); })),
+      limits(in_file(task.file, [&] { return TorqueLimits(robot, task); })),
+      model(robot),
+      unit(unit_payload(task.payload.body)),
+      torques(decompose(model, samples, unit)) {}
+
+PayloadProblem::PayloadProblem(const Robot& robot_in, const Task& task_in, TrajectorySamples motion)
+    : robot(with_own_actuator_masses(robot_in)),
+      task(task_in),
+      time_scale(1.0),
+      samples(std::move(motion)),
       limits(in_file(task.file, [&] { return TorqueLimits(robot, task); })),
       model(robot),
       unit(unit_payload(task.payload.body)),

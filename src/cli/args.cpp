@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "armcap/capacity/fastest_motion.hpp"
 #include "armcap/core/error.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
@@ -84,6 +85,36 @@ void RobotArgument::add_to(CLI::App& cmd) {
 
 void add_task_argument(CLI::App& cmd, std::string& file) {
   cmd.add_option("task", file, "Task file (robots/tasks/*.json)")->required()->type_name("TASK");
+}
+
+void TimingArgument::add_to(CLI::App& cmd, bool with_time_scale) {
+  if (with_time_scale)
+    cmd.add_option("--time-scale", time_scale, "Stretch the task's timing by this factor")
+        ->check(CLI::Range(1e-3, 1e3));
+  cmd.add_option("--timing", timing,
+                 "task (default): the task's own timing; optimal: its fastest timing within the "
+                 "limits for the task's payload, as armcap timing finds it")
+      ->check(CLI::IsMember({"task", "optimal"}));
+}
+
+TrajectorySamples TimingArgument::motion(const Robot& robot, const Task& task) const {
+  if (!optimal())
+    return in_file(task.file,
+                   [&] { return sample_trajectory(task.trajectory, &robot, time_scale); });
+  if (time_scale != 1.0)
+    throw ArgumentError("time_scale",
+                        "stretches the task's own timing, which --timing optimal replaces");
+  return fastest_motion(robot, task, task.payload.body.mass).motion;
+}
+
+std::string TimingArgument::describe(const TrajectorySamples& motion) const {
+  if (optimal())
+    return "timing: the fastest within the limits for the task's payload (armcap timing), " +
+           fixed(motion.duration, 4) + " s";
+  return "timing: the task's own" +
+         (time_scale != 1.0 ? std::string(", stretched by ") + fixed(time_scale, 3)
+                            : std::string()) +
+         ", " + fixed(motion.duration, 4) + " s";
 }
 
 Robot RobotArgument::load() const {

@@ -14,6 +14,7 @@
 #include "armcap/model/actuator.hpp"
 #include "armcap/model/robot.hpp"
 #include "armcap/model/task.hpp"
+#include "armcap/trajectory/trajectory.hpp"
 #include "command.hpp"
 
 namespace armcap::cli {
@@ -42,6 +43,20 @@ Robot robot_at_task_supply(const RobotArgument& argument, const Robot& robot, co
 
 /// The TASK positional argument of the commands that run a task file.
 void add_task_argument(CLI::App& cmd, std::string& file);
+
+/// --time-scale and --timing, shared by the commands that analyse a task's motion: its own
+/// timing stretched by a factor, or its fastest timing (armcap timing) for the task's payload.
+struct TimingArgument {
+  double time_scale = 1.0;
+  std::string timing = "task";
+  /// Adds --timing, and --time-scale unless the command has no use for it.
+  void add_to(CLI::App& cmd, bool with_time_scale = true);
+  bool optimal() const { return timing == "optimal"; }
+  /// The motion to analyse: `robot` as the task runs it. Exit 2 when both options are given.
+  TrajectorySamples motion(const Robot& robot, const Task& task) const;
+  /// One line for people saying which timing the motion has.
+  std::string describe(const TrajectorySamples& motion) const;
+};
 
 /// A comma-separated list of plain numbers ("30,45,60,0"); `option` names it in errors.
 Eigen::VectorXd parse_number_list(const std::string& text, const char* option);

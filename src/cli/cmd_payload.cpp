@@ -20,7 +20,7 @@ struct PayloadOptions {
   RobotArgument robot;
   std::string task, method = "exact", reading, region = "task", for_payload;
   std::optional<std::string> scales;  // none: the library's default sweep
-  double time_scale = 1.0;
+  TimingArgument timing;
 };
 
 // The optimizer's phases, each with its own progress bar on a terminal's stderr.
@@ -38,7 +38,7 @@ int run_payload(const PayloadOptions& o, const GlobalOptions& g) {
   if (!o.reading.empty())
     task.search.paper_reading =
         o.reading == "as-printed" ? PaperReading::AsPrinted : PaperReading::Cumulative;
-  const PayloadProblem p(robot, task, o.time_scale);
+  const PayloadProblem p(robot, task, o.timing.motion(robot, task));
   const bool print = !g.json;
   nlohmann::json checked = nlohmann::json::array();
   for (int j = 0; j < robot.dof(); ++j)
@@ -46,7 +46,8 @@ int run_payload(const PayloadOptions& o, const GlobalOptions& g) {
   nlohmann::json out = {{"robot", robot.name()},
                         {"task", task.name},
                         {"method", o.method},
-                        {"time_scale", o.time_scale},
+                        {"time_scale", o.timing.time_scale},
+                        {"timing", o.timing.timing},
                         {"duration_s", p.samples.duration},
                         {"samples", p.samples.t.size()},
                         {"check_joints", checked},
@@ -58,6 +59,7 @@ int run_payload(const PayloadOptions& o, const GlobalOptions& g) {
               << " s, " << p.samples.t.size() << " samples, safety factors "
               << fixed(task.peak_factor, 2) << " (peak), " << fixed(task.continuous_factor, 2)
               << " (continuous)\n";
+  if (print && o.timing.optimal()) std::cout << o.timing.describe(p.samples) << "\n";
   if (print && p.samples.first_violation)
     std::cout << "note: the motion leaves the robot's joint " << p.samples.first_violation->what
               << " limits (joint " << p.samples.first_violation->joint + 1
@@ -122,8 +124,7 @@ void add_payload_command(CLI::App& app, const GlobalOptions& global, Action& run
                   "paper: how Listing 1's center-of-mass update is read (default: the task's "
                   "search.paper_reading, else as-printed)")
       ->check(CLI::IsMember({"as-printed", "cumulative"}));
-  cmd->add_option("--time-scale", o->time_scale, "Stretch the task's timing by this factor")
-      ->check(CLI::Range(1e-3, 1e3));
+  o->timing.add_to(*cmd);
   cmd->add_option("--region", o->region,
                   "optimize: poses for the rated payload, the box the task spans or the joint "
                   "limits")

@@ -18,7 +18,7 @@ namespace {
 struct PowerOptions {
   RobotArgument robot;
   std::string task;
-  double time_scale = 1.0;
+  TimingArgument timing;
 };
 
 std::string amps(double a) {
@@ -66,22 +66,23 @@ int run_power(const PowerOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const Task task = load_task(o.task, &robot);
   const ActuatorCatalog catalog = o.robot.catalog_if_any();
-  const TrajectorySamples samples =
-      in_file(task.file, [&] { return sample_trajectory(task.trajectory, &robot, o.time_scale); });
+  const TrajectorySamples samples = o.timing.motion(robot, task);
   const PowerResult r =
       in_file(task.file, [&] { return power_analysis(robot, task, samples, catalog); });
   if (g.json) {
     nlohmann::json out = power_json(r, robot);
     out["robot"] = robot.name();
     out["task"] = task.name;
-    out["time_scale"] = o.time_scale;
+    out["time_scale"] = o.timing.time_scale;
+    out["timing"] = o.timing.timing;
     out["payload_kg"] = task.payload.body.mass;
     print_json(out);
     return 0;
   }
   std::cout << robot.name() << ", task \"" << task.name << "\": " << fixed(samples.duration, 3)
             << " s of motion and " << fixed(samples.rest, 3) << " s of rest, payload "
-            << fixed(task.payload.body.mass, 4) << " kg\n\n";
+            << fixed(task.payload.body.mass, 4) << " kg"
+            << (o.timing.optimal() ? "\n" + o.timing.describe(samples) : std::string()) << "\n\n";
   print_power(std::cout, robot, r);
   return 0;
 }
@@ -94,8 +95,7 @@ void add_power_command(CLI::App& app, const GlobalOptions& global, Action& run) 
       "power", "What the servos draw along a task: currents, powers, energy, supply and battery");
   o->robot.add_to(*cmd);
   add_task_argument(*cmd, o->task);
-  cmd->add_option("--time-scale", o->time_scale, "Stretch the task's timing by this factor")
-      ->check(CLI::Range(1e-3, 1e3));
+  o->timing.add_to(*cmd);
   cmd->footer(
       "Each servo's motor: I_m = I0 + |τ|/k_t, k_t = stall torque / (I_stall - I0), R = "
       "V/I_stall,\n"

@@ -19,6 +19,7 @@ namespace {
 struct ReportOptions {
   RobotArgument robot;
   std::string task, out = "report", objective = "mass";
+  TimingArgument timing;
 };
 
 int run_report(const ReportOptions& o, const GlobalOptions& g) {
@@ -27,6 +28,7 @@ int run_report(const ReportOptions& o, const GlobalOptions& g) {
   const ActuatorCatalog catalog = o.robot.catalog_to_choose_from();
   ReportSettings settings;
   settings.objective = parse_objective(o.objective);
+  settings.fastest_timing = o.timing.optimal();
   Report report;
   {
     ProgressBar bar("report");
@@ -54,6 +56,7 @@ void add_report_command(CLI::App& app, const GlobalOptions& global, Action& run)
   cmd->add_option("--out", o->out, "Directory to write into (created if missing)")
       ->type_name("DIR")
       ->capture_default_str();
+  o->timing.add_to(*cmd, false);
   cmd->add_option("--objective", o->objective, "Actuator choice: mass, cost or margin")
       ->check(CLI::IsMember({"mass", "cost", "margin"}));
   cmd->footer(

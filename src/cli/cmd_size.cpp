@@ -17,7 +17,7 @@ namespace {
 struct SizeOptions {
   RobotArgument robot;
   std::string task, objective = "mass";
-  double time_scale = 1.0;
+  TimingArgument timing;
 };
 
 int run_size(const SizeOptions& o, const GlobalOptions& g) {
@@ -25,19 +25,19 @@ int run_size(const SizeOptions& o, const GlobalOptions& g) {
   const Task task = load_task(o.task, &named);
   const Robot robot = robot_at_task_supply(o.robot, named, task);
   const ActuatorCatalog catalog = o.robot.catalog_to_choose_from();
-  const TrajectorySamples samples =
-      in_file(task.file, [&] { return sample_trajectory(task.trajectory, &robot, o.time_scale); });
+  const TrajectorySamples samples = o.timing.motion(robot, task);
   if (!g.json)
     std::cout << robot.name() << ", task \"" << task.name << "\": " << fixed(samples.duration, 4)
               << " s, " << samples.t.size() << " samples, payload "
               << fixed(task.payload.body.mass, 4) << " kg; candidates from " << catalog.file
-              << "\n\n";
+              << (o.timing.optimal() ? "\n" + o.timing.describe(samples) : std::string()) << "\n\n";
   const TaskSizing sizing = size_task(robot, task, samples, catalog, parse_objective(o.objective));
   if (g.json) {
     nlohmann::json out = sizing_json(sizing, robot, samples);
     out["robot"] = robot.name();
     out["task"] = task.name;
-    out["time_scale"] = o.time_scale;
+    out["time_scale"] = o.timing.time_scale;
+    out["timing"] = o.timing.timing;
     print_json(out);
   } else {
     print_sizing(std::cout, robot, sizing);
@@ -57,8 +57,7 @@ void add_size_command(CLI::App& app, const GlobalOptions& global, Action& run) {
                   "mass (default): the lightest that fits; cost: the cheapest (needs \"cost\" in "
                   "the catalog); margin: the one with the most headroom")
       ->check(CLI::IsMember({"mass", "cost", "margin"}));
-  cmd->add_option("--time-scale", o->time_scale, "Stretch the task's timing by this factor")
-      ->check(CLI::Range(1e-3, 1e3));
+  o->timing.add_to(*cmd);
   cmd->footer(
       "An actuator fits a joint when every sample's |τ| is within its torque-speed envelope at "
       "|q̇|\n"

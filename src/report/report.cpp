@@ -2,9 +2,13 @@
 
 #include "armcap/report/report.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 
+#include "armcap/capacity/payload_optimize.hpp"
 #include "armcap/core/error.hpp"
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/output_file.hpp"
@@ -28,6 +32,17 @@ Outcome<T> attempt(Run run) {
   return out;
 }
 
+// The largest payload the arm holds still at every pose of the task's path, against its peak
+// limits: the payload beyond which no timing follows the path.
+double holding_limit(const PayloadProblem& p) {
+  DynamicsData data;
+  double least = std::numeric_limits<double>::infinity();
+  for (Eigen::Index k = 0; k < p.samples.t.size(); ++k)
+    least =
+        std::min(least, static_payload_limit(p.model, data, p.samples.q.col(k), p.unit, p.limits));
+  return least;
+}
+
 }  // namespace
 
 Report build_report(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
@@ -37,8 +52,14 @@ Report build_report(const Robot& robot, const Task& task, const ActuatorCatalog&
   };
   Report r;
   // The servos at the supply's voltage, as every analysis of the task sees them.
-  r.problem = std::make_shared<const PayloadProblem>(
-      in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); }), task);
+  const Robot at_supply = in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); });
+  r.fastest = attempt<TimeOptimalTiming>(
+      [&] { return fastest_motion(at_supply, task, task.payload.body.mass); });
+  r.fastest_timing = settings.fastest_timing;
+  if (settings.fastest_timing && !r.fastest.value) throw NoAnswerError(r.fastest.error);
+  r.problem = settings.fastest_timing
+                  ? std::make_shared<const PayloadProblem>(at_supply, task, r.fastest.value->motion)
+                  : std::make_shared<const PayloadProblem>(at_supply, task);
   r.catalog = std::make_shared<const ActuatorCatalog>(catalog);
   const PayloadProblem& p = *r.problem;
   const Payload* payload = task.payload.carried();
@@ -59,6 +80,12 @@ Report build_report(const Robot& robot, const Task& task, const ActuatorCatalog&
   r.optimize = attempt<OptimizePayload>([&] { return optimize_method(p); });
   r.power =
       attempt<PowerResult>([&] { return power_analysis(p.robot, p.task, p.samples, catalog); });
+  r.holding_limit_kg = holding_limit(p);
+  if (std::isfinite(r.holding_limit_kg) && r.holding_limit_kg > 0.0) {
+    std::vector<double> payloads;
+    for (const double f : kCycleTimeFractions) payloads.push_back(f * r.holding_limit_kg);
+    r.cycle_times = cycle_time_vs_payload(at_supply, task, payloads);
+  }
   step(0.8);
   WorkspaceOptions ws;
   ws.random = settings.workspace_poses;

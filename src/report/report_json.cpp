@@ -57,6 +57,21 @@ json report_json(const Report& r) {
                                  : json{{"error", r.sizing.error}};
   out["power"] =
       r.power.value ? power_json(*r.power.value, p.robot) : json{{"error", r.power.error}};
+  out["timing"] = r.fastest_timing ? "optimal" : "task";
+  if (r.fastest.value) {
+    json fastest = timing_summary_json(*r.fastest.value, p.robot);
+    json cycle = json::array();
+    for (const CycleTimePoint& c : r.cycle_times)
+      cycle.push_back({{"payload_kg", c.payload_kg},
+                       {"optimal_cycle_s", c.reason.empty() ? json(c.optimal_cycle) : json()},
+                       {"uniform_cycle_s", c.reason.empty() ? json(c.uniform_cycle) : json()},
+                       {"reason", c.reason}});
+    fastest["holding_limit_kg"] = r.holding_limit_kg;
+    fastest["cycle_time_vs_payload"] = cycle;
+    out["fastest"] = fastest;
+  } else {
+    out["fastest"] = {{"error", r.fastest.error}};
+  }
   json sources = json::array(), envelopes = json::array();
   for (int j = 0; j < n; ++j) {
     sources.push_back(p.limits.source(j));
@@ -86,6 +101,7 @@ json report_json(const Report& r) {
                       {"max_m", vector_json(r.workspace.max)}};
   out["plots"] = {"torques.svg", "operating_points.svg", "payload_duration.svg", "workspace.svg"};
   if (r.power.value) out["plots"].push_back("bus_current.svg");
+  if (!r.cycle_times.empty()) out["plots"].push_back("cycle_time.svg");
   return out;
 }
 

@@ -169,6 +169,48 @@ void power_section(std::ostringstream& md, const Outcome<PowerResult>& o, const 
   md << "\n\n![Supply current along the task, per joint and in total](bus_current.svg)\n\n";
 }
 
+void fastest_section(std::ostringstream& md, const Report& r, const Robot& robot) {
+  md << "## Fastest motion\n\n";
+  if (!r.fastest.value) {
+    md << "No fastest timing: " << r.fastest.error << "\n\n";
+    return;
+  }
+  const TimeOptimalTiming& f = *r.fastest.value;
+  md << "The task's path re-timed as fast as every joint's limits allow with the task's payload "
+        "(`armcap timing`: reachability analysis on "
+     << f.grid_points << " grid points, limits at both ends and the middle of every interval): **"
+     << num(f.duration, 4, "s") << "**, against " << num(f.uniform_duration, 4, "s")
+     << " for the best uniform time scaling of the task's own " << num(f.s(f.s.size() - 1), 4, "s")
+     << " (every duration × " << num(f.uniform_time_scale, 4) << "), a ratio of "
+     << num(f.duration / f.uniform_duration, 3) << ". Re-checked by full inverse dynamics, the "
+     << "largest utilization is " << num(f.max.utilization, 6) << "; a limit is active (≥ 99 %) at "
+     << percent(f.active_share) << " of the grid points where the arm moves. "
+     << (r.fastest_timing ? "The analyses above are of this fastest timing."
+                          : "The analyses above are of the task's own timing "
+                            "(`armcap report --timing optimal` analyses this one).")
+     << "\n\n";
+  MarkdownTable t({"segment", "uniform", "fastest", "limiting joint"});
+  for (std::size_t i = 0; i < f.motion.durations.size(); ++i) {
+    const int j = f.segment_limiting_joint[i];
+    t.row({std::to_string(i + 1), num(f.uniform_segment_durations[i], 4, "s"),
+           num(f.motion.durations[i], 4, "s"),
+           j >= 0 ? std::to_string(j + 1) + " " + robot.joint(j).name
+                  : "— (a hold keeps its duration)"});
+  }
+  md << t.out.str() << '\n';
+  if (r.cycle_times.empty()) return;
+  md << "Minimum cycle time (the motion and the task's rest of "
+     << num(r.problem->task.trajectory.rest, 3, "s") << ") against the payload, up to 95 % of the "
+     << num(r.holding_limit_kg, 4, "kg") << " the arm holds still at every pose of the path:\n\n";
+  MarkdownTable c({"payload", "fastest cycle", "uniform cycle", "ratio"});
+  for (const CycleTimePoint& p : r.cycle_times)
+    c.row({num(p.payload_kg, 4, "kg"),
+           p.reason.empty() ? num(p.optimal_cycle, 4, "s") : "none: " + p.reason,
+           p.reason.empty() ? num(p.uniform_cycle, 4, "s") : "",
+           p.reason.empty() ? num(p.optimal_cycle / p.uniform_cycle, 3) : ""});
+  md << c.out.str() << "\n![Minimum cycle time against the payload](cycle_time.svg)\n\n";
+}
+
 // One row of the payload table: the payload, where it binds and a note on how it was found.
 struct MethodRow {
   double payload_kg;
@@ -287,6 +329,7 @@ std::string report_markdown(const Report& r) {
      << "![Operating points against the torque-speed envelopes](operating_points.svg)\n\n";
   payload_section(md, r);
   md << "![Payload limit against the move's duration](payload_duration.svg)\n\n";
+  fastest_section(md, r, p.robot);
   power_section(md, r.power, p.robot);
   md << "## Workspace\n\n"
      << r.workspace.poses << " poses, uniform random in the joint-limit box: reach "

@@ -94,6 +94,20 @@ std::map<std::string, std::string> report_plots(const Report& r) {
                                  false});
   }
   out["payload_duration.svg"] = charts_svg(robot + ": payload against move duration", {duration});
+  if (!r.cycle_times.empty()) {
+    ChartPanel cycle{"minimum cycle time", "payload (kg)", "cycle time (s)", {}};
+    ChartSeries fastest{{}, {}, "fastest timing", "#1f77b4", false, false};
+    ChartSeries uniform{{}, {}, "best uniform scaling", "#ff7f0e", true, false};
+    for (const CycleTimePoint& c : r.cycle_times)
+      if (c.reason.empty()) {
+        fastest.x.push_back(c.payload_kg);
+        fastest.y.push_back(c.optimal_cycle);
+        uniform.x.push_back(c.payload_kg);
+        uniform.y.push_back(c.uniform_cycle);
+      }
+    cycle.series = {fastest, uniform};
+    out["cycle_time.svg"] = charts_svg(robot + ": minimum cycle time against payload", {cycle});
+  }
   if (r.power.value) {
     const PowerResult& w = *r.power.value;
     const std::vector<double> pt(w.t.data(), w.t.data() + w.t.size());

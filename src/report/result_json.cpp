@@ -258,7 +258,7 @@ json power_json(const PowerResult& r, const Robot& robot) {
             {"runtime_cycles", b.runtime_cycles ? json(*b.runtime_cycles) : nullptr}}}};
 }
 
-json timing_json(const TimeOptimalTiming& r, const Robot& robot) {
+json timing_summary_json(const TimeOptimalTiming& r, const Robot& robot) {
   json segments = json::array();
   for (std::size_t i = 0; i < r.motion.durations.size(); ++i) {
     const int j = r.segment_limiting_joint[i];
@@ -267,12 +267,6 @@ json timing_json(const TimeOptimalTiming& r, const Robot& robot) {
                         {"limiting_joint", j >= 0 ? json(j + 1) : json()},
                         {"limiting_joint_name", j >= 0 ? json(robot.joint(j).name) : json()},
                         {"hold", j < 0}});
-  }
-  json joint = json::array(), limit = json::array(), utilization = json::array();
-  for (const ActiveLimit& a : r.active) {
-    joint.push_back(a.joint + 1);
-    limit.push_back(timing_limit_name(a.limit));
-    utilization.push_back(a.utilization);
   }
   return {{"duration_s", r.duration},
           {"uniform_duration_s", r.uniform_duration},
@@ -288,13 +282,24 @@ json timing_json(const TimeOptimalTiming& r, const Robot& robot) {
           {"samples", r.motion.t.size()},
           {"active_share", r.active_share},
           {"iterations", r.iterations},
-          {"envelope_gap", r.envelope_gap},
-          {"t", vector_json(r.motion.t)},
-          {"s", vector_json(r.s)},
-          {"q", matrix_json(r.motion.q.transpose())},
-          {"qd", matrix_json(r.motion.qd.transpose())},
-          {"qdd", matrix_json(r.motion.qdd.transpose())},
-          {"active", {{"joint", joint}, {"limit", limit}, {"utilization", utilization}}}};
+          {"envelope_gap", r.envelope_gap}};
+}
+
+json timing_json(const TimeOptimalTiming& r, const Robot& robot) {
+  json joint = json::array(), limit = json::array(), utilization = json::array();
+  for (const ActiveLimit& a : r.active) {
+    joint.push_back(a.joint + 1);
+    limit.push_back(timing_limit_name(a.limit));
+    utilization.push_back(a.utilization);
+  }
+  json out = timing_summary_json(r, robot);
+  out["t"] = vector_json(r.motion.t);
+  out["s"] = vector_json(r.s);
+  out["q"] = matrix_json(r.motion.q.transpose());
+  out["qd"] = matrix_json(r.motion.qd.transpose());
+  out["qdd"] = matrix_json(r.motion.qdd.transpose());
+  out["active"] = {{"joint", joint}, {"limit", limit}, {"utilization", utilization}};
+  return out;
 }
 
 }  // namespace armcap

@@ -22,6 +22,9 @@ class PayloadProblem {
   /// Keeps its own copies of the robot and the task. It holds the whole sampled motion, so it
   /// is shared (by reference, or a shared_ptr as the report does), never copied.
   PayloadProblem(const Robot& robot, const Task& task, double time_scale = 1.0);
+  /// The same on a given motion of the task's path (its fastest timing, fastest_motion), at time
+  /// scale 1.
+  PayloadProblem(const Robot& robot, const Task& task, TrajectorySamples motion);
   PayloadProblem(const PayloadProblem&) = delete;
   PayloadProblem& operator=(const PayloadProblem&) = delete;
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "armcap/capacity/fastest_motion.hpp"
 #include "armcap/capacity/payload_methods.hpp"
 #include "armcap/kinematics/workspace.hpp"
 #include "armcap/model/actuator.hpp"
@@ -32,7 +33,14 @@ struct ReportSettings {
   /// Uniform random poses in the joint-limit box for the workspace (they fill the projections
   /// more evenly than a grid of the same size, whatever the joint count).
   long long workspace_poses = 400'000;
+  /// Analyse the task's fastest timing (armcap timing) for its payload instead of its own.
+  bool fastest_timing = false;
 };
+
+/// The payloads at which the report draws the minimum cycle time: these fractions of the largest
+/// payload the arm holds still at every pose of the path (beyond it no timing follows the path).
+inline constexpr double kCycleTimeFractions[] = {0,   0.1, 0.2, 0.3, 0.4, 0.5,
+                                                 0.6, 0.7, 0.8, 0.9, 0.95};
 
 struct Report {
   std::shared_ptr<const PayloadProblem> problem;  // the robot, the task and its motion, limits
@@ -44,7 +52,11 @@ struct Report {
   Outcome<IncrementPayload> increment;
   Outcome<PaperPayload> paper;
   Outcome<OptimizePayload> optimize;
-  Outcome<PowerResult> power;  // the robot's own servos, at the task's or the robot's supply
+  Outcome<PowerResult> power;   // the robot's own servos, at the task's or the robot's supply
+  bool fastest_timing = false;  // the motion analysed is `fastest`'s, not the task's own timing
+  Outcome<TimeOptimalTiming> fastest;       // the task's fastest timing with its payload
+  double holding_limit_kg = 0.0;            // the largest payload held still along the whole path
+  std::vector<CycleTimePoint> cycle_times;  // minimum cycle time against the payload
   WorkspaceResult workspace;
   std::vector<Eigen::Vector3d> tool_path;  // the task's tool points, drawn over the workspace
 };

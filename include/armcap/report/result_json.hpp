@@ -31,6 +31,8 @@ nlohmann::json sizing_json(const TaskSizing& s, const Robot& robot,
 /// the re-timed motion `t`, `q`, `qd`, `qdd` (the contract's keys), with each sample's active
 /// limit and how the envelope was linearized.
 nlohmann::json timing_json(const TimeOptimalTiming& r, const Robot& robot);
+/// The same without the per-sample arrays (t, s, q, qd, qdd, active).
+nlohmann::json timing_summary_json(const TimeOptimalTiming& r, const Robot& robot);
 
 /// The power analysis: `supply`, `joints` and `bus` (the contract's keys, A, W, J, h).
 nlohmann::json power_json(const PowerResult& r, const Robot& robot);
