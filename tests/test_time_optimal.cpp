@@ -13,6 +13,7 @@
 
 #include "armcap/capacity/fastest_motion.hpp"
 #include "armcap/capacity/payload_exact.hpp"
+#include "armcap/capacity/payload_methods.hpp"
 #include "armcap/core/error.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/io/robot_file.hpp"
@@ -260,4 +261,60 @@ TEST_CASE("a pose the arm cannot hold has no timing; a grid beyond the limits is
   task.torque_limits = {1.0};
   CHECK_THROWS_AS(timing_of(robot, task, kMaxGridPoints + 1), ArgumentError);
   CHECK_THROWS_AS(timing_of(robot, task, 2), ArgumentError);
+}
+
+TEST_CASE("the fastest motion for a payload carries exactly that payload") {
+  // Some limit is active along the whole fastest motion, so the exact method (τ = τ₀ + m·τ₁, an
+  // algorithm of its own) finds that motion's payload limit at the payload it was timed for.
+  const Robot robot = load_robot(source_path("robots/sainsmart_s5.json"));
+  const Task task = load_task(source_path("robots/tasks/sainsmart_pick_place.json"), &robot);
+  for (const double kg : {0.05, 0.1, 0.3}) {
+    CAPTURE(kg);
+    const TimeOptimalTiming r = fastest_motion(robot, task, kg);
+    const PayloadProblem p(robot, task, r.motion);
+    const double limit = exact_peak_limit(p.torques, p.samples, p.limits).payload_kg;
+    CHECK(limit >= kg * (1 - 1e-6));
+    CHECK(limit <= kg * (1 + 1e-3));
+  }
+}
+
+TEST_CASE("armcap timing: the contract's keys, the CSV, and bad input") {
+  const std::string robots = source_path("robots");
+  const std::string args =
+      robots + "/sainsmart_s5.json " + robots + "/tasks/sainsmart_pick_place.json";
+  const armcap::test::ScratchDir dir;
+  const auto r = armcap::test::run_cli("--json timing " + args + " --out " + dir.path("t.csv"));
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  for (const char* key :
+       {"duration_s", "uniform_duration_s", "segments", "max_utilization", "t", "q", "qd", "qdd"})
+    CHECK_MESSAGE(j.contains(key), key);
+  CHECK(j["segments"].size() == 4);
+  CHECK(j["segments"][0]["limiting_joint"] == 2);
+  CHECK(j["segments"][3]["hold"] == true);
+  CHECK(j["duration_s"].get<double>() < j["uniform_duration_s"].get<double>());
+  CHECK(j["max_utilization"].get<double>() <= 1 + 1e-6);
+  CHECK(j["t"].size() == j["q"].size());
+  const std::string csv = armcap::test::read_file(dir.path("t.csv"));
+  CHECK(csv.rfind("t_s,s_s,q1,", 0) == 0);
+  CHECK(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')) == j["t"].size() + 1);
+
+  // Payload by option, and the other commands on the fastest motion.
+  const auto heavier = armcap::test::run_cli("--json timing " + args + " --payload 300g");
+  REQUIRE(heavier.exit_code == 0);
+  CHECK(nlohmann::json::parse(heavier.output)["duration_s"].get<double>() >
+        j["duration_s"].get<double>());
+  const auto payload = armcap::test::run_cli("--json payload " + args + " --timing optimal");
+  REQUIRE(payload.exit_code == 0);
+  CHECK(nlohmann::json::parse(payload.output)["payload_kg"].get<double>() ==
+        doctest::Approx(0.1).epsilon(1e-3));
+  CHECK(armcap::test::run_cli("size " + args + " --timing optimal").exit_code == 0);
+
+  CHECK(armcap::test::run_cli("timing " + args + " --grid 2").exit_code == 2);
+  CHECK(armcap::test::run_cli("timing " + args + " --payload -1kg").exit_code == 2);
+  CHECK(armcap::test::run_cli("payload " + args + " --timing optimal --time-scale 2").exit_code ==
+        2);
+  const auto heavy = armcap::test::run_cli("timing " + args + " --payload 5kg");
+  CHECK(heavy.exit_code == 3);
+  CHECK(heavy.output.find("cannot hold the pose") != std::string::npos);
 }

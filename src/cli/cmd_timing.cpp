@@ -61,8 +61,7 @@ void print_timing(std::ostream& out, const Robot& robot, const TimeOptimalTiming
       ++count[static_cast<std::size_t>(a.joint)][static_cast<std::size_t>(a.limit)];
   const double samples = static_cast<double>(r.active.size());
   out << "\na limit is active (≥ 99 %) at " << fixed(100.0 * r.active_share, 1)
-      << " % of the grid points where the arm moves; of all " << r.active.size()
-      << " samples (grid points and midpoints):";
+      << " % of the grid points where the arm moves; of all " << r.active.size() << " samples:";
   for (int j = 0; j < robot.dof(); ++j)
     for (const TimingLimit l :
          {TimingLimit::Torque, TimingLimit::Velocity, TimingLimit::Acceleration}) {
@@ -87,6 +86,9 @@ int run_timing(const TimingCommandOptions& o, const GlobalOptions& g) {
   const double payload_kg = o.payload.empty()
                                 ? task.payload.body.mass
                                 : parse_quantity_argument(o.payload, Dimension::Mass, "--payload");
+  if (!(payload_kg >= 0.0))
+    throw InputError("", "--payload",
+                     "must be a mass of 0 or more, got " + quoted_value(o.payload));
   TimingOptions options;
   options.grid_points = o.grid_points;
   const TimeOptimalTiming r = fastest_motion(robot, task, payload_kg, options);

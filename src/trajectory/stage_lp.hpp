@@ -88,14 +88,11 @@ class StageLp {
     for (int step = 0; step < 200; ++step) {
       const Value up = upper_at(x, direction), low = lower_at(x, direction);
       const double gap = up.value - low.value;
-      // Rounding is relative to the terms of the two lines, which may cancel.
-      const double scale = std::abs(up.value) + std::abs(up.slope * x) + std::abs(low.value) +
-                           std::abs(low.slope * x);
-      if (!(gap < 0.0) || gap >= -1e-12 * scale) return x;
+      if (!(gap < -1e-12 * (std::abs(up.value) + std::abs(low.value)))) return x;
       const double slope = up.slope - low.slope;    // dF/dx on the side we move to
       if (!(slope * direction > 0.0)) return none;  // F only falls that way
       const double next = x - gap / slope;
-      if (!(next * direction > x * direction)) return none;  // no progress: rounding
+      if (next == x) return x;  // the root, to the last bit
       if (next < x_low_ || next > x_high_) return none;
       x = next;
     }

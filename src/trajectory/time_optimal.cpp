@@ -205,7 +205,7 @@ std::string static_overload(const Problem& pb, Eigen::Index k) {
     const double r = utilization_ratio(pb.path.c(j, k), pb.limits.peak(j, 0.0));
     if (r > ratio) ratio = r, worst = j;
   }
-  const std::string where = "at t = " + fixed(pb.s(k), 4) + " s of the task's path";
+  const std::string where = "at t = " + fixed(pb.s(k), 4) + " s of the task's path,";
   if (worst < 0 || ratio <= 1.0)
     return where + " no timing keeps every limit (velocity or acceleration limits too tight)";
   return where + " " + pb.limits.joint_label(worst) + " cannot hold the pose: it needs " +
