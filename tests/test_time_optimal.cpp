@@ -70,13 +70,15 @@ TEST_CASE("a horizontal link under a constant torque limit moves bang-bang") {
   task.torque_limits = {tau};
   const double exact = 2.0 * std::sqrt(1.2 * kJointInertia / tau);
   const TimeOptimalTiming at_1000 = timing_of(robot, task, 1000);
-  const TimeOptimalTiming at_2000 = timing_of(robot, task, 2000);
-  // The grid only restricts the timing (limits at three points of every interval, s̈ constant
-  // in each): never faster than the exact optimum, within 0.2 % at 1,000 points, and the error
-  // falls with the grid spacing (first order: it about halves).
+  const TimeOptimalTiming at_100 = timing_of(robot, task, 100);
+  // A rest-to-rest quintic is a straight line in joint space, timed along its length, where a
+  // constant acceleration is a constant p̈: the grid holds the bang-bang timing exactly but for
+  // the interval in which it switches, an error of second order in the grid spacing: never
+  // faster than the exact optimum, within 1e-4 at 100 points and 1e-6 at 1,000.
+  CHECK(at_100.duration >= exact * (1 - 1e-12));
   CHECK(at_1000.duration >= exact * (1 - 1e-12));
-  CHECK(at_1000.duration <= exact * 1.002);
-  CHECK(at_2000.duration - exact <= 0.6 * (at_1000.duration - exact));
+  CHECK(at_100.duration <= exact * (1 + 1e-4));
+  CHECK(at_1000.duration <= exact * (1 + 1e-6));
   CHECK(at_1000.max.utilization <= 1 + 1e-6);
   // The peak joint acceleration is τ/I: bang-bang, not the quintic's shape.
   CHECK(at_1000.motion.qdd.cwiseAbs().maxCoeff() ==
@@ -153,7 +155,7 @@ TEST_CASE("a vertical pendulum on a servo with friction agrees with a brute-forc
   // problem to a grid (limits at the ends of each step, constant acceleration within it), so both
   // converge to its optimum from above at first order; the search's error at 200 positions and
   // 4,000 speed levels is about 1.5 % (0.1538 s, against 0.1530 s at 200 x 32,000 and 0.1519 s
-  // extrapolated), the timing's at 1,000 points about 0.2 % (0.15176 s; 0.15153 s at 8,000).
+  // extrapolated), the timing's at 1,000 points about 0.05 % (0.15158 s; 0.15150 s at 16,000).
   RobotDescription d = one_link(true);
   Actuator servo;
   servo.name = "servo";

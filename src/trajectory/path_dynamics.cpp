@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "armcap/core/error.hpp"
 #include "armcap/dynamics/rnea.hpp"
@@ -14,20 +15,90 @@
 
 namespace armcap::detail {
 
-PathDynamics path_dynamics(const DynamicsModel& model, const TrajectorySpec& spec,
-                           const Payload* payload, int grid_points) {
+namespace {
+
+// Whether every segment stops at its waypoints, and whether segment shapes are straight lines.
+bool rest_to_rest(const TrajectorySpec& spec) {
+  if (spec.space == TrajectorySpace::Cartesian || spec.profile == TrajectoryProfile::Trapezoidal)
+    return true;
+  return (spec.profile == TrajectoryProfile::Cubic || spec.profile == TrajectoryProfile::Quintic) &&
+         spec.velocities.empty() && spec.accelerations.empty();
+}
+bool straight(const TrajectorySpec& spec) {
+  return spec.space == TrajectorySpace::Joint && rest_to_rest(spec) &&
+         (spec.profile != TrajectoryProfile::Trapezoidal || !spec.durations.empty());
+}
+
+// The shape σ of a straight segment over T at local time τ, with its time derivatives: every
+// joint's profile is q₀ + Δq·σ.
+ProfilePoint segment_shape(const TrajectorySpec& spec, double T, double tau) {
+  switch (spec.profile) {
+    case TrajectoryProfile::Cubic:
+      return cubic_profile(0.0, 1.0, T, tau);
+    case TrajectoryProfile::Trapezoidal:
+      return TrapezoidalProfile::over(0.0, 1.0, T).at(tau);
+    default:
+      return quintic_profile(0.0, 1.0, T, tau);
+  }
+}
+
+// The samples [first, last] of a motion.
+TrajectorySamples slice(const TrajectorySamples& all, Eigen::Index first, Eigen::Index last) {
+  TrajectorySamples out;
+  const Eigen::Index n = last - first + 1;
+  out.t = all.t.segment(first, n);
+  out.q = all.q.middleCols(first, n);
+  out.qd = all.qd.middleCols(first, n);
+  out.qdd = all.qdd.middleCols(first, n);
+  out.duration = out.t(n - 1) - out.t(0);
+  return out;
+}
+
+void piece_dynamics(const DynamicsModel& model, const Payload* payload, PathPiece& piece) {
   const Robot& robot = model.robot();
   const int n = robot.dof();
-  PathDynamics out;
-  out.segments = static_cast<int>(segment_durations(spec).size());
-  if (grid_points < 2 * out.segments + 1 || grid_points > kMaxGridPoints)
-    throw ArgumentError("grid_points", "must be between " + std::to_string(2 * out.segments + 1) +
+  const Eigen::Index N = piece.path.t.size(), C = 2 * N - 1;
+  for (Eigen::MatrixXd* m : {&piece.a, &piece.b, &piece.c, &piece.f}) m->resize(n, C);
+  DynamicsData data;
+  DynamicsTerms inertial;
+  inertial.gravity = false;
+  inertial.friction = false;
+  const JointVector zero = JointVector::Zero(n);
+  for (Eigen::Index i = 0; i < N; ++i) {
+    const Eigen::Index k = 2 * i;
+    const JointVector q = piece.path.q.col(i), dq = piece.dq.col(k), ddq = piece.ddq.col(k);
+    piece.a.col(k) = rnea(model, data, q, zero, dq, payload, inertial);
+    piece.b.col(k) = rnea(model, data, q, dq, ddq, payload, inertial);
+    piece.c.col(k) = gravity_torque(model, data, q, payload);
+    for (int j = 0; j < n; ++j) {
+      const Friction& friction = robot.joint(j).friction;
+      const double v = dq(j);
+      // ṗ > 0, so q̇ has the sign of q': Coulomb friction is a constant of the point.
+      piece.c(j, k) += friction.coulomb * static_cast<double>((v > 0) - (v < 0));
+      piece.f(j, k) = friction.viscous * v;
+    }
+  }
+  for (Eigen::Index k = 1; k < C; k += 2) {
+    for (Eigen::MatrixXd* m : {&piece.dq, &piece.ddq, &piece.a, &piece.b, &piece.c, &piece.f})
+      m->col(k) = 0.5 * (m->col(k - 1) + m->col(k + 1));
+    piece.p(k) = 0.5 * (piece.p(k - 1) + piece.p(k + 1));
+  }
+}
+
+}  // namespace
+
+std::vector<PathPiece> path_pieces(const DynamicsModel& model, const TrajectorySpec& spec,
+                                   const Payload* payload, int grid_points) {
+  const Robot& robot = model.robot();
+  const int n = robot.dof();
+  const int segments = static_cast<int>(segment_durations(spec).size());
+  if (grid_points < 2 * segments + 1 || grid_points > kMaxGridPoints)
+    throw ArgumentError("grid_points", "must be between " + std::to_string(2 * segments + 1) +
                                            " (3 a segment) and " + std::to_string(kMaxGridPoints) +
                                            ", got " + std::to_string(grid_points));
   // Grid points per segment, both ends included.
-  const int per = std::max(3, (grid_points - 1 + out.segments - 1) / out.segments + 1);
-  out.grid_per_segment = per;
-  const long long points = 1LL + out.segments * (per - 1LL);
+  const int per = std::max(3, (grid_points - 1 + segments - 1) / segments + 1);
+  const long long points = 1LL + segments * (per - 1LL);
   if (points > max_samples(static_cast<std::size_t>(n)))
     throw ArgumentError("grid_points",
                         "needs " + std::to_string(points) + " samples, beyond the " +
@@ -36,43 +107,46 @@ PathDynamics path_dynamics(const DynamicsModel& model, const TrajectorySpec& spe
   TrajectorySpec sampled = spec;
   sampled.dt.reset();
   sampled.samples_per_segment = per;
-  out.path = sample_trajectory(sampled, &robot, 1.0);
+  const TrajectorySamples all = sample_trajectory(sampled, &robot, 1.0);
+  const double largest_rate = all.qd.cwiseAbs().maxCoeff();
 
-  const Eigen::Index N = out.path.t.size(), C = 2 * N - 1;
-  out.s.resize(C);
-  out.dq.resize(n, C);
-  out.ddq.resize(n, C);
-  out.a.resize(n, C);
-  out.b.resize(n, C);
-  out.c.resize(n, C);
-  out.f.resize(n, C);
-  DynamicsData data;
-  DynamicsTerms inertial;
-  inertial.gravity = false;
-  inertial.friction = false;
-  const JointVector zero = JointVector::Zero(n);
-  for (Eigen::Index i = 0; i < N; ++i) {
-    const Eigen::Index k = 2 * i;
-    const JointVector q = out.path.q.col(i), dq = out.path.qd.col(i), ddq = out.path.qdd.col(i);
-    out.s(k) = out.path.t(i);
-    out.dq.col(k) = dq;
-    out.ddq.col(k) = ddq;
-    out.a.col(k) = rnea(model, data, q, zero, dq, payload, inertial);
-    out.b.col(k) = rnea(model, data, q, dq, ddq, payload, inertial);
-    out.c.col(k) = gravity_torque(model, data, q, payload);
-    for (int j = 0; j < n; ++j) {
-      const Friction& friction = robot.joint(j).friction;
-      const double v = dq(j);
-      // ṡ > 0, so q̇ has the sign of q': Coulomb friction is a constant of the point.
-      out.c(j, k) += friction.coulomb * static_cast<double>((v > 0) - (v < 0));
-      out.f(j, k) = friction.viscous * v;
+  std::vector<PathPiece> pieces;
+  const bool each_segment = rest_to_rest(spec), lines = straight(spec);
+  for (int seg = 0; seg < (each_segment ? segments : 1); ++seg) {
+    PathPiece piece;
+    piece.first_segment = seg;
+    piece.segments = each_segment ? 1 : segments;
+    const Eigen::Index first = seg * (per - 1LL), last = first + piece.segments * (per - 1LL);
+    piece.path = slice(all, first, last);
+    piece.hold = piece.path.qd.cwiseAbs().maxCoeff() <= 1e-9 * largest_rate;
+    const Eigen::Index N = piece.path.t.size();
+    piece.p.resize(2 * N - 1);
+    piece.dp.resize(N);
+    piece.d2p.resize(N);
+    piece.dq.resize(n, 2 * N - 1);
+    piece.ddq.resize(n, 2 * N - 1);
+    const double s0 = piece.path.t(0), T = piece.path.duration;
+    for (Eigen::Index i = 0; i < N; ++i) {
+      const double s = piece.path.t(i);
+      if (lines && !piece.hold) {
+        const ProfilePoint sigma = segment_shape(spec, T, s - s0);
+        piece.p(2 * i) = s0 + T * sigma.q;
+        piece.dp(i) = T * sigma.qd;
+        piece.d2p(i) = T * sigma.qdd;
+        piece.dq.col(2 * i) = (piece.path.q.col(N - 1) - piece.path.q.col(0)) / T;
+        piece.ddq.col(2 * i).setZero();
+      } else {
+        piece.p(2 * i) = s;
+        piece.dp(i) = 1.0;
+        piece.d2p(i) = 0.0;
+        piece.dq.col(2 * i) = piece.path.qd.col(i);
+        piece.ddq.col(2 * i) = piece.path.qdd.col(i);
+      }
     }
+    if (!piece.hold) piece_dynamics(model, payload, piece);
+    pieces.push_back(std::move(piece));
   }
-  for (Eigen::Index k = 1; k < C; k += 2)
-    for (Eigen::MatrixXd* m : {&out.dq, &out.ddq, &out.a, &out.b, &out.c, &out.f})
-      m->col(k) = 0.5 * (m->col(k - 1) + m->col(k + 1));
-  for (Eigen::Index k = 1; k < C; k += 2) out.s(k) = 0.5 * (out.s(k - 1) + out.s(k + 1));
-  return out;
+  return pieces;
 }
 
 KinematicLimits kinematic_limits(const Robot& robot, const TrajectorySpec& spec) {

@@ -11,26 +11,35 @@
 
 namespace armcap::detail {
 
-/// The path at its grid points, and at the collocation points (the grid points, even columns,
-/// and the intervals' midpoints, odd columns) the torque as a function of the timing:
-/// τ = a·s̈ + b·ṡ² + c + f·ṡ, per joint (a row), s being the task's time at scale 1. At the grid
-/// points the coefficients come from inverse dynamics; at a midpoint they are the mean of its
-/// interval's ends.
-struct PathDynamics {
-  TrajectorySamples path;   // q(s), q'(s), q''(s) in q, qd, qdd at the grid points; t holds s
-  Eigen::VectorXd s;        // the collocation points
-  Eigen::MatrixXd dq, ddq;  // q'(s), q''(s)
-  Eigen::MatrixXd a, b, c;  // M q' (+ rotor), M q'' + C(q, q') q' (+ rotor), g + Coulomb
-  Eigen::MatrixXd f;        // viscous friction · q'
-  int segments = 0;
-  int grid_per_segment = 0;  // grid points of a segment, both ends included
+/// A stretch of the path timed on its own: one segment of a profile that stops at every waypoint
+/// (the arm is at rest between them, so their timings do not interact), or the whole path of one
+/// that does not (a spline, blends, given waypoint velocities).
+///
+/// Its parameter p is the task's time s, except on a segment that is a straight line in joint
+/// space (cubic, quintic or trapezoid over given durations: every joint the same shape σ(s)),
+/// where p = s₀ + T·σ: q' = Δq/T never vanishes there, as the task's q'(s) does at the
+/// waypoints, where a timing in s is free to run fast and the grid cannot follow it.
+///
+/// At collocation point k (even: the grid points; odd: the intervals' midpoints) and joint j (a
+/// row), the torque is τ = a·p̈ + b·ṗ² + c + f·ṗ. At the grid points the coefficients come from
+/// inverse dynamics; at a midpoint they are the mean of its interval's ends.
+struct PathPiece {
+  TrajectorySamples path;  // the task at scale 1 at the grid points: t holds s, qd q'(s), ...
+  bool hold = false;       // the arm does not move: the piece keeps its duration
+  int first_segment = 0, segments = 0;
+  Eigen::VectorXd p;           // the parameter at the collocation points
+  Eigen::VectorXd dp, d2p;     // dp/ds and d²p/ds² at the grid points (the task's own timing)
+  Eigen::MatrixXd dq, ddq;     // dq/dp, d²q/dp²
+  Eigen::MatrixXd a, b, c, f;  // M q' (+ rotors), M q'' + C(q, q') q' (+ rotors), g + Coulomb,
+                               // viscous friction · q' (q' = dq/dp)
 };
 
-/// The path of `spec` on about `grid_points` grid points (the same number in every segment), and
-/// its dynamics with `payload`. Throws ArgumentError ("grid_points") when the grid is beyond
-/// kMaxGridPoints or the motion's sample limit, or has fewer than 3 points a segment.
-PathDynamics path_dynamics(const DynamicsModel& model, const TrajectorySpec& spec,
-                           const Payload* payload, int grid_points);
+/// The pieces of `spec`'s path, on about `grid_points` grid points over the whole path (the same
+/// number in every segment), with their dynamics with `payload`. Throws ArgumentError
+/// ("grid_points") when the grid has fewer than 3 points a segment or more than kMaxGridPoints, or
+/// needs more samples than a motion may have.
+std::vector<PathPiece> path_pieces(const DynamicsModel& model, const TrajectorySpec& spec,
+                                   const Payload* payload, int grid_points);
 
 /// Each joint's limits other than torque, from the robot and the task (infinite: none).
 struct KinematicLimits {

@@ -47,12 +47,12 @@ struct Row {
 
 /// Everything the passes need, built once: the path's dynamics and every joint's limits.
 struct Problem {
-  Problem(const TorqueLimits& l, detail::PathDynamics p, detail::KinematicLimits k)
-      : limits(l), path(std::move(p)), kinematic(std::move(k)) {}
+  Problem(const TorqueLimits& l, const detail::PathPiece& p, const detail::KinematicLimits& k)
+      : limits(l), path(p), kinematic(k) {}
 
   const TorqueLimits& limits;
-  detail::PathDynamics path;
-  detail::KinematicLimits kinematic;
+  const detail::PathPiece& path;
+  const detail::KinematicLimits& kinematic;
   std::vector<PeakEnvelope> envelopes;  // per joint; empty lines: the torque is not checked
   std::vector<double> speed_bound;      // per joint: velocity limit and the envelope's end
   int joints = 0;
@@ -60,12 +60,7 @@ struct Problem {
   std::vector<Row> rows;               // of every point, for the current linearization
   std::vector<std::size_t> row_begin;  // point k's rows: [row_begin[k], row_begin[k + 1])
   Eigen::VectorXd x_bound;             // per point: the velocity limits' bound on x
-  /// Per collocation interval (k to k + 1): inside a segment that does not move, a hold, which
-  /// keeps the task's duration (any would do: no limit depends on it).
-  std::vector<char> hold_intervals;
-  bool holds(Eigen::Index k) const { return hold_intervals[static_cast<std::size_t>(k)] != 0; }
-
-  double s(Eigen::Index k) const { return path.s(k); }
+  double s(Eigen::Index k) const { return path.p(k); }  // the parameter at point k
 };
 
 // The limits at point k as rows in (u, x), with ṡ linearized at ȳ (> 0): a term m·ṡ that
@@ -82,7 +77,7 @@ void point_rows(Problem& pb, Eigen::Index k, double ybar) {
       pb.rows.push_back({p, r, w});
     }
   };
-  const detail::PathDynamics& d = pb.path;
+  const detail::PathPiece& d = pb.path;
   for (int j = 0; j < pb.joints; ++j) {
     const double dq = d.dq(j, k), ddq = d.ddq(j, k);
     for (const EnvelopeLine& line : pb.envelopes[static_cast<std::size_t>(j)].lines) {
@@ -135,18 +130,17 @@ struct Profile {
 
 // The backward pass: the controllable sets [low_i, high_i], each stage's program kept in
 // `stages` for the forward pass. Returns the first stage (from the end) whose set is empty, or -1.
-Eigen::Index controllable_sets(const Problem& pb, double start_cap, double end_cap, double cap,
-                               Eigen::VectorXd& low, Eigen::VectorXd& high,
-                               std::vector<detail::StageLp>& stages) {
+Eigen::Index controllable_sets(const Problem& pb, double cap, Eigen::VectorXd& low,
+                               Eigen::VectorXd& high, std::vector<detail::StageLp>& stages) {
   const Eigen::Index N = (pb.points - 1) / 2;
   low.resize(N + 1);
   high.resize(N + 1);
   stages.resize(static_cast<std::size_t>(N));
   low(N) = 0.0;
-  high(N) = end_cap;
+  high(N) = 0.0;  // at rest at the end
   for (Eigen::Index i = N - 1; i >= 0; --i) {
     detail::StageLp& lp = stages[static_cast<std::size_t>(i)];
-    stage_program(pb, i, 0.0, i == 0 ? start_cap : cap, low(i + 1), high(i + 1), lp);
+    stage_program(pb, i, 0.0, i == 0 ? 0.0 : cap, low(i + 1), high(i + 1), lp);  // at rest at 0
     high(i) = lp.max_x();
     low(i) = lp.min_x();
     if (std::isnan(high(i)) || std::isnan(low(i))) return i;
@@ -184,15 +178,13 @@ Eigen::VectorXd point_speeds(const Problem& pb, const Profile& pr) {
   return y;
 }
 
-// The time at every collocation point: with s̈ constant between two points, ṡ is linear in t and
-// the time is the distance over the mean speed; within a hold, the task's own time.
+// The time at every collocation point: with p̈ constant between two points, ṗ is linear in t and
+// the time is the distance over the mean speed.
 Eigen::VectorXd point_times(const Problem& pb, const Eigen::VectorXd& y) {
   Eigen::VectorXd t(pb.points);
   t(0) = 0.0;
-  for (Eigen::Index k = 1; k < pb.points; ++k) {
-    const double ds = pb.s(k) - pb.s(k - 1);
-    t(k) = t(k - 1) + (pb.holds(k - 1) ? ds : 2.0 * ds / (y(k - 1) + y(k)));
-  }
+  for (Eigen::Index k = 1; k < pb.points; ++k)
+    t(k) = t(k - 1) + 2.0 * (pb.s(k) - pb.s(k - 1)) / (y(k - 1) + y(k));
   return t;
 }
 
@@ -205,7 +197,8 @@ std::string static_overload(const Problem& pb, Eigen::Index k) {
     const double r = utilization_ratio(pb.path.c(j, k), pb.limits.peak(j, 0.0));
     if (r > ratio) ratio = r, worst = j;
   }
-  const std::string where = "at t = " + fixed(pb.s(k), 4) + " s of the task's path,";
+  const std::string where =
+      "at t = " + fixed(pb.path.path.t(k / 2), 4) + " s of the task's own timing,";
   if (worst < 0 || ratio <= 1.0)
     return where + " no timing keeps every limit (velocity or acceleration limits too tight)";
   return where + " " + pb.limits.joint_label(worst) + " cannot hold the pose: it needs " +
@@ -232,31 +225,30 @@ double first_crossing(double A, double B, double C) {
 // every point: at u = 0 each limit is a quadratic in ṡ, whose first crossing bounds it. Throws
 // NoAnswerError where the arm cannot hold a pose of the path at all.
 double best_uniform_speed(const Problem& pb) {
-  const detail::PathDynamics& d = pb.path;
+  const detail::PathPiece& d = pb.path;
   double best = kInfinity;
   Eigen::Index where = 0;
-  for (Eigen::Index k = 0; k < pb.points; ++k)
+  for (Eigen::Index i = 0; i < d.path.t.size(); ++i) {
+    const Eigen::Index k = 2 * i;
+    const double dp = d.dp(i), d2p = d.d2p(i);
     for (int j = 0; j < pb.joints; ++j) {
       const std::size_t jj = static_cast<std::size_t>(j);
-      const double rate = std::abs(d.dq(j, k));
+      // The coefficients in the task's time s, by the chain rule: q'(s) = q'(p)·p', and so on.
+      const double rate = std::abs(d.dq(j, k) * dp),
+                   curve = d.dq(j, k) * d2p + d.ddq(j, k) * dp * dp;
+      const double b = d.a(j, k) * d2p + d.b(j, k) * dp * dp, f = d.f(j, k) * dp;
       double y = rate > 0.0 ? pb.speed_bound[jj] / rate : kInfinity;
-      if (d.ddq(j, k) != 0.0)
-        y = std::min(y, std::sqrt(pb.kinematic.acceleration[jj] / std::abs(d.ddq(j, k))));
+      if (curve != 0.0) y = std::min(y, std::sqrt(pb.kinematic.acceleration[jj] / std::abs(curve)));
       for (const EnvelopeLine& line : pb.envelopes[jj].lines) {
         const double speed_term = line.slope * rate;
-        y = std::min(y,
-                     first_crossing(d.b(j, k), d.f(j, k) + speed_term, d.c(j, k) - line.intercept));
-        y = std::min(
-            y, first_crossing(-d.b(j, k), speed_term - d.f(j, k), -d.c(j, k) - line.intercept));
+        y = std::min(y, first_crossing(b, f + speed_term, d.c(j, k) - line.intercept));
+        y = std::min(y, first_crossing(-b, speed_term - f, -d.c(j, k) - line.intercept));
       }
       if (y < best) best = y, where = k;
     }
+  }
   if (!(best > 0.0))
     throw NoAnswerError("no timing follows the path: " + static_overload(pb, where));
-  if (!std::isfinite(best))
-    throw NoAnswerError(
-        "the fastest timing is unbounded: no torque, velocity or acceleration limit depends on the "
-        "timing along this path");
   return best;
 }
 
@@ -297,45 +289,40 @@ double linearization_gap(const Problem& pb, const Eigen::VectorXd& ybar, const E
   return gap;
 }
 
-}  // namespace
-
-TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const TrajectorySpec& spec,
-                                      const TorqueLimits& limits, const Payload* payload,
-                                      const TimingOptions& options) {
-  const Robot& robot = model.robot();
-  Problem pb(limits, detail::path_dynamics(model, spec, payload, options.grid_points),
-             detail::kinematic_limits(robot, spec));
+// Sets a piece's per-joint limits and its bound on x at every point from the velocity limits.
+void set_limits(Problem& pb, const Robot& robot) {
   pb.joints = robot.dof();
-  pb.points = pb.path.s.size();
+  pb.points = pb.path.p.size();
   for (int j = 0; j < pb.joints; ++j) {
-    pb.envelopes.push_back(limits.checked(j) ? limits.peak_envelope(j)
-                                             : PeakEnvelope{{}, kInfinity});
+    pb.envelopes.push_back(pb.limits.checked(j) ? pb.limits.peak_envelope(j)
+                                                : PeakEnvelope{{}, kInfinity});
     pb.speed_bound.push_back(std::min(pb.kinematic.velocity[static_cast<std::size_t>(j)],
                                       pb.envelopes.back().max_speed));
   }
   pb.row_begin.resize(static_cast<std::size_t>(pb.points) + 1);
-  const Eigen::Index N = (pb.points - 1) / 2;  // grid intervals
-  const double largest_rate = pb.path.dq.cwiseAbs().maxCoeff();
-  // Where the path itself is at rest (q' = 0) ṡ may start or end above zero: the arm is at rest.
-  const auto at_rest = [&](Eigen::Index k) {
-    return pb.path.dq.col(k).cwiseAbs().maxCoeff() <= 1e-9 * largest_rate;
-  };
-  const Eigen::Index per = 2 * (pb.path.grid_per_segment - 1);  // collocation intervals a segment
-  std::vector<char> segment_holds;
-  pb.hold_intervals.assign(static_cast<std::size_t>(pb.points - 1), 0);
-  for (int seg = 0; seg < pb.path.segments; ++seg) {
-    bool still = true;
-    for (Eigen::Index k = seg * per; k <= (seg + 1) * per && still; ++k) still = at_rest(k);
-    segment_holds.push_back(still ? 1 : 0);
-    for (Eigen::Index k = seg * per; k < (seg + 1) * per; ++k)
-      pb.hold_intervals[static_cast<std::size_t>(k)] = still ? 1 : 0;
-  }
+}
 
-  const double y_uniform = largest_rate > 0.0 ? best_uniform_speed(pb) : 1.0;
-  const double cap = std::pow(kMaxSpeedUp * y_uniform, 2);
+/// A piece's fastest timing: x and p̈ at its grid points, ṗ and t at its collocation points.
+struct PieceTiming {
+  Profile profile;
+  Eigen::VectorXd y, t;
+  int iterations = 0;
+  double gap = 0.0;
+};
+
+// The reachability passes, the speed terms linearized first at `y_start` (the uniform scaling's
+// ṗ, at which that timing is feasible) and then at each pass's solution, which stays feasible for
+// the next, so the duration never grows.
+PieceTiming fastest_piece(Problem& pb, const Eigen::VectorXd& y_start, double cap,
+                          const TimingOptions& options) {
   pb.x_bound.resize(pb.points);
+  const double largest_rate = pb.path.dq.cwiseAbs().maxCoeff();
   for (Eigen::Index k = 0; k < pb.points; ++k) {
-    double bound = cap;
+    // Where the path stops (q' = 0) ṗ is 0 as well. Any ṗ would keep the arm still there, but a
+    // large one makes x, linear over the next interval, change so fast that the torque between
+    // grid points leaves the limits the grid points keep.
+    const bool stops = pb.path.dq.col(k).cwiseAbs().maxCoeff() <= 1e-9 * largest_rate;
+    double bound = stops ? 0.0 : cap;
     for (int j = 0; j < pb.joints; ++j) {
       const double rate = std::abs(pb.path.dq(j, k));
       if (rate > 0.0)
@@ -343,113 +330,173 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
     }
     pb.x_bound(k) = bound;
   }
-  const double start_cap = at_rest(0) ? cap : 0.0, end_cap = at_rest(pb.points - 1) ? cap : 0.0;
-
-  TimeOptimalTiming out;
-  // The first pass linearizes at the uniform speed, at which the uniform timing is feasible; each
-  // later one at the previous solution, which stays feasible, so the duration never grows.
-  Eigen::VectorXd ybar = Eigen::VectorXd::Constant(pb.points, y_uniform);
-  Eigen::VectorXd low, high, y, t, best_ybar;
+  PieceTiming out;
+  Eigen::VectorXd ybar = y_start, low, high, best_ybar;
   std::vector<detail::StageLp> stages;
-  Profile best;
   double duration = kInfinity;
-  const double floor = 1e-3 * y_uniform;
+  const double floor = 1e-3 * y_start.minCoeff();
   for (int pass = 1; pass <= options.max_iterations; ++pass) {
     linearize(pb, ybar);
-    const Eigen::Index failed = controllable_sets(pb, start_cap, end_cap, cap, low, high, stages);
+    const Eigen::Index failed = controllable_sets(pb, cap, low, high, stages);
     if (failed >= 0) {
       if (pass == 1)
         throw NoAnswerError("no timing follows the path: " + static_overload(pb, 2 * failed));
       break;  // rounding at a linearization point: keep the previous pass
     }
     const Profile profile = fastest_profile(pb, high, stages);
-    y = point_speeds(pb, profile);
-    t = point_times(pb, y);
+    const Eigen::VectorXd y = point_speeds(pb, profile);
+    const Eigen::VectorXd t = point_times(pb, y);
     const double T = t(pb.points - 1);
     out.iterations = pass;
     if (!(T < duration)) break;  // no gain: the previous pass stands
     const bool converged = duration - T <= options.tolerance * T;
-    best = profile;
+    out.profile = profile;
+    out.y = y;
+    out.t = t;
     best_ybar = ybar;
     duration = T;
     if (converged) break;
     for (Eigen::Index k = 0; k < pb.points; ++k) ybar(k) = std::max(y(k), floor);
   }
-  y = point_speeds(pb, best);
-  t = point_times(pb, y);
-  out.duration = t(pb.points - 1);
-  out.envelope_gap = linearization_gap(pb, best_ybar, y);
-  out.grid_points = static_cast<int>(N + 1);
+  out.gap = linearization_gap(pb, best_ybar, out.y);
+  return out;
+}
 
-  // The motion at the grid points, and its re-check by full inverse dynamics.
+}  // namespace
+
+TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const TrajectorySpec& spec,
+                                      const TorqueLimits& limits, const Payload* payload,
+                                      const TimingOptions& options) {
+  const Robot& robot = model.robot();
+  const std::vector<detail::PathPiece> pieces =
+      detail::path_pieces(model, spec, payload, options.grid_points);
+  const detail::KinematicLimits kinematic = detail::kinematic_limits(robot, spec);
+  std::vector<Problem> problems;
+  problems.reserve(pieces.size());
+  double y_uniform = kInfinity;
+  for (const detail::PathPiece& piece : pieces) {
+    problems.emplace_back(limits, piece, kinematic);
+    set_limits(problems.back(), robot);
+    if (!piece.hold) y_uniform = std::min(y_uniform, best_uniform_speed(problems.back()));
+  }
+  if (!std::isfinite(y_uniform)) {
+    if (std::all_of(pieces.begin(), pieces.end(), [](const auto& p) { return p.hold; }))
+      y_uniform = 1.0;  // nothing moves: every segment keeps its duration
+    else
+      throw NoAnswerError(
+          "the fastest timing is unbounded: no torque, velocity or acceleration limit depends on "
+          "the timing along this path");
+  }
+
+  TimeOptimalTiming out;
   TrajectorySamples& m = out.motion;
-  const detail::PathDynamics& d = pb.path;
-  m.q = d.path.q;
-  m.t.resize(N + 1);
-  m.qd.resize(pb.joints, N + 1);
-  m.qdd.resize(pb.joints, N + 1);
-  out.s = d.path.t;
-  out.sdot.resize(N + 1);
-  out.sddot.resize(N + 1);
+  const int n = robot.dof();
+  std::vector<double> t, s;
+  std::vector<JointVector> qd, qdd;
+  std::vector<Eigen::VectorXd> q;
   DynamicsData data;
-  out.active.resize(static_cast<std::size_t>(N + 1));
-  for (Eigen::Index i = 0; i <= N; ++i) {
-    const Eigen::Index k = 2 * i;
-    // In a hold nothing moves whatever ṡ is: the task's own time runs there.
-    const bool inside_hold = k > 0 && k + 1 < pb.points && pb.holds(k - 1) && pb.holds(k);
-    const double u = pb.holds(std::min(k, pb.points - 2)) ? 0.0 : best.u(std::min(i, N - 1));
-    m.t(i) = t(k);
-    out.sdot(i) = inside_hold ? 1.0 : y(k);
-    out.sddot(i) = u;
-    m.qd.col(i) = d.dq.col(k) * y(k);
-    m.qdd.col(i) = d.dq.col(k) * u + d.ddq.col(k) * (y(k) * y(k));
-    const JointVector q = m.q.col(i), qd = m.qd.col(i), qdd = m.qdd.col(i);
-    const JointVector tau = rnea(model, data, q, qd, qdd, payload);
-    ActiveLimit worst = worst_limit(pb, tau, qd, qdd);
-    if (i > 0 && i < N && !pb.holds(k - 1)) {
-      // The grid point also ends the interval before, at its s̈: inverse dynamics is linear in
-      // q̈, and q̈ differs by q'·Δs̈, so τ differs by exactly a·Δs̈ (a = M q', rotors included).
-      const double du = best.u(i - 1) - u;
-      const JointVector arriving = qdd + d.dq.col(k) * du;
-      const JointVector tau_arriving = tau + d.a.col(k) * du;
-      const ActiveLimit before = worst_limit(pb, tau_arriving, qd, arriving);
-      if (before.utilization > worst.utilization) worst = before;
-    }
-    out.active[static_cast<std::size_t>(i)] = worst;
-    if (worst.utilization > out.max.utilization || i == 0) {
-      out.max = worst;
-      out.max_sample = static_cast<std::size_t>(i);
-    }
-  }
-
-  const Eigen::Index grid_per = d.grid_per_segment - 1;
   int moving = 0, active = 0;
-  for (int seg = 0; seg < d.segments; ++seg) {
-    const Eigen::Index first = seg * grid_per, last = first + grid_per;
-    const bool hold = segment_holds[static_cast<std::size_t>(seg)] != 0;
-    m.durations.push_back(m.t(last) - m.t(first));
-    const double own = out.s(last) - out.s(first);
-    out.uniform_segment_durations.push_back(hold ? own : own / y_uniform);
-    std::vector<int> active_count(static_cast<std::size_t>(pb.joints), 0);
-    int closest = 0;
-    double closest_utilization = -1.0;
-    for (Eigen::Index i = first; i <= last; ++i) {
-      const ActiveLimit& a = out.active[static_cast<std::size_t>(i)];
-      if (a.joint < 0) continue;
-      if (a.utilization >= kActive) ++active_count[static_cast<std::size_t>(a.joint)];
-      if (a.utilization > closest_utilization)
-        closest_utilization = a.utilization, closest = a.joint;
+  double offset = 0.0;
+  for (std::size_t piece_index = 0; piece_index < pieces.size(); ++piece_index) {
+    const detail::PathPiece& piece = pieces[piece_index];
+    Problem& pb = problems[piece_index];
+    const Eigen::Index N = piece.path.t.size() - 1;  // grid intervals
+    PieceTiming timing;
+    if (!piece.hold) {
+      // ṗ of the uniform scaling at the collocation points (p' interpolated at midpoints).
+      Eigen::VectorXd y_start(pb.points);
+      for (Eigen::Index k = 0; k < pb.points; ++k)
+        y_start(k) = y_uniform * std::max(0.5 * (piece.dp(k / 2) + piece.dp((k + 1) / 2)), 1e-6);
+      const double cap = std::pow(kMaxSpeedUp * y_start.maxCoeff(), 2);
+      timing = fastest_piece(pb, y_start, cap, options);
+      out.iterations = std::max(out.iterations, timing.iterations);
+      out.envelope_gap = std::max(out.envelope_gap, timing.gap);
     }
-    const auto most = std::max_element(active_count.begin(), active_count.end());
-    out.segment_limiting_joint.push_back(
-        hold ? -1 : (*most > 0 ? static_cast<int>(most - active_count.begin()) : closest));
+    std::vector<ActiveLimit> piece_active;
+    for (Eigen::Index i = 0; i <= N; ++i) {
+      const Eigen::Index k = 2 * i;
+      const JointVector qi = piece.path.q.col(i);
+      JointVector v = JointVector::Zero(n), acc = JointVector::Zero(n);
+      double time = piece.path.t(i) - piece.path.t(0);  // a hold keeps the task's own time
+      double u = 0.0;
+      if (!piece.hold) {
+        u = timing.profile.u(std::min(i, N - 1));
+        const double y = timing.y(k);
+        time = timing.t(k);
+        v = piece.dq.col(k) * y;
+        acc = piece.dq.col(k) * u + piece.ddq.col(k) * (y * y);
+      }
+      const JointVector tau = rnea(model, data, qi, v, acc, payload);
+      ActiveLimit worst = worst_limit(pb, tau, v, acc);
+      if (!piece.hold && i > 0 && i < N) {
+        // The grid point also ends the interval before, at its p̈: inverse dynamics is linear in
+        // q̈, and q̈ differs by q'·Δp̈, so τ differs by exactly a·Δp̈ (a = M q', rotors included).
+        const double du = timing.profile.u(i - 1) - u;
+        const ActiveLimit before =
+            worst_limit(pb, tau + piece.a.col(k) * du, v, acc + piece.dq.col(k) * du);
+        if (before.utilization > worst.utilization) worst = before;
+      }
+      piece_active.push_back(worst);
+      if (!piece.hold && piece.path.qd.col(i).cwiseAbs().maxCoeff() > 0.0) {
+        ++moving;
+        if (worst.utilization >= kActive) ++active;
+      }
+      if (i == 0 && piece_index > 0) {
+        // The piece starts where the one before ended, at rest: one sample, the worse of the two
+        // limits, the acceleration leaving.
+        if (out.active.back().utilization > worst.utilization) worst = out.active.back();
+        out.active.back() = worst;
+        qdd.back() = acc;
+        continue;
+      }
+      t.push_back(offset + time);
+      s.push_back(piece.path.t(i));
+      q.push_back(qi);
+      qd.push_back(v);
+      qdd.push_back(acc);
+      out.active.push_back(worst);
+    }
+    offset += piece.hold ? piece.path.duration : timing.t(pb.points - 1);
+    // Each segment's duration, and the joint whose limit is active at most of its grid points.
+    const Eigen::Index per = N / piece.segments;
+    for (int seg = 0; seg < piece.segments; ++seg) {
+      const Eigen::Index first = seg * per, last = first + per;
+      const double own = piece.path.t(last) - piece.path.t(first);
+      m.durations.push_back(piece.hold ? own : timing.t(2 * last) - timing.t(2 * first));
+      out.uniform_segment_durations.push_back(piece.hold ? own : own / y_uniform);
+      std::vector<int> active_count(static_cast<std::size_t>(n), 0);
+      int closest = 0;
+      double closest_utilization = -1.0;
+      for (Eigen::Index i = first; i <= last; ++i) {
+        const ActiveLimit& a = piece_active[static_cast<std::size_t>(i)];
+        if (a.joint < 0) continue;
+        if (a.utilization >= kActive) ++active_count[static_cast<std::size_t>(a.joint)];
+        if (a.utilization > closest_utilization)
+          closest_utilization = a.utilization, closest = a.joint;
+      }
+      const auto most = std::max_element(active_count.begin(), active_count.end());
+      out.segment_limiting_joint.push_back(
+          piece.hold ? -1 : (*most > 0 ? static_cast<int>(most - active_count.begin()) : closest));
+    }
   }
-  // The share of the moving grid points with an active limit: 1 for an exact time-optimal timing.
-  for (Eigen::Index i = 0; i <= N; ++i)
-    if (!at_rest(2 * i)) {
-      ++moving;
-      if (out.active[static_cast<std::size_t>(i)].utilization >= kActive) ++active;
+  const Eigen::Index samples = static_cast<Eigen::Index>(t.size());
+  m.t = Eigen::Map<const Eigen::VectorXd>(t.data(), samples);
+  out.s = Eigen::Map<const Eigen::VectorXd>(s.data(), samples);
+  m.q.resize(n, samples);
+  m.qd.resize(n, samples);
+  m.qdd.resize(n, samples);
+  for (Eigen::Index k = 0; k < samples; ++k) {
+    m.q.col(k) = q[static_cast<std::size_t>(k)];
+    m.qd.col(k) = qd[static_cast<std::size_t>(k)];
+    m.qdd.col(k) = qdd[static_cast<std::size_t>(k)];
+  }
+  for (Eigen::Index k = 0; k < samples; ++k)
+    if (out.active[static_cast<std::size_t>(k)].utilization > out.max.utilization || k == 0) {
+      out.max = out.active[static_cast<std::size_t>(k)];
+      out.max_sample = static_cast<std::size_t>(k);
     }
+  out.duration = offset;
+  out.grid_points = static_cast<int>(samples);
   out.active_share = moving > 0 ? static_cast<double>(active) / moving : 1.0;
   m.duration = out.duration;
   m.rest = spec.rest;

@@ -59,7 +59,7 @@ struct TimeOptimalTiming {
   /// q̈ = q'·s̈ + q''·ṡ², with s̈ the following interval's (the last sample: the last interval's);
   /// durations per segment; the task's rest.
   TrajectorySamples motion;
-  Eigen::VectorXd s, sdot, sddot;  // the path parameter at each sample (s, 1/s, 1/s²)
+  Eigen::VectorXd s;  // the task's own time (at scale 1) at each sample: where on the path it is
   /// Per sample, by full inverse dynamics with the payload: the limit it uses most, under the s̈
   /// of either interval it joins (the output's q̈ is the following one's).
   std::vector<ActiveLimit> active;
