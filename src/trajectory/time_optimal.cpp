@@ -129,7 +129,8 @@ struct Profile {
 };
 
 // The backward pass: the controllable sets [low_i, high_i], each stage's program kept in
-// `stages` for the forward pass. Returns the first stage (from the end) whose set is empty, or -1.
+// `stages` for the forward pass (their buffers reused from pass to pass). Returns the first stage
+// (from the end) whose set is empty, or -1.
 Eigen::Index controllable_sets(const Problem& pb, double cap, Eigen::VectorXd& low,
                                Eigen::VectorXd& high, std::vector<detail::StageLp>& stages) {
   const Eigen::Index N = (pb.points - 1) / 2;
@@ -140,7 +141,7 @@ Eigen::Index controllable_sets(const Problem& pb, double cap, Eigen::VectorXd& l
   high(N) = 0.0;  // at rest at the end
   for (Eigen::Index i = N - 1; i >= 0; --i) {
     detail::StageLp& lp = stages[static_cast<std::size_t>(i)];
-    stage_program(pb, i, 0.0, i == 0 ? 0.0 : cap, low(i + 1), high(i + 1), lp);  // at rest at 0
+    stage_program(pb, i, 0.0, i == 0 ? 0.0 : cap, low(i + 1), high(i + 1), lp);  // rest at 0
     high(i) = lp.max_x();
     low(i) = lp.min_x();
     if (std::isnan(high(i)) || std::isnan(low(i))) return i;
@@ -325,13 +326,13 @@ PieceTiming fastest_piece(Problem& pb, const Eigen::VectorXd& y_start, double ca
     double bound = stops ? 0.0 : cap;
     for (int j = 0; j < pb.joints; ++j) {
       const double rate = std::abs(pb.path.dq(j, k));
-      if (rate > 0.0)
-        bound = std::min(bound, std::pow(pb.speed_bound[static_cast<std::size_t>(j)] / rate, 2));
+      const double ratio = pb.speed_bound[static_cast<std::size_t>(j)] / rate;
+      if (rate > 0.0) bound = std::min(bound, ratio * ratio);
     }
     pb.x_bound(k) = bound;
   }
   PieceTiming out;
-  Eigen::VectorXd ybar = y_start, low, high, best_ybar;
+  Eigen::VectorXd ybar = y_start, low, high;
   std::vector<detail::StageLp> stages;
   double duration = kInfinity;
   const double floor = 1e-3 * y_start.minCoeff();
@@ -349,16 +350,17 @@ PieceTiming fastest_piece(Problem& pb, const Eigen::VectorXd& y_start, double ca
     const double T = t(pb.points - 1);
     out.iterations = pass;
     if (!(T < duration)) break;  // no gain: the previous pass stands
-    const bool converged = duration - T <= options.tolerance * T;
     out.profile = profile;
     out.y = y;
     out.t = t;
-    best_ybar = ybar;
+    out.gap = linearization_gap(pb, ybar, y);
+    // Done once the linearized limits are the exact ones at the solution (within the tolerance):
+    // a further pass, linearized there, would find the same timing.
+    const bool converged = duration - T <= options.tolerance * T || out.gap <= options.tolerance;
     duration = T;
     if (converged) break;
     for (Eigen::Index k = 0; k < pb.points; ++k) ybar(k) = std::max(y(k), floor);
   }
-  out.gap = linearization_gap(pb, best_ybar, out.y);
   return out;
 }
 
