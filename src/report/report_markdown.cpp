@@ -185,8 +185,8 @@ void fastest_section(std::ostringstream& md, const Report& r, const Robot& robot
      << num(f.duration / f.uniform_duration, 3) << ". Re-checked by full inverse dynamics, the "
      << "largest utilization is " << num(f.max.utilization, 6) << "; a limit is active (≥ 99 %) at "
      << percent(f.active_share) << " of the grid points where the arm moves. "
-     << (r.fastest_timing ? "The analyses above are of this fastest timing."
-                          : "The analyses above are of the task's own timing "
+     << (r.fastest_timing ? "The report's other analyses are of this fastest timing."
+                          : "The report's other analyses are of the task's own timing "
                             "(`armcap report --timing optimal` analyses this one).")
      << "\n\n";
   MarkdownTable t({"segment", "uniform", "fastest", "limiting joint"});
