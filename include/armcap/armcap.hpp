@@ -42,8 +42,8 @@
 #include "armcap/trajectory/time_optimal.hpp"
 #include "armcap/trajectory/trajectory.hpp"
 
-#include "armcap/capacity/payload_exact.hpp"
 #include "armcap/capacity/fastest_motion.hpp"
+#include "armcap/capacity/payload_exact.hpp"
 #include "armcap/capacity/payload_methods.hpp"
 #include "armcap/capacity/payload_optimize.hpp"
 #include "armcap/capacity/payload_problem.hpp"
