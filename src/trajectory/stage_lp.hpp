@@ -18,10 +18,13 @@ namespace armcap::detail {
 
 class StageLp {
  public:
-  /// Starts a program over x in [x_low, x_high].
-  void reset(double x_low, double x_high) {
+  /// Starts a program over x in [x_low, x_high], with room for `rows` rows so that adding them
+  /// never grows the buffers (kept from program to program).
+  void reset(double x_low, double x_high, std::size_t rows) {
     upper_.clear();
     lower_.clear();
+    upper_.reserve(rows);
+    lower_.reserve(rows);
     x_low_ = x_low;
     x_high_ = x_high;
     empty_ = !(x_low <= x_high);

@@ -109,7 +109,9 @@ void stage_program(const Problem& pb, Eigen::Index i, double x_low, double x_hig
                    double next_high, detail::StageLp& lp) {
   const Eigen::Index k0 = 2 * i;
   const double delta = pb.s(k0 + 2) - pb.s(k0);
-  lp.reset(x_low, x_high);
+  lp.reset(x_low, x_high,
+           pb.row_begin[static_cast<std::size_t>(k0 + 3)] -
+               pb.row_begin[static_cast<std::size_t>(k0)] + 5);
   for (Eigen::Index k = k0; k <= k0 + 2; ++k) {
     const double two_d = 2.0 * (pb.s(k) - pb.s(k0));
     for (std::size_t r = pb.row_begin[static_cast<std::size_t>(k)];
@@ -393,9 +395,15 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
   TimeOptimalTiming out;
   TrajectorySamples& m = out.motion;
   const int n = robot.dof();
-  std::vector<double> t, s;
-  std::vector<JointVector> qd, qdd;
-  std::vector<Eigen::VectorXd> q;
+  // Pieces meet at a waypoint, one sample for both.
+  Eigen::Index samples = 1;
+  for (const detail::PathPiece& piece : pieces) samples += piece.path.t.size() - 1;
+  m.t.resize(samples);
+  out.s.resize(samples);
+  m.q.resize(n, samples);
+  m.qd.resize(n, samples);
+  m.qdd.resize(n, samples);
+  Eigen::Index next = 0;
   DynamicsData data;
   int moving = 0, active = 0;
   double offset = 0.0;
@@ -448,14 +456,15 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
         // limits, the acceleration leaving.
         if (out.active.back().utilization > worst.utilization) worst = out.active.back();
         out.active.back() = worst;
-        qdd.back() = acc;
+        m.qdd.col(next - 1) = acc;
         continue;
       }
-      t.push_back(offset + time);
-      s.push_back(piece.path.t(i));
-      q.push_back(qi);
-      qd.push_back(v);
-      qdd.push_back(acc);
+      m.t(next) = offset + time;
+      out.s(next) = piece.path.t(i);
+      m.q.col(next) = qi;
+      m.qd.col(next) = v;
+      m.qdd.col(next) = acc;
+      ++next;
       out.active.push_back(worst);
     }
     offset += piece.hold ? piece.path.duration : timing.t(pb.points - 1);
@@ -480,17 +489,6 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
       out.segment_limiting_joint.push_back(
           piece.hold ? -1 : (*most > 0 ? static_cast<int>(most - active_count.begin()) : closest));
     }
-  }
-  const Eigen::Index samples = static_cast<Eigen::Index>(t.size());
-  m.t = Eigen::Map<const Eigen::VectorXd>(t.data(), samples);
-  out.s = Eigen::Map<const Eigen::VectorXd>(s.data(), samples);
-  m.q.resize(n, samples);
-  m.qd.resize(n, samples);
-  m.qdd.resize(n, samples);
-  for (Eigen::Index k = 0; k < samples; ++k) {
-    m.q.col(k) = q[static_cast<std::size_t>(k)];
-    m.qd.col(k) = qd[static_cast<std::size_t>(k)];
-    m.qdd.col(k) = qdd[static_cast<std::size_t>(k)];
   }
   for (Eigen::Index k = 0; k < samples; ++k)
     if (out.active[static_cast<std::size_t>(k)].utilization > out.max.utilization || k == 0) {

@@ -37,7 +37,7 @@ struct TimingOptions {
   /// Passes of the linearized envelope; they end once the duration changes by less than
   /// `tolerance` (relative).
   int max_iterations = 30;
-  double tolerance = 1e-6;
+  double tolerance = 1e-4;
 };
 
 /// The most grid points a timing may use.
