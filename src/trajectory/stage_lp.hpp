@@ -32,10 +32,9 @@ class StageLp {
 
   /// Adds p·u + r·x ≤ w.
   void add(double p, double r, double w) {
-    if (p > 0.0) {
-      upper_.push_back({w / p, -r / p});
-    } else if (p < 0.0) {
-      lower_.push_back({w / p, -r / p});
+    if (p != 0.0) {
+      const double inverse = 1.0 / p;  // one division a row, not two
+      (p > 0.0 ? upper_ : lower_).push_back({w * inverse, -r * inverse});
     } else if (r > 0.0) {
       x_high_ = std::min(x_high_, w / r);
     } else if (r < 0.0) {

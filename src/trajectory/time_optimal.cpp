@@ -67,11 +67,12 @@ struct Problem {
 // tightens a limit (m > 0) is bounded by the tangent of √x at ȳ², one that loosens it by
 // min(x/ȳ, ȳ), which √x never falls below.
 void point_rows(Problem& pb, Eigen::Index k, double ybar) {
+  const double inverse = 1.0 / ybar;
   const auto add = [&](double p, double r, double w, double m) {
     if (m > 0.0) {
-      pb.rows.push_back({p, r + m / (2.0 * ybar), w - 0.5 * m * ybar});
+      pb.rows.push_back({p, r + 0.5 * m * inverse, w - 0.5 * m * ybar});
     } else if (m < 0.0) {
-      pb.rows.push_back({p, r + m / ybar, w});
+      pb.rows.push_back({p, r + m * inverse, w});
       pb.rows.push_back({p, r, w - m * ybar});
     } else {
       pb.rows.push_back({p, r, w});
