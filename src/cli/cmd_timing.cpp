@@ -74,8 +74,8 @@ void print_timing(std::ostream& out, const Robot& robot, const TimeOptimalTiming
   out << "\nlargest utilization by full inverse dynamics at every sample: "
       << fixed(r.max.utilization, 6) << " (joint " << r.max.joint + 1 << " "
       << timing_limit_name(r.max.limit) << ", t = " << fixed(r.motion.t(k), 4) << " s)\n"
-      << r.grid_points << " grid points, limits held at both ends and the middle of every "
-      << "interval; speed-dependent limits linearized in " << r.iterations << " pass(es), within "
+      << r.grid_points << " grid points, limits held at both ends of every interval; "
+      << "speed-dependent limits linearized in " << r.iterations << " pass(es), within "
       << scientific(r.envelope_gap, 1) << " of the exact envelope at the solution\n";
 }
 
@@ -127,11 +127,13 @@ void add_timing_command(CLI::App& app, const GlobalOptions& global, Action& run)
                   "Write the re-timed motion to a CSV file: t, s, q, q̇, q̈ and the active limit")
       ->type_name("F.csv");
   cmd->footer(
-      "The path is the task's own (s: the task's time); only its timing s(t) changes. Along it\n"
-      "τ = a(s)·s̈ + b(s)·ṡ² + c(s) + f(s)·ṡ, and the fastest s(t) within the limits is found by\n"
-      "reachability analysis (Pham and Pham 2018), the limits held at both ends and the middle of\n"
-      "every grid interval, and the envelope's speed dependence linearized from the safe side and\n"
-      "iterated. The timing is re-checked by full inverse dynamics at every sample.\n\n"
+      "The path is the task's own; only its timing changes. Along it, with p its parameter (a\n"
+      "straight segment's length, else the task's time), τ = a(p)·p̈ + b(p)·ṗ² + c(p) + f(p)·ṗ,\n"
+      "and the fastest p(t) within the limits is found by reachability analysis (Pham and Pham\n"
+      "2018), the limits held at both ends of every grid interval and the envelope's speed\n"
+      "dependence linearized from the safe side and iterated. Rest-to-rest segments are timed one\n"
+      "by one; a segment that does not move keeps its duration. The timing is re-checked by full\n"
+      "inverse dynamics at every sample. Exit 3 when the arm cannot hold a pose of the path.\n\n"
       "Example:\n"
       "  armcap timing robots/sainsmart_s5.json robots/tasks/sainsmart_pick_place.json");
   cmd->callback([&run, &global, o] { run = [&global, o] { return run_timing(*o, global); }; });

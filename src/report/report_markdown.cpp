@@ -178,7 +178,7 @@ void fastest_section(std::ostringstream& md, const Report& r, const Robot& robot
   const TimeOptimalTiming& f = *r.fastest.value;
   md << "The task's path re-timed as fast as every joint's limits allow with the task's payload "
         "(`armcap timing`: reachability analysis on "
-     << f.grid_points << " grid points, limits at both ends and the middle of every interval): **"
+     << f.grid_points << " grid points, limits at both ends of every interval): **"
      << num(f.duration, 4, "s") << "**, against " << num(f.uniform_duration, 4, "s")
      << " for the best uniform time scaling of the task's own " << num(f.s(f.s.size() - 1), 4, "s")
      << " (every duration × " << num(f.uniform_time_scale, 4) << "), a ratio of "

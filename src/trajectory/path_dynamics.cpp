@@ -119,6 +119,7 @@ std::vector<PathPiece> path_pieces(const DynamicsModel& model, const TrajectoryS
     const Eigen::Index first = seg * (per - 1LL), last = first + piece.segments * (per - 1LL);
     piece.path = slice(all, first, last);
     piece.hold = piece.path.qd.cwiseAbs().maxCoeff() <= 1e-9 * largest_rate;
+    piece.straight = lines && !piece.hold;
     const Eigen::Index N = piece.path.t.size();
     piece.p.resize(2 * N - 1);
     piece.dp.resize(N);
@@ -128,7 +129,7 @@ std::vector<PathPiece> path_pieces(const DynamicsModel& model, const TrajectoryS
     const double s0 = piece.path.t(0), T = piece.path.duration;
     for (Eigen::Index i = 0; i < N; ++i) {
       const double s = piece.path.t(i);
-      if (lines && !piece.hold) {
+      if (piece.straight) {
         const ProfilePoint sigma = segment_shape(spec, T, s - s0);
         piece.p(2 * i) = s0 + T * sigma.q;
         piece.dp(i) = T * sigma.qd;

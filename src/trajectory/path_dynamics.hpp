@@ -26,6 +26,7 @@ namespace armcap::detail {
 struct PathPiece {
   TrajectorySamples path;  // the task at scale 1 at the grid points: t holds s, qd q'(s), ...
   bool hold = false;       // the arm does not move: the piece keeps its duration
+  bool straight = false;   // a straight line in joint space, timed along its length
   int first_segment = 0, segments = 0;
   Eigen::VectorXd p;           // the parameter at the collocation points
   Eigen::VectorXd dp, d2p;     // dp/ds and d²p/ds² at the grid points (the task's own timing)

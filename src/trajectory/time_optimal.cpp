@@ -99,7 +99,7 @@ void linearize(Problem& pb, const Eigen::VectorXd& ybar) {
   pb.rows.clear();
   for (Eigen::Index k = 0; k < pb.points; ++k) {
     pb.row_begin[static_cast<std::size_t>(k)] = pb.rows.size();
-    point_rows(pb, k, ybar(k));
+    if (k % 2 == 0 || !pb.path.straight) point_rows(pb, k, ybar(k));  // see stage_program
   }
   pb.row_begin[static_cast<std::size_t>(pb.points)] = pb.rows.size();
 }
@@ -113,7 +113,10 @@ void stage_program(const Problem& pb, Eigen::Index i, double x_low, double x_hig
   lp.reset(x_low, x_high,
            pb.row_begin[static_cast<std::size_t>(k0 + 3)] -
                pb.row_begin[static_cast<std::size_t>(k0)] + 5);
-  for (Eigen::Index k = k0; k <= k0 + 2; ++k) {
+  // On a straight piece q' is constant and the coefficients vary smoothly: the midpoint's
+  // interpolated limits follow from its ends' up to the square of the spacing, and are left out.
+  const Eigen::Index step = pb.path.straight ? 2 : 1;
+  for (Eigen::Index k = k0; k <= k0 + 2; k += step) {
     const double two_d = 2.0 * (pb.s(k) - pb.s(k0));
     for (std::size_t r = pb.row_begin[static_cast<std::size_t>(k)];
          r < pb.row_begin[static_cast<std::size_t>(k + 1)]; ++r) {

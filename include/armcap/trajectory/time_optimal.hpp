@@ -14,11 +14,12 @@
 // slower than the one before.
 //
 // Soundness: the limits are imposed at both ends of every grid interval, with the interval's
-// own s̈, so the motion is within them at every grid point under the s̈ of either interval, which
-// are the output samples (re-checked by full inverse dynamics: max_utilization). They are also
-// imposed at every interval's midpoint, with the path's coefficients interpolated from its ends:
-// where the path stops (q' = 0) no limit bounds ṡ at the stop itself, and the midpoint keeps the
-// torque between it and its neighbours near theirs.
+// own p̈, so the motion is within them at every grid point under the p̈ of either interval, which
+// are the output samples (re-checked by full inverse dynamics: max_utilization). On a path kept
+// in the task's time they are also imposed at every interval's midpoint, with the coefficients
+// interpolated from its ends: where that path stops (q' = 0) no limit bounds ṡ at the stop itself,
+// and the midpoint keeps the torque between it and its neighbours near theirs. (A straight
+// segment, timed along its length, has no such points.)
 
 #include <Eigen/Core>
 #include <string>
