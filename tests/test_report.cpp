@@ -122,3 +122,32 @@ TEST_CASE("the XML check itself rejects what a browser would") {
   CHECK(armcap::test::xml_problem("<svg>a & b</svg>") != "");
   CHECK(armcap::test::xml_problem("<svg/><svg/>") != "");
 }
+
+TEST_CASE("report: the fastest motion and the cycle time against the payload") {
+  const armcap::test::ScratchDir dir;
+  const std::string robots = source_path("robots");
+  const auto r =
+      run_cli("--json report " + robots + "/sainsmart_s5.json " + robots +
+              "/tasks/sainsmart_pick_place.json --timing optimal --out " + dir.path("r"));
+  REQUIRE(r.exit_code == 0);
+  const json report = json::parse(armcap::test::read_file(dir.path("r") + "/report.json"));
+  CHECK(report["timing"] == "optimal");
+  const json& fastest = report["fastest"];
+  // The report's motion is the fastest timing's.
+  CHECK(report["task"]["duration_s"].get<double>() ==
+        doctest::Approx(fastest["duration_s"].get<double>()).epsilon(1e-12));
+  const json& cycle = fastest["cycle_time_vs_payload"];
+  REQUIRE(cycle.size() >= 10);
+  double previous = 0.0;
+  for (const json& c : cycle) {
+    REQUIRE(c["optimal_cycle_s"].is_number());
+    const double fast = c["optimal_cycle_s"].get<double>(), uniform = c["uniform_cycle_s"];
+    CHECK(fast <= uniform);
+    CHECK(fast >= previous);  // a heavier payload is never carried faster
+    previous = fast;
+  }
+  const std::string md = armcap::test::read_file(dir.path("r") + "/report.md");
+  CHECK(md.find("## Fastest motion") != std::string::npos);
+  CHECK(md.find("cycle_time.svg") != std::string::npos);
+  CHECK(std::ifstream(dir.path("r") + "/cycle_time.svg").good());
+}

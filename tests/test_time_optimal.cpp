@@ -320,3 +320,56 @@ TEST_CASE("armcap timing: the contract's keys, the CSV, and bad input") {
   CHECK(heavy.exit_code == 3);
   CHECK(heavy.output.find("cannot hold the pose") != std::string::npos);
 }
+
+TEST_CASE("between its samples the fastest motion of a straight path keeps its limits") {
+  // Within a grid interval of a straight segment the arm moves along q₀ + σ·Δq with x = ṗ²
+  // linear in p and p̈ constant (p = s₀ + T·σ), so every state inside it follows from the samples
+  // at its ends alone. Inverse dynamics at a quarter, half and three quarters of every interval,
+  // from the output only: within the limits to 10⁻⁶ (the measured worst is 0.99998).
+  for (const BundledTask& b :
+       {BundledTask{"sainsmart_s5.json", "sainsmart_pick_place.json"},
+        BundledTask{"open_manipulator_x.json", "open_manipulator_x_pick_place.json"},
+        BundledTask{"ipn_anthropomorphic_4dof.json", "ipn_reach_hold.json"}}) {
+    CAPTURE(b.task);
+    const Robot robot = load_robot(source_path(std::string("robots/") + b.robot));
+    const Task task = load_task(source_path(std::string("robots/tasks/") + b.task), &robot);
+    const TimeOptimalTiming r = fastest_motion(robot, task, task.payload.body.mass);
+    const Robot moving = with_own_actuator_masses(robot);
+    const DynamicsModel model(moving);
+    DynamicsData data;
+    const TorqueLimits limits(moving, task);
+    const Payload payload = scaled_payload(unit_payload(task.payload.body), task.payload.body.mass);
+    const auto& w = task.trajectory.waypoints;
+    const std::vector<double> durations = segment_durations(task.trajectory);
+    double worst = 0.0, knot = 0.0;
+    std::size_t segment = 0;
+    for (Eigen::Index k = 0; k + 1 < r.s.size(); ++k) {
+      while (segment + 1 < durations.size() && r.s(k) >= knot + durations[segment] - 1e-12)
+        knot += durations[segment++];
+      const int n = moving.dof();
+      const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(w[segment].data(), n),
+                            q1 = Eigen::Map<const Eigen::VectorXd>(w[segment + 1].data(), n);
+      const double T = durations[segment];
+      const Eigen::VectorXd dq = (q1 - q0) / T;  // q' in p
+      if (dq.norm() == 0.0) continue;            // a hold
+      // p and x = ṗ² at the interval's ends, from the samples' q and q̇.
+      const double pa = (r.motion.q.col(k) - q0).dot(dq) / dq.squaredNorm(),
+                   pb = (r.motion.q.col(k + 1) - q0).dot(dq) / dq.squaredNorm();
+      const double xa = r.motion.qd.col(k).squaredNorm() / dq.squaredNorm(),
+                   xb = r.motion.qd.col(k + 1).squaredNorm() / dq.squaredNorm();
+      if (!(pb > pa)) continue;
+      const double u = (xb - xa) / (2 * (pb - pa));
+      for (const double f : {0.25, 0.5, 0.75}) {
+        const double p = pa + f * (pb - pa), x = xa + 2 * u * (p - pa);
+        const JointVector q = q0 + dq * p, qd = dq * std::sqrt(std::max(0.0, x)), qdd = dq * u;
+        const JointVector tau =
+            rnea(model, data, q, qd, qdd, task.payload.carried() ? &payload : nullptr);
+        for (int j = 0; j < n; ++j)
+          if (limits.checked(j))
+            worst = std::max(worst, utilization_ratio(tau(j), limits.peak(j, qd(j))));
+      }
+    }
+    CHECK(worst <= 1 + 1e-6);
+    CHECK(worst >= 0.99);  // the limits are active, so the check has something to find
+  }
+}
