@@ -94,7 +94,8 @@ file(GLOB ARMCAP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/c
 add_executable(armcap_cli ${ARMCAP_CLI_SOURCES})
 set_target_properties(armcap_cli PROPERTIES OUTPUT_NAME armcap
                                             RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(armcap_cli PRIVATE armcap CLI11::CLI11)
+find_package(Threads REQUIRED)  # armcap sweep runs its designs on every core
+target_link_libraries(armcap_cli PRIVATE armcap CLI11::CLI11 Threads::Threads)
 target_compile_options(armcap_cli PRIVATE ${ARMCAP_WARNINGS})
 # Every command registers its options through CLI11's header-only templates, which -O3 compiles
 # again in each file that uses them: the commands are compiled in batches of one file each.

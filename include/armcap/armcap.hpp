@@ -16,6 +16,7 @@
 #include "armcap/model/robot.hpp"
 #include "armcap/model/supply.hpp"
 #include "armcap/model/supply_voltage.hpp"
+#include "armcap/model/sweep.hpp"
 #include "armcap/model/task.hpp"
 #include "armcap/model/torque_limits.hpp"
 
@@ -23,6 +24,7 @@
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/output_file.hpp"
 #include "armcap/io/robot_file.hpp"
+#include "armcap/io/sweep_file.hpp"
 #include "armcap/io/task_file.hpp"
 #include "armcap/io/urdf_file.hpp"
 #include "armcap/io/validate.hpp"
@@ -54,6 +56,7 @@
 #include "armcap/sizing/requirements.hpp"
 #include "armcap/sizing/sizing.hpp"
 #include "armcap/sizing/sizing_report.hpp"
+#include "armcap/sizing/sweep.hpp"
 
 #include "armcap/report/plots.hpp"
 #include "armcap/report/report.hpp"

@@ -8,8 +8,10 @@
 #include "armcap/dynamics/crba.hpp"
 #include "armcap/dynamics/model.hpp"
 #include "armcap/dynamics/rnea.hpp"
+#include "armcap/io/catalog_file.hpp"
 #include "armcap/kinematics/kinematics.hpp"
 #include "armcap/kinematics/workspace.hpp"
+#include "armcap/sizing/sweep.hpp"
 #include "armcap/trajectory/time_optimal.hpp"
 #include "armcap/trajectory/trajectory.hpp"
 
@@ -185,6 +187,32 @@ Runner time_optimal_runner(const Robot& robot, int passes) {
   };
 }
 
+// One call = one design of a sweep: the robot with one combination of four catalog servos per
+// joint, on a 200-sample quintic between two drawn poses (the shared torques computed once, as
+// the sweep does when link masses include the servos), its exact peak and continuous limits and
+// utilizations.
+Runner sweep_design_runner(const Robot& robot) {
+  SweepSpec spec;
+  spec.file = "benchmark";
+  const std::vector<std::string> servos = {"MG996R@4.8V", "DS3218@5V", "AX-12A", "XM430-W350"};
+  spec.actuators.assign(static_cast<std::size_t>(robot.dof()), servos);
+  spec.time_scales = {1.0};
+  spec.payloads = {0.1};
+  Task task = payload_task(robot, random_states(robot, 2, kSeed));
+  task.torque_limits.clear();
+  task.trajectory.samples_per_segment = 200;
+  const ActuatorCatalog catalog = load_catalog(std::string(ARMCAP_ROBOTS_DIR) + "/actuators.json");
+  auto sweep = std::make_shared<SweepEvaluator>(spec, robot, task, catalog);
+  return [sweep](long long calls) {
+    double sum = 0.0;
+    for (long long c = 0; c < calls; ++c) {
+      const DesignResult r = sweep->evaluate(static_cast<std::size_t>(c) % sweep->count());
+      sum += r.payload_kg.value_or(0.0);
+    }
+    return sum;
+  };
+}
+
 }  // namespace
 
 std::vector<JointVector> random_states(const Robot& robot, std::size_t count, unsigned seed) {
@@ -212,6 +240,7 @@ const std::vector<Kernel>& kernels() {
       {"rated_payload", "rated payload over the joint-limit box", rated_payload_runner, 5},
       {"time_optimal", "time-optimal timing, 1,000 grid points",
        [](const Robot& r) { return time_optimal_runner(r, TimingOptions{}.max_iterations); }, 200},
+      {"sweep_design", "one design of a sweep, 200-sample task", sweep_design_runner, 20'000},
       {"time_optimal_1pass", "time-optimal timing, 1,000 grid points, one pass",
        [](const Robot& r) { return time_optimal_runner(r, 1); }, 200},
   };

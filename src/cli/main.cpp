@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   cli::add_size_command(app, global, run);
   cli::add_power_command(app, global, run);
   cli::add_timing_command(app, global, run);
+  cli::add_sweep_command(app, global, run);
   cli::add_report_command(app, global, run);
   cli::add_convert_command(app, global, run);
 

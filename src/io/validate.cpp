@@ -9,6 +9,7 @@
 #include "armcap/core/error.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
+#include "armcap/io/sweep_file.hpp"
 #include "armcap/io/task_file.hpp"
 #include "armcap/model/supply_voltage.hpp"
 #include "core/text_distance.hpp"
@@ -24,16 +25,18 @@ FileKind detect_kind(const std::string& path) {
   const nlohmann::json doc = detail::read_json_file(path);
   if (doc.is_array()) return FileKind::Catalog;
   const detail::JsonNode root(doc, path);
-  if (!doc.is_object()) root.fail("must be a robot, task or catalog object");
-  const std::vector<std::string> schemas = {kRobotSchema, kTaskSchema, kCatalogSchema};
+  if (!doc.is_object()) root.fail("must be a robot, task, catalog or sweep object");
+  const std::vector<std::string> schemas = {kRobotSchema, kTaskSchema, kCatalogSchema,
+                                            kSweepSchema};
   const detail::JsonNode schema = root.at("schema");
   const std::string tag = schema.string();
   if (tag == kRobotSchema) return FileKind::Robot;
   if (tag == kTaskSchema) return FileKind::Task;
   if (tag == kCatalogSchema) return FileKind::Catalog;
+  if (tag == kSweepSchema) return FileKind::Sweep;
   throw schema.error("unknown schema " + quoted_value(tag) +
-                     ", expected \"armcap.robot/1\", \"armcap.task/1\" or "
-                     "\"armcap.catalog/1\"" +
+                     ", expected \"armcap.robot/1\", \"armcap.task/1\", "
+                     "\"armcap.catalog/1\" or \"armcap.sweep/1\"" +
                      detail::did_you_mean(tag, schemas));
 }
 
@@ -61,6 +64,8 @@ const char* file_kind_name(FileKind kind) {
       return "task";
     case FileKind::Catalog:
       return "catalog";
+    case FileKind::Sweep:
+      return "sweep";
     case FileKind::Unknown:
       break;
   }
@@ -84,6 +89,9 @@ ValidationResult validate_file(const std::string& path, const ActuatorCatalog* c
         break;
       case FileKind::Catalog:
         load_catalog(path);
+        break;
+      case FileKind::Sweep:
+        load_sweep(path);
         break;
       case FileKind::Unknown:
         break;

@@ -302,4 +302,21 @@ json timing_json(const TimeOptimalTiming& r, const Robot& robot) {
   return out;
 }
 
+json design_json(const DesignResult& r) {
+  const auto optional = [](const std::optional<double>& v) { return v ? json(*v) : json(); };
+  json out = {{"index", r.index},
+              {"design",
+               {{"actuators", r.actuators},
+                {"time_scale", r.time_scale},
+                {"payload_kg", r.design_payload_kg}}},
+              {"payload_kg", optional(r.payload_kg)},
+              {"continuous_payload_kg", optional(r.continuous_payload_kg)},
+              {"actuator_mass_kg", optional(r.actuator_mass_kg)},
+              {"cost", optional(r.cost)},
+              {"feasible", r.feasible},
+              {"utilization", r.utilization}};
+  if (!r.reason.empty()) out["reason"] = r.reason;
+  return out;
+}
+
 }  // namespace armcap

@@ -9,7 +9,7 @@
 
 namespace armcap {
 
-enum class FileKind { Robot, Task, Catalog, Unknown };
+enum class FileKind { Robot, Task, Catalog, Sweep, Unknown };
 const char* file_kind_name(FileKind kind);
 
 struct ValidationResult {

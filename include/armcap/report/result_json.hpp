@@ -11,6 +11,7 @@
 #include "armcap/kinematics/workspace.hpp"
 #include "armcap/sizing/power.hpp"
 #include "armcap/sizing/sizing_report.hpp"
+#include "armcap/sizing/sweep.hpp"
 
 namespace armcap {
 
@@ -33,6 +34,11 @@ nlohmann::json sizing_json(const TaskSizing& s, const Robot& robot,
 nlohmann::json timing_json(const TimeOptimalTiming& r, const Robot& robot);
 /// The same without the per-sample arrays (t, s, q, qd, qdd, active).
 nlohmann::json timing_summary_json(const TimeOptimalTiming& r, const Robot& robot);
+
+/// One design of a sweep, a line of its JSONL output: `index`, `design: {actuators, time_scale,
+/// payload_kg}`, `payload_kg`, `continuous_payload_kg`, `actuator_mass_kg`, `cost`, `feasible`,
+/// `utilization` (null where there is no answer, with `reason`).
+nlohmann::json design_json(const DesignResult& r);
 
 /// The power analysis: `supply`, `joints` and `bus` (the contract's keys, A, W, J, h).
 nlohmann::json power_json(const PowerResult& r, const Robot& robot);

@@ -1,0 +1,23 @@
+#pragma once
+// A design sweep: every combination of candidate actuators per joint, time scales of the task
+// and payload masses, evaluated on one robot and task (SI only).
+
+#include <string>
+#include <vector>
+
+namespace armcap {
+
+struct SweepSpec {
+  std::string file;  // where it was loaded from, for messages
+  std::string name;
+  std::string robot_file, task_file, catalog_file;  // resolved paths
+  /// Candidates per joint, in joint order: catalog names.
+  std::vector<std::vector<std::string>> actuators;
+  std::vector<double> time_scales;  // factors of the task's own timing
+  std::vector<double> payloads;     // kg, of the task's payload shape
+};
+
+/// The most designs one sweep may enumerate.
+inline constexpr double kMaxSweepDesigns = 1e9;
+
+}  // namespace armcap

@@ -1,0 +1,71 @@
+#pragma once
+// Design sweeps: every combination of a sweep's axes (candidate actuators per joint, time scales
+// of the task, payload masses), each design evaluated with the engine every command uses — the
+// exact peak and continuous payload limits, the actuators' mass and cost, each joint's
+// utilization — in a fixed order, so shards and threads can split the work and agree.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armcap/capacity/payload_exact.hpp"
+#include "armcap/model/actuator.hpp"
+#include "armcap/model/robot.hpp"
+#include "armcap/model/sweep.hpp"
+#include "armcap/model/task.hpp"
+#include "armcap/trajectory/trajectory.hpp"
+
+namespace armcap {
+
+/// One design's answers. Optional numbers are absent where there is no finite answer (`reason`
+/// says why) or, for mass and cost, where a candidate's datasheet gives none.
+struct DesignResult {
+  std::size_t index = 0;
+  std::vector<std::string> actuators;  // per joint
+  double time_scale = 1.0;
+  double design_payload_kg = 0.0;               // the payload this design is to carry
+  std::optional<double> payload_kg;             // the exact peak limit for its actuators and timing
+  std::optional<double> continuous_payload_kg;  // RMS over the cycle against the ratings
+  std::optional<double> actuator_mass_kg, cost;
+  bool feasible = false;            // the design payload within both limits
+  std::vector<double> utilization;  // per joint at the design payload: peak |τ| / limit
+  std::string reason;
+};
+
+class SweepEvaluator {
+ public:
+  /// Checks the axes against the robot (one candidate list per joint) and the catalog (every
+  /// name in it), naming the sweep file and JSON Pointer; samples the task at every time scale
+  /// and, where the designs' dynamics do not depend on their actuators (link masses include
+  /// them, no rotor inertia), the unloaded and unit-payload torques once per time scale.
+  SweepEvaluator(const SweepSpec& spec, const Robot& robot, const Task& task,
+                 const ActuatorCatalog& catalog);
+
+  std::size_t count() const { return count_; }
+  /// Design `index`'s answers; thread-safe.
+  DesignResult evaluate(std::size_t index) const;
+  /// Whether the designs share their torques (the fast path).
+  bool shares_torques() const { return shares_; }
+
+ private:
+  struct Timing {
+    double scale;
+    TrajectorySamples samples;
+    PayloadTorques torques;  // when shared
+  };
+  SweepSpec spec_;
+  Robot robot_;
+  Task task_;
+  std::vector<std::vector<Actuator>> candidates_;  // per joint
+  std::vector<Timing> timings_;
+  Payload unit_;
+  std::size_t count_ = 0, combinations_ = 1;
+  bool shares_ = false;
+};
+
+/// The non-dominated points: those no other point matches or beats in every objective and beats
+/// in one (each objective to be maximized; negate one to minimize it). Points with a NaN are
+/// never on the front. Returns their positions, in order.
+std::vector<std::size_t> pareto_front(const std::vector<std::vector<double>>& points);
+
+}  // namespace armcap

@@ -1,0 +1,66 @@
+// Loading sweep files.
+
+#include "armcap/io/sweep_file.hpp"
+
+#include <cmath>
+
+#include "io/input_file.hpp"
+#include "io/json_reader.hpp"
+#include "io/load_helpers.hpp"
+
+namespace armcap {
+
+SweepSpec load_sweep(const std::string& path) {
+  const nlohmann::json doc = detail::read_json_file(path);
+  const detail::JsonNode root(doc, path);
+  root.expect_object({"schema", "name", "source", "robot", "task", "catalog", "axes"});
+  detail::expect_schema(root, kSweepSchema);
+  SweepSpec spec;
+  spec.file = path;
+  if (const auto n = root.find("name")) spec.name = n->string();
+  const auto resolve = [&](const char* key) {
+    const detail::JsonNode node = root.at(key);
+    const std::string file = detail::sibling_path(path, node.string());
+    if (!detail::path_exists(file)) node.fail("no such file: " + file);
+    return file;
+  };
+  spec.robot_file = resolve("robot");
+  spec.task_file = resolve("task");
+  spec.catalog_file = root.has("catalog") ? resolve("catalog")
+                                          : detail::sibling_path(spec.robot_file, "actuators.json");
+  const detail::JsonNode axes = root.at("axes");
+  axes.expect_object({"actuators", "time_scale", "payload"});
+  const detail::JsonNode actuators = axes.at("actuators");
+  const std::size_t joints = actuators.expect_array(1, kMaxJoints);
+  for (std::size_t j = 0; j < joints; ++j) {
+    const detail::JsonNode list = actuators.at(j);
+    const std::size_t count = list.expect_array(1, 1000);
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < count; ++k) names.push_back(list.at(k).string());
+    spec.actuators.push_back(names);
+  }
+  if (const auto scales = axes.find("time_scale")) {
+    const std::size_t count = scales->expect_array(1, 1000);
+    for (std::size_t k = 0; k < count; ++k) {
+      const detail::JsonNode s = scales->at(k);
+      const double v = s.number();
+      if (!(v >= 1e-3 && v <= 1e3))
+        s.fail("must be a time scale between 0.001 and 1000, got " + s.shown());
+      spec.time_scales.push_back(v);
+    }
+  } else {
+    spec.time_scales = {1.0};
+  }
+  if (const auto payloads = axes.find("payload")) {
+    const std::size_t count = payloads->expect_array(1, 1000);
+    for (std::size_t k = 0; k < count; ++k) spec.payloads.push_back(detail::mass(payloads->at(k)));
+  }
+  double designs = static_cast<double>(spec.time_scales.size()) *
+                   static_cast<double>(std::max<std::size_t>(1, spec.payloads.size()));
+  for (const auto& c : spec.actuators) designs *= static_cast<double>(c.size());
+  if (designs > kMaxSweepDesigns)
+    axes.fail("spans " + std::to_string(designs) + " designs, beyond the 10^9 a sweep may have");
+  return spec;
+}
+
+}  // namespace armcap

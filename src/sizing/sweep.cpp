@@ -1,0 +1,172 @@
+// Evaluating the designs of a sweep.
+
+#include "armcap/sizing/sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "armcap/core/error.hpp"
+#include "armcap/core/number_text.hpp"
+#include "armcap/dynamics/model.hpp"
+#include "armcap/model/actuator_masses.hpp"
+#include "armcap/model/torque_limits.hpp"
+
+namespace armcap {
+
+namespace {
+
+bool moves_its_rotor(const Actuator& a) {
+  return a.rotor_inertia && *a.rotor_inertia > 0.0;
+}
+
+}  // namespace
+
+SweepEvaluator::SweepEvaluator(const SweepSpec& spec, const Robot& robot, const Task& task,
+                               const ActuatorCatalog& catalog)
+    : spec_(spec), robot_(robot), task_(task), unit_(unit_payload(task.payload.body)) {
+  if (static_cast<int>(spec.actuators.size()) != robot.dof())
+    throw InputError(spec.file, "/axes/actuators",
+                     "has " + std::to_string(spec.actuators.size()) +
+                         " candidate lists, but robot \"" + robot.name() + "\" has " +
+                         std::to_string(robot.dof()) + " joints");
+  shares_ = robot.description().link_masses_include_actuators;
+  for (int j = 0; j < robot.dof(); ++j) {
+    const auto& own = robot.joint(j).actuator;
+    if (own && moves_its_rotor(*own)) shares_ = false;
+    std::vector<Actuator> list;
+    for (std::size_t k = 0; k < spec.actuators[static_cast<std::size_t>(j)].size(); ++k) {
+      const std::string& name = spec.actuators[static_cast<std::size_t>(j)][k];
+      const Actuator* a = catalog.find(name);
+      if (!a)
+        throw InputError(spec.file,
+                         "/axes/actuators/" + std::to_string(j) + "/" + std::to_string(k),
+                         "no actuator " + quoted_value(name) + " in " + catalog.file);
+      if (moves_its_rotor(*a)) shares_ = false;
+      list.push_back(*a);
+    }
+    combinations_ *= list.size();
+    candidates_.push_back(list);
+  }
+  if (spec_.payloads.empty()) spec_.payloads = {task.payload.body.mass};
+  count_ = combinations_ * spec_.time_scales.size() * spec_.payloads.size();
+  const DynamicsModel model(robot);
+  DynamicsData data;
+  for (const double scale : spec_.time_scales) {
+    Timing t{scale,
+             in_file(task.file, [&] { return sample_trajectory(task.trajectory, &robot, scale); }),
+             {}};
+    if (shares_) payload_torques(model, data, t.samples, unit_, t.torques);
+    timings_.push_back(std::move(t));
+  }
+}
+
+DesignResult SweepEvaluator::evaluate(std::size_t index) const {
+  // The order: time scale, then payload, then the actuators with joint 1 the slowest to change.
+  DesignResult out;
+  out.index = index;
+  std::size_t rest = index;
+  std::vector<std::size_t> choice(candidates_.size());
+  for (std::size_t j = candidates_.size(); j-- > 0;) {
+    choice[j] = rest % candidates_[j].size();
+    rest /= candidates_[j].size();
+  }
+  const std::size_t payload_index = rest % spec_.payloads.size();
+  const Timing& timing = timings_[rest / spec_.payloads.size()];
+  out.time_scale = timing.scale;
+  out.design_payload_kg = spec_.payloads[payload_index];
+
+  RobotDescription d = robot_.description();
+  double mass = 0.0, cost = 0.0;
+  bool all_masses = true, all_costs = true;
+  for (std::size_t j = 0; j < candidates_.size(); ++j) {
+    const Actuator& a = candidates_[j][choice[j]];
+    d.joints[j].actuator = a;
+    d.joints[j].actuator_inline = false;
+    out.actuators.push_back(a.name);
+    if (a.mass)
+      mass += *a.mass;
+    else
+      all_masses = false;
+    if (a.cost)
+      cost += *a.cost;
+    else
+      all_costs = false;
+  }
+  if (all_masses) out.actuator_mass_kg = mass;
+  if (all_costs) out.cost = cost;
+  const Robot design(d);
+  const TorqueLimits limits(design, task_);
+  PayloadTorques own;
+  const PayloadTorques* torques = &timing.torques;
+  if (!shares_) {
+    // Its actuators change its dynamics: their masses on the links, or their rotors.
+    const Robot moving = with_own_actuator_masses(design);
+    const DynamicsModel model(moving);
+    DynamicsData data;
+    payload_torques(model, data, timing.samples, unit_, own);
+    torques = &own;
+  }
+  const double m = out.design_payload_kg;
+  try {
+    const PayloadLimit peak = exact_peak_limit(*torques, timing.samples, limits);
+    if (std::isfinite(peak.payload_kg))
+      out.payload_kg = peak.payload_kg;
+    else
+      out.reason = peak.reason;
+  } catch (const NoAnswerError& e) {
+    out.reason = e.what();
+  }
+  try {
+    const PayloadLimit continuous = exact_continuous_limit(*torques, timing.samples, limits);
+    if (std::isfinite(continuous.payload_kg))
+      out.continuous_payload_kg = continuous.payload_kg;
+    else if (out.reason.empty())
+      out.reason = continuous.reason;
+  } catch (const NoAnswerError& e) {
+    if (out.reason.empty()) out.reason = e.what();
+  }
+  out.feasible = out.payload_kg && out.continuous_payload_kg && *out.payload_kg >= m &&
+                 *out.continuous_payload_kg >= m;
+  const Eigen::MatrixXd u = torque_utilization(*torques, timing.samples, limits, m);
+  for (Eigen::Index j = 0; j < u.rows(); ++j) out.utilization.push_back(u.row(j).maxCoeff());
+  return out;
+}
+
+std::vector<std::size_t> pareto_front(const std::vector<std::vector<double>>& points) {
+  const auto valid = [](const std::vector<double>& p) {
+    for (const double v : p)
+      if (std::isnan(v)) return false;
+    return true;
+  };
+  // a dominates b: at least as good in every objective, better in one.
+  const auto dominates = [](const std::vector<double>& a, const std::vector<double>& b) {
+    bool better = false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a[i] < b[i]) return false;
+      better = better || a[i] > b[i];
+    }
+    return better;
+  };
+  // Sorted by the first objective, best first, a point can only be dominated by one before it
+  // or tied with it; the front so far is all it has to be compared with.
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (valid(points[i])) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return points[a] > points[b];  // lexicographic, best first
+  });
+  std::vector<std::size_t> front;
+  for (const std::size_t i : order) {
+    bool dominated = false;
+    for (const std::size_t f : front)
+      if (dominates(points[f], points[i])) {
+        dominated = true;
+        break;
+      }
+    if (!dominated) front.push_back(i);
+  }
+  std::sort(front.begin(), front.end());
+  return front;
+}
+
+}  // namespace armcap
