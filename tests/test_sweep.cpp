@@ -3,9 +3,12 @@
 
 #include <doctest/doctest.h>
 
+#include <sys/wait.h>
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "support.hpp"
@@ -132,4 +135,79 @@ TEST_CASE("sweep: a bad spec is exit 2 with its JSON path") {
   CHECK(run_cli("sweep " + dir.write_json("c.json", spec)).exit_code == 2);
   CHECK(run_cli("sweep " + small_spec(dir) + " --shard 4/3").exit_code == 2);
   CHECK(run_cli("sweep " + small_spec(dir) + " --shard 1-3").exit_code == 2);
+}
+
+namespace {
+
+// Runs a shell command line; its exit code.
+int shell(const std::string& command) {
+  const int status = std::system((command + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The lines of every file, by design index.
+std::map<std::size_t, std::string> by_index(const std::vector<std::string>& files) {
+  std::map<std::size_t, std::string> out;
+  for (const std::string& f : files)
+    for (const std::string& line : lines_of(read_file(f)))
+      out.emplace(json::parse(line)["index"].get<std::size_t>(), line);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("sweep on existing engines: a Slurm job array and GNU parallel hold the whole run") {
+  const ScratchDir dir;
+  const std::string spec = small_spec(dir);
+  REQUIRE(run_cli("sweep " + spec + " --out " + dir.path("whole.jsonl")).exit_code == 0);
+  const std::vector<std::string> whole = lines_of(read_file(dir.path("whole.jsonl")));
+
+  // The job array's script, run as Slurm runs it: once per task, with the task's variables.
+  std::vector<std::string> array_files;
+  for (int id = 0; id < 3; ++id) {  // --array=0-2
+    REQUIRE(shell("SLURM_ARRAY_TASK_ID=" + std::to_string(id) +
+                  " SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_COUNT=3 SLURM_CPUS_PER_TASK=2 ARMCAP=" +
+                  ARMCAP_CLI_PATH + " bash " + source_path("scripts/slurm/sweep.sbatch") + " " +
+                  spec + " " + dir.path("array")) == 0);
+    array_files.push_back(dir.path("array/shard-" + std::to_string(id + 1) + "-of-3.jsonl"));
+  }
+  const auto from_array = by_index(array_files);
+  REQUIRE(from_array.size() == whole.size());
+  for (std::size_t i = 0; i < whole.size(); ++i) CHECK(from_array.at(i) == whole[i]);
+  CHECK(shell("bash " + source_path("scripts/slurm/sweep.sbatch") + " " + spec + " " +
+              dir.path("array")) != 0);  // outside a job array it says so
+
+  // GNU parallel, four shards at once.
+  REQUIRE(shell("parallel " + std::string(ARMCAP_CLI_PATH) + " sweep " + spec +
+                " --threads 1 --shard {}/4 --out " + dir.path("p{}.jsonl") + " ::: 1 2 3 4") == 0);
+  const auto from_parallel = by_index(
+      {dir.path("p1.jsonl"), dir.path("p2.jsonl"), dir.path("p3.jsonl"), dir.path("p4.jsonl")});
+  REQUIRE(from_parallel.size() == whole.size());
+  for (std::size_t i = 0; i < whole.size(); ++i) CHECK(from_parallel.at(i) == whole[i]);
+}
+
+TEST_CASE("sweep --budget: a Latin hypercube sample, the same in every shard") {
+  const ScratchDir dir;
+  const std::string spec = small_spec(dir);
+  REQUIRE(run_cli("sweep " + spec + " --out " + dir.path("whole.jsonl")).exit_code == 0);
+  const auto whole = by_index({dir.path("whole.jsonl")});
+  const auto r = run_cli("sweep " + spec + " --budget 12 --out " + dir.path("b.jsonl"));
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("sampled by a Latin hypercube of 12") != std::string::npos);
+  const auto sampled = by_index({dir.path("b.jsonl")});
+  CHECK(sampled.size() >= 6);
+  CHECK(sampled.size() <= 12);
+  // Each sampled line is the whole run's line for that design.
+  for (const auto& [index, line] : sampled) CHECK(whole.at(index) == line);
+  // Every axis value with at least as many strata as values is sampled: both time scales.
+  std::set<double> scales;
+  for (const auto& [index, line] : sampled)
+    scales.insert(json::parse(line)["design"]["time_scale"].get<double>());
+  CHECK(scales.size() == 2);
+  // Two shards of the same budget hold the same sample.
+  REQUIRE(run_cli("sweep " + spec + " --budget 12 --shard 1/2 --out " + dir.path("s1.jsonl"))
+              .exit_code == 0);
+  REQUIRE(run_cli("sweep " + spec + " --budget 12 --shard 2/2 --out " + dir.path("s2.jsonl"))
+              .exit_code == 0);
+  CHECK(by_index({dir.path("s1.jsonl"), dir.path("s2.jsonl")}) == sampled);
 }

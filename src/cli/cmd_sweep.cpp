@@ -2,8 +2,10 @@
 // armcap pareto F.jsonl... : the designs no other beats in payload and actuator mass.
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -14,7 +16,9 @@
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/sweep_file.hpp"
 #include "armcap/io/task_file.hpp"
+#include "armcap/report/plots.hpp"
 #include "armcap/report/result_json.hpp"
+#include "progress.hpp"
 #include "table.hpp"
 
 namespace armcap::cli {
@@ -23,7 +27,8 @@ namespace {
 
 struct SweepOptions {
   std::string spec, shard = "1/1", out;
-  int threads = 0;  // 0: every core
+  int threads = 0;       // 0: every core
+  long long budget = 0;  // 0: every design
 };
 
 struct Shard {
@@ -58,17 +63,25 @@ int run_sweep(const SweepOptions& o, const GlobalOptions&) {
   const unsigned threads = o.threads > 0 ? static_cast<unsigned>(o.threads)
                                          : std::max(1u, std::thread::hardware_concurrency());
 
+  // The designs to run: every one, or a Latin hypercube sample of the budget's size; this shard's
+  // are the k-th, (k + n)-th, ... of them.
+  std::vector<std::size_t> sampled;
+  if (o.budget > 0) sampled = latin_hypercube_designs(sweep, static_cast<std::size_t>(o.budget));
+  const std::size_t total = o.budget > 0 ? sampled.size() : sweep.count();
+  const auto design_at = [&](std::size_t j) { return o.budget > 0 ? sampled[j] : j; };
+  const std::size_t in_shard = total > shard.k ? (total - shard.k + shard.n - 1) / shard.n : 0;
+
   std::unique_ptr<OutputFile> file;
   if (!o.out.empty()) file = std::make_unique<OutputFile>(o.out);
   std::ostream& out = file ? file->stream() : std::cout;
-  // The shard's designs are indices k, k + n, k + 2n, ...: blocks of them are evaluated on every
-  // thread and written in index order, so the bytes never depend on the thread count and the
-  // memory never on the design count.
+  // Blocks of the shard's designs are evaluated on every thread and written in order, so the
+  // bytes never depend on the thread count and the memory never on the design count.
   const std::size_t block = 256 * threads;
   std::vector<std::string> lines(block);
-  std::size_t designs = 0, feasible = 0;
-  for (std::size_t first = shard.k; first < sweep.count(); first += block * shard.n) {
-    const std::size_t in_block = std::min(block, (sweep.count() - first + shard.n - 1) / shard.n);
+  std::size_t done = 0, feasible = 0;
+  ProgressBar bar("sweep");
+  while (done < in_shard) {
+    const std::size_t in_block = std::min(block, in_shard - done);
     std::vector<std::thread> workers;
     std::vector<std::size_t> feasible_by(threads, 0);
     std::vector<std::string> errors(threads);
@@ -76,7 +89,7 @@ int run_sweep(const SweepOptions& o, const GlobalOptions&) {
       workers.emplace_back([&, t] {
         try {
           for (std::size_t i = t; i < in_block; i += threads) {
-            const DesignResult r = sweep.evaluate(first + i * shard.n);
+            const DesignResult r = sweep.evaluate(design_at(shard.k + (done + i) * shard.n));
             feasible_by[t] += r.feasible ? 1 : 0;
             lines[i] = json_text(design_json(r), -1);
           }
@@ -88,22 +101,57 @@ int run_sweep(const SweepOptions& o, const GlobalOptions&) {
     for (const std::string& e : errors)
       if (!e.empty()) throw NoAnswerError(e);
     for (std::size_t i = 0; i < in_block; ++i) out << lines[i] << '\n';
-    designs += in_block;
+    done += in_block;
     for (const std::size_t f : feasible_by) feasible += f;
+    bar.update(static_cast<double>(done) / static_cast<double>(in_shard));
   }
   if (file) {
     file->commit();
-    std::cout << designs << " designs of " << sweep.count() << " (shard " << o.shard << "), "
-              << feasible << " feasible, on " << threads << " thread(s); wrote " << o.out << "\n";
+    std::cout << done << " designs of " << sweep.count();
+    if (o.budget > 0)
+      std::cout << " (" << total << " sampled by a Latin hypercube of " << o.budget << ")";
+    std::cout << ", shard " << o.shard << ", " << feasible << " feasible, on " << threads
+              << " thread(s); wrote " << o.out << "\n";
   }
   return 0;
 }
 
 struct ParetoOptions {
   std::vector<std::string> files;
+  std::string objectives = "payload,mass", svg;
 };
 
+// An objective of the front: the design line's key, whether more is better, and its label.
+struct Objective {
+  std::string name, key;
+  bool maximize;
+  std::string label;
+};
+
+std::vector<Objective> parse_objectives(const std::string& text) {
+  const std::vector<Objective> known = {
+      {"payload", "payload_kg", true, "payload limit (kg)"},
+      {"continuous", "continuous_payload_kg", true, "continuous payload limit (kg)"},
+      {"mass", "actuator_mass_kg", false, "servo mass (kg)"},
+      {"cost", "cost", false, "cost"},
+      {"duration", "duration_s", false, "motion duration (s)"}};
+  std::vector<Objective> out;
+  std::stringstream in(text);
+  for (std::string name; std::getline(in, name, ',');) {
+    const auto it = std::find_if(known.begin(), known.end(),
+                                 [&](const Objective& o) { return o.name == name; });
+    if (it == known.end())
+      throw InputError(
+          "", "--objectives",
+          quoted_value(name) + " is not one of payload, continuous, mass, cost, duration");
+    out.push_back(*it);
+  }
+  if (out.size() < 2) throw InputError("", "--objectives", "needs two objectives or more");
+  return out;
+}
+
 int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
+  const std::vector<Objective> objectives = parse_objectives(o.objectives);
   std::vector<nlohmann::json> designs;
   std::vector<std::vector<double>> points;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -121,42 +169,73 @@ int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
       } catch (const nlohmann::json::exception&) {
         throw InputError(f, "", "line " + std::to_string(number) + " is not a JSON object");
       }
-      if (!d.is_object() || !d.contains("index") || !d.contains("payload_kg") ||
-          !d.contains("actuator_mass_kg"))
+      if (!d.is_object() || !d.contains("index") || !d.contains("design"))
         throw InputError(f, "",
                          "line " + std::to_string(number) +
-                             " is not a design of armcap sweep (index, payload_kg, "
-                             "actuator_mass_kg)");
-      const auto number_or_nan = [&](const char* key) {
-        return d[key].is_number() ? d[key].get<double>() : nan;
-      };
-      // Payload up, actuator mass down: the mass enters negated.
-      points.push_back({number_or_nan("payload_kg"), -number_or_nan("actuator_mass_kg")});
+                             " is not a design of armcap sweep (index, design, ...)");
+      std::vector<double> point;
+      for (const Objective& ob : objectives) {
+        const double v =
+            d.contains(ob.key) && d[ob.key].is_number() ? d[ob.key].get<double>() : nan;
+        point.push_back(ob.maximize ? v : -v);  // the front maximizes every objective
+      }
+      points.push_back(point);
       designs.push_back(std::move(d));
     }
   }
   const std::vector<std::size_t> front = pareto_front(points);
+  if (!o.svg.empty()) {
+    // The first objective against the second: every design, and the front over them.
+    ChartPanel panel{"designs and their front", objectives[1].label, objectives[0].label, {}};
+    ChartSeries all{{}, {}, "design", "#c7c7c7", false, true},
+        best{{}, {}, "front", "#1f77b4", false, true};
+    const auto value = [&](std::size_t i, std::size_t k) {
+      return objectives[k].maximize ? points[i][k] : -points[i][k];
+    };
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!std::isnan(points[i][0]) && !std::isnan(points[i][1])) {
+        all.x.push_back(value(i, 1));
+        all.y.push_back(value(i, 0));
+      }
+    for (const std::size_t i : front) {
+      best.x.push_back(value(i, 1));
+      best.y.push_back(value(i, 0));
+    }
+    panel.series = {all, best};
+    write_file_atomically(
+        o.svg,
+        charts_svg("Pareto front of " + std::to_string(designs.size()) + " designs", {panel}));
+  }
   if (g.json) {
     nlohmann::json indices = nlohmann::json::array();
     for (const std::size_t i : front) indices.push_back(designs[i]["index"]);
-    print_json({{"front", indices}, {"designs", designs.size()}});
+    print_json({{"front", indices}, {"designs", designs.size()}, {"objectives", o.objectives}});
     return 0;
   }
-  std::cout << front.size() << " of " << designs.size()
-            << " designs are on the front (payload up, actuator mass down)\n\n";
-  Table table({"index", "actuators", "time scale", "payload", "actuator mass", "feasible"});
+  std::cout << front.size() << " of " << designs.size() << " designs are on the front (";
+  for (std::size_t k = 0; k < objectives.size(); ++k)
+    std::cout << (k ? ", " : "") << objectives[k].name
+              << (objectives[k].maximize ? " up" : " down");
+  std::cout << ")\n\n";
+  Table table(
+      {"index", "actuators", "time scale", "payload", "continuous", "servo mass", "feasible"});
+  const auto kg = [](const nlohmann::json& v) {
+    return v.is_number() ? fixed(v.get<double>(), 4) + " kg" : std::string("none");
+  };
   for (const std::size_t i : front) {
     const nlohmann::json& d = designs[i];
     std::string names;
     for (const auto& a : d["design"]["actuators"])
       names += (names.empty() ? "" : ", ") + a.get<std::string>();
+    const nlohmann::json& mass = d["actuator_mass_kg"];
     table.add_row({std::to_string(d["index"].get<std::size_t>()), names,
-                   fixed(d["design"]["time_scale"].get<double>(), 3),
-                   fixed(d["payload_kg"].get<double>(), 4) + " kg",
-                   fixed(d["actuator_mass_kg"].get<double>() * 1000.0, 1) + " g",
+                   fixed(d["design"]["time_scale"].get<double>(), 3), kg(d["payload_kg"]),
+                   kg(d["continuous_payload_kg"]),
+                   mass.is_number() ? fixed(mass.get<double>() * 1000.0, 1) + " g" : "unknown",
                    d["feasible"].get<bool>() ? "yes" : "no"});
   }
   table.print(std::cout);
+  if (!o.svg.empty()) std::cout << "wrote " << o.svg << "\n";
   return 0;
 }
 
@@ -178,6 +257,11 @@ void add_sweep_command(CLI::App& app, const GlobalOptions& global, Action& run) 
       ->type_name("K/N");
   cmd->add_option("--out", o->out, "Write the lines to a file (whole or not at all)")
       ->type_name("F.jsonl");
+  cmd->add_option(
+         "--budget", o->budget,
+         "Sample this many designs by a Latin hypercube over the axes instead of every one")
+      ->check(CLI::Range(1LL, 100'000'000LL))
+      ->type_name("N");
   cmd->footer(
       "Each line: {index, design: {actuators, time_scale, payload_kg}, payload_kg (the exact peak\n"
       "limit for that design's servos and timing), continuous_payload_kg, actuator_mass_kg, cost,\n"
@@ -193,6 +277,13 @@ void add_sweep_command(CLI::App& app, const GlobalOptions& global, Action& run) 
   pareto->add_option("files", p->files, "Output of armcap sweep, any number of shards")
       ->required()
       ->type_name("F.jsonl");
+  pareto
+      ->add_option("--objectives", p->objectives,
+                   "Two or more of payload, continuous (up), mass, cost, duration (down); "
+                   "default payload,mass")
+      ->type_name("LIST");
+  pareto->add_option("--svg", p->svg, "Plot the first objective against the second")
+      ->type_name("F.svg");
   pareto->callback([&run, &global, p] { run = [&global, p] { return run_pareto(*p, global); }; });
 }
 

@@ -309,6 +309,7 @@ json design_json(const DesignResult& r) {
                {{"actuators", r.actuators},
                 {"time_scale", r.time_scale},
                 {"payload_kg", r.design_payload_kg}}},
+              {"duration_s", r.duration},
               {"payload_kg", optional(r.payload_kg)},
               {"continuous_payload_kg", optional(r.continuous_payload_kg)},
               {"actuator_mass_kg", optional(r.actuator_mass_kg)},

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "armcap/core/error.hpp"
 #include "armcap/core/number_text.hpp"
@@ -73,6 +74,7 @@ DesignResult SweepEvaluator::evaluate(std::size_t index) const {
   const std::size_t payload_index = rest % spec_.payloads.size();
   const Timing& timing = timings_[rest / spec_.payloads.size()];
   out.time_scale = timing.scale;
+  out.duration = timing.samples.duration;
   out.design_payload_kg = spec_.payloads[payload_index];
 
   RobotDescription d = robot_.description();
@@ -129,6 +131,43 @@ DesignResult SweepEvaluator::evaluate(std::size_t index) const {
                  *out.continuous_payload_kg >= m;
   const Eigen::MatrixXd u = torque_utilization(*torques, timing.samples, limits, m);
   for (Eigen::Index j = 0; j < u.rows(); ++j) out.utilization.push_back(u.row(j).maxCoeff());
+  return out;
+}
+
+std::vector<std::size_t> SweepEvaluator::axis_sizes() const {
+  std::vector<std::size_t> sizes = {timings_.size(), spec_.payloads.size()};
+  for (const auto& c : candidates_) sizes.push_back(c.size());
+  return sizes;
+}
+
+std::size_t SweepEvaluator::index_of(const std::vector<std::size_t>& positions) const {
+  std::size_t index = 0;
+  const std::vector<std::size_t> sizes = axis_sizes();
+  for (std::size_t a = 0; a < sizes.size(); ++a) index = index * sizes[a] + positions[a];
+  return index;
+}
+
+std::vector<std::size_t> latin_hypercube_designs(const SweepEvaluator& sweep, std::size_t budget,
+                                                 unsigned seed) {
+  const std::vector<std::size_t> sizes = sweep.axis_sizes();
+  std::mt19937_64 rng(seed);
+  // One permutation of the strata per axis (Fisher-Yates with the generator's raw output, so the
+  // list is the same on every standard library).
+  std::vector<std::vector<std::size_t>> strata(sizes.size());
+  for (auto& p : strata) {
+    p.resize(budget);
+    for (std::size_t i = 0; i < budget; ++i) p[i] = i;
+    for (std::size_t i = budget; i-- > 1;) std::swap(p[i], p[rng() % (i + 1)]);
+  }
+  std::vector<std::size_t> out;
+  std::vector<std::size_t> positions(sizes.size());
+  for (std::size_t i = 0; i < budget; ++i) {
+    for (std::size_t a = 0; a < sizes.size(); ++a)
+      positions[a] = (2 * strata[a][i] + 1) * sizes[a] / (2 * budget);  // the stratum's middle
+    out.push_back(sweep.index_of(positions));
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 

@@ -36,7 +36,8 @@ nlohmann::json timing_json(const TimeOptimalTiming& r, const Robot& robot);
 nlohmann::json timing_summary_json(const TimeOptimalTiming& r, const Robot& robot);
 
 /// One design of a sweep, a line of its JSONL output: `index`, `design: {actuators, time_scale,
-/// payload_kg}`, `payload_kg`, `continuous_payload_kg`, `actuator_mass_kg`, `cost`, `feasible`,
+/// payload_kg}`, `duration_s`, `payload_kg`, `continuous_payload_kg`, `actuator_mass_kg`, `cost`,
+/// `feasible`,
 /// `utilization` (null where there is no answer, with `reason`).
 nlohmann::json design_json(const DesignResult& r);
 

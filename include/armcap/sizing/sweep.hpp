@@ -4,6 +4,7 @@
 // exact peak and continuous payload limits, the actuators' mass and cost, each joint's
 // utilization — in a fixed order, so shards and threads can split the work and agree.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@ struct DesignResult {
   std::size_t index = 0;
   std::vector<std::string> actuators;  // per joint
   double time_scale = 1.0;
+  double duration = 0.0;                        // s, the task's motion at that time scale
   double design_payload_kg = 0.0;               // the payload this design is to carry
   std::optional<double> payload_kg;             // the exact peak limit for its actuators and timing
   std::optional<double> continuous_payload_kg;  // RMS over the cycle against the ratings
@@ -46,6 +48,10 @@ class SweepEvaluator {
   DesignResult evaluate(std::size_t index) const;
   /// Whether the designs share their torques (the fast path).
   bool shares_torques() const { return shares_; }
+  /// The axes' sizes in the designs' order: time scales, payloads, then each joint's candidates.
+  std::vector<std::size_t> axis_sizes() const;
+  /// The index of the design with the given position on every axis (axis_sizes' order).
+  std::size_t index_of(const std::vector<std::size_t>& positions) const;
 
  private:
   struct Timing {
@@ -62,6 +68,13 @@ class SweepEvaluator {
   std::size_t count_ = 0, combinations_ = 1;
   bool shares_ = false;
 };
+
+/// `budget` designs spread over the space by a Latin hypercube over its axes (each axis cut into
+/// `budget` strata, one sample in each, the strata paired at random from a fixed seed), as sorted
+/// distinct indices: fewer than `budget` where strata of a small axis share a value. Every
+/// process computes the same list, so shards of a sampled sweep still hold every design once.
+std::vector<std::size_t> latin_hypercube_designs(const SweepEvaluator& sweep, std::size_t budget,
+                                                 unsigned seed = 20261216u);
 
 /// The non-dominated points: those no other point matches or beats in every objective and beats
 /// in one (each objective to be maximized; negate one to minimize it). Points with a NaN are
