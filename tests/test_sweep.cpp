@@ -3,7 +3,6 @@
 
 #include <doctest/doctest.h>
 
-#include <sys/wait.h>
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -11,7 +10,12 @@
 #include <set>
 #include <sstream>
 
+#include "armcap/sizing/sweep.hpp"
+#include "planar_arm.hpp"
 #include "support.hpp"
+
+// Last: <sys/wait.h> brings <signal.h>, whose si_value macro would rename a field of units.hpp.
+#include <sys/wait.h>
 
 using armcap::test::read_file;
 using armcap::test::run_cli;
@@ -210,4 +214,42 @@ TEST_CASE("sweep --budget: a Latin hypercube sample, the same in every shard") {
   REQUIRE(run_cli("sweep " + spec + " --budget 12 --shard 2/2 --out " + dir.path("s2.jsonl"))
               .exit_code == 0);
   CHECK(by_index({dir.path("s1.jsonl"), dir.path("s2.jsonl")}) == sampled);
+}
+
+TEST_CASE("sweep: a link scaled by s carries what its closed form says") {
+  // One link held level: a link of the same cross-section scaled by s has mass m·s, its center
+  // at lc·s and its tip at l·s, so the payload at the tip is (τ_stall − m·g·lc·s²) / (g·l·s).
+  const double l = 0.3, lc = 0.15, m = 0.5, I = 0.002, g = 9.81, stall = 3.0;
+  armcap::RobotDescription d = armcap::test::planar_arm(1, &l, &lc, &m, &I);
+  armcap::Actuator servo;
+  servo.name = "servo";
+  servo.stall_torque = stall;
+  servo.no_load_speed = 5.0;
+  servo.mass = 0.05;
+  d.joints[0].actuator = servo;
+  const armcap::Robot robot(d);
+  armcap::Task task;
+  task.name = "hold level";
+  task.trajectory.waypoints = {{0.0}, {0.0}};
+  task.trajectory.durations = {1.0};
+  task.trajectory.samples_per_segment = 20;
+  task.payload.body.mass = 0.1;
+  armcap::ActuatorCatalog catalog;
+  catalog.actuators = {servo};
+  armcap::SweepSpec spec;
+  spec.file = "sweep";
+  spec.actuators = {{"servo"}};
+  spec.time_scales = {1.0};
+  spec.payloads = {0.1};
+  spec.links = {{"j1", {0.5, 1.0, 2.0}}};
+  const armcap::SweepEvaluator sweep(spec, robot, task, catalog);
+  REQUIRE(sweep.count() == 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const armcap::DesignResult r = sweep.evaluate(i);
+    const double s = r.link_factors[0];
+    CAPTURE(s);
+    REQUIRE(r.payload_kg);
+    CHECK(*r.payload_kg ==
+          doctest::Approx((stall - m * g * lc * s * s) / (g * l * s)).epsilon(1e-9));
+  }
 }

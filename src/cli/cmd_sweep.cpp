@@ -91,7 +91,7 @@ int run_sweep(const SweepOptions& o, const GlobalOptions&) {
           for (std::size_t i = t; i < in_block; i += threads) {
             const DesignResult r = sweep.evaluate(design_at(shard.k + (done + i) * shard.n));
             feasible_by[t] += r.feasible ? 1 : 0;
-            lines[i] = json_text(design_json(r), -1);
+            lines[i] = json_text(design_json(r, spec), -1);
           }
         } catch (const std::exception& e) {
           errors[t] = e.what();
@@ -217,8 +217,8 @@ int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
     std::cout << (k ? ", " : "") << objectives[k].name
               << (objectives[k].maximize ? " up" : " down");
   std::cout << ")\n\n";
-  Table table(
-      {"index", "actuators", "time scale", "payload", "continuous", "servo mass", "feasible"});
+  Table table({"index", "actuators", "links", "time scale", "payload", "continuous", "servo mass",
+               "feasible"});
   const auto kg = [](const nlohmann::json& v) {
     return v.is_number() ? fixed(v.get<double>(), 4) + " kg" : std::string("none");
   };
@@ -228,9 +228,13 @@ int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
     for (const auto& a : d["design"]["actuators"])
       names += (names.empty() ? "" : ", ") + a.get<std::string>();
     const nlohmann::json& mass = d["actuator_mass_kg"];
+    std::string links;
+    if (d["design"].contains("links"))
+      for (const auto& [joint, factor] : d["design"]["links"].items())
+        links += (links.empty() ? "" : ", ") + joint + " ×" + fixed(factor.get<double>(), 2);
     table.add_row({std::to_string(d["index"].get<std::size_t>()), names,
-                   fixed(d["design"]["time_scale"].get<double>(), 3), kg(d["payload_kg"]),
-                   kg(d["continuous_payload_kg"]),
+                   links.empty() ? "—" : links, fixed(d["design"]["time_scale"].get<double>(), 3),
+                   kg(d["payload_kg"]), kg(d["continuous_payload_kg"]),
                    mass.is_number() ? fixed(mass.get<double>() * 1000.0, 1) + " g" : "unknown",
                    d["feasible"].get<bool>() ? "yes" : "no"});
   }

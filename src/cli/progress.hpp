@@ -1,7 +1,7 @@
 #pragma once
-// A progress bar on stderr for analyses that run longer than about a second: drawn only when
-// stderr is a terminal, and only once the first second has passed, so quick runs and pipes see
-// nothing.
+// A progress bar on stderr for analyses that run longer than about a second, with the time left
+// at the rate so far: drawn only when stderr is a terminal, and only once the first second has
+// passed, so quick runs and pipes see nothing.
 
 #include <chrono>
 #include <functional>

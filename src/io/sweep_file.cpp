@@ -29,7 +29,7 @@ SweepSpec load_sweep(const std::string& path) {
   spec.catalog_file = root.has("catalog") ? resolve("catalog")
                                           : detail::sibling_path(spec.robot_file, "actuators.json");
   const detail::JsonNode axes = root.at("axes");
-  axes.expect_object({"actuators", "time_scale", "payload"});
+  axes.expect_object({"actuators", "time_scale", "payload", "links"});
   const detail::JsonNode actuators = axes.at("actuators");
   const std::size_t joints = actuators.expect_array(1, kMaxJoints);
   for (std::size_t j = 0; j < joints; ++j) {
@@ -55,9 +55,26 @@ SweepSpec load_sweep(const std::string& path) {
     const std::size_t count = payloads->expect_array(1, 1000);
     for (std::size_t k = 0; k < count; ++k) spec.payloads.push_back(detail::mass(payloads->at(k)));
   }
+  if (const auto links = axes.find("links")) {
+    if (!links->json().is_object()) links->fail("must be an object: joint name to scale factors");
+    for (auto it = links->json().begin(); it != links->json().end(); ++it) {
+      const detail::JsonNode list = links->at(it.key());
+      const std::size_t count = list.expect_array(1, 1000);
+      LinkAxis axis{it.key(), {}};
+      for (std::size_t k = 0; k < count; ++k) {
+        const detail::JsonNode f = list.at(k);
+        const double v = f.number();
+        if (!(v >= 0.1 && v <= 10.0))
+          f.fail("must be a length factor between 0.1 and 10, got " + f.shown());
+        axis.factors.push_back(v);
+      }
+      spec.links.push_back(axis);
+    }
+  }
   double designs = static_cast<double>(spec.time_scales.size()) *
                    static_cast<double>(std::max<std::size_t>(1, spec.payloads.size()));
   for (const auto& c : spec.actuators) designs *= static_cast<double>(c.size());
+  for (const auto& l : spec.links) designs *= static_cast<double>(l.factors.size());
   if (designs > kMaxSweepDesigns)
     axes.fail("spans " + std::to_string(designs) + " designs, beyond the 10^9 a sweep may have");
   return spec;

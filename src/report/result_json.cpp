@@ -302,13 +302,19 @@ json timing_json(const TimeOptimalTiming& r, const Robot& robot) {
   return out;
 }
 
-json design_json(const DesignResult& r) {
+json design_json(const DesignResult& r, const SweepSpec& spec) {
   const auto optional = [](const std::optional<double>& v) { return v ? json(*v) : json(); };
+  json design = {{"actuators", r.actuators},
+                 {"time_scale", r.time_scale},
+                 {"payload_kg", r.design_payload_kg}};
+  if (!spec.links.empty()) {
+    json links = json::object();
+    for (std::size_t a = 0; a < spec.links.size(); ++a)
+      links[spec.links[a].joint] = r.link_factors[a];
+    design["links"] = links;
+  }
   json out = {{"index", r.index},
-              {"design",
-               {{"actuators", r.actuators},
-                {"time_scale", r.time_scale},
-                {"payload_kg", r.design_payload_kg}}},
+              {"design", design},
               {"duration_s", r.duration},
               {"payload_kg", optional(r.payload_kg)},
               {"continuous_payload_kg", optional(r.continuous_payload_kg)},

@@ -10,6 +10,7 @@
 #include "armcap/core/number_text.hpp"
 #include "armcap/dynamics/model.hpp"
 #include "armcap/model/actuator_masses.hpp"
+#include "armcap/model/link_scaling.hpp"
 #include "armcap/model/torque_limits.hpp"
 
 namespace armcap {
@@ -24,7 +25,7 @@ bool moves_its_rotor(const Actuator& a) {
 
 SweepEvaluator::SweepEvaluator(const SweepSpec& spec, const Robot& robot, const Task& task,
                                const ActuatorCatalog& catalog)
-    : spec_(spec), robot_(robot), task_(task), unit_(unit_payload(task.payload.body)) {
+    : spec_(spec), task_(task), unit_(unit_payload(task.payload.body)) {
   if (static_cast<int>(spec.actuators.size()) != robot.dof())
     throw InputError(spec.file, "/axes/actuators",
                      "has " + std::to_string(spec.actuators.size()) +
@@ -49,15 +50,48 @@ SweepEvaluator::SweepEvaluator(const SweepSpec& spec, const Robot& robot, const 
     candidates_.push_back(list);
   }
   if (spec_.payloads.empty()) spec_.payloads = {task.payload.body.mass};
-  count_ = combinations_ * spec_.time_scales.size() * spec_.payloads.size();
-  const DynamicsModel model(robot);
-  DynamicsData data;
-  for (const double scale : spec_.time_scales) {
-    Timing t{scale,
-             in_file(task.file, [&] { return sample_trajectory(task.trajectory, &robot, scale); }),
-             {}};
-    if (shares_) payload_torques(model, data, t.samples, unit_, t.torques);
-    timings_.push_back(std::move(t));
+  std::size_t variants = 1;
+  for (std::size_t a = 0; a < spec.links.size(); ++a) {
+    int joint = -1;
+    for (int j = 0; j < robot.dof(); ++j)
+      if (robot.joint(j).name == spec.links[a].joint) joint = j;
+    if (joint < 0)
+      throw InputError(
+          spec.file, "/axes/links/" + spec.links[a].joint,
+          "robot \"" + robot.name() + "\" has no joint " + quoted_value(spec.links[a].joint));
+    link_joints_.push_back(joint);
+    variants *= spec.links[a].factors.size();
+  }
+  if (variants * spec_.time_scales.size() > 10'000)
+    throw InputError(spec.file, "/axes/links",
+                     "with the time scales makes " +
+                         std::to_string(variants * spec_.time_scales.size()) +
+                         " motions to sample, beyond the 10,000 a sweep keeps");
+  count_ = variants * combinations_ * spec_.time_scales.size() * spec_.payloads.size();
+  for (std::size_t v = 0; v < variants; ++v) {
+    // Link axis 1 the slowest to change.
+    std::vector<double> factors(spec.links.size());
+    std::size_t rest = v;
+    Robot scaled = robot;
+    for (std::size_t a = spec.links.size(); a-- > 0;) {
+      factors[a] = spec.links[a].factors[rest % spec.links[a].factors.size()];
+      rest /= spec.links[a].factors.size();
+    }
+    for (std::size_t a = 0; a < spec.links.size(); ++a)
+      scaled =
+          in_file(spec.file, [&] { return with_link_scaled(scaled, link_joints_[a], factors[a]); });
+    const DynamicsModel model(scaled);
+    DynamicsData data;
+    Variant variant{scaled, factors, {}};
+    for (const double scale : spec_.time_scales) {
+      Timing t{
+          scale,
+          in_file(task.file, [&] { return sample_trajectory(task.trajectory, &scaled, scale); }),
+          {}};
+      if (shares_) payload_torques(model, data, t.samples, unit_, t.torques);
+      variant.timings.push_back(std::move(t));
+    }
+    variants_.push_back(std::move(variant));
   }
 }
 
@@ -72,12 +106,15 @@ DesignResult SweepEvaluator::evaluate(std::size_t index) const {
     rest /= candidates_[j].size();
   }
   const std::size_t payload_index = rest % spec_.payloads.size();
-  const Timing& timing = timings_[rest / spec_.payloads.size()];
+  rest /= spec_.payloads.size();
+  const Variant& variant = variants_[rest / spec_.time_scales.size()];
+  const Timing& timing = variant.timings[rest % spec_.time_scales.size()];
+  out.link_factors = variant.factors;
   out.time_scale = timing.scale;
   out.duration = timing.samples.duration;
   out.design_payload_kg = spec_.payloads[payload_index];
 
-  RobotDescription d = robot_.description();
+  RobotDescription d = variant.robot.description();
   double mass = 0.0, cost = 0.0;
   bool all_masses = true, all_costs = true;
   for (std::size_t j = 0; j < candidates_.size(); ++j) {
@@ -135,7 +172,10 @@ DesignResult SweepEvaluator::evaluate(std::size_t index) const {
 }
 
 std::vector<std::size_t> SweepEvaluator::axis_sizes() const {
-  std::vector<std::size_t> sizes = {timings_.size(), spec_.payloads.size()};
+  std::vector<std::size_t> sizes;
+  for (const LinkAxis& l : spec_.links) sizes.push_back(l.factors.size());
+  sizes.push_back(spec_.time_scales.size());
+  sizes.push_back(spec_.payloads.size());
   for (const auto& c : candidates_) sizes.push_back(c.size());
   return sizes;
 }

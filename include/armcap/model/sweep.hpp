@@ -7,6 +7,12 @@
 
 namespace armcap {
 
+/// Scale factors for one link's length, by the name of the joint that moves it.
+struct LinkAxis {
+  std::string joint;
+  std::vector<double> factors;
+};
+
 struct SweepSpec {
   std::string file;  // where it was loaded from, for messages
   std::string name;
@@ -15,6 +21,7 @@ struct SweepSpec {
   std::vector<std::vector<std::string>> actuators;
   std::vector<double> time_scales;  // factors of the task's own timing
   std::vector<double> payloads;     // kg, of the task's payload shape
+  std::vector<LinkAxis> links;      // link lengths scaled (link_scaling.hpp's rule)
 };
 
 /// The most designs one sweep may enumerate.

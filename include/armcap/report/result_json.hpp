@@ -36,10 +36,10 @@ nlohmann::json timing_json(const TimeOptimalTiming& r, const Robot& robot);
 nlohmann::json timing_summary_json(const TimeOptimalTiming& r, const Robot& robot);
 
 /// One design of a sweep, a line of its JSONL output: `index`, `design: {actuators, time_scale,
-/// payload_kg}`, `duration_s`, `payload_kg`, `continuous_payload_kg`, `actuator_mass_kg`, `cost`,
-/// `feasible`,
-/// `utilization` (null where there is no answer, with `reason`).
-nlohmann::json design_json(const DesignResult& r);
+/// payload_kg, links}` (links: the spec's link factors, when it has link axes), `duration_s`,
+/// `payload_kg`, `continuous_payload_kg`, `actuator_mass_kg`, `cost`, `feasible`, `utilization`
+/// (null where there is no answer, with `reason`).
+nlohmann::json design_json(const DesignResult& r, const SweepSpec& spec);
 
 /// The power analysis: `supply`, `joints` and `bus` (the contract's keys, A, W, J, h).
 nlohmann::json power_json(const PowerResult& r, const Robot& robot);

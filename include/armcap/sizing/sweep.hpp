@@ -23,6 +23,7 @@ namespace armcap {
 struct DesignResult {
   std::size_t index = 0;
   std::vector<std::string> actuators;  // per joint
+  std::vector<double> link_factors;    // per link axis of the spec
   double time_scale = 1.0;
   double duration = 0.0;                        // s, the task's motion at that time scale
   double design_payload_kg = 0.0;               // the payload this design is to carry
@@ -36,10 +37,11 @@ struct DesignResult {
 
 class SweepEvaluator {
  public:
-  /// Checks the axes against the robot (one candidate list per joint) and the catalog (every
-  /// name in it), naming the sweep file and JSON Pointer; samples the task at every time scale
-  /// and, where the designs' dynamics do not depend on their actuators (link masses include
-  /// them, no rotor inertia), the unloaded and unit-payload torques once per time scale.
+  /// Checks the axes against the robot (one candidate list per joint, link axes naming its
+  /// joints) and the catalog (every name in it), naming the sweep file and JSON Pointer; samples
+  /// the task at every time scale of every combination of link factors and, where the designs'
+  /// dynamics do not depend on their actuators (link masses include them, no rotor inertia),
+  /// the unloaded and unit-payload torques once for each.
   SweepEvaluator(const SweepSpec& spec, const Robot& robot, const Task& task,
                  const ActuatorCatalog& catalog);
 
@@ -48,7 +50,8 @@ class SweepEvaluator {
   DesignResult evaluate(std::size_t index) const;
   /// Whether the designs share their torques (the fast path).
   bool shares_torques() const { return shares_; }
-  /// The axes' sizes in the designs' order: time scales, payloads, then each joint's candidates.
+  /// The axes' sizes in the designs' order: the link axes, time scales, payloads, then each
+  /// joint's candidates.
   std::vector<std::size_t> axis_sizes() const;
   /// The index of the design with the given position on every axis (axis_sizes' order).
   std::size_t index_of(const std::vector<std::size_t>& positions) const;
@@ -59,11 +62,17 @@ class SweepEvaluator {
     TrajectorySamples samples;
     PayloadTorques torques;  // when shared
   };
+  /// The robot with one combination of link factors, and its task at every time scale.
+  struct Variant {
+    Robot robot;
+    std::vector<double> factors;
+    std::vector<Timing> timings;
+  };
   SweepSpec spec_;
-  Robot robot_;
   Task task_;
+  std::vector<int> link_joints_;                   // per link axis
   std::vector<std::vector<Actuator>> candidates_;  // per joint
-  std::vector<Timing> timings_;
+  std::vector<Variant> variants_;
   Payload unit_;
   std::size_t count_ = 0, combinations_ = 1;
   bool shares_ = false;
