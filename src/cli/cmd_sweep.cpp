@@ -105,14 +105,14 @@ int run_sweep(const SweepOptions& o, const GlobalOptions&) {
     for (const std::size_t f : feasible_by) feasible += f;
     bar.update(static_cast<double>(done) / static_cast<double>(in_shard));
   }
-  if (file) {
-    file->commit();
-    std::cout << done << " designs of " << sweep.count();
-    if (o.budget > 0)
-      std::cout << " (" << total << " sampled by a Latin hypercube of " << o.budget << ")";
-    std::cout << ", shard " << o.shard << ", " << feasible << " feasible, on " << threads
-              << " thread(s); wrote " << o.out << "\n";
-  }
+  if (file) file->commit();
+  // The summary goes to stdout beside a file, else to stderr, where it stays out of the lines.
+  std::ostream& summary = file ? std::cout : std::cerr;
+  summary << done << " designs of " << sweep.count();
+  if (o.budget > 0)
+    summary << " (" << total << " sampled by a Latin hypercube of " << o.budget << ")";
+  summary << ", shard " << o.shard << ", " << feasible << " feasible, on " << threads
+          << " thread(s)" << (file ? "; wrote " + o.out : std::string()) << "\n";
   return 0;
 }
 
