@@ -34,9 +34,9 @@ const char* timing_limit_name(TimingLimit limit) {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-/// The fastest a timing may run anywhere, as a multiple of the best uniform scaling's ṡ: it bounds
-/// x where the path stands still (q' = 0), which no limit does; well above the ṡ the grid admits
-/// next to such points, which grows as the square root of the grid points (about 30 at 1,000).
+/// The fastest a timing may run anywhere, as a multiple of the best uniform scaling's ṗ: it keeps
+/// every stage program bounded where no limit bounds x (a joint without torque or velocity
+/// limits), far above any speed a limit allows.
 constexpr double kMaxSpeedUp = 1e3;
 /// The utilization at which a limit counts as active.
 constexpr double kActive = 0.99;
@@ -45,18 +45,44 @@ struct Row {
   double p, r, w;  // p·u + r·x ≤ w, x = ṡ² at the row's point
 };
 
-/// Everything the passes need, built once: the path's dynamics and every joint's limits.
+/// Every joint's limits, the same along every piece of the path: built once.
+struct JointBounds {
+  JointBounds(const Robot& robot, const TorqueLimits& l, detail::KinematicLimits k)
+      : limits(l), kinematic(std::move(k)), joints(robot.dof()) {
+    for (int j = 0; j < joints; ++j) {
+      envelopes.push_back(limits.checked(j) ? limits.peak_envelope(j)
+                                            : PeakEnvelope{{}, kInfinity});
+      speed_bound.push_back(
+          std::min(kinematic.velocity[static_cast<std::size_t>(j)], envelopes.back().max_speed));
+    }
+  }
+
+  const TorqueLimits& limits;
+  const detail::KinematicLimits kinematic;
+  std::vector<PeakEnvelope> envelopes;  // per joint; empty lines: the torque is not checked
+  std::vector<double> speed_bound;      // per joint: velocity limit and the envelope's end
+  const int joints;
+};
+
+/// Everything the passes over one piece need: its dynamics, the joints' limits and the buffers.
 struct Problem {
-  Problem(const TorqueLimits& l, const detail::PathPiece& p, const detail::KinematicLimits& k)
-      : limits(l), path(p), kinematic(k) {}
+  Problem(const JointBounds& b, const detail::PathPiece& p)
+      : limits(b.limits),
+        path(p),
+        kinematic(b.kinematic),
+        envelopes(b.envelopes),
+        speed_bound(b.speed_bound),
+        joints(b.joints),
+        points(p.p.size()),
+        row_begin(static_cast<std::size_t>(points) + 1) {}
 
   const TorqueLimits& limits;
   const detail::PathPiece& path;
   const detail::KinematicLimits& kinematic;
-  std::vector<PeakEnvelope> envelopes;  // per joint; empty lines: the torque is not checked
-  std::vector<double> speed_bound;      // per joint: velocity limit and the envelope's end
-  int joints = 0;
-  Eigen::Index points = 0;
+  const std::vector<PeakEnvelope>& envelopes;
+  const std::vector<double>& speed_bound;
+  const int joints;
+  const Eigen::Index points;
   std::vector<Row> rows;               // of every point, for the current linearization
   std::vector<std::size_t> row_begin;  // point k's rows: [row_begin[k], row_begin[k + 1])
   Eigen::VectorXd x_bound;             // per point: the velocity limits' bound on x
@@ -296,19 +322,6 @@ double linearization_gap(const Problem& pb, const Eigen::VectorXd& ybar, const E
   return gap;
 }
 
-// Sets a piece's per-joint limits and its bound on x at every point from the velocity limits.
-void set_limits(Problem& pb, const Robot& robot) {
-  pb.joints = robot.dof();
-  pb.points = pb.path.p.size();
-  for (int j = 0; j < pb.joints; ++j) {
-    pb.envelopes.push_back(pb.limits.checked(j) ? pb.limits.peak_envelope(j)
-                                                : PeakEnvelope{{}, kInfinity});
-    pb.speed_bound.push_back(std::min(pb.kinematic.velocity[static_cast<std::size_t>(j)],
-                                      pb.envelopes.back().max_speed));
-  }
-  pb.row_begin.resize(static_cast<std::size_t>(pb.points) + 1);
-}
-
 /// A piece's fastest timing: x and p̈ at its grid points, ṗ and t at its collocation points.
 struct PieceTiming {
   Profile profile;
@@ -332,8 +345,9 @@ PieceTiming fastest_piece(Problem& pb, const Eigen::VectorXd& y_start, double ca
     double bound = stops ? 0.0 : cap;
     for (int j = 0; j < pb.joints; ++j) {
       const double rate = std::abs(pb.path.dq(j, k));
+      if (rate == 0.0) continue;
       const double ratio = pb.speed_bound[static_cast<std::size_t>(j)] / rate;
-      if (rate > 0.0) bound = std::min(bound, ratio * ratio);
+      bound = std::min(bound, ratio * ratio);
     }
     pb.x_bound(k) = bound;
   }
@@ -370,6 +384,23 @@ PieceTiming fastest_piece(Problem& pb, const Eigen::VectorXd& y_start, double ca
   return out;
 }
 
+// The joint whose limit is active at most of the samples [first, last], or, where none is, the
+// joint closest to its limit.
+int limiting_joint(const std::vector<ActiveLimit>& active, Eigen::Index first, Eigen::Index last,
+                   int joints) {
+  std::vector<int> active_count(static_cast<std::size_t>(joints), 0);
+  int closest = 0;
+  double closest_utilization = -1.0;
+  for (Eigen::Index i = first; i <= last; ++i) {
+    const ActiveLimit& a = active[static_cast<std::size_t>(i)];
+    if (a.joint < 0) continue;
+    if (a.utilization >= kActive) ++active_count[static_cast<std::size_t>(a.joint)];
+    if (a.utilization > closest_utilization) closest_utilization = a.utilization, closest = a.joint;
+  }
+  const auto most = std::max_element(active_count.begin(), active_count.end());
+  return *most > 0 ? static_cast<int>(most - active_count.begin()) : closest;
+}
+
 }  // namespace
 
 TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const TrajectorySpec& spec,
@@ -378,13 +409,12 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
   const Robot& robot = model.robot();
   const std::vector<detail::PathPiece> pieces =
       detail::path_pieces(model, spec, payload, options.grid_points);
-  const detail::KinematicLimits kinematic = detail::kinematic_limits(robot, spec);
+  const JointBounds bounds(robot, limits, detail::kinematic_limits(robot, spec));
   std::vector<Problem> problems;
   problems.reserve(pieces.size());
   double y_uniform = kInfinity;
   for (const detail::PathPiece& piece : pieces) {
-    problems.emplace_back(limits, piece, kinematic);
-    set_limits(problems.back(), robot);
+    problems.emplace_back(bounds, piece);
     if (!piece.hold) y_uniform = std::min(y_uniform, best_uniform_speed(problems.back()));
   }
   if (!std::isfinite(y_uniform)) {
@@ -479,19 +509,8 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
       const double own = piece.path.t(last) - piece.path.t(first);
       m.durations.push_back(piece.hold ? own : timing.t(2 * last) - timing.t(2 * first));
       out.uniform_segment_durations.push_back(piece.hold ? own : own / y_uniform);
-      std::vector<int> active_count(static_cast<std::size_t>(n), 0);
-      int closest = 0;
-      double closest_utilization = -1.0;
-      for (Eigen::Index i = first; i <= last; ++i) {
-        const ActiveLimit& a = piece_active[static_cast<std::size_t>(i)];
-        if (a.joint < 0) continue;
-        if (a.utilization >= kActive) ++active_count[static_cast<std::size_t>(a.joint)];
-        if (a.utilization > closest_utilization)
-          closest_utilization = a.utilization, closest = a.joint;
-      }
-      const auto most = std::max_element(active_count.begin(), active_count.end());
       out.segment_limiting_joint.push_back(
-          piece.hold ? -1 : (*most > 0 ? static_cast<int>(most - active_count.begin()) : closest));
+          piece.hold ? -1 : limiting_joint(piece_active, first, last, n));
     }
   }
   for (Eigen::Index k = 0; k < samples; ++k)
