@@ -25,10 +25,13 @@ using nlohmann::json;
 
 namespace {
 
-// A small sweep of the SainSmart's pick and place: 2·3·2·2 servo sets, two time scales.
-std::string small_spec(const ScratchDir& dir) {
+// A small sweep of the SainSmart's pick and place (or `robot`): 2·3·2·2 servo sets, two time
+// scales.
+std::string small_spec(const ScratchDir& dir,
+                       const std::string& robot = source_path("robots/sainsmart_s5.json")) {
   const json spec = {{"schema", "armcap.sweep/1"},
-                     {"robot", source_path("robots/sainsmart_s5.json")},
+                     {"robot", robot},
+                     {"catalog", source_path("robots/actuators.json")},
                      {"task", source_path("robots/tasks/sainsmart_pick_place.json")},
                      {"axes",
                       {{"actuators",
@@ -103,23 +106,32 @@ TEST_CASE("pareto: the front equals a brute-force one over the sweep's designs")
 }
 
 TEST_CASE("sweep: a design's payload is the payload command's on that design's robot") {
+  // Both ways a design is evaluated: with the torques shared (the SainSmart's link masses
+  // include its servos) and with its own (the same arm, its servos' masses added to the links).
   const ScratchDir dir;
-  REQUIRE(run_cli("sweep " + small_spec(dir) + " --out " + dir.path("d.jsonl")).exit_code == 0);
-  const std::vector<std::string> lines = lines_of(read_file(dir.path("d.jsonl")));
   json robot = json::parse(read_file(source_path("robots/sainsmart_s5.json")));
-  for (const std::size_t index : {std::size_t{5}, std::size_t{29}}) {
-    const json design = json::parse(lines[index]);
-    for (std::size_t j = 0; j < 4; ++j)
-      robot["joints"][j]["actuator"] = design["design"]["actuators"][j];
-    const std::string robot_file = dir.write_json("robot.json", robot);
-    const std::string catalog = source_path("robots/actuators.json");
-    const double scale = design["design"]["time_scale"];
-    const auto r = run_cli("--json payload " + robot_file + " " +
-                           source_path("robots/tasks/sainsmart_pick_place.json") + " --catalog " +
-                           catalog + " --time-scale " + std::to_string(scale));
-    REQUIRE(r.exit_code == 0);
-    CHECK(json::parse(r.output)["payload_kg"].get<double>() ==
-          doctest::Approx(design["payload_kg"].get<double>()).epsilon(1e-12));
+  for (const bool include : {true, false}) {
+    CAPTURE(include);
+    robot["link_masses_include_actuators"] = include;
+    const std::string base = dir.write_json("base.json", robot);
+    REQUIRE(run_cli("sweep " + small_spec(dir, base) + " --out " + dir.path("d.jsonl")).exit_code ==
+            0);
+    const std::vector<std::string> lines = lines_of(read_file(dir.path("d.jsonl")));
+    for (const std::size_t index : {std::size_t{5}, std::size_t{29}}) {
+      const json design = json::parse(lines[index]);
+      json own = robot;
+      for (std::size_t j = 0; j < 4; ++j)
+        own["joints"][j]["actuator"] = design["design"]["actuators"][j];
+      const std::string robot_file = dir.write_json("robot.json", own);
+      const double scale = design["design"]["time_scale"];
+      const auto r =
+          run_cli("--json payload " + robot_file + " " +
+                  source_path("robots/tasks/sainsmart_pick_place.json") + " --catalog " +
+                  source_path("robots/actuators.json") + " --time-scale " + std::to_string(scale));
+      REQUIRE(r.exit_code == 0);
+      CHECK(json::parse(r.output)["payload_kg"].get<double>() ==
+            doctest::Approx(design["payload_kg"].get<double>()).epsilon(1e-12));
+    }
   }
 }
 

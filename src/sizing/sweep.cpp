@@ -6,10 +6,10 @@
 #include <cmath>
 #include <random>
 
+#include "armcap/capacity/payload_problem.hpp"
 #include "armcap/core/error.hpp"
 #include "armcap/core/number_text.hpp"
 #include "armcap/dynamics/model.hpp"
-#include "armcap/model/actuator_masses.hpp"
 #include "armcap/model/link_scaling.hpp"
 #include "armcap/model/torque_limits.hpp"
 
@@ -135,16 +135,11 @@ DesignResult SweepEvaluator::evaluate(std::size_t index) const {
   if (all_costs) out.cost = cost;
   const Robot design(d);
   const TorqueLimits limits(design, task_);
-  PayloadTorques own;
-  const PayloadTorques* torques = &timing.torques;
-  if (!shares_) {
-    // Its actuators change its dynamics: their masses on the links, or their rotors.
-    const Robot moving = with_own_actuator_masses(design);
-    const DynamicsModel model(moving);
-    DynamicsData data;
-    payload_torques(model, data, timing.samples, unit_, own);
-    torques = &own;
-  }
+  // Where its actuators change its dynamics (their masses on the links, or their rotors), the
+  // design is its own payload problem on the shared motion.
+  std::optional<PayloadProblem> own;
+  if (!shares_) own.emplace(design, task_, timing.samples);
+  const PayloadTorques* torques = own ? &own->torques : &timing.torques;
   const double m = out.design_payload_kg;
   try {
     const PayloadLimit peak = exact_peak_limit(*torques, timing.samples, limits);
