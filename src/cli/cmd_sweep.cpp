@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -155,24 +154,8 @@ int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
   std::vector<nlohmann::json> designs;
   std::vector<std::vector<double>> points;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (const std::string& f : o.files) {
-    std::ifstream in(f);
-    if (!in) throw InputError(f, "", "cannot open file");
-    std::string line;
-    std::size_t number = 0;
-    while (std::getline(in, line)) {
-      ++number;
-      if (line.empty()) continue;
-      nlohmann::json d;
-      try {
-        d = nlohmann::json::parse(line);
-      } catch (const nlohmann::json::exception&) {
-        throw InputError(f, "", "line " + std::to_string(number) + " is not a JSON object");
-      }
-      if (!d.is_object() || !d.contains("index") || !d.contains("design"))
-        throw InputError(f, "",
-                         "line " + std::to_string(number) +
-                             " is not a design of armcap sweep (index, design, ...)");
+  for (const std::string& f : o.files)
+    read_design_lines(f, [&](const nlohmann::json& d, std::size_t) {
       std::vector<double> point;
       for (const Objective& ob : objectives) {
         const double v =
@@ -180,9 +163,8 @@ int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
         point.push_back(ob.maximize ? v : -v);  // the front maximizes every objective
       }
       points.push_back(point);
-      designs.push_back(std::move(d));
-    }
-  }
+      designs.push_back(d);
+    });
   const std::vector<std::size_t> front = pareto_front(points);
   if (!o.svg.empty()) {
     // The first objective against the second: every design, and the front over them.

@@ -25,13 +25,18 @@ std::string line_column(const std::string& text, std::size_t byte) {
          std::to_string(column);
 }
 
-std::string read_input_file(const std::string& path, const char* format) {
+void require_regular_file(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status))
     throw InputError(path, "", "cannot open file: no such file");
   if (!std::filesystem::is_regular_file(status))
     throw InputError(path, "", "is not a regular file (a directory, device or pipe)");
+}
+
+std::string read_input_file(const std::string& path, const char* format) {
+  require_regular_file(path);
+  std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(path, "", "cannot read file");
   if (size > kMaxInputFileBytes)

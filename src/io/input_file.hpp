@@ -19,6 +19,10 @@ bool path_exists(const std::string& path);
 /// characters (UTF-8), as editors count them.
 std::string line_column(const std::string& text, std::size_t byte);
 
+/// Throws InputError naming the file when it does not exist or is not a regular file (checked
+/// before opening: a FIFO would block the open, a device or a directory has no end).
+void require_regular_file(const std::string& path);
+
 /// The file's bytes. Throws InputError naming the file when it does not exist, is not a regular
 /// file (checked before opening: a FIFO would block the open, a device or a directory has no
 /// end), is larger than kMaxInputFileBytes or holds a NUL byte (which a parser would take for

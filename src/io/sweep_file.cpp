@@ -3,6 +3,7 @@
 #include "armcap/io/sweep_file.hpp"
 
 #include <cmath>
+#include <fstream>
 
 #include "io/input_file.hpp"
 #include "io/json_reader.hpp"
@@ -78,6 +79,40 @@ SweepSpec load_sweep(const std::string& path) {
   if (designs > kMaxSweepDesigns)
     axes.fail("spans " + std::to_string(designs) + " designs, beyond the 10^9 a sweep may have");
   return spec;
+}
+
+void read_design_lines(const std::string& path,
+                       const std::function<void(const nlohmann::json&, std::size_t)>& design) {
+  detail::require_regular_file(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open file");
+  std::string line;
+  std::size_t number = 1;
+  const auto fail = [&](const std::string& why) {
+    throw InputError(path, "", "line " + std::to_string(number) + " " + why);
+  };
+  const auto take = [&] {  // the line read so far, then the next one
+    if (!line.empty()) {
+      const nlohmann::json d = nlohmann::json::parse(line, nullptr, false);
+      if (!d.is_object() || !d.contains("index") || !d.contains("design"))
+        fail("is not a design of armcap sweep (a JSON object with index, design, ...)");
+      design(d, number);
+    }
+    line.clear();
+    ++number;
+  };
+  for (char c; in.get(c);) {
+    if (c == '\n') {
+      take();
+    } else if (line.size() == kMaxDesignLineBytes) {
+      fail("is longer than the " + std::to_string(kMaxDesignLineBytes) +
+           " bytes a design's line may have");
+    } else {
+      line.push_back(c);
+    }
+  }
+  if (in.bad()) throw InputError(path, "", "cannot read file");
+  take();
 }
 
 }  // namespace armcap
