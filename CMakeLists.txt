@@ -60,11 +60,15 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/armcap
 
 # ---- library -------------------------------------------------------------
 # One folder a layer (README, "Code map"); src/cli and src/bench are programs, not library.
+# Each layer compiles as one unity translation unit: the same Eigen, nlohmann-json and
+# standard-library templates are then instantiated and optimized once a layer instead of once a
+# file, which halved the layers' compile time (reports/BENCHMARKS.md, "Build time").
 set(ARMCAP_LAYERS core model io kinematics dynamics trajectory capacity sizing report)
 set(ARMCAP_LIB_SOURCES)
 foreach(layer ${ARMCAP_LAYERS})
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
   list(APPEND ARMCAP_LIB_SOURCES ${layer_sources})
+  set_source_files_properties(${layer_sources} PROPERTIES UNITY_GROUP ${layer})
 endforeach()
 add_library(armcap ${ARMCAP_LIB_SOURCES})
 add_library(armcap::armcap ALIAS armcap)
@@ -78,7 +82,8 @@ target_link_libraries(armcap PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                              PRIVATE NLopt::nlopt Boost::headers urdfdom::urdfdom_model)
 target_compile_options(armcap PRIVATE ${ARMCAP_WARNINGS})
 target_precompile_headers(armcap PRIVATE ${ARMCAP_COMMON_HEADERS})
-set_target_properties(armcap PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(armcap PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD ON
+                                        UNITY_BUILD_MODE GROUP)
 # The dynamics recursions are chains of dependent 3-vector operations; GCC's straight-line
 # vectorizer packs them into two-wide registers at the cost of shuffles on the critical path,
 # which made rnea 12% slower in wall time (reports/BENCHMARKS.md, 2026-12-15).
@@ -98,8 +103,8 @@ find_package(Threads REQUIRED)  # armcap sweep runs its designs on every core
 target_link_libraries(armcap_cli PRIVATE armcap CLI11::CLI11 Threads::Threads)
 target_compile_options(armcap_cli PRIVATE ${ARMCAP_WARNINGS})
 # Every command registers its options through CLI11's header-only templates, which -O3 compiles
-# again in each file that uses them: the commands are compiled in batches of one file each.
-set_target_properties(armcap_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+# again in each translation unit that uses them: the commands are compiled in two batches.
+set_target_properties(armcap_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
 
 # ---- benchmark program ---------------------------------------------------
 if(ARMCAP_BUILD_BENCH)
@@ -131,6 +136,12 @@ if(ARMCAP_BUILD_BENCH AND orocos_kdl_FOUND)
       add_test(NAME "kdl agrees: ${kernel} ${robot}" COMMAND armcap-bench ${kernel} ${robot} 100 --peer kdl)
     endforeach()
   endforeach()
+endif()
+if(ARMCAP_BUILD_BENCH)
+  # Every `$ armcap ...` example of the README, run and compared with the output it shows, with
+  # the Release programs (as the engine agreements are).
+  add_test(NAME "README examples"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check-readme $<TARGET_FILE:armcap_cli>)
 endif()
 if(ARMCAP_BUILD_BENCH)
   # A second engine for URDF robots: DART reads the same files by its own parser. Built with
