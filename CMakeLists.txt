@@ -142,6 +142,13 @@ if(ARMCAP_BUILD_BENCH)
   # the Release programs (as the engine agreements are).
   add_test(NAME "README examples"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check-readme $<TARGET_FILE:armcap_cli>)
+  # A sweep asked for more threads than a 4 GiB address space holds (each reserves an 8 MiB
+  # stack) runs on those it gets, with the bytes of one thread's run. Here, not in the suite: a
+  # sanitizer's shadow memory does not fit such a limit.
+  set(ARMCAP_SWEEP_SPEC ${CMAKE_CURRENT_SOURCE_DIR}/robots/sweeps/sainsmart_servos.json)
+  add_test(NAME "sweep: threads the system refuses"
+           COMMAND sh -c "ulimit -v 4194304 && $<TARGET_FILE:armcap_cli> sweep ${ARMCAP_SWEEP_SPEC} --threads 1024 --budget 300 --out many.jsonl > many.txt && grep -q 'the system gave no more' many.txt && $<TARGET_FILE:armcap_cli> sweep ${ARMCAP_SWEEP_SPEC} --threads 1 --budget 300 --out one.jsonl && cmp many.jsonl one.jsonl"
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
 if(ARMCAP_BUILD_BENCH)
   # A second engine for URDF robots: DART reads the same files by its own parser. Built with

@@ -124,4 +124,9 @@ TEST_CASE("Cartesian lines: no answer out of reach or through a singularity, say
   // Through the waist axis, where the waist angle is undefined.
   const std::string axis = message(line({{0.10, 0.0, 0.16}, {-0.10, 0.0, 0.16}}, {1.0}, 101));
   CHECK(axis.find("singularity") != std::string::npos);
+  // Starting on the waist axis: the waist moves the point everywhere but there, so the line is
+  // singular at its first sample, not a description missing a constraint (exit 2).
+  const std::string start = message(line({{0.0, 0.0, 0.25}, {0.10, 0.0, 0.20}}, {1.0}, 101));
+  CHECK(start.find("at t = 0 s, tool point (0, 0, 0.25) m crosses a singularity") !=
+        std::string::npos);
 }

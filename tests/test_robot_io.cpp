@@ -440,11 +440,11 @@ TEST_CASE("round trip: load, serialize, load gives the same robot") {
 TEST_CASE("rule: a supply has a voltage, a current limit in A and a capacity in mAh or C") {
   json doc = base_robot();
   doc["supply"] =
-      json::parse(R"({"voltage": "12 V", "current_limit": "5 A", "capacity": "2200 mAh"})");
+      json::parse(R"({"voltage": "6 V", "current_limit": "5 A", "capacity": "2200 mAh"})");
   ScratchDir dir;
   const Robot robot = load_robot(dir.write_json("r.json", doc), &bundled_catalog());
   REQUIRE(robot.description().supply);
-  CHECK(robot.description().supply->voltage == 12.0);
+  CHECK(robot.description().supply->voltage == 6.0);
   CHECK(*robot.description().supply->current_limit == 5.0);
   CHECK(*robot.description().supply->capacity == doctest::Approx(2.2 * 3600.0));  // 2.2 Ah in C
   CHECK(!robot.description().supply->regeneration);
@@ -452,4 +452,8 @@ TEST_CASE("rule: a supply has a voltage, a current limit in A and a capacity in 
   check_robot_error(doc, "/supply/current_limit", "expected a current");
   doc["supply"] = json::parse(R"({"current_limit": "5 A"})");
   check_robot_error(doc, "/supply/voltage", "");
+  // A voltage its MG996R servos are not described at (4.8 V and 6 V in the catalog): refused
+  // when the robot is read, not by the first command that runs it.
+  doc["supply"] = json::parse(R"({"voltage": "12 V"})");
+  check_robot_error(doc, "/supply/voltage", "a 12.00 V supply is outside the voltages \"MG996R\"");
 }

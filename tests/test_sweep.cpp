@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -226,6 +228,71 @@ TEST_CASE("sweep --budget: a Latin hypercube sample, the same in every shard") {
   REQUIRE(run_cli("sweep " + spec + " --budget 12 --shard 2/2 --out " + dir.path("s2.jsonl"))
               .exit_code == 0);
   CHECK(by_index({dir.path("s1.jsonl"), dir.path("s2.jsonl")}) == sampled);
+  // A budget of the design count or more (48 here), up to the largest taken, is every design,
+  // with no memory by the budget (10^8 once took 3.9 GB on a 4-design space).
+  for (const char* budget : {"48", "1000000"}) {
+    CAPTURE(budget);
+    const std::string file = dir.path(std::string("all") + budget + ".jsonl");
+    REQUIRE(run_cli("sweep " + spec + " --budget " + budget + " --out " + file).exit_code == 0);
+    CHECK(read_file(file) == read_file(dir.path("whole.jsonl")));
+  }
+  CHECK(run_cli("sweep " + spec + " --budget 1000001").exit_code == 2);
+}
+
+TEST_CASE("pareto: its lines get the checks sweep files get, and one sweep's designs once each") {
+  const ScratchDir dir;
+  const std::string spec = small_spec(dir);
+  const std::string whole = dir.path("whole.jsonl");
+  REQUIRE(run_cli("sweep " + spec + " --out " + whole).exit_code == 0);
+  const std::string first = lines_of(read_file(whole)).front();
+  const auto changed = [&](const std::string& name, const std::function<void(json&)>& change) {
+    json d = json::parse(first);
+    change(d);
+    return dir.write(name, d.dump() + "\n");
+  };
+  struct Case {
+    std::string file, message;
+  };
+  const std::vector<Case> cases = {
+      {changed("huge.jsonl", [](json& d) { d["payload_kg"] = 1e308; }),
+       "huge.jsonl: line 1: /payload_kg: 1e+308 kg is outside the accepted range of a mass"},
+      {changed("negative.jsonl", [](json& d) { d["actuator_mass_kg"] = -5; }),
+       "negative.jsonl: line 1: /actuator_mass_kg: must be non-negative"},
+      {changed("minus.jsonl", [](json& d) { d["payload_kg"] = -1; }),
+       "minus.jsonl: line 1: /payload_kg: must be non-negative"},
+      {changed("string_index.jsonl", [](json& d) { d["index"] = "7"; }),
+       "string_index.jsonl: line 1: /index: must be a whole number, got a string"},
+      {changed("unknown.jsonl", [](json& d) { d["colour"] = "red"; }),
+       "unknown.jsonl: line 1: /colour: unknown field \"colour\""},
+      {dir.write("twice.jsonl", first.substr(0, first.size() - 1) + ",\"feasible\":true}\n"),
+       "twice.jsonl: line 1: the key \"feasible\" appears twice"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.file);
+    const auto r = run_cli("pareto " + c.file);
+    CHECK(r.exit_code == 2);
+    CHECK_MESSAGE(r.output.find(c.message) != std::string::npos, r.output);
+  }
+  // The same file twice would put every design on the front twice.
+  const auto same = run_cli("pareto " + whole + " " + whole);
+  CHECK(same.exit_code == 2);
+  CHECK(same.output.find("line 1: index 0 was read already, at line 1 of " + whole) !=
+        std::string::npos);
+  // A design of another sweep (three servos) among this one's.
+  const std::string other = changed("other.jsonl", [](json& d) {
+    d["index"] = 100000;
+    d["design"]["actuators"].erase(0);
+  });
+  const auto mixed = run_cli("pareto " + whole + " " + other);
+  CHECK(mixed.exit_code == 2);
+  CHECK(mixed.output.find("other.jsonl: line 1: is a design of another sweep") !=
+        std::string::npos);
+  // Past the size pareto reads: refused by the file's size before a byte is read (a sparse file).
+  const std::string big = dir.path("big.jsonl");
+  std::filesystem::resize_file(dir.write("big.jsonl", ""), 600ull * 1024 * 1024);
+  const auto too_big = run_cli("pareto " + big);
+  CHECK(too_big.exit_code == 2);
+  CHECK(too_big.output.find("more than the 512 MiB armcap pareto reads") != std::string::npos);
 }
 
 TEST_CASE("sweep: a link scaled by s carries what its closed form says") {

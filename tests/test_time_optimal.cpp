@@ -255,6 +255,37 @@ TEST_CASE("on the bundled arms: faster than uniform, the same path, limits activ
   }
 }
 
+TEST_CASE("a hold inside a blended path keeps its own time in both timings") {
+  // Corke's mstraj through three via points and a repeat of the last (a hold): its last segment
+  // stands still from the end of the blend at via point 3 (c₃ + blend/2) to the end, 1 s.
+  const Robot robot = load_robot(source_path("robots/sainsmart_s5.json"));
+  Task task = load_task(source_path("robots/tasks/sainsmart_pick_place.json"), &robot);
+  TrajectorySpec& path = task.trajectory;
+  path.profile = TrajectoryProfile::Blended;
+  path.waypoints.resize(3);  // three via points, then a repeat of the last: a hold
+  path.waypoints.push_back(path.waypoints.back());
+  path.durations = {1.0, 1.0, 1.0};
+  path.blend_time = 0.2;
+  path.samples_per_segment = 100;
+  path.dt.reset();
+  const TimeOptimalTiming r = fastest_motion(robot, task, task.payload.body.mass);
+  REQUIRE(std::isfinite(r.duration));
+  CHECK(r.duration <= r.uniform_duration);
+  const Robot moving = with_own_actuator_masses(robot);
+  const Payload payload = scaled_payload(unit_payload(task.payload.body), task.payload.body.mass);
+  CHECK(largest_utilization(moving, task, r, &payload) <= 1 + 1e-6);
+  // The still stretch at the end: from the first sample of the hold to the last, the hold's 1 s
+  // to within one grid interval of the task's time (3.2 ms here).
+  Eigen::Index first_still = r.motion.t.size() - 1;
+  while (first_still > 0 && r.motion.qd.col(first_still - 1).cwiseAbs().maxCoeff() == 0.0)
+    --first_still;
+  const double interval = r.s(1) - r.s(0);
+  CHECK(interval < 0.004);
+  CHECK(std::abs(r.motion.t(r.motion.t.size() - 1) - r.motion.t(first_still) - 1.0) <= interval);
+  CHECK(r.uniform_segment_durations.back() >= 1.0);
+  CHECK(r.motion.durations.back() >= 1.0);
+}
+
 TEST_CASE("a pose the arm cannot hold has no timing; a grid beyond the limits is refused") {
   const Robot robot(one_link(true));
   Task task = quintic_task(-0.5, 1.0);
@@ -263,6 +294,43 @@ TEST_CASE("a pose the arm cannot hold has no timing; a grid beyond the limits is
   task.torque_limits = {1.0};
   CHECK_THROWS_AS(timing_of(robot, task, kMaxGridPoints + 1), ArgumentError);
   CHECK_THROWS_AS(timing_of(robot, task, 2), ArgumentError);
+}
+
+TEST_CASE("the grid follows the task: a long task is timed, and one past any grid is named") {
+  // A back-and-forth of the SainSmart's shoulder in N quintic segments, which validate, payload
+  // and size take.
+  const auto many = [](int segments) {
+    nlohmann::json w = nlohmann::json::array();
+    for (int i = 0; i <= segments; ++i) w.push_back({0, 0.5 + 0.2 * (i % 2), 1.57, 0});
+    return nlohmann::json{{"schema", "armcap.task/1"},
+                          {"name", "many"},
+                          {"trajectory",
+                           {{"profile", "quintic"},
+                            {"waypoints", w},
+                            {"durations", std::vector<std::string>(segments, "0.5 s")},
+                            {"samples_per_segment", 3}}}};
+  };
+  const armcap::test::ScratchDir dir;
+  const std::string robot = source_path("robots/sainsmart_s5.json");
+  const std::string t500 = dir.write_json("t500.json", many(500));
+  const auto r = armcap::test::run_cli("--json timing " + robot + " " + t500);
+  REQUIRE_MESSAGE(r.exit_code == 0, r.output);
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  CHECK(j["grid_points"] == 20 * 500 + 1);  // 20 a segment
+  CHECK(j["duration_s"].get<double>() <= j["uniform_duration_s"].get<double>());
+  CHECK(
+      armcap::test::run_cli("report " + robot + " " + t500 + " --out " + dir.path("r")).exit_code ==
+      0);
+  const auto coarse = armcap::test::run_cli("timing " + robot + " " + t500 + " --grid 1000");
+  CHECK(coarse.exit_code == 2);
+  CHECK(coarse.output.find("error: --grid: must be between 1001 (3 a segment of the task's 500)") !=
+        std::string::npos);
+  // 10,000 segments need 20,001 points: past the largest grid, named in the task.
+  const std::string t10k = dir.write_json("t10k.json", many(10'000));
+  const auto too_long = armcap::test::run_cli("timing " + robot + " " + t10k);
+  CHECK(too_long.exit_code == 2);
+  CHECK(too_long.output.find("t10k.json: /trajectory/waypoints: make 10000 segments") !=
+        std::string::npos);
 }
 
 TEST_CASE("the fastest motion for a payload carries exactly that payload") {

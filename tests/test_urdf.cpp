@@ -107,7 +107,7 @@ TEST_CASE("bad URDF files are refused, naming the file and the element") {
       replaced(kSmallArm, "name=\"j2\" type=\"revolute\"", "name=\"j2\" type=\"floating\""),
       "joint j2", "floating", {"l2", "", {}});
   check_urdf_error(replaced(kSmallArm, "<mass value=\"0.2\"/>", "<mass value=\"-0.2\"/>"),
-                   "link l1", "negative");
+                   "line 10: link l1: <mass value>", "must be non-negative, got \"-0.2\"");
   check_urdf_error(replaced(kSmallArm, "<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 0 0\"/>"),
                    "joint j2", "zero <axis>");
   // l2 gets a second parent joint.
@@ -124,6 +124,88 @@ TEST_CASE("bad URDF files are refused, naming the file and the element") {
                    {"", "bse", {}});
   check_input_error([&] { load_robot(test::source_path("tests/data/awkward_arm.urdf")); }, "tip",
                     "candidate tips are side_link, link4");
+}
+
+TEST_CASE(
+    "every number of a URDF is checked as robot JSON's numbers are, naming line and element") {
+  // urdfdom reads each of these masses as 0 kg, or drops the element, without a word.
+  for (const char* mass : {"abc", "nan", "inf", "", "1.0.0", "0x10", "0.16 kg", " "})
+    check_urdf_error(
+        replaced(kSmallArm, "<mass value=\"0.2\"/>", std::string("<mass value=\"") + mass + "\"/>"),
+        "line 10: link l1: <mass value>", "must be");
+  check_urdf_error(replaced(kSmallArm, "<mass value=\"0.2\"/>", "<mass value=\"1e999\"/>"),
+                   "line 10: link l1: <mass value>", "within a double's range, got \"1e999\"");
+  check_urdf_error(replaced(kSmallArm, "<mass value=\"0.2\"/>", "<mass value=\"2e4\"/>"),
+                   "line 10: link l1: <mass value>", "outside the accepted range of a mass");
+  check_urdf_error(replaced(kSmallArm, "ixx=\"1e-4\"", "ixx=\"nan\""),
+                   "line 10: link l1: <inertia ixx>", "must be a finite number, got \"nan\"");
+  // An inertial origin of 2 or 4 values, or a nan angle: urdfdom drops the whole inertial.
+  check_urdf_error(replaced(kSmallArm, "<origin xyz=\"0.05 0 0\"/>", "<origin xyz=\"0.05 0\"/>"),
+                   "line 18: link l2: <origin xyz>", "must be 3 numbers, got 2");
+  check_urdf_error(
+      replaced(kSmallArm, "<origin xyz=\"0.05 0 0\"/>", "<origin xyz=\"0.05 0 0 1\"/>"),
+      "line 18: link l2: <origin xyz>", "must be 3 numbers, got 4");
+  check_urdf_error(replaced(kSmallArm, "<origin xyz=\"0.05 0 0\"/>",
+                            "<origin xyz=\"0.05 0 0\" rpy=\"nan 0 0\"/>"),
+                   "line 18: link l2: <origin rpy>", "finite");
+  // A joint angle of 1e308 rad, which urdfdom reduces to 2.67 rad.
+  check_urdf_error(replaced(kSmallArm, "<origin xyz=\"0 0 0.1\"/>",
+                            "<origin xyz=\"0 0 0.1\" rpy=\"1e308 0 0\"/>"),
+                   "line 6: joint j1: <origin rpy>", "outside the accepted range of an angle");
+  // Negative effort and velocity limits, which urdfdom drops.
+  for (const char* limit : {"effort", "velocity"})
+    check_urdf_error(replaced(kSmallArm, std::string(limit) + "=\"" + (limit[0] == 'e' ? "2" : "3"),
+                              std::string(limit) + "=\"-1"),
+                     std::string("line 7: joint j1: <limit ") + limit + ">",
+                     "must be non-negative");
+  check_urdf_error(replaced(kSmallArm, "<joint name=\"j2\"", "<joint name=\"\""),
+                   "line 12: joint: <joint name>", "a joint needs a name");
+  check_urdf_error(replaced(kSmallArm, "<link name=\"l1\">", "<link name=\"\">"),
+                   "line 9: link: <link name>", "a link needs a name");
+}
+
+TEST_CASE("XML that TinyXML lets through is refused: nesting, entities, comments, a second root") {
+  check_urdf_error(kSmallArm + std::string("<robot name=\"again\"/>\n"), "line 21",
+                   "an element after the end of the root element");
+  check_urdf_error(
+      replaced(kSmallArm, "<link name=\"base\"/>", "<!-- a -- b --><link name=\"base\"/>"),
+      "line 3", "\"--\" inside a comment");
+  check_urdf_error(replaced(kSmallArm, "<robot name=\"small\">", "<robot name=\"small&bad;\">"),
+                   "line 2", "the undefined entity \"&bad;\"");
+  check_urdf_error(replaced(kSmallArm, "<?xml version=\"1.0\"?>",
+                            "<?xml version=\"1.0\"?><!DOCTYPE robot [<!ENTITY e \"x\">]>"),
+                   "line 1", "internal subset");
+  check_urdf_error(replaced(kSmallArm, "<robot name=\"small\">",
+                            "<robot name=\"sm\xff"
+                            "all\">"),
+                   "line 2", "not valid UTF-8");
+  check_urdf_error(replaced(kSmallArm, "<robot name=\"small\">",
+                            "<robot name=\"sm\x01"
+                            "all\">"),
+                   "line 2", "control character");
+  // 200,000 nested elements (1.4 MB) would overflow TinyXML's recursion; 10,000 took 6.7 s.
+  for (const int depth : {101, 10'000, 200'000}) {
+    CAPTURE(depth);
+    std::string deep = "<robot name=\"deep\">\n";
+    for (int i = 0; i < depth; ++i) deep += "<a>";
+    for (int i = 0; i < depth; ++i) deep += "</a>";
+    deep += "\n<link name=\"l\"/></robot>\n";
+    check_urdf_error(deep, "line 2", "elements nested more than 100 deep");
+  }
+  // Character references and the five predefined entities stay valid, and 100 levels are taken.
+  std::string hundred = "<robot name=\"&lt;&#65;&#x42;&amp;\">";
+  for (int i = 0; i < 98; ++i) hundred += "<a>";
+  for (int i = 0; i < 98; ++i) hundred += "</a>";
+  hundred +=
+      "<link name=\"l\"><inertial><mass value=\"1\"/>"
+      "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>"
+      "<joint name=\"j\" type=\"revolute\"><parent link=\"l\"/><child link=\"m\"/>"
+      "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
+      "<link name=\"m\"><inertial><mass value=\"1\"/>"
+      "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" "
+      "izz=\"1\"/></inertial></link></robot>";
+  ScratchDir dir;
+  CHECK(load_robot(dir.write("hundred.urdf", hundred)).dof() == 1);
 }
 
 TEST_CASE("a tip or base is only for URDF robots") {
@@ -232,6 +314,21 @@ TEST_CASE("DH robots written as URDF and read back have the same dynamics and to
       CHECK(urdf.joint(i).friction.viscous == dh.joint(i).friction.viscous);
     }
   }
+}
+
+TEST_CASE("a name with control characters, tabs and line ends is written as well-formed XML") {
+  ScratchDir dir;
+  RobotDescription d = load_robot(test::source_path("robots/sainsmart_s5.json")).description();
+  d.name = "arm\x01 \"q\" <a>\tb\nc --x-";
+  d.source = d.name;
+  const std::string urdf = robot_to_urdf(Robot(d));
+  CHECK(urdf.find('\x01') == std::string::npos);
+  CHECK(urdf.find("name=\"arm\xEF\xBF\xBD &quot;q&quot; &lt;a&gt;&#9;b&#10;c --x-\"") !=
+        std::string::npos);
+  // Read back (the XML checks of the loader included): the name with its tab and line end.
+  const Robot back =
+      load_robot(dir.write("arm.urdf", urdf), nullptr, nullptr, {"tool_link", "", {}});
+  CHECK(back.name() == "arm\xEF\xBF\xBD \"q\" <a>\tb\nc --x-");
 }
 
 TEST_CASE("lint: each suspicious description named, with its numbers") {

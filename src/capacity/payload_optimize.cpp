@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <nlopt.hpp>
+#include <random>
 #include <sstream>
 
 #include "armcap/core/error.hpp"
@@ -223,25 +224,38 @@ RatedPayload rated_payload(const DynamicsModel& model, const Payload& unit,
   }
   out.payload_kg = problem.at(x.data(), &out.joint);
   out.pose = problem.q;
-  // The grid: at most 2·10^5 poses, endpoints included, so edges and corners are visited.
+  // The check: a grid of at most kRatedGridPoses poses, endpoints included, so edges and corners
+  // are visited; beyond 17 free joints even 2 values a joint would be more (2^18), and the
+  // check is that many poses drawn uniformly in the box from a fixed seed (grid_per_joint 0).
+  const bool grid = d <= 17;
   out.grid_per_joint =
-      d == 0 ? 1 : std::max(2, static_cast<int>(std::floor(std::pow(2e5, 1.0 / d) + 1e-9)));
+      d == 0 ? 1
+      : grid ? std::max(2, static_cast<int>(std::floor(std::pow(kRatedGridPoses, 1.0 / d) + 1e-9)))
+             : 0;
+  const double total =
+      grid ? std::pow(out.grid_per_joint, static_cast<double>(d)) : kRatedGridPoses;
   out.grid_payload_kg = kInf;
   std::vector<int> index(d, 0);
   std::vector<double> g(d);
+  std::mt19937_64 random(1);
   int grid_joint = -1;
   for (;;) {
     for (std::size_t i = 0; i < d; ++i)
-      g[i] = lower[i] + (upper[i] - lower[i]) * index[i] / (out.grid_per_joint - 1);
+      g[i] = grid ? lower[i] + (upper[i] - lower[i]) * index[i] / (out.grid_per_joint - 1)
+                  : std::uniform_real_distribution<double>(lower[i], upper[i])(random);
     int joint = -1;
     const double m = problem.at(g.data(), &joint);
     ++out.grid_points;
     if (progress && (out.grid_points & 0xFFF) == 0)
-      progress(static_cast<double>(out.grid_points) / std::pow(out.grid_per_joint, d));
+      progress(static_cast<double>(out.grid_points) / total);
     if (m < out.grid_payload_kg) {
       out.grid_payload_kg = m;
       out.grid_pose = problem.q;
       grid_joint = joint;
+    }
+    if (!grid) {
+      if (static_cast<double>(out.grid_points) >= total) break;
+      continue;
     }
     std::size_t i = 0;
     while (i < d && ++index[i] == out.grid_per_joint) index[i++] = 0;

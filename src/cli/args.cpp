@@ -95,6 +95,16 @@ void TimingArgument::add_to(CLI::App& cmd, bool with_time_scale) {
                  "task (default): the task's own timing; optimal: its fastest timing within the "
                  "limits for the task's payload, as armcap timing finds it")
       ->check(CLI::IsMember({"task", "optimal"}));
+  cmd.add_option("--grid", grid_points,
+                 "Grid points of the fastest timing (default 1000, or 20 a segment on a path of "
+                 "more than 49 segments, within 20000)")
+      ->check(CLI::Range(3, kMaxGridPoints));
+}
+
+TimingOptions TimingArgument::options() const {
+  TimingOptions o;
+  o.grid_points = grid_points;
+  return o;
 }
 
 TrajectorySamples TimingArgument::motion(const Robot& robot, const Task& task) const {
@@ -104,7 +114,7 @@ TrajectorySamples TimingArgument::motion(const Robot& robot, const Task& task) c
   if (time_scale != 1.0)
     throw ArgumentError("time_scale",
                         "stretches the task's own timing, which --timing optimal replaces");
-  return fastest_motion(robot, task, task.payload.body.mass).motion;
+  return fastest_motion(robot, task, task.payload.body.mass, options()).motion;
 }
 
 std::string TimingArgument::describe(const TrajectorySamples& motion) const {

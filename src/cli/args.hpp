@@ -14,6 +14,7 @@
 #include "armcap/model/actuator.hpp"
 #include "armcap/model/robot.hpp"
 #include "armcap/model/task.hpp"
+#include "armcap/trajectory/time_optimal.hpp"
 #include "armcap/trajectory/trajectory.hpp"
 #include "command.hpp"
 
@@ -49,9 +50,12 @@ void add_task_argument(CLI::App& cmd, std::string& file);
 struct TimingArgument {
   double time_scale = 1.0;
   std::string timing = "task";
-  /// Adds --timing, and --time-scale unless the command has no use for it.
+  int grid_points = 0;  // 0: the timing's own default (TimingOptions)
+  /// Adds --timing and --grid, and --time-scale unless the command has no use for it.
   void add_to(CLI::App& cmd, bool with_time_scale = true);
   bool optimal() const { return timing == "optimal"; }
+  /// The fastest timing's options (its grid).
+  TimingOptions options() const;
   /// The motion to analyse: `robot` as the task runs it. Exit 2 when both options are given.
   TrajectorySamples motion(const Robot& robot, const Task& task) const;
   /// One line for people saying which timing the motion has.

@@ -29,6 +29,7 @@ int run_report(const ReportOptions& o, const GlobalOptions& g) {
   ReportSettings settings;
   settings.objective = parse_objective(o.objective);
   settings.fastest_timing = o.timing.optimal();
+  settings.timing = o.timing.options();
   Report report;
   {
     ProgressBar bar("report");

@@ -2,11 +2,13 @@
 // armcap pareto F.jsonl... : the designs no other beats in payload and actuator mass.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "args.hpp"
@@ -79,23 +81,35 @@ int run_sweep(const SweepOptions& o, const GlobalOptions&) {
   std::vector<std::string> lines(block);
   std::size_t done = 0, feasible = 0;
   ProgressBar bar("sweep");
+  unsigned started = threads;  // the threads the system gave at the last block
   while (done < in_shard) {
     const std::size_t in_block = std::min(block, in_shard - done);
-    std::vector<std::thread> workers;
+    // Each worker takes the block's next design until none is left, so however many threads
+    // the system grants (this one always works too) every design is evaluated once.
+    std::atomic<std::size_t> next{0};
     std::vector<std::size_t> feasible_by(threads, 0);
     std::vector<std::string> errors(threads);
-    for (unsigned t = 0; t < threads; ++t)
-      workers.emplace_back([&, t] {
-        try {
-          for (std::size_t i = t; i < in_block; i += threads) {
-            const DesignResult r = sweep.evaluate(design_at(shard.k + (done + i) * shard.n));
-            feasible_by[t] += r.feasible ? 1 : 0;
-            lines[i] = json_text(design_json(r, spec), -1);
-          }
-        } catch (const std::exception& e) {
-          errors[t] = e.what();
+    const auto work = [&](unsigned t) {
+      try {
+        for (std::size_t i = next++; i < in_block; i = next++) {
+          const DesignResult r = sweep.evaluate(design_at(shard.k + (done + i) * shard.n));
+          feasible_by[t] += r.feasible ? 1 : 0;
+          lines[i] = json_text(design_json(r, spec), -1);
         }
-      });
+      } catch (const std::exception& e) {
+        errors[t] = e.what();
+      }
+    };
+    std::vector<std::thread> workers;
+    for (unsigned t = 1; t < threads; ++t) {
+      try {
+        workers.emplace_back(work, t);
+      } catch (const std::system_error&) {
+        break;  // no more threads (a process or memory limit): fewer do the work
+      }
+    }
+    started = static_cast<unsigned>(workers.size()) + 1;
+    work(0);
     for (std::thread& w : workers) w.join();
     for (const std::string& e : errors)
       if (!e.empty()) throw NoAnswerError(e);
@@ -110,8 +124,10 @@ int run_sweep(const SweepOptions& o, const GlobalOptions&) {
   summary << done << " designs of " << sweep.count();
   if (o.budget > 0)
     summary << " (" << total << " sampled by a Latin hypercube of " << o.budget << ")";
-  summary << ", shard " << o.shard << ", " << feasible << " feasible, on " << threads
-          << " thread(s)" << (file ? "; wrote " + o.out : std::string()) << "\n";
+  summary << ", shard " << o.shard << ", " << feasible << " feasible, on " << started
+          << " thread(s)";
+  if (started < threads) summary << " (" << threads << " asked; the system gave no more)";
+  summary << (file ? "; wrote " + o.out : std::string()) << "\n";
   return 0;
 }
 
@@ -151,20 +167,22 @@ std::vector<Objective> parse_objectives(const std::string& text) {
 
 int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
   const std::vector<Objective> objectives = parse_objectives(o.objectives);
-  std::vector<nlohmann::json> designs;
+  // Each design's line as read (parsed again only for the front's rows: a million parsed
+  // objects would take gigabytes), its index and its objectives.
+  std::vector<std::string> designs;
+  std::vector<long long> indices;
   std::vector<std::vector<double>> points;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (const std::string& f : o.files)
-    read_design_lines(f, [&](const nlohmann::json& d, std::size_t) {
-      std::vector<double> point;
-      for (const Objective& ob : objectives) {
-        const double v =
-            d.contains(ob.key) && d[ob.key].is_number() ? d[ob.key].get<double>() : nan;
-        point.push_back(ob.maximize ? v : -v);  // the front maximizes every objective
-      }
-      points.push_back(point);
-      designs.push_back(d);
-    });
+  read_sweep_designs(o.files, [&](const nlohmann::json& d, const std::string& line, std::size_t) {
+    std::vector<double> point;
+    for (const Objective& ob : objectives) {
+      const double v = d.contains(ob.key) && d[ob.key].is_number() ? d[ob.key].get<double>() : nan;
+      point.push_back(ob.maximize ? v : -v);  // the front maximizes every objective
+    }
+    points.push_back(point);
+    designs.push_back(line);
+    indices.push_back(d["index"].get<long long>());
+  });
   const std::vector<std::size_t> front = pareto_front(points);
   if (!o.svg.empty()) {
     // The first objective against the second: every design, and the front over them.
@@ -189,9 +207,10 @@ int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
         charts_svg("Pareto front of " + std::to_string(designs.size()) + " designs", {panel}));
   }
   if (g.json) {
-    nlohmann::json indices = nlohmann::json::array();
-    for (const std::size_t i : front) indices.push_back(designs[i]["index"]);
-    print_json({{"front", indices}, {"designs", designs.size()}, {"objectives", o.objectives}});
+    nlohmann::json front_indices = nlohmann::json::array();
+    for (const std::size_t i : front) front_indices.push_back(indices[i]);
+    print_json(
+        {{"front", front_indices}, {"designs", designs.size()}, {"objectives", o.objectives}});
     return 0;
   }
   std::cout << front.size() << " of " << designs.size() << " designs are on the front (";
@@ -205,7 +224,7 @@ int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
     return v.is_number() ? fixed(v.get<double>(), 4) + " kg" : std::string("none");
   };
   for (const std::size_t i : front) {
-    const nlohmann::json& d = designs[i];
+    const nlohmann::json d = nlohmann::json::parse(designs[i]);
     std::string names;
     for (const auto& a : d["design"]["actuators"])
       names += (names.empty() ? "" : ", ") + a.get<std::string>();
@@ -246,7 +265,7 @@ void add_sweep_command(CLI::App& app, const GlobalOptions& global, Action& run) 
   cmd->add_option(
          "--budget", o->budget,
          "Sample this many designs by a Latin hypercube over the axes instead of every one")
-      ->check(CLI::Range(1LL, 100'000'000LL))
+      ->check(CLI::Range(1LL, 1'000'000LL))
       ->type_name("N");
   cmd->footer(
       "Each line: {index, design: {actuators, time_scale, payload_kg}, payload_kg (the exact peak\n"

@@ -121,7 +121,9 @@ void add_timing_command(CLI::App& app, const GlobalOptions& global, Action& run)
   cmd->add_option("--payload", o->payload,
                   "Payload carried, of the task's payload shape (default: the task's payload)")
       ->type_name("KG");
-  cmd->add_option("--grid", o->grid_points, "Grid points along the path (3 a segment at least)")
+  cmd->add_option("--grid", o->grid_points,
+                  "Grid points along the path (default 1000, or 20 a segment on a path of more "
+                  "than 49 segments, within 20000; at least 3 a segment)")
       ->check(CLI::Range(3, kMaxGridPoints));
   cmd->add_option("--out", o->out,
                   "Write the re-timed motion to a CSV file: t, s, q, q̇, q̈ and the active limit")

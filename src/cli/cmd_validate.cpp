@@ -29,13 +29,19 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
   if (!options.catalog.empty())
     catalog = std::make_unique<ActuatorCatalog>(load_catalog(options.catalog));
   std::unique_ptr<Robot> robot;
-  if (!options.robot.empty())
+  std::unique_ptr<ActuatorCatalog> robot_catalog;  // beside --robot, for its tasks' supplies
+  if (!options.robot.empty()) {
     robot =
         std::make_unique<Robot>(load_robot(options.robot, catalog.get(), nullptr, options.chain));
+    RobotArgument named;
+    named.file = options.robot;
+    if (!catalog) robot_catalog = std::make_unique<ActuatorCatalog>(named.catalog_if_any());
+  }
 
   std::vector<ValidationResult> results;
   for (const auto& f : options.files) {
-    ValidationResult r = validate_file(f, catalog.get(), robot.get(), options.chain);
+    ValidationResult r =
+        validate_file(f, catalog.get(), robot.get(), options.chain, robot_catalog.get());
     if (r.robot)
       for (const std::string& w : lint_robot(*r.robot)) r.warnings.push_back(f + ": " + w);
     if (options.strict && !r.warnings.empty()) {

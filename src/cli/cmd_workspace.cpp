@@ -1,12 +1,13 @@
 // armcap workspace ROBOT : the reachable set of the tool point, by sampling.
 
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include "args.hpp"
 #include "armcap/core/error.hpp"
+#include "armcap/io/output_file.hpp"
 #include "armcap/kinematics/workspace.hpp"
 #include "armcap/report/plots.hpp"
 #include "armcap/report/result_json.hpp"
@@ -51,7 +52,7 @@ int run_workspace(const WorkspaceCommandOptions& o, const GlobalOptions& g) {
   PoseVisitor visit;
   if (!csv_path.empty()) {
     csv = std::make_unique<OutputFile>(csv_path);
-    std::ofstream& out = csv->stream();
+    std::ostream& out = csv->stream();
     out.precision(9);
     out << "x_m,y_m,z_m";
     for (int i = 0; i < robot.dof(); ++i)
@@ -72,9 +73,16 @@ int run_workspace(const WorkspaceCommandOptions& o, const GlobalOptions& g) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (csv) csv->commit();
-  if (!svg_path.empty())
-    write_file_atomically(svg_path, workspace_projections_svg(ws, robot.name()));
+  // Both files or neither.
+  std::unique_ptr<OutputFile> svg;
+  if (!svg_path.empty()) {
+    svg = std::make_unique<OutputFile>(svg_path);
+    svg->stream() << workspace_projections_svg(ws, robot.name());
+  }
+  std::vector<OutputFile*> outputs;
+  for (OutputFile* f : {csv.get(), svg.get()})
+    if (f) outputs.push_back(f);
+  commit_all(outputs);
 
   if (g.json) {
     nlohmann::json out = workspace_json(ws);

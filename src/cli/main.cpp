@@ -32,6 +32,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("armcap ") + kVersion);
   app.fallthrough();
   app.require_subcommand(1);
+  // CLI11's own messages (an option's range, a missing value) in the form of every other error.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("error: ") + e.what() + "\nRun with --help for more information.\n";
+  });
   app.footer(
       "Quantities in files are SI numbers or \"VALUE UNIT\" strings (\"15 kgf*cm\", \"90 deg\").\n"
       "Joints are numbered from 1. --json prints one JSON object in SI units and radians.\n"

@@ -141,8 +141,11 @@ void print_payload(std::ostream& out, const PayloadProblem& p, const OptimizePay
   if (r.rated)
     out << "   global: " << optimizer_text(r.rated->global) << "\n"
         << "   local: " << optimizer_text(r.rated->local) << "\n"
-        << "   grid check: " << r.rated->grid_points << " poses (" << r.rated->grid_per_joint
-        << " per free joint), minimum " << kg(r.rated->grid_payload_kg) << "\n";
+        << "   grid check: " << r.rated->grid_points << " poses ("
+        << (r.rated->grid_per_joint > 0
+                ? std::to_string(r.rated->grid_per_joint) + " per free joint"
+                : std::string("uniform random in the box"))
+        << "), minimum " << kg(r.rated->grid_payload_kg) << "\n";
   out << "\n"
       << "3. payload against the move's duration (exact method):\n";
   Table table({"time scale", "duration", "payload"});

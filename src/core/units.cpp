@@ -294,6 +294,8 @@ ParsedQuantity parse_quantity_text(std::string_view text) {
   const char* end = s.data() + s.size();
   const char* number_begin = (begin != end && *begin == '+') ? begin + 1 : begin;
   const auto [stop, ec] = std::from_chars(number_begin, end, value);
+  if (ec == std::errc::result_out_of_range)
+    throw std::invalid_argument(quoted_value(s) + " holds a number beyond a double's range");
   if (ec != std::errc{} || stop == number_begin)
     throw std::invalid_argument(quoted_value(s) + " does not start with a number");
   if (!std::isfinite(value))

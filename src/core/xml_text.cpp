@@ -21,8 +21,23 @@ std::string xml_escape(std::string_view text) {
       case '\'':
         out += "&apos;";
         break;
+      // Kept by reference: an attribute value's tabs and line ends would otherwise be read back
+      // as spaces (XML 1.0, attribute-value normalization).
+      case '\t':
+        out += "&#9;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
+      case '\r':
+        out += "&#13;";
+        break;
       default:
-        out += c;
+        // XML 1.0 allows no other control character, not even as a reference: U+FFFD instead.
+        if (static_cast<unsigned char>(c) < 0x20)
+          out += "\xEF\xBF\xBD";
+        else
+          out += c;
     }
   }
   return out;

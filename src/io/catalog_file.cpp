@@ -20,7 +20,7 @@ ActuatorCatalog load_catalog(const std::string& path) {
   } else {
     root.expect_object({"schema", "name", "source", "actuators"});
     detail::expect_schema(root, kCatalogSchema);
-    if (const auto n = root.find("name")) n->string();
+    if (const auto n = root.find("name")) n->name();
     if (const auto n = root.find("source")) n->string();
     list = root.at("actuators");
   }

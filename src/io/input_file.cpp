@@ -1,9 +1,14 @@
 #include "io/input_file.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
+#include <set>
+#include <utility>
 
 #include "armcap/core/error.hpp"
 
@@ -34,8 +39,48 @@ void require_regular_file(const std::string& path) {
     throw InputError(path, "", "is not a regular file (a directory, device or pipe)");
 }
 
+namespace {
+
+// The inputs read so far, by (device, inode): a path can name a file in many ways (links,
+// "./", "..").
+struct InputFiles {
+  std::mutex mutex;
+  std::set<std::pair<unsigned long long, unsigned long long>> files;
+};
+
+InputFiles& input_files() {
+  static InputFiles inputs;
+  return inputs;
+}
+
+bool file_identity(const std::string& path, std::pair<unsigned long long, unsigned long long>& id) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return false;
+  id = {static_cast<unsigned long long>(st.st_dev), static_cast<unsigned long long>(st.st_ino)};
+  return true;
+}
+
+}  // namespace
+
+void note_input_file(const std::string& path) {
+  std::pair<unsigned long long, unsigned long long> id;
+  if (!file_identity(path, id)) return;
+  InputFiles& inputs = input_files();
+  const std::lock_guard<std::mutex> lock(inputs.mutex);
+  inputs.files.insert(id);
+}
+
+bool is_input_file(const std::string& path) {
+  std::pair<unsigned long long, unsigned long long> id;
+  if (!file_identity(path, id)) return false;
+  InputFiles& inputs = input_files();
+  const std::lock_guard<std::mutex> lock(inputs.mutex);
+  return inputs.files.count(id) > 0;
+}
+
 std::string read_input_file(const std::string& path, const char* format) {
   require_regular_file(path);
+  note_input_file(path);
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(path, "", "cannot read file");

@@ -23,10 +23,16 @@ std::string line_column(const std::string& text, std::size_t byte);
 /// before opening: a FIFO would block the open, a device or a directory has no end).
 void require_regular_file(const std::string& path);
 
-/// The file's bytes. Throws InputError naming the file when it does not exist, is not a regular
-/// file (checked before opening: a FIFO would block the open, a device or a directory has no
-/// end), is larger than kMaxInputFileBytes or holds a NUL byte (which a parser would take for
-/// the end): "not valid <format>: a NUL byte at line L, column C", saying when the file looks
+/// Notes that this process reads `path` as input, so that no output replaces it (OutputFile).
+void note_input_file(const std::string& path);
+
+/// Whether `path` names a file (the same file, by device and inode) noted as input.
+bool is_input_file(const std::string& path);
+
+/// The file's bytes (noted as input). Throws InputError naming the file when it does not exist, is
+/// not a regular file (checked before opening: a FIFO would block the open, a device or a directory
+/// has no end), is larger than kMaxInputFileBytes or holds a NUL byte (which a parser would take
+/// for the end): "not valid <format>: a NUL byte at line L, column C", saying when the file looks
 /// like UTF-16.
 std::string read_input_file(const std::string& path, const char* format);
 

@@ -153,7 +153,10 @@ std::string parse_error_text(const std::string& what) {
 }  // namespace
 
 nlohmann::json read_json_file(const std::string& path) {
-  const std::string text = read_input_file(path, "JSON");
+  return parse_json_text(read_input_file(path, "JSON"), path);
+}
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& path) {
   try {
     return nlohmann::json::parse(text, DuplicateKeyCheck(path), true, /*ignore_comments=*/true);
   } catch (const nlohmann::json::out_of_range&) {  // a number beyond a double
@@ -218,6 +221,22 @@ JsonNode JsonNode::at(std::size_t index) const {
 std::string JsonNode::string() const {
   if (!value_->is_string()) fail("must be a string, got " + type_name(*value_));
   return value_->get<std::string>();
+}
+
+std::string name_length_problem(std::string_view name) {
+  const auto characters =
+      static_cast<std::size_t>(std::count_if(name.begin(), name.end(), [](char c) {
+        return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+      }));
+  if (characters <= kMaxNameLength) return "";
+  return "must be a name of at most " + std::to_string(kMaxNameLength) + " characters, got " +
+         std::to_string(characters) + ": " + quoted_value(name);
+}
+
+std::string JsonNode::name() const {
+  std::string text = string();
+  if (const std::string problem = name_length_problem(text); !problem.empty()) fail(problem);
+  return text;
 }
 
 bool JsonNode::boolean() const {

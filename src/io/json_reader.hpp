@@ -23,6 +23,16 @@ namespace armcap::detail {
 /// JSON Pointer).
 nlohmann::json read_json_file(const std::string& path);
 
+/// Parses `text` as read_json_file does its file's (comments allowed, a key twice refused);
+/// errors name `path`.
+nlohmann::json parse_json_text(const std::string& text, const std::string& path);
+
+/// The longest name taken, in characters (UTF-8).
+inline constexpr std::size_t kMaxNameLength = 200;
+
+/// Why `name` is not a name armcap takes (more than kMaxNameLength characters), or "".
+std::string name_length_problem(std::string_view name);
+
 class JsonNode {
  public:
   JsonNode(const nlohmann::json& value, std::string file, std::string path = "")
@@ -47,6 +57,9 @@ class JsonNode {
   JsonNode at(std::size_t index) const;
 
   std::string string() const;
+  /// A name (of a robot, joint, actuator, task or sweep): a string of at most kMaxNameLength
+  /// characters, so that every message quoting it stays one short line.
+  std::string name() const;
   bool boolean() const;
   double number() const;  // finite JSON number
   long long integer(long long min, long long max) const;

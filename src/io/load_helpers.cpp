@@ -123,7 +123,7 @@ Actuator actuator(const JsonNode& node) {
                       "torque_speed_curve", "cost", "stall_current", "no_load_current",
                       "idle_current"});
   Actuator a;
-  a.name = node.at("name").string();
+  a.name = node.at("name").name();
   if (a.name.empty()) node.at("name").fail("must not be empty");
   a.vendor = node.at("vendor").string();
   a.voltage = positive(node.at("voltage"), Dimension::Voltage);

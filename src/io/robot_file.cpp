@@ -12,6 +12,7 @@
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/urdf_file.hpp"
+#include "armcap/model/supply_voltage.hpp"
 #include "core/text_distance.hpp"
 #include "io/input_file.hpp"
 #include "io/load_helpers.hpp"
@@ -35,6 +36,9 @@ class CatalogSource {
     throw name_node.error("actuator " + quoted_value(name) + " is not in the catalog " +
                           catalog.file + detail::did_you_mean(name, catalog.names()));
   }
+
+  /// The catalog the robot's actuators came from, if it named any.
+  const ActuatorCatalog* used() const { return loaded_ ? loaded_.get() : given_; }
 
  private:
   const ActuatorCatalog& get(const JsonNode& requester) {
@@ -135,7 +139,7 @@ JointDescription joint(const JsonNode& node, CatalogSource& catalogs, Warnings* 
   node.expect_object(
       {"name", "type", "dh", "origin", "axis", "limits", "link", "friction", "actuator"});
   JointDescription j;
-  j.name = node.at("name").string();
+  j.name = node.at("name").name();
   if (j.name.empty()) node.at("name").fail("must not be empty");
   bool continuous = false;
   if (const auto t = node.find("type")) {
@@ -190,6 +194,20 @@ Robot built(RobotDescription d, const std::string& path) {
   }
 }
 
+// A robot of catalog servos with a supply of its own: the supply's voltage must be one its
+// servos are described at (robot_at_supply), checked here so that no command fails on it later
+// without naming this file.
+Robot with_supply_checked(Robot robot, const std::string& path, const CatalogSource& catalogs) {
+  if (robot.description().supply && catalogs.used()) {
+    try {
+      robot_at_supply(robot, Task{}, *catalogs.used());
+    } catch (const InputError& e) {
+      throw InputError(path, "/supply/voltage", e.message());
+    }
+  }
+  return robot;
+}
+
 // An overlay names a URDF and adds what the vendor's file lacks: the chain, held joints,
 // actuators by joint name, a tool point.
 Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource& catalogs,
@@ -204,9 +222,20 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
     for (const auto& item : f->json().items())
       chain.frozen[item.key()] = f->at(item.key()).quantity({Dimension::Angle, Dimension::Length});
   }
-  const std::string urdf = detail::sibling_path(path, root.at("urdf").string());
+  const JsonNode urdf_node = root.at("urdf");
+  const std::string named = urdf_node.string();
+  if (named.empty()) urdf_node.fail("must name the URDF file, got \"\"");
+  const std::string urdf = detail::sibling_path(path, named);
+  // The URDF's own errors name the URDF and its line; one that is not there at all is this
+  // file's error.
+  try {
+    detail::require_regular_file(urdf);
+  } catch (const InputError&) {
+    urdf_node.fail("names " + quoted_value(urdf) + ", which " +
+                   (detail::path_exists(urdf) ? "is not a regular file" : "does not exist"));
+  }
   RobotDescription d = urdf_description(urdf, chain, warnings);
-  if (const auto n = root.find("name")) d.name = n->string();
+  if (const auto n = root.find("name")) d.name = n->name();
   if (const auto s = root.find("source")) d.source = s->string() + " (" + d.source + ")";
   if (const auto g = root.find("gravity")) d.gravity = g->vector3(Dimension::LinearAcceleration);
   if (const auto t = root.find("tool")) {
@@ -232,7 +261,7 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
   if (const auto m = root.find("link_masses_include_actuators"))
     d.link_masses_include_actuators = m->boolean();
   if (const auto s = root.find("supply")) d.supply = detail::supply(*s);
-  return built(std::move(d), path);
+  return with_supply_checked(built(std::move(d), path), path, catalogs);
 }
 
 }  // namespace
@@ -254,7 +283,7 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
                       "payload_frame", "supply", "link_masses_include_actuators"});
   detail::expect_schema(root, kRobotSchema);
   RobotDescription d;
-  d.name = root.at("name").string();
+  d.name = root.at("name").name();
   if (const auto s = root.find("source")) d.source = s->string();
   if (const auto c = root.find("convention"))
     d.convention = detail::choice(*c, {"standard", "modified"}) == "standard"
@@ -278,7 +307,7 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
   if (const auto s = root.find("supply")) d.supply = detail::supply(*s);
   if (const auto m = root.find("link_masses_include_actuators"))
     d.link_masses_include_actuators = m->boolean();
-  return built(std::move(d), path);
+  return with_supply_checked(built(std::move(d), path), path, catalogs);
 }
 
 nlohmann::json robot_to_json(const Robot& robot) {

@@ -3,7 +3,10 @@
 #include "armcap/io/sweep_file.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 
 #include "io/input_file.hpp"
 #include "io/json_reader.hpp"
@@ -18,7 +21,7 @@ SweepSpec load_sweep(const std::string& path) {
   detail::expect_schema(root, kSweepSchema);
   SweepSpec spec;
   spec.file = path;
-  if (const auto n = root.find("name")) spec.name = n->string();
+  if (const auto n = root.find("name")) spec.name = n->name();
   const auto resolve = [&](const char* key) {
     const detail::JsonNode node = root.at(key);
     const std::string file = detail::sibling_path(path, node.string());
@@ -81,22 +84,54 @@ SweepSpec load_sweep(const std::string& path) {
   return spec;
 }
 
-void read_design_lines(const std::string& path,
-                       const std::function<void(const nlohmann::json&, std::size_t)>& design) {
+namespace {
+
+// One line of armcap sweep's output, checked as it writes it (design_json).
+void check_design_line(const detail::JsonNode& d) {
+  d.expect_object({"index", "design", "duration_s", "payload_kg", "continuous_payload_kg",
+                   "actuator_mass_kg", "cost", "feasible", "utilization", "reason"});
+  d.at("index").integer(0, static_cast<long long>(kMaxSweepDesigns));
+  const detail::JsonNode design = d.at("design");
+  design.expect_object({"actuators", "time_scale", "payload_kg", "links"});
+  for (const char* key : {"payload_kg", "continuous_payload_kg"})
+    if (const auto m = d.find(key); m && !m->json().is_null())
+      detail::non_negative(*m, Dimension::Mass);
+  detail::non_negative(d.at("actuator_mass_kg"), Dimension::Mass);
+  if (const auto c = d.find("cost"); c && !c->json().is_null())
+    detail::non_negative(*c, Dimension::Dimensionless);
+  if (const auto t = d.find("duration_s")) detail::positive(*t, Dimension::Time);
+  d.at("feasible").boolean();
+}
+
+}  // namespace
+
+void read_design_lines(
+    const std::string& path,
+    const std::function<void(const nlohmann::json&, const std::string&, std::size_t)>& design) {
   detail::require_regular_file(path);
+  detail::note_input_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open file");
   std::string line;
   std::size_t number = 1;
-  const auto fail = [&](const std::string& why) {
-    throw InputError(path, "", "line " + std::to_string(number) + " " + why);
-  };
+  const auto place = [&] { return "line " + std::to_string(number); };
   const auto take = [&] {  // the line read so far, then the next one
     if (!line.empty()) {
-      const nlohmann::json d = nlohmann::json::parse(line, nullptr, false);
+      nlohmann::json d;
+      try {
+        d = detail::parse_json_text(line, path);
+      } catch (const InputError& e) {
+        throw InputError(path, place(), e.message());
+      }
       if (!d.is_object() || !d.contains("index") || !d.contains("design"))
-        fail("is not a design of armcap sweep (a JSON object with index, design, ...)");
-      design(d, number);
+        throw InputError(path, place(),
+                         "is not a design of armcap sweep (a JSON object with index, design, ...)");
+      try {
+        check_design_line(detail::JsonNode(d, path));
+      } catch (const InputError& e) {
+        throw InputError(path, place() + ": " + e.path(), e.message());
+      }
+      design(d, line, number);
     }
     line.clear();
     ++number;
@@ -105,14 +140,66 @@ void read_design_lines(const std::string& path,
     if (c == '\n') {
       take();
     } else if (line.size() == kMaxDesignLineBytes) {
-      fail("is longer than the " + std::to_string(kMaxDesignLineBytes) +
-           " bytes a design's line may have");
+      throw InputError(path, place(),
+                       "is longer than the " + std::to_string(kMaxDesignLineBytes) +
+                           " bytes a design's line may have");
     } else {
       line.push_back(c);
     }
   }
   if (in.bad()) throw InputError(path, "", "cannot read file");
   take();
+}
+
+void read_sweep_designs(
+    const std::vector<std::string>& files,
+    const std::function<void(const nlohmann::json&, const std::string&, std::size_t)>& design) {
+  std::uintmax_t bytes = 0;
+  for (const std::string& f : files) {
+    detail::require_regular_file(f);
+    std::error_code ec;
+    bytes += std::filesystem::file_size(f, ec);
+    if (bytes > kMaxDesignBytes)
+      throw InputError(f, "",
+                       "brings the design files to more than the " +
+                           std::to_string(kMaxDesignBytes / (1024 * 1024)) +
+                           " MiB armcap pareto reads; take a --budget sample of the sweep");
+  }
+  struct Place {
+    std::string file;
+    std::size_t line;
+  };
+  std::map<long long, Place> seen;      // index -> where it was read
+  std::optional<nlohmann::json> shape;  // the first design's servo count and scaled links
+  std::size_t count = 0;
+  for (const std::string& f : files) {
+    read_design_lines(f, [&](const nlohmann::json& d, const std::string& text, std::size_t number) {
+      if (++count > kMaxDesignLines)
+        throw InputError(f, "",
+                         "brings the designs to more than the " + std::to_string(kMaxDesignLines) +
+                             " armcap pareto reads; take a --budget sample of the sweep");
+      const long long index = d["index"].get<long long>();
+      const auto [at, fresh] = seen.emplace(index, Place{f, number});
+      if (!fresh)
+        throw InputError(f, "line " + std::to_string(number),
+                         "index " + std::to_string(index) + " was read already, at line " +
+                             std::to_string(at->second.line) + " of " + at->second.file +
+                             ": the same file given twice, shards that overlap, or the lines of "
+                             "two sweeps");
+      nlohmann::json links = nlohmann::json::array();
+      if (d["design"].contains("links"))
+        for (const auto& item : d["design"]["links"].items()) links.push_back(item.key());
+      const nlohmann::json this_shape = {
+          {"servos", d["design"].value("actuators", nlohmann::json::array()).size()},
+          {"links", links}};
+      if (!shape) shape = this_shape;
+      if (this_shape != *shape)
+        throw InputError(f, "line " + std::to_string(number),
+                         "is a design of another sweep: " + this_shape.dump() + " against " +
+                             shape->dump() + " of the first design read");
+      design(d, text, number);
+    });
+  }
 }
 
 }  // namespace armcap

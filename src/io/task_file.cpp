@@ -243,7 +243,7 @@ Task load_task(const std::string& path, const Robot* robot, Warnings* warnings) 
   detail::expect_schema(root, kTaskSchema);
   Task task;
   task.file = path;
-  task.name = root.at("name").string();
+  task.name = root.at("name").name();
   if (const auto s = root.find("source")) task.source = s->string();
   std::unique_ptr<Robot> named_robot;
   if (const auto r = root.find("robot")) {

@@ -20,6 +20,8 @@
 #include "armcap/core/units.hpp"
 #include "core/text_distance.hpp"
 #include "io/input_file.hpp"
+#include "io/urdf_numbers.hpp"
+#include "io/xml_checks.hpp"
 
 namespace armcap {
 
@@ -109,26 +111,6 @@ class ChainBuilder {
   [[noreturn]] void fail(const std::string& element, const std::string& message) const {
     throw InputError(path_, element, message);
   }
-  // A number of the file within its quantity's accepted range (units.hpp), as in robot JSON.
-  double in_range(double v, Dimension d, const std::string& element, const char* attribute) const {
-    if (!std::isfinite(v)) fail(element, std::string(attribute) + " is not a finite number");
-    try {
-      check_quantity_range(v, d);
-    } catch (const std::invalid_argument& e) {
-      fail(element, std::string(attribute) + ": " + e.what());
-    }
-    return v;
-  }
-
-  // An <origin>, its xyz lengths and rpy angles within range.
-  Eigen::Isometry3d checked_pose(const urdf::Pose& p, const std::string& element) const {
-    for (const double v : {p.position.x, p.position.y, p.position.z})
-      in_range(v, Dimension::Length, element, "<origin xyz>");
-    for (const double v : {p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w})
-      if (!std::isfinite(v)) fail(element, "<origin rpy> is not a finite rotation");
-    return pose_of(p);
-  }
-
   void warn(const std::string& element, const std::string& message) const {
     if (warnings_) warnings_->push_back(path_ + ": " + element + ": " + message);
   }
@@ -205,14 +187,15 @@ class ChainBuilder {
         in_segment = in_segment * joint_motion(j);
         continue;
       }
-      joints_.push_back(chain_joint(
-          j, in_segment * checked_pose(j.parent_to_joint_origin_transform, "joint " + j.name)));
+      joints_.push_back(chain_joint(j, in_segment * pose_of(j.parent_to_joint_origin_transform)));
       in_segment = Eigen::Isometry3d::Identity();
     }
     if (joints_.empty()) fail("tip", "no movable joint between the base and the tip");
     tip_in_last_ = in_segment;
   }
 
+  // Every number was checked before urdfdom read it (check_urdf_numbers): what is left are the
+  // relations between them.
   JointDescription chain_joint(const Joint& u, const Eigen::Isometry3d& origin) const {
     JointDescription j;
     j.name = u.name;
@@ -220,23 +203,14 @@ class ChainBuilder {
     const PoseDescription pose = transform_pose(origin);
     j.origin = JointOrigin{pose.xyz, pose.rpy, checked_axis(u)};
     j.limits = {-kPi, kPi, std::nullopt, u.type == Joint::CONTINUOUS};
-    const bool prismatic = j.type == JointType::Prismatic;
-    const std::string element = "joint " + u.name;
     if (u.limits) {
       if (u.type != Joint::CONTINUOUS) {
-        for (const double v : {u.limits->lower, u.limits->upper})
-          in_range(v, prismatic ? Dimension::Length : Dimension::Angle, element, "<limit>");
         if (!(u.limits->lower < u.limits->upper))
           fail("joint " + u.name, "limit lower " + std::to_string(u.limits->lower) +
                                       " is not below upper " + std::to_string(u.limits->upper));
         j.limits.lower = u.limits->lower;
         j.limits.upper = u.limits->upper;
       }
-      in_range(u.limits->velocity,
-               prismatic ? Dimension::LinearVelocity : Dimension::AngularVelocity, element,
-               "<limit velocity>");
-      in_range(u.limits->effort, prismatic ? Dimension::Force : Dimension::Torque, element,
-               "<limit effort>");
       if (u.limits->velocity > 0.0) j.limits.velocity = u.limits->velocity;
       if (u.limits->effort > 0.0)
         j.effort_limit = u.limits->effort;
@@ -246,12 +220,6 @@ class ChainBuilder {
       fail("joint " + u.name, "has no <limit>, which a revolute or prismatic joint needs");
     }
     if (u.dynamics) {
-      in_range(u.dynamics->damping, prismatic ? Dimension::LinearDamping : Dimension::RotaryDamping,
-               element, "<dynamics damping>");
-      in_range(u.dynamics->friction, prismatic ? Dimension::Force : Dimension::Torque, element,
-               "<dynamics friction>");
-      if (u.dynamics->damping < 0.0 || u.dynamics->friction < 0.0)
-        fail("joint " + u.name, "damping and friction must not be negative");
       j.friction = {u.dynamics->damping, u.dynamics->friction};
     }
     return j;
@@ -278,7 +246,7 @@ class ChainBuilder {
 
   // Parent link frame -> child link frame of a joint held at its value.
   Eigen::Isometry3d joint_motion(const Joint& j) const {
-    Eigen::Isometry3d t = checked_pose(j.parent_to_joint_origin_transform, "joint " + j.name);
+    Eigen::Isometry3d t = pose_of(j.parent_to_joint_origin_transform);
     if (!movable(j)) return t;
     const double v = held_value(j);
     if (v == 0.0) return t;
@@ -296,16 +264,12 @@ class ChainBuilder {
             const Eigen::Isometry3d& in_segment) {
     if (link->inertial) {
       const urdf::Inertial& in = *link->inertial;
-      in_range(in.mass, Dimension::Mass, "link " + link->name, "<mass>");
-      if (in.mass < 0.0) fail("link " + link->name, "has a negative <mass>");
       if (segment < 0) {
         ground_links_ += (ground_links_.empty() ? "" : ", ") + link->name;
       } else {
-        const Eigen::Isometry3d frame = in_segment * checked_pose(in.origin, "link " + link->name);
+        const Eigen::Isometry3d frame = in_segment * pose_of(in.origin);
         Eigen::Matrix3d I;
         I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-        for (const double v : {in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz})
-          in_range(v, Dimension::Inertia, "link " + link->name, "<inertia>");
         const Eigen::Vector3d moments = principal_moments(I);
         if (!is_positive_semidefinite(I, moments))
           fail("link " + link->name,
@@ -370,13 +334,18 @@ class ChainBuilder {
   std::string ground_links_;
 };
 
-// Well-formed XML first, by TinyXML (the parser urdfdom itself uses), for the line of a
-// syntax error, which urdfdom does not report. Returns the document without what armcap never
+// Well-formed XML first, by a linear pass of our own (what TinyXML lets through: nesting that
+// would overflow its recursion, undefined entities, a second root) and by TinyXML (the parser
+// urdfdom itself uses), for the line of a syntax error, which urdfdom does not report; then
+// every number urdfdom will read. Returns the document without what armcap never
 // reads (visuals, collisions, materials, simulator extensions): a broken mesh scale or color
 // then does not refuse an arm whose kinematics and inertias are sound.
 std::string checked_xml(const std::string& path, const std::string& text) {
+  detail::check_xml_structure(path, text);
   TiXmlDocument doc;
   doc.Parse(text.c_str());
+  if (doc.Error() && doc.ErrorRow() == 0)  // TinyXML found no element at all
+    throw InputError(path, "", "not a URDF file: it holds no XML element");
   if (doc.Error())
     throw InputError(path, "line " + std::to_string(doc.ErrorRow()),
                      std::string("not valid XML: ") + doc.ErrorDesc());
@@ -386,6 +355,7 @@ std::string checked_xml(const std::string& path, const std::string& text) {
   if (root->Attribute("xmlns:xacro") || text.find("<xacro:") != std::string::npos)
     throw InputError(path, "",
                      "is a xacro file; expand it first: xacro FILE.urdf.xacro > FILE.urdf");
+  detail::check_urdf_numbers(path, *root);
   // urdfdom keeps the last of two parent joints silently, and loops a joint chain back on
   // itself without a word (dropping the loop's links, and leaking them): a tree has neither.
   struct Parent {

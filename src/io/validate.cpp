@@ -42,7 +42,9 @@ FileKind detect_kind(const std::string& path) {
 
 // The servos at the supply's voltage, as the commands will take them: a supply outside the
 // voltages a servo is described at is refused here, not by the first command to run the task.
-void check_supply(const Task& task, const Robot* robot, const ActuatorCatalog* catalog) {
+void check_supply(const Task& task, const Robot* robot, const ActuatorCatalog* catalog,
+                  const ActuatorCatalog* robot_catalog) {
+  if (!catalog) catalog = robot ? robot_catalog : nullptr;
   std::optional<Robot> named;
   if (!robot && task.robot_file) robot = &named.emplace(load_robot(*task.robot_file, catalog));
   if (!robot || (!task.supply && !robot->description().supply)) return;
@@ -73,7 +75,8 @@ const char* file_kind_name(FileKind kind) {
 }
 
 ValidationResult validate_file(const std::string& path, const ActuatorCatalog* catalog,
-                               const Robot* robot, const UrdfChain& chain) {
+                               const Robot* robot, const UrdfChain& chain,
+                               const ActuatorCatalog* robot_catalog) {
   ValidationResult result;
   result.file = path;
   try {
@@ -85,7 +88,7 @@ ValidationResult validate_file(const std::string& path, const ActuatorCatalog* c
         result.lumped = result.robot->description().notes;
         break;
       case FileKind::Task:
-        check_supply(load_task(path, robot, &result.warnings), robot, catalog);
+        check_supply(load_task(path, robot, &result.warnings), robot, catalog, robot_catalog);
         break;
       case FileKind::Catalog:
         load_catalog(path);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "armcap/core/error.hpp"
@@ -152,10 +153,12 @@ WorkspaceResult sample_workspace(const Robot& robot, const WorkspaceOptions& opt
     if (c < 1) throw ArgumentError("samples", "a grid needs at least 1 value per joint");
     total *= c;
   }
-  if (total > static_cast<double>(limit))
-    throw ArgumentError(
-        "samples", "the grid has " + std::to_string(static_cast<long long>(std::min(total, 9e18))) +
-                       " poses, more than the limit of " + limit_text);
+  if (total > static_cast<double>(limit)) {
+    char poses[32];  // exact while a double counts exactly, then as 5.42e+108
+    std::snprintf(poses, sizeof poses, total < 1e15 ? "%.0f" : "%.3g", total);
+    throw ArgumentError("samples", std::string("the grid has ") + poses +
+                                       " poses, more than the limit of " + limit_text);
+  }
   std::vector<std::vector<double>> values;
   for (int i = 0; i < n; ++i) {
     const auto& l = robot.joint(i).limits;

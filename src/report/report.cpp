@@ -54,7 +54,7 @@ Report build_report(const Robot& robot, const Task& task, const ActuatorCatalog&
   // The servos at the supply's voltage, as every analysis of the task sees them.
   const Robot at_supply = in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); });
   r.fastest = attempt<TimeOptimalTiming>(
-      [&] { return fastest_motion(at_supply, task, task.payload.body.mass); });
+      [&] { return fastest_motion(at_supply, task, task.payload.body.mass, settings.timing); });
   r.fastest_timing = settings.fastest_timing;
   if (settings.fastest_timing && !r.fastest.value) throw NoAnswerError(r.fastest.error);
   r.problem = settings.fastest_timing
@@ -84,7 +84,7 @@ Report build_report(const Robot& robot, const Task& task, const ActuatorCatalog&
   if (std::isfinite(r.holding_limit_kg) && r.holding_limit_kg > 0.0) {
     std::vector<double> payloads;
     for (const double f : kCycleTimeFractions) payloads.push_back(f * r.holding_limit_kg);
-    r.cycle_times = cycle_time_vs_payload(at_supply, task, payloads);
+    r.cycle_times = cycle_time_vs_payload(at_supply, task, payloads, settings.timing);
   }
   step(0.8);
   WorkspaceOptions ws;
@@ -104,17 +104,53 @@ std::map<std::string, std::string> report_files(const Report& report) {
   return files;
 }
 
-std::vector<std::string> write_report(const Report& report, const std::string& directory) {
-  // Everything is rendered before anything is written, so a failure leaves no partial report.
-  const std::map<std::string, std::string> files = report_files(report);
+namespace {
+
+// Creates the missing folders of `directory`, returning those it created, deepest last.
+std::vector<std::filesystem::path> create_missing_directories(const std::string& directory) {
+  std::vector<std::filesystem::path> missing;
   std::error_code ec;
-  std::filesystem::create_directories(directory, ec);
-  if (ec || !std::filesystem::is_directory(directory))
+  for (std::filesystem::path p = std::filesystem::path(directory).lexically_normal();
+       !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
+    missing.insert(missing.begin(), p);
+    if (p == p.parent_path()) break;
+  }
+  std::vector<std::filesystem::path> created;
+  for (const auto& p : missing) {
+    if (!std::filesystem::create_directory(p, ec) || ec) break;
+    created.push_back(p);
+  }
+  return created;
+}
+
+}  // namespace
+
+std::vector<std::string> write_report(const Report& report, const std::string& directory) {
+  // Everything is rendered before anything is written, then every file is written or none
+  // (write_files_atomically), and folders created for a report that failed are removed.
+  const std::map<std::string, std::string> files = report_files(report);
+  const std::vector<std::filesystem::path> created = create_missing_directories(directory);
+  const auto remove_created = [&] {
+    std::error_code ec;
+    for (auto it = created.rbegin(); it != created.rend(); ++it)
+      std::filesystem::remove(*it, ec);  // only an empty folder goes
+  };
+  std::error_code ec;
+  if (!std::filesystem::is_directory(directory, ec)) {
+    remove_created();
     throw InputError(directory, "", "cannot create the directory");
+  }
+  std::vector<std::pair<std::string, std::string>> paths;
   std::vector<std::string> written;
   for (const auto& [name, content] : files) {
-    write_file_atomically((std::filesystem::path(directory) / name).string(), content);
+    paths.emplace_back((std::filesystem::path(directory) / name).string(), content);
     written.push_back(name);
+  }
+  try {
+    write_files_atomically(paths);
+  } catch (...) {
+    remove_created();
+    throw;
   }
   return written;
 }

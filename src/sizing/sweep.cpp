@@ -184,6 +184,12 @@ std::size_t SweepEvaluator::index_of(const std::vector<std::size_t>& positions) 
 
 std::vector<std::size_t> latin_hypercube_designs(const SweepEvaluator& sweep, std::size_t budget,
                                                  unsigned seed) {
+  // A budget of the design count or more samples every design (and takes no memory by it).
+  std::vector<std::size_t> out;
+  if (budget >= sweep.count()) {
+    for (std::size_t i = 0; i < sweep.count(); ++i) out.push_back(i);
+    return out;
+  }
   const std::vector<std::size_t> sizes = sweep.axis_sizes();
   std::mt19937_64 rng(seed);
   // One permutation of the strata per axis (Fisher-Yates with the generator's raw output, so the
@@ -194,7 +200,6 @@ std::vector<std::size_t> latin_hypercube_designs(const SweepEvaluator& sweep, st
     for (std::size_t i = 0; i < budget; ++i) p[i] = i;
     for (std::size_t i = budget; i-- > 1;) std::swap(p[i], p[rng() % (i + 1)]);
   }
-  std::vector<std::size_t> out;
   std::vector<std::size_t> positions(sizes.size());
   for (std::size_t i = 0; i < budget; ++i) {
     for (std::size_t a = 0; a < sizes.size(); ++a)

@@ -45,10 +45,24 @@ double joint_distance(const Robot& robot, const JointVector& a, const JointVecto
   return joint_difference(robot, a, b).cwiseAbs().maxCoeff();
 }
 
-// The rows that complete the tool point's Jacobian: joints that do not move the point (held by
-// the inverse kinematics), and the wrist pitch when it is prescribed.
-Eigen::MatrixXd constraint_rows(const Robot& robot, const Jacobian& J, bool pitch) {
+// A pose where no joint axis happens to pass through the tool point: each joint at a golden-ratio
+// fraction of its range (the start of a line may sit on the base axis, where the waist does not
+// move the point there, yet does everywhere else).
+JointVector generic_pose(const Robot& robot) {
+  JointVector q(robot.dof());
+  for (int j = 0; j < robot.dof(); ++j) {
+    const auto& l = robot.joint(j).limits;
+    const double fraction = std::fmod(0.6180339887498949 * (j + 1), 1.0);
+    q(j) = l.lower + (l.upper - l.lower) * (0.1 + 0.8 * fraction);
+  }
+  return q;
+}
+
+// The rows that complete the tool point's Jacobian: joints that never move the point (held by
+// the inverse kinematics; judged at a generic pose), and the wrist pitch when it is prescribed.
+Eigen::MatrixXd constraint_rows(const Robot& robot, bool pitch) {
   const int n = robot.dof();
+  const Jacobian J = jacob0(robot, generic_pose(robot));
   std::vector<Eigen::RowVectorXd> rows;
   const double scale = std::max(1.0, J.topRows<3>().norm());
   for (int j = 0; j < n; ++j)
@@ -150,7 +164,7 @@ void sample_cartesian(const TrajectorySpec& spec, const Robot& robot, double tim
         k == 0 ? chosen->q : JointVector(previous + joint_difference(robot, chosen->q, previous));
 
     const Jacobian J = jacob0(robot, q);
-    if (k == 0) constraints = constraint_rows(robot, J, spec.wrist_pitch.has_value());
+    if (k == 0) constraints = constraint_rows(robot, spec.wrist_pitch.has_value());
     Eigen::MatrixXd A(n, n);
     A.topRows(3) = J.topRows<3>();
     A.bottomRows(n - 3) = constraints;

@@ -92,18 +92,31 @@ std::vector<PathPiece> path_pieces(const DynamicsModel& model, const TrajectoryS
   const Robot& robot = model.robot();
   const int n = robot.dof();
   const int segments = static_cast<int>(segment_durations(spec).size());
-  if (grid_points < 2 * segments + 1 || grid_points > kMaxGridPoints)
-    throw ArgumentError("grid_points", "must be between " + std::to_string(2 * segments + 1) +
-                                           " (3 a segment) and " + std::to_string(kMaxGridPoints) +
-                                           ", got " + std::to_string(grid_points));
+  const int fewest = 2 * segments + 1;  // 3 grid points a segment, ends shared
+  if (grid_points == 0) {
+    if (fewest > kMaxGridPoints)
+      throw InputError("", "/trajectory/waypoints",
+                       "make " + std::to_string(segments) +
+                           " segments; a timing needs 3 grid points a segment and takes at most " +
+                           std::to_string(kMaxGridPoints) + ", so at most " +
+                           std::to_string((kMaxGridPoints - 1) / 2) + " segments");
+    // At least 20 points a segment where the grid allows: at 3 the timing of a rest-to-rest
+    // segment is far slower than its optimum.
+    grid_points =
+        std::max({kDefaultGridPoints, std::min(kMaxGridPoints, 20 * segments + 1), fewest});
+  }
+  if (grid_points < fewest || grid_points > kMaxGridPoints)
+    throw ArgumentError("grid", "must be between " + std::to_string(fewest) +
+                                    " (3 a segment of the task's " + std::to_string(segments) +
+                                    ") and " + std::to_string(kMaxGridPoints) + ", got " +
+                                    std::to_string(grid_points));
   // Grid points per segment, both ends included.
   const int per = std::max(3, (grid_points - 1 + segments - 1) / segments + 1);
   const long long points = 1LL + segments * (per - 1LL);
   if (points > max_samples(static_cast<std::size_t>(n)))
-    throw ArgumentError("grid_points",
-                        "needs " + std::to_string(points) + " samples, beyond the " +
-                            std::to_string(max_samples(static_cast<std::size_t>(n))) +
-                            " a motion of " + std::to_string(n) + " joints may have");
+    throw ArgumentError("grid", "needs " + std::to_string(points) + " samples, beyond the " +
+                                    std::to_string(max_samples(static_cast<std::size_t>(n))) +
+                                    " a motion of " + std::to_string(n) + " joints may have");
   TrajectorySpec sampled = spec;
   sampled.dt.reset();
   sampled.samples_per_segment = per;

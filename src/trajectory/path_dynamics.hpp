@@ -36,9 +36,11 @@ struct PathPiece {
 };
 
 /// The pieces of `spec`'s path, on about `grid_points` grid points over the whole path (the same
-/// number in every segment), with their dynamics with `payload`. Throws ArgumentError
-/// ("grid_points") when the grid has fewer than 3 points a segment or more than kMaxGridPoints, or
-/// needs more samples than a motion may have.
+/// number in every segment; 0: kDefaultGridPoints, or 20 a segment on a path of more than 49
+/// segments within kMaxGridPoints, 3 at the least), with their dynamics with `payload`. Throws
+/// ArgumentError ("grid") when the grid has fewer than 3 points a segment or more than
+/// kMaxGridPoints, or needs more samples than a motion may have, and InputError
+/// (/trajectory/waypoints) when the path has more segments than any grid allows.
 std::vector<PathPiece> path_pieces(const DynamicsModel& model, const TrajectorySpec& spec,
                                    const Payload* payload, int grid_points);
 

@@ -190,10 +190,16 @@ Profile fastest_profile(const Problem& pb, const Eigen::VectorXd& high,
   out.x(0) = high(0);
   for (Eigen::Index i = 0; i < N; ++i) {
     const auto [lowest, highest] = stages[static_cast<std::size_t>(i)].u_range(out.x(i));
-    const double u = highest >= lowest ? highest : 0.5 * (lowest + highest);
+    double u = highest >= lowest ? highest : 0.5 * (lowest + highest);
     const double delta = pb.s(2 * i + 2) - pb.s(2 * i);
-    out.u(i) = u;
     out.x(i + 1) = std::max(0.0, out.x(i) + 2.0 * delta * u);
+    // Where the path stands still the next point's controllable set is x = 0 exactly, which
+    // rounding in u can miss: an x of 1e-20 there would take years to cross the interval.
+    if (high(i + 1) == 0.0 && out.x(i + 1) != 0.0) {
+      out.x(i + 1) = 0.0;
+      u = -out.x(i) / (2.0 * delta);
+    }
+    out.u(i) = u;
   }
   return out;
 }
@@ -212,12 +218,17 @@ Eigen::VectorXd point_speeds(const Problem& pb, const Profile& pr) {
 }
 
 // The time at every collocation point: with p̈ constant between two points, ṗ is linear in t and
-// the time is the distance over the mean speed.
+// the time is the distance over the mean speed. Where the path stands still at both ends of an
+// interval (a hold inside a path kept in the task's time, p = s: a repeated waypoint of a
+// blended or spline path), ṗ is 0 at both and the arm is still whatever the timing: the
+// interval keeps the task's own time, as a hold does.
 Eigen::VectorXd point_times(const Problem& pb, const Eigen::VectorXd& y) {
   Eigen::VectorXd t(pb.points);
   t(0) = 0.0;
-  for (Eigen::Index k = 1; k < pb.points; ++k)
-    t(k) = t(k - 1) + 2.0 * (pb.s(k) - pb.s(k - 1)) / (y(k - 1) + y(k));
+  for (Eigen::Index k = 1; k < pb.points; ++k) {
+    const double distance = pb.s(k) - pb.s(k - 1), speed = y(k - 1) + y(k);
+    t(k) = t(k - 1) + (speed > 0.0 ? 2.0 * distance / speed : distance);
+  }
   return t;
 }
 
@@ -401,6 +412,20 @@ int limiting_joint(const std::vector<ActiveLimit>& active, Eigen::Index first, E
   return *most > 0 ? static_cast<int>(most - active_count.begin()) : closest;
 }
 
+// The time of a piece's grid intervals in [first, last] where the path stands still at both
+// ends (a hold inside a path kept in the task's time); the whole duration of a hold piece.
+double still_time(const detail::PathPiece& piece, Eigen::Index first, Eigen::Index last) {
+  const auto& qd = piece.path.qd;
+  const double largest_rate = qd.cwiseAbs().maxCoeff();
+  const auto still = [&](Eigen::Index i) {
+    return qd.col(i).cwiseAbs().maxCoeff() <= 1e-9 * largest_rate;
+  };
+  double time = 0.0;
+  for (Eigen::Index i = first; i < last; ++i)
+    if (still(i) && still(i + 1)) time += piece.path.t(i + 1) - piece.path.t(i);
+  return time;
+}
+
 }  // namespace
 
 TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const TrajectorySpec& spec,
@@ -508,7 +533,9 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
       const Eigen::Index first = seg * per, last = first + per;
       const double own = piece.path.t(last) - piece.path.t(first);
       m.durations.push_back(piece.hold ? own : timing.t(2 * last) - timing.t(2 * first));
-      out.uniform_segment_durations.push_back(piece.hold ? own : own / y_uniform);
+      // What stands still in the segment keeps its own time in the uniform scaling too.
+      const double still = still_time(piece, first, last);
+      out.uniform_segment_durations.push_back(still + (own - still) / y_uniform);
       out.segment_limiting_joint.push_back(
           piece.hold ? -1 : limiting_joint(piece_active, first, last, n));
     }

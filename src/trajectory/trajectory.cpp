@@ -186,17 +186,32 @@ void check_joint_limits(const Robot& robot, TrajectorySamples& out) {
     }
 }
 
-}  // namespace detail
-
-TrajectorySamples sample_trajectory(const TrajectorySpec& spec, const Robot* robot,
-                                    double time_scale) {
-  TrajectorySamples out;
-  sample_trajectory(spec, robot, time_scale, out);
-  return out;
+// A motion whose speed or acceleration is beyond what armcap computes with (README, "Accepted
+// ranges": 10⁴ rad/s, 10⁷ rad/s²; 10³ m/s, 10⁵ m/s²) has no answer: no servo moves so, and the
+// torques, currents and powers of such a motion would be numbers without meaning (10²² A from
+// durations of 1 µs). Without a robot every joint is taken as revolute.
+void check_rates_in_range(const Robot* robot, const TrajectorySamples& out) {
+  for (Eigen::Index j = 0; j < out.qd.rows(); ++j) {
+    const bool prismatic = robot && robot->joint(static_cast<int>(j)).type == JointType::Prismatic;
+    const auto check = [&](const Eigen::MatrixXd& m, Dimension d, const char* what) {
+      Eigen::Index k = 0;
+      const double peak = m.row(j).cwiseAbs().maxCoeff(&k);
+      const double largest = quantity_range(d).largest;
+      if (peak > largest)
+        throw NoAnswerError("the motion needs " + std::string(what) + " of " + scientific(peak, 2) +
+                            " " + std::string(si_unit(d)) + " at joint " + std::to_string(j + 1) +
+                            " (t = " + fixed(out.t(k), 6) + " s), beyond the " +
+                            scientific(largest, 0) + " " + std::string(si_unit(d)) +
+                            " armcap computes with: no servo moves so; lengthen the durations");
+    };
+    check(out.qd, prismatic ? Dimension::LinearVelocity : Dimension::AngularVelocity, "a speed");
+    check(out.qdd, prismatic ? Dimension::LinearAcceleration : Dimension::AngularAcceleration,
+          "an acceleration");
+  }
 }
 
-void sample_trajectory(const TrajectorySpec& spec, const Robot* robot, double time_scale,
-                       TrajectorySamples& out) {
+void sample_path(const TrajectorySpec& spec, const Robot* robot, double time_scale,
+                 TrajectorySamples& out) {
   if (!(time_scale > 0.0) || !std::isfinite(time_scale))
     throw ArgumentError("time_scale", "must be a positive factor");
   out.rest = spec.rest;
@@ -309,6 +324,21 @@ void sample_trajectory(const TrajectorySpec& spec, const Robot* robot, double ti
     }
   }
   if (robot) detail::check_joint_limits(*robot, out);
+}
+
+}  // namespace detail
+
+TrajectorySamples sample_trajectory(const TrajectorySpec& spec, const Robot* robot,
+                                    double time_scale) {
+  TrajectorySamples out;
+  sample_trajectory(spec, robot, time_scale, out);
+  return out;
+}
+
+void sample_trajectory(const TrajectorySpec& spec, const Robot* robot, double time_scale,
+                       TrajectorySamples& out) {
+  detail::sample_path(spec, robot, time_scale, out);
+  detail::check_rates_in_range(robot, out);
 }
 
 TrajectorySummary summarize(const TrajectorySamples& samples) {

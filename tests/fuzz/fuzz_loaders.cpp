@@ -1,9 +1,11 @@
-// libFuzzer target over the file loaders: robot files (armcap JSON, overlays, URDF), task files
-// and actuator catalogs. Any input must end in a loaded object or an InputError; a crash, a
+// libFuzzer target over the file loaders: robot files (armcap JSON, overlays, URDF: its XML
+// checks, every number, the nesting), task files, actuator catalogs, sweep files and the design
+// lines armcap pareto reads. Any input must end in a loaded object or an InputError; a crash, a
 // leak, a sanitizer report or any other exception is a finding.
 //
 // Input starting with '<' (after blanks) is written as a .urdf file, anything else as .json
-// (then read as a robot, a task and a catalog): the loaders read files, as the program does.
+// (then read as a robot, a task, a catalog, a sweep and design lines): the loaders read files,
+// as the program does.
 
 #include <unistd.h>
 
@@ -15,6 +17,7 @@
 #include "armcap/core/error.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
+#include "armcap/io/sweep_file.hpp"
 #include "armcap/io/task_file.hpp"
 
 namespace {
@@ -46,6 +49,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     expect_loaded_or_refused([&] { armcap::load_robot(path); });
     expect_loaded_or_refused([&] { armcap::load_task(path); });
     expect_loaded_or_refused([&] { armcap::load_catalog(path); });
+    expect_loaded_or_refused([&] { armcap::load_sweep(path); });
+    expect_loaded_or_refused(
+        [&] { armcap::read_sweep_designs({path}, [](const auto&, const auto&, std::size_t) {}); });
   }
   ::unlink(path.c_str());
   return 0;

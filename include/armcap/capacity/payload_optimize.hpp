@@ -51,8 +51,12 @@ double static_payload_limit(const DynamicsModel& model, DynamicsData& data, cons
                             const Payload& unit, const TorqueLimits& limits, int* joint = nullptr,
                             HoldRating rating = HoldRating::Peak);
 
+/// The poses of the rated payload's check.
+inline constexpr double kRatedGridPoses = 2e5;
+
 /// The rated payload: the minimum of static_payload_limit over the region, found by DIRECT-L
-/// (global) polished by BOBYQA (local), and checked against a grid of at most 2·10^5 poses.
+/// (global) polished by BOBYQA (local), and checked against a grid of at most kRatedGridPoses
+/// poses (as many poses drawn at random in the box, from a fixed seed, beyond 17 free joints).
 struct RatedPayload {
   double payload_kg = 0.0;
   JointVector pose;
@@ -61,7 +65,7 @@ struct RatedPayload {
   double grid_payload_kg = 0.0;  // the grid's minimum, never below payload_kg by construction
   JointVector grid_pose;
   long long grid_points = 0;
-  int grid_per_joint = 0;
+  int grid_per_joint = 0;  // 0: the poses were drawn at random
 };
 /// Throws NoAnswerError when the arm cannot hold even zero payload somewhere in the region.
 /// `progress`, when set, hears the fraction of the grid done.

@@ -1,36 +1,61 @@
 #pragma once
-// Writing output files whole or not at all.
+// Writing output files whole or not at all, and never through a name someone else prepared.
 
-#include <fstream>
+#include <memory>
+#include <ostream>
+#include <streambuf>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace armcap {
 
-/// An output file written through a temporary file beside it (`PATH.partial`) and renamed into
-/// place by commit(): a failure at any point (a full disk, a path that is a directory, an
-/// exception while the content is produced) leaves neither a partial file nor the temporary.
-/// Errors are InputErrors naming the output file.
+/// An output file written through a temporary file of its own beside it and renamed into place
+/// by commit(): a failure at any point (a full disk, a file-size limit, a path that is a
+/// directory, an exception while the content is produced) leaves neither a partial file nor the
+/// temporary. The temporary gets a fresh random name (`.NAME.XXXXXXXXXXXX.partial`) and is
+/// created exclusively, never following a link (O_CREAT | O_EXCL | O_NOFOLLOW): a file or link
+/// already at some name is never opened, truncated or removed. After the rename the path must
+/// be the very file written. A path naming a file this process has read as input (a robot,
+/// task, catalog, URDF, sweep or design file) is refused. Errors are InputErrors naming the
+/// output file.
 class OutputFile {
  public:
-  /// Opens the temporary file; refuses a path that is an existing directory.
+  /// Creates the temporary; refuses a path that is an existing directory or an input file.
   explicit OutputFile(std::string path);
-  /// Removes the temporary file unless commit() succeeded.
+  /// Removes the temporary unless commit() succeeded.
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
 
-  std::ofstream& stream() { return out_; }
-  /// Flushes, closes and checks the stream, then renames the temporary file into place.
+  std::ostream& stream() { return stream_; }
+  const std::string& path() const { return path_; }
+  /// Flushes and closes the temporary, checks every write, then renames it into place.
   void commit();
 
  private:
+  friend void commit_all(const std::vector<OutputFile*>& files);
+  void finish();
+
   std::string path_, temporary_;
-  std::ofstream out_;
+  int fd_ = -1;
+  unsigned long long inode_ = 0, device_ = 0;
+  std::unique_ptr<std::streambuf> buffer_;
+  std::ostream stream_;
   bool committed_ = false;
 };
+
+/// Commits every file or none: each is finished first (a write error leaves every target as it
+/// was), then renamed into place, an existing target kept under a hard link until all renames
+/// have succeeded, so that a rename that fails (an immutable or read-only target) puts the
+/// earlier targets back as they were.
+void commit_all(const std::vector<OutputFile*>& files);
 
 /// Writes `content` to `path` whole or not at all (an OutputFile). Throws InputError naming the
 /// file.
 void write_file_atomically(const std::string& path, const std::string& content);
+
+/// Writes every (path, content) pair or none of them (commit_all).
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 }  // namespace armcap

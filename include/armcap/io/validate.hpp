@@ -25,8 +25,11 @@ struct ValidationResult {
 };
 
 /// Checks one file of any kind (a *.urdf file is a robot); never throws for bad input. `chain`
-/// picks the chain of URDF robots and overlays.
+/// picks the chain of URDF robots and overlays. A task is checked on `robot` (else the robot it
+/// names), its supply against `catalog`, else `robot_catalog` (the catalog `robot`'s servos came
+/// from), else the catalog beside the robot it names.
 ValidationResult validate_file(const std::string& path, const ActuatorCatalog* catalog = nullptr,
-                               const Robot* robot = nullptr, const UrdfChain& chain = {});
+                               const Robot* robot = nullptr, const UrdfChain& chain = {},
+                               const ActuatorCatalog* robot_catalog = nullptr);
 
 }  // namespace armcap

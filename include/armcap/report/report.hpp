@@ -35,6 +35,8 @@ struct ReportSettings {
   long long workspace_poses = 400'000;
   /// Analyse the task's fastest timing (armcap timing) for its payload instead of its own.
   bool fastest_timing = false;
+  /// The fastest timing's options (its grid), for its section and the cycle times.
+  TimingOptions timing;
 };
 
 /// The payloads at which the report draws the minimum cycle time: these fractions of the largest

@@ -80,7 +80,8 @@ class SweepEvaluator {
 
 /// `budget` designs spread over the space by a Latin hypercube over its axes (each axis cut into
 /// `budget` strata, one sample in each, the strata paired at random from a fixed seed), as sorted
-/// distinct indices: fewer than `budget` where strata of a small axis share a value. Every
+/// distinct indices: fewer than `budget` where strata of a small axis share a value; every index
+/// when `budget` is the design count or more. Every
 /// process computes the same list, so shards of a sampled sweep still hold every design once.
 std::vector<std::size_t> latin_hypercube_designs(const SweepEvaluator& sweep, std::size_t budget,
                                                  unsigned seed = 20261216u);

@@ -33,16 +33,19 @@
 namespace armcap {
 
 struct TimingOptions {
-  /// Grid points s_0..s_N along the path (segment ends among them), at least 3 per segment.
-  int grid_points = 1000;
+  /// Grid points s_0..s_N along the path (segment ends among them), at least 3 per segment;
+  /// 0: kDefaultGridPoints, or 20 a segment on a path of more than 49 segments, within
+  /// kMaxGridPoints (3 a segment at the least).
+  int grid_points = 0;
   /// Passes of the linearized envelope; they end once the duration changes by less than
   /// `tolerance` (relative).
   int max_iterations = 30;
   double tolerance = 1e-4;
 };
 
-/// The most grid points a timing may use.
+/// The most grid points a timing may use, and the grid it uses unless told otherwise.
 inline constexpr int kMaxGridPoints = 20'000;
+inline constexpr int kDefaultGridPoints = 1'000;
 
 enum class TimingLimit { Torque, Velocity, Acceleration };
 /// "torque", "velocity", "acceleration".
