@@ -2,8 +2,12 @@
 
 #include <doctest/doctest.h>
 
+#include <utility>
+#include <vector>
+
 #include "support.hpp"
 
+using armcap::test::read_file;
 using armcap::test::run_cli;
 using armcap::test::ScratchDir;
 using armcap::test::source_path;
@@ -28,6 +32,89 @@ TEST_CASE("usage errors exit 2") {
   CHECK(run_cli("frobnicate").exit_code == 2);
   CHECK(run_cli("validate").exit_code == 2);
   CHECK(run_cli("validate --bogus x.json").exit_code == 2);
+}
+
+TEST_CASE("what a new user trips on: typos, a task where the robot goes, --json on failure") {
+  const std::string s5 = kRobots + "/sainsmart_s5.json";
+  const std::string task = kRobots + "/tasks/sainsmart_pick_place.json";
+  const auto typo = run_cli("payloud " + s5 + " " + task);
+  CHECK(typo.exit_code == 2);
+  CHECK(typo.output.find("error: unknown command \"payloud\" (did you mean \"payload\"?)") !=
+        std::string::npos);
+  const auto option = run_cli("payload " + s5 + " " + task + " --methd exact");
+  CHECK(option.exit_code == 2);
+  CHECK(
+      option.output.find("\"--methd\" is not an option of payload (did you mean \"--method\"?)") !=
+      std::string::npos);
+  const auto swapped = run_cli("payload " + task + " " + s5);
+  CHECK(swapped.exit_code == 2);
+  CHECK(swapped.output.find("/schema: this is a task file (\"armcap.task/1\"), where a robot "
+                            "file (\"armcap.robot/1\") was expected") != std::string::npos);
+  // Every --json command prints one JSON object on stdout whatever its exit code.
+  for (const auto& [args, code] :
+       std::vector<std::pair<std::string, int>>{{"ik " + s5 + " --xyz 40,0,0 --units cm", 3},
+                                                {"fk " + s5 + " --q 0,0", 2},
+                                                {"fk " + s5 + " --qq 0", 2}}) {
+    CAPTURE(args);
+    CHECK(run_cli("--json " + args).exit_code == code);
+    const auto stdout_only = run_cli("--json " + args + " 2>/dev/null | cat");
+    const json j = json::parse(stdout_only.output);
+    CHECK(j["exit_code"] == code);
+    CHECK(j["error"].get<std::string>().find(code == 3 ? "no answer: " : "error: ") == 0);
+  }
+}
+
+TEST_CASE("power warns of a stall beyond the supply, and of a no-load current taken as 0 A") {
+  ScratchDir dir;
+  json task = json::parse(read_file(kRobots + "/tasks/open_manipulator_x_battery.json"));
+  task["robot"] = kRobots + "/open_manipulator_x.json";
+  task["supply"]["current_limit"] = "5 A";  // four XM430-W350 at 11.1 V, 2.1 A each at stall
+  const auto r = run_cli("--json power " + kRobots + "/open_manipulator_x.json " +
+                         dir.write_json("t.json", task));
+  REQUIRE(r.exit_code == 0);
+  const json w = json::parse(r.output)["warnings"];
+  REQUIRE(w.size() == 2);
+  CHECK(w[0].get<std::string>().find("XM430-W350@11.1V (joints 1, 2, 3, 4) gives no no-load "
+                                     "current; taken as 0 A") == 0);
+  CHECK(w[1].get<std::string>().find("every servo stalled at once draws 8.400 A, beyond the "
+                                     "supply's limit of 5.000 A") == 0);
+}
+
+TEST_CASE("payload's peak |τ| is the peak torque, as size finds it, beside |τ| where it limits") {
+  // The SO-101's shoulder lift at its payload limit: its peak torque (1.4439 N·m at 0.4523 s)
+  // is not where the speed-derated envelope binds (1.3737 N·m at 0.3528 s).
+  const std::string robot = kRobots + "/so101.json";
+  const auto r =
+      run_cli("--json payload " + robot + " " + kRobots + "/tasks/so101_pick_place.json");
+  REQUIRE(r.exit_code == 0);
+  const json p = json::parse(r.output);
+  // size at that payload: the requirements' peak torque, an independent pass over the motion.
+  ScratchDir dir;
+  json task = json::parse(read_file(kRobots + "/tasks/so101_pick_place.json"));
+  task["robot"] = robot;
+  task["payload"]["mass"] = p["payload_kg"];
+  const auto s = run_cli("--json size " + robot + " " + dir.write_json("t.json", task) +
+                         " --catalog " + kRobots + "/actuators.json");
+  REQUIRE(s.exit_code == 0);
+  const json z = json::parse(s.output);
+  for (std::size_t j = 0; j < 5; ++j) {
+    CAPTURE(j);
+    CHECK(p["joints"][j]["peak_torque_Nm"].get<double>() ==
+          doctest::Approx(z["joints"][j]["peak_torque_Nm"].get<double>()).epsilon(1e-9));
+    CHECK(p["joints"][j]["torque_at_peak_utilization_Nm"].get<double>() <=
+          p["joints"][j]["peak_torque_Nm"].get<double>());
+  }
+  CHECK(p["joints"][1]["torque_at_peak_utilization_Nm"].get<double>() <
+        p["joints"][1]["peak_torque_Nm"].get<double>() - 0.05);
+}
+
+TEST_CASE("optimize: an arm held to effort limits has no continuous rating, and says so") {
+  const auto r =
+      run_cli("payload " + kRobots + "/urdf/open_manipulator_x.urdf --tip end_effector_link " +
+              kRobots + "/tasks/open_manipulator_x_pick_place.json --method optimize");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("against the continuous ratings (holding still is a continuous load): "
+                      "unbounded: no checked joint has a continuous rating") != std::string::npos);
 }
 
 TEST_CASE("validate accepts every bundled file") {

@@ -239,6 +239,41 @@ TEST_CASE("sweep --budget: a Latin hypercube sample, the same in every shard") {
   CHECK(run_cli("sweep " + spec + " --budget 1000001").exit_code == 2);
 }
 
+TEST_CASE("sweep: feasible follows the task's checks, and an infeasible line says why") {
+  const ScratchDir dir;
+  json task = json::parse(read_file(source_path("robots/tasks/sainsmart_pick_place.json")));
+  task.erase("robot");
+  for (const bool check_rms : {false, true}) {
+    CAPTURE(check_rms);
+    task["check_rms"] = check_rms;
+    json spec = json::parse(read_file(small_spec(dir)));
+    spec["task"] = dir.write_json("task.json", task);
+    spec["axes"]["payload"] = {"100 g", "1.5 kg"};  // within some servos' peak limits, and beyond
+    const std::string file = dir.path("designs.jsonl");
+    REQUIRE(run_cli("sweep " + dir.write_json("spec.json", spec) + " --out " + file).exit_code ==
+            0);
+    int feasible = 0, infeasible = 0;
+    for (const std::string& line : lines_of(read_file(file))) {
+      const json d = json::parse(line);
+      const double m = d["design"]["payload_kg"];
+      // A null limit is unbounded, unless the arm cannot hold even zero payload (no answer).
+      const bool no_answer =
+          d.value("reason", std::string()).find("cannot hold even zero payload") !=
+          std::string::npos;
+      const auto within = [&](const char* key) {
+        return d[key].is_null() ? !no_answer : d[key].get<double>() >= m;
+      };
+      const bool peak = within("payload_kg");
+      const bool continuous = !check_rms || within("continuous_payload_kg");
+      CHECK(d["feasible"] == (peak && continuous));
+      if (!d["feasible"].get<bool>()) CHECK(!d.value("reason", std::string()).empty());
+      (d["feasible"].get<bool>() ? feasible : infeasible)++;
+    }
+    CHECK(feasible > 0);
+    CHECK(infeasible > 0);
+  }
+}
+
 TEST_CASE("pareto: its lines get the checks sweep files get, and one sweep's designs once each") {
   const ScratchDir dir;
   const std::string spec = small_spec(dir);

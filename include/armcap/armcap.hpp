@@ -7,6 +7,7 @@
 
 #include "armcap/core/error.hpp"
 #include "armcap/core/number_text.hpp"
+#include "armcap/core/text_distance.hpp"
 #include "armcap/core/units.hpp"
 
 #include "armcap/model/actuator.hpp"

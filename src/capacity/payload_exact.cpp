@@ -105,7 +105,7 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
     const double bound = (-b + std::sqrt(b * b - a * (c - R2))) / a;
     if (bound < best.payload_kg) best = {bound, j, 0, 0.0, true, ""};
   }
-  if (!rated) best.reason = "no checked joint has a continuous rating (an actuator to rate it)";
+  if (!rated) best.reason = kUnratedReason;
   return best;
 }
 

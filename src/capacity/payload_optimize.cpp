@@ -267,10 +267,16 @@ RatedPayload rated_payload(const DynamicsModel& model, const Payload& unit,
     out.pose = out.grid_pose;
     out.joint = grid_joint;
   }
-  // The stand-in for "unbounded" is no answer: no checked joint feels the payload anywhere.
+  // The stand-in for "unbounded" is no answer: no checked joint feels the payload anywhere, or
+  // (held against the continuous ratings) none has a rating.
   if (out.payload_kg >= kUnboundedKg) {
     out.payload_kg = kInf;
     out.joint = -1;
+    bool rated = false;
+    for (int j = 0; j < model.dof(); ++j)
+      rated = rated || (limits.checked(j) && limits.has_rating(j));
+    out.unbounded_reason =
+        rating == HoldRating::Continuous && !rated ? kUnratedReason : kUnfeltReason;
   }
   if (out.grid_payload_kg >= kUnboundedKg) out.grid_payload_kg = kInf;
   if (out.payload_kg < 0.0) {

@@ -46,10 +46,13 @@ std::vector<JointUtilization> joint_utilization(const PayloadProblem& p, double 
   const Eigen::MatrixXd u = torque_utilization(p.torques, p.samples, p.limits, m);
   std::vector<JointUtilization> out;
   for (int j = 0; j < p.robot.dof(); ++j) {
-    Eigen::Index k = 0;
+    Eigen::Index k = 0, t = 0;
     const double peak = u.row(j).maxCoeff(&k);
-    out.push_back({j, std::abs(p.torques.tau0(j, k) + m * p.torques.tau1(j, k)), peak,
-                   static_cast<std::size_t>(k), u.row(j).transpose()});
+    const double peak_torque =
+        (p.torques.tau0.row(j) + m * p.torques.tau1.row(j)).cwiseAbs().maxCoeff(&t);
+    out.push_back({j, peak_torque, static_cast<std::size_t>(t), peak, static_cast<std::size_t>(k),
+                   std::abs(p.torques.tau0(j, k) + m * p.torques.tau1(j, k)),
+                   u.row(j).transpose()});
   }
   return out;
 }

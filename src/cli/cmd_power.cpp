@@ -49,6 +49,7 @@ void print_power(std::ostream& out, const Robot& robot, const PowerResult& r) {
   if (!r.supply) {
     out << "no supply given: each servo at its catalog entry's voltage; add \"supply\" to the "
            "robot or the task for its limit and battery\n";
+    for (const std::string& w : r.warnings) out << "warning: " << w << "\n";
     return;
   }
   out << "supply: " << fixed(r.supply->voltage, 2) << " V";
@@ -60,6 +61,7 @@ void print_power(std::ostream& out, const Robot& robot, const PowerResult& r) {
         << " mAh: " << fixed(*b.runtime_h, 2) << " h, " << fixed(*b.runtime_cycles, 0) << " cycles";
   out << "\nbraking energy is "
       << (r.supply->regeneration ? "returned to the supply" : "burnt in the servos") << "\n";
+  for (const std::string& w : r.warnings) out << "warning: " << w << "\n";
 }
 
 int run_power(const PowerOptions& o, const GlobalOptions& g) {

@@ -270,7 +270,8 @@ void add_sweep_command(CLI::App& app, const GlobalOptions& global, Action& run) 
   cmd->footer(
       "Each line: {index, design: {actuators, time_scale, payload_kg}, payload_kg (the exact peak\n"
       "limit for that design's servos and timing), continuous_payload_kg, actuator_mass_kg, cost,\n"
-      "feasible (the design's payload within both), utilization per joint}.\n\n"
+      "feasible (the design's payload within the peak limit, and the continuous one where the\n"
+      "task checks RMS), reason (why, where infeasible), utilization per joint}.\n\n"
       "Example:\n"
       "  armcap sweep robots/sweeps/sainsmart_servos.json --out designs.jsonl\n"
       "  armcap pareto designs.jsonl");

@@ -5,7 +5,9 @@
 #include <new>
 #include <string>
 
+#include "args.hpp"
 #include "armcap/core/error.hpp"
+#include "armcap/core/text_distance.hpp"
 #include "armcap/version.hpp"
 #include "command.hpp"
 
@@ -21,6 +23,47 @@ std::string option_for(const CLI::App& app, const std::string& argument) {
   return argument;
 }
 
+// CLI11's message for an error of the command line, in the form of armcap's own errors, with a
+// did-you-mean for a misspelt command ("payloud") or option ("--paylod").
+std::string command_line_error(const CLI::App& app, const CLI::Error& e) {
+  std::string text = std::string("error: ") + e.what();
+  const std::vector<CLI::App*> chosen = app.get_subcommands();
+  if (chosen.empty()) {
+    std::vector<std::string> commands;
+    for (const CLI::App* c : app.get_subcommands({})) commands.push_back(c->get_name());
+    for (const std::string& word : app.remaining())
+      if (!word.empty() && word[0] != '-') {
+        text = "error: unknown command " + armcap::quoted_value(word) +
+               armcap::did_you_mean(word, commands) + "; the commands are listed by --help";
+        break;
+      }
+  }
+  for (const CLI::App* command : chosen) {
+    std::vector<std::string> options;
+    for (const CLI::App* a : {&app, command})
+      for (const CLI::Option* o : a->get_options())
+        for (const std::string& name : o->get_lnames()) options.push_back("--" + name);
+    // Unknown options fall through to the top level (app.fallthrough()).
+    std::vector<std::string> extra = command->remaining();
+    for (const std::string& word : app.remaining()) extra.push_back(word);
+    for (const std::string& word : extra)
+      if (word.rfind("--", 0) == 0) {
+        const std::string flag = word.substr(0, word.find('='));
+        text += "; " + armcap::quoted_value(flag) + " is not an option of " + command->get_name() +
+                armcap::did_you_mean(flag, options);
+      }
+  }
+  return text + "\nRun with --help for more information.\n";
+}
+
+// Prints the error on stderr and, under --json, as the one JSON object every --json command
+// prints on stdout whatever its exit code ({"error", "exit_code"}); returns the exit code.
+int report_failure(const armcap::cli::GlobalOptions& global, const std::string& text, int code) {
+  std::cerr << text << '\n';
+  if (global.json) armcap::cli::print_json({{"error", text}, {"exit_code", code}});
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -33,9 +76,8 @@ int main(int argc, char** argv) {
   app.fallthrough();
   app.require_subcommand(1);
   // CLI11's own messages (an option's range, a missing value) in the form of every other error.
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return std::string("error: ") + e.what() + "\nRun with --help for more information.\n";
-  });
+  app.failure_message(
+      [&app](const CLI::App*, const CLI::Error& e) { return command_line_error(app, e); });
   app.footer(
       "Quantities in files are SI numbers or \"VALUE UNIT\" strings (\"15 kgf*cm\", \"90 deg\").\n"
       "Joints are numbered from 1. --json prints one JSON object in SI units and radians.\n"
@@ -67,25 +109,25 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::string text = command_line_error(app, e);
+    text.erase(text.find('\n'));  // the JSON keeps the error, not the advice after it
+    if (global.json) cli::print_json({{"error", text}, {"exit_code", 2}});
+    app.exit(e);
+    return 2;
   }
   try {
     return run();
   } catch (const ArgumentError& e) {
-    std::cerr << "error: " << option_for(app, e.argument()) << ": " << e.message() << '\n';
-    return 2;
+    return report_failure(global, "error: " + option_for(app, e.argument()) + ": " + e.message(),
+                          2);
   } catch (const InputError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
+    return report_failure(global, std::string("error: ") + e.what(), 2);
   } catch (const NoAnswerError& e) {
-    std::cerr << "no answer: " << e.what() << '\n';
-    return 3;
+    return report_failure(global, std::string("no answer: ") + e.what(), 3);
   } catch (const std::bad_alloc&) {
-    std::cerr << "error: out of memory\n";
-    return 2;
+    return report_failure(global, "error: out of memory", 2);
   } catch (const std::exception& e) {  // a library's failure, never expected from any input
-    std::cerr << "error: internal failure (" << e.what() << ")\n";
-    return 2;
+    return report_failure(global, std::string("error: internal failure (") + e.what() + ")", 2);
   }
 }

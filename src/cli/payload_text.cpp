@@ -58,14 +58,20 @@ std::string optimizer_text(const OptimizerReport& r) {
 
 void print_utilization(std::ostream& out, const PayloadProblem& p,
                        const std::vector<JointUtilization>& u, double payload_kg) {
-  Table table({"joint", "limit from", "checked", "peak |τ|", "peak utilization", "at t"});
+  // The peak torque and the torque where the utilization peaks differ: the limit falls with the
+  // speed (the torque-speed envelope), so the limiting instant is often not the torque's peak.
+  Table table({"joint", "limit from", "checked", "peak |τ|", "at t", "peak utilization",
+               "|τ| there", "at t"});
+  const auto at = [&](std::size_t k) {
+    return fixed(p.samples.t(static_cast<Eigen::Index>(k)), 4) + " s";
+  };
   for (const JointUtilization& j : u)
     table.add_row({std::to_string(j.joint + 1) + " " + p.robot.joint(j.joint).name,
                    p.limits.source(j.joint), p.limits.checked(j.joint) ? "yes" : "no",
-                   fixed(j.peak_torque, 4) + " N·m",
+                   fixed(j.peak_torque, 4) + " N·m", at(j.peak_torque_sample),
                    std::isfinite(j.peak_utilization) ? fixed(j.peak_utilization * 100.0, 1) + " %"
                                                      : "beyond no-load speed",
-                   fixed(p.samples.t(static_cast<Eigen::Index>(j.peak_sample)), 4) + " s"});
+                   fixed(j.torque_at_peak_utilization, 4) + " N·m", at(j.peak_sample)});
   out << "\nwith " << kg(std::isfinite(payload_kg) ? payload_kg : 0.0) << " along the motion:\n";
   table.print(out);
 }
@@ -130,7 +136,7 @@ void print_payload(std::ostream& out, const PayloadProblem& p, const OptimizePay
     return kg(held->payload_kg) + (held->joint >= 0
                                        ? ", worst pose " + pose_text(p.robot, held->pose) +
                                              ", limited by " + p.limits.joint_label(held->joint)
-                                       : ": " + std::string(kUnfeltReason));
+                                       : ": " + held->unbounded_reason);
   };
   out << "\n2. rated payload, held still anywhere in the " << pose_region_name(r.region_kind)
       << " box: " << rated_line(r.rated, r.rated_reason) << "\n"

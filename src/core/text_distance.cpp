@@ -1,9 +1,9 @@
-#include "core/text_distance.hpp"
+#include "armcap/core/text_distance.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-namespace armcap::detail {
+namespace armcap {
 
 std::size_t levenshtein_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -45,4 +45,4 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
   return match ? " (did you mean \"" + *match + "\"?)" : std::string{};
 }
 
-}  // namespace armcap::detail
+}  // namespace armcap

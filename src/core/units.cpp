@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "armcap/core/error.hpp"
-#include "core/text_distance.hpp"
+#include "armcap/core/text_distance.hpp"
 
 namespace armcap {
 
@@ -307,7 +307,7 @@ ParsedQuantity parse_quantity_text(std::string_view text) {
   const UnitSpec* spec = find_unit(unit);
   if (!spec)
     throw std::invalid_argument("unknown unit " + quoted_value(unit) + " in " + quoted_value(s) +
-                                detail::did_you_mean(unit, all_unit_names()));
+                                did_you_mean(unit, all_unit_names()));
   if (spec->scale == Scale::SecondsPer60Degrees) {
     if (!(value > 0.0))
       throw std::invalid_argument(quoted_value(s) + ": seconds per 60° must be positive");

@@ -18,8 +18,8 @@ ActuatorCatalog load_catalog(const std::string& path) {
   if (doc.is_array()) {
     list = root;
   } else {
-    root.expect_object({"schema", "name", "source", "actuators"});
     detail::expect_schema(root, kCatalogSchema);
+    root.expect_object({"schema", "name", "source", "actuators"});
     if (const auto n = root.find("name")) n->name();
     if (const auto n = root.find("source")) n->string();
     list = root.at("actuators");

@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "armcap/core/error.hpp"
-#include "core/text_distance.hpp"
+#include "armcap/core/text_distance.hpp"
 
 namespace armcap::detail {
 

@@ -5,17 +5,37 @@
 #include <filesystem>
 #include <sstream>
 
+#include "armcap/core/text_distance.hpp"
 #include "armcap/io/robot_file.hpp"
-#include "core/text_distance.hpp"
 
 namespace armcap::detail {
 
+namespace {
+
+// "a robot" for "armcap.robot/1", ...; "" for a tag armcap does not write.
+std::string kind_of_schema(std::string_view tag) {
+  if (tag == "armcap.robot/1") return "a robot";
+  if (tag == "armcap.task/1") return "a task";
+  if (tag == "armcap.catalog/1") return "an actuator catalog";
+  if (tag == "armcap.sweep/1") return "a sweep";
+  return "";
+}
+
+}  // namespace
+
 void expect_schema(const JsonNode& root, const char* expected) {
+  if (!root.json().is_object()) return;  // expect_object says what it is
   const JsonNode schema = root.at("schema");
   const std::string tag = schema.string();
-  if (tag != expected)
-    schema.fail("unknown schema " + quoted_value(tag) + ", expected \"" + expected + "\"" +
-                did_you_mean(tag, {expected}));
+  if (tag == expected) return;
+  // A file of another kind given in this one's place: say what it is and where it goes.
+  if (const std::string kind = kind_of_schema(tag); !kind.empty())
+    schema.fail("this is " + kind + " file (\"" + tag + "\"), where " + kind_of_schema(expected) +
+                " file (\"" + expected +
+                "\") was expected: commands take the robot first, then the task (armcap "
+                "payload ROBOT TASK); a catalog goes after --catalog, a sweep to armcap sweep");
+  schema.fail("unknown schema " + quoted_value(tag) + ", expected \"" + expected + "\"" +
+              did_you_mean(tag, {expected}));
 }
 
 double length(const JsonNode& node) {

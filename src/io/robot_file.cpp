@@ -9,11 +9,11 @@
 #include <set>
 
 #include "armcap/core/error.hpp"
+#include "armcap/core/text_distance.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/urdf_file.hpp"
 #include "armcap/model/supply_voltage.hpp"
-#include "core/text_distance.hpp"
 #include "io/input_file.hpp"
 #include "io/load_helpers.hpp"
 
@@ -34,7 +34,7 @@ class CatalogSource {
     const ActuatorCatalog& catalog = get(name_node);
     if (const Actuator* a = catalog.find(name)) return *a;
     throw name_node.error("actuator " + quoted_value(name) + " is not in the catalog " +
-                          catalog.file + detail::did_you_mean(name, catalog.names()));
+                          catalog.file + did_you_mean(name, catalog.names()));
   }
 
   /// The catalog the robot's actuators came from, if it named any.
@@ -252,8 +252,7 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
       if (joint == d.joints.end()) {
         std::vector<std::string> names;
         for (const auto& j : d.joints) names.push_back(j.name);
-        node.fail("no joint " + quoted_value(name) + " on the chain" +
-                  detail::did_you_mean(name, names));
+        node.fail("no joint " + quoted_value(name) + " on the chain" + did_you_mean(name, names));
       }
       set_actuator(*joint, node, catalogs);
     }
@@ -279,9 +278,9 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
   if (!chain.tip.empty() || !chain.base.empty())
     throw ArgumentError(chain.tip.empty() ? "base" : "tip",
                         "chooses a chain of a URDF robot; " + path + " is a robot file");
+  detail::expect_schema(root, kRobotSchema);
   root.expect_object({"schema", "name", "source", "convention", "gravity", "base", "joints", "tool",
                       "payload_frame", "supply", "link_masses_include_actuators"});
-  detail::expect_schema(root, kRobotSchema);
   RobotDescription d;
   d.name = root.at("name").name();
   if (const auto s = root.find("source")) d.source = s->string();

@@ -17,8 +17,8 @@ namespace armcap {
 SweepSpec load_sweep(const std::string& path) {
   const nlohmann::json doc = detail::read_json_file(path);
   const detail::JsonNode root(doc, path);
-  root.expect_object({"schema", "name", "source", "robot", "task", "catalog", "axes"});
   detail::expect_schema(root, kSweepSchema);
+  root.expect_object({"schema", "name", "source", "robot", "task", "catalog", "axes"});
   SweepSpec spec;
   spec.file = path;
   if (const auto n = root.find("name")) spec.name = n->name();

@@ -237,10 +237,10 @@ void warn_waypoints_outside_limits(const JsonNode& trajectory, const TrajectoryS
 Task load_task(const std::string& path, const Robot* robot, Warnings* warnings) {
   const nlohmann::json doc = detail::read_json_file(path);
   const JsonNode root(doc, path);
+  detail::expect_schema(root, kTaskSchema);
   root.expect_object({"schema", "name", "source", "robot", "trajectory", "payload", "torque_limits",
                       "check_joints", "safety_factor", "peak_factor", "continuous_factor",
                       "check_rms", "search", "cycle", "supply"});
-  detail::expect_schema(root, kTaskSchema);
   Task task;
   task.file = path;
   task.name = root.at("name").name();

@@ -17,8 +17,8 @@
 
 #include "armcap/core/error.hpp"
 #include "armcap/core/number_text.hpp"
+#include "armcap/core/text_distance.hpp"
 #include "armcap/core/units.hpp"
-#include "core/text_distance.hpp"
 #include "io/input_file.hpp"
 #include "io/urdf_numbers.hpp"
 #include "io/xml_checks.hpp"
@@ -75,7 +75,7 @@ class ChainBuilder {
         std::vector<std::string> names;
         for (const auto& j : model_.joints_) names.push_back(j.first);
         fail("frozen", "no joint " + quoted_value(held_joint.first) + " in the file" +
-                           detail::did_you_mean(held_joint.first, names));
+                           did_you_mean(held_joint.first, names));
       }
     const urdf::LinkConstSharedPtr base = base_link();
     const urdf::LinkConstSharedPtr tip = tip_link(base);
@@ -119,8 +119,7 @@ class ChainBuilder {
     if (const auto l = model_.getLink(name)) return l;
     std::vector<std::string> names;
     for (const auto& [n, l] : model_.links_) names.push_back(n);
-    fail(option,
-         "no link " + quoted_value(name) + " in the file" + detail::did_you_mean(name, names));
+    fail(option, "no link " + quoted_value(name) + " in the file" + did_you_mean(name, names));
   }
 
   urdf::LinkConstSharedPtr base_link() const {

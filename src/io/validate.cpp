@@ -7,12 +7,12 @@
 #include <optional>
 
 #include "armcap/core/error.hpp"
+#include "armcap/core/text_distance.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/sweep_file.hpp"
 #include "armcap/io/task_file.hpp"
 #include "armcap/model/supply_voltage.hpp"
-#include "core/text_distance.hpp"
 #include "io/input_file.hpp"
 #include "io/load_helpers.hpp"
 
@@ -37,7 +37,7 @@ FileKind detect_kind(const std::string& path) {
   throw schema.error("unknown schema " + quoted_value(tag) +
                      ", expected \"armcap.robot/1\", \"armcap.task/1\", "
                      "\"armcap.catalog/1\" or \"armcap.sweep/1\"" +
-                     detail::did_you_mean(tag, schemas));
+                     did_you_mean(tag, schemas));
 }
 
 // The servos at the supply's voltage, as the commands will take them: a supply outside the

@@ -104,7 +104,7 @@ json payload_json(const PayloadProblem& p, const OptimizePayload& r) {
     json o = {{"payload_kg", optional_number(held->payload_kg)},
               {"pose", pose_json(held->pose)},
               {"limiting_joint", held->joint >= 0 ? json(held->joint + 1) : nullptr}};
-    if (held->joint < 0) o["unbounded_reason"] = kUnfeltReason;
+    if (held->joint < 0) o["unbounded_reason"] = held->unbounded_reason;
     return o;
   };
   out["rated"] = rated_json(r.rated, r.rated_reason);
@@ -147,14 +147,17 @@ json payload_json(const PayloadProblem& p, const OptimizePayload& r) {
 json utilization_json(const PayloadProblem& p, const std::vector<JointUtilization>& u) {
   json joints = json::array();
   for (const JointUtilization& j : u)
-    joints.push_back({{"joint", j.joint + 1},
-                      {"name", p.robot.joint(j.joint).name},
-                      {"limit_source", p.limits.source(j.joint)},
-                      {"checked", p.limits.checked(j.joint)},
-                      {"peak_torque_Nm", j.peak_torque},
-                      {"peak_utilization", optional_number(j.peak_utilization)},
-                      {"peak_time_s", p.samples.t(static_cast<Eigen::Index>(j.peak_sample))},
-                      {"utilization", vector_json(j.utilization)}});
+    joints.push_back(
+        {{"joint", j.joint + 1},
+         {"name", p.robot.joint(j.joint).name},
+         {"limit_source", p.limits.source(j.joint)},
+         {"checked", p.limits.checked(j.joint)},
+         {"peak_torque_Nm", j.peak_torque},
+         {"peak_torque_time_s", p.samples.t(static_cast<Eigen::Index>(j.peak_torque_sample))},
+         {"peak_utilization", optional_number(j.peak_utilization)},
+         {"peak_time_s", p.samples.t(static_cast<Eigen::Index>(j.peak_sample))},
+         {"torque_at_peak_utilization_Nm", j.torque_at_peak_utilization},
+         {"utilization", vector_json(j.utilization)}});
   return joints;
 }
 
@@ -244,6 +247,7 @@ json power_json(const PowerResult& r, const Robot& robot) {
         {"regeneration", r.supply->regeneration}};
   return {{"supply", supply},
           {"cycle_s", r.cycle},
+          {"warnings", r.warnings},
           {"joints", joints},
           {"bus",
            {{"current_peak_A", b.current_peak},

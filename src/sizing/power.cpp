@@ -3,8 +3,12 @@
 #include "armcap/sizing/power.hpp"
 
 #include <cmath>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "armcap/core/error.hpp"
+#include "armcap/core/number_text.hpp"
 #include "armcap/dynamics/model.hpp"
 #include "armcap/model/actuator_masses.hpp"
 #include "armcap/sizing/requirements.hpp"
@@ -19,6 +23,7 @@ PowerResult power_analysis(const Robot& robot_as_named, const Task& task,
   const int n = robot.dof();
   out.supply = task.supply ? task.supply : robot.description().supply;
   const std::optional<Supply>& supply = out.supply;
+  std::map<std::string, std::vector<int>> without_no_load;  // actuator -> joints (from 1)
   for (int j = 0; j < n; ++j) {
     const std::string who = "joint " + std::to_string(j + 1) + " (" + robot.joint(j).name + ")";
     if (!robot.joint(j).actuator)
@@ -33,6 +38,14 @@ PowerResult power_analysis(const Robot& robot_as_named, const Task& task,
                        who + ": " + e.message());
     }
     out.joints.push_back(p);
+    if (!a.no_load_current) without_no_load[a.name].push_back(j + 1);
+  }
+  for (const auto& [name, joints] : without_no_load) {
+    std::string list;
+    for (const int j : joints) list += (list.empty() ? "" : ", ") + std::to_string(j);
+    out.warnings.push_back(name + " (joint" + (joints.size() > 1 ? "s " : " ") + list +
+                           ") gives no no-load current; taken as 0 A, so its currents are a "
+                           "lower bound");
   }
   const Payload* payload = task.payload.carried();
   const TaskRequirements req =
@@ -85,8 +98,15 @@ PowerResult power_analysis(const Robot& robot_as_named, const Task& task,
     energy += out.joints[static_cast<std::size_t>(j)].model.voltage *
               out.joints[static_cast<std::size_t>(j)].current_mean * out.cycle;
   out.bus.energy = energy;
-  if (supply && supply->current_limit)
+  if (supply && supply->current_limit) {
     out.bus.within_limit = out.bus.current_peak <= *supply->current_limit;
+    if (out.bus.all_stalled > *supply->current_limit)
+      out.warnings.push_back("every servo stalled at once draws " + fixed(out.bus.all_stalled, 3) +
+                             " A, beyond the supply's limit of " +
+                             fixed(*supply->current_limit, 3) +
+                             " A: joints stalled together (a collision, a payload too heavy) "
+                             "trip the supply or brown out the bus");
+  }
   if (supply && supply->capacity && out.bus.current_mean > 0.0) {
     const double seconds = *supply->capacity / out.bus.current_mean;
     out.bus.runtime_h = seconds / 3600.0;

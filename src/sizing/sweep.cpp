@@ -141,8 +141,14 @@ DesignResult SweepEvaluator::evaluate(std::size_t index) const {
   if (!shares_) own.emplace(design, task_, timing.samples);
   const PayloadTorques* torques = own ? &own->torques : &timing.torques;
   const double m = out.design_payload_kg;
+  // Feasible as payload and size judge the task: its payload within the peak limit, and within
+  // the continuous one where the task checks RMS torques (check_rms). An unbounded limit (no
+  // checked joint feels the payload, or none has a rating) holds any payload.
+  const bool checks_rms = limits.checks_rms();
+  bool peak_ok = false, continuous_ok = !checks_rms;
   try {
     const PayloadLimit peak = exact_peak_limit(*torques, timing.samples, limits);
+    peak_ok = peak.payload_kg >= m;
     if (std::isfinite(peak.payload_kg))
       out.payload_kg = peak.payload_kg;
     else
@@ -152,6 +158,7 @@ DesignResult SweepEvaluator::evaluate(std::size_t index) const {
   }
   try {
     const PayloadLimit continuous = exact_continuous_limit(*torques, timing.samples, limits);
+    if (checks_rms) continuous_ok = continuous.payload_kg >= m;
     if (std::isfinite(continuous.payload_kg))
       out.continuous_payload_kg = continuous.payload_kg;
     else if (out.reason.empty())
@@ -159,8 +166,14 @@ DesignResult SweepEvaluator::evaluate(std::size_t index) const {
   } catch (const NoAnswerError& e) {
     if (out.reason.empty()) out.reason = e.what();
   }
-  out.feasible = out.payload_kg && out.continuous_payload_kg && *out.payload_kg >= m &&
-                 *out.continuous_payload_kg >= m;
+  out.feasible = peak_ok && continuous_ok;
+  // Every infeasible design says why.
+  if (!out.feasible && out.payload_kg && !peak_ok)
+    out.reason = "the payload of " + fixed(m, 4) + " kg is beyond the peak limit of " +
+                 fixed(*out.payload_kg, 4) + " kg";
+  else if (!out.feasible && out.continuous_payload_kg && !continuous_ok)
+    out.reason = "the payload of " + fixed(m, 4) + " kg is beyond the continuous limit of " +
+                 fixed(*out.continuous_payload_kg, 4) + " kg (the task checks RMS torques)";
   const Eigen::MatrixXd u = torque_utilization(*torques, timing.samples, limits, m);
   for (Eigen::Index j = 0; j < u.rows(); ++j) out.utilization.push_back(u.row(j).maxCoeff());
   return out;

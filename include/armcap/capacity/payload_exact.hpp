@@ -44,6 +44,9 @@ inline bool payload_felt(double t1, double limit) {
 /// Why a payload limit is unbounded, for people and for JSON.
 inline constexpr const char* kUnfeltReason =
     "no checked joint feels the payload (1 kg adds less than 1e-6 of every checked joint's limit)";
+/// Why a continuous limit is unbounded where no checked joint has a rating to hold it to.
+inline constexpr const char* kUnratedReason =
+    "no checked joint has a continuous rating (an actuator to rate it)";
 
 /// The largest payload mass m with |t0 + m·t1| ≤ limit, on the side the payload pushes the
 /// torque towards (t1 ≠ 0): negative when t0 alone is already beyond the limit.

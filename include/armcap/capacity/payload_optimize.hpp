@@ -65,7 +65,8 @@ struct RatedPayload {
   double grid_payload_kg = 0.0;  // the grid's minimum, never below payload_kg by construction
   JointVector grid_pose;
   long long grid_points = 0;
-  int grid_per_joint = 0;  // 0: the poses were drawn at random
+  int grid_per_joint = 0;        // 0: the poses were drawn at random
+  std::string unbounded_reason;  // why, where no joint limits it (joint -1)
 };
 /// Throws NoAnswerError when the arm cannot hold even zero payload somewhere in the region.
 /// `progress`, when set, hears the fraction of the grid done.

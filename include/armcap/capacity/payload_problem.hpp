@@ -40,11 +40,13 @@ class PayloadProblem {
 
 /// One joint along the motion at a given payload.
 struct JointUtilization {
-  int joint = 0;                  // 0-based
-  double peak_torque = 0.0;       // |τ| where the utilization peaks, N·m (N)
+  int joint = 0;             // 0-based
+  double peak_torque = 0.0;  // the largest |τ| over the samples, N·m (N)
+  std::size_t peak_torque_sample = 0;
   double peak_utilization = 0.0;  // |τ| / limit, the largest over the samples (inf past no-load)
-  std::size_t peak_sample = 0;
-  Eigen::VectorXd utilization;  // at every sample
+  std::size_t peak_sample = 0;    // where the utilization peaks
+  double torque_at_peak_utilization = 0.0;  // |τ| there, N·m (N): the limit is speed-dependent
+  Eigen::VectorXd utilization;              // at every sample
 };
 
 /// Every joint's utilization along the motion with `payload_kg` (an unbounded payload is shown

@@ -1,12 +1,13 @@
 #pragma once
-// Edit distance for "did you mean" suggestions on misspelt field, unit and actuator names.
+// Edit distance for "did you mean" suggestions on misspelt field, unit, actuator, command and
+// option names.
 
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace armcap::detail {
+namespace armcap {
 
 /// Levenshtein distance between two strings (insertions, deletions, substitutions).
 std::size_t levenshtein_distance(std::string_view a, std::string_view b);
@@ -18,4 +19,4 @@ std::optional<std::string> closest_match(std::string_view word,
 /// " (did you mean "x"?)" or an empty string.
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
 
-}  // namespace armcap::detail
+}  // namespace armcap
