@@ -108,6 +108,23 @@ TEST_CASE("payload's peak |τ| is the peak torque, as size finds it, beside |τ|
         p["joints"][1]["peak_torque_Nm"].get<double>() - 0.05);
 }
 
+TEST_CASE("size: when nothing fits one joint, every joint's requirement, then which one") {
+  ScratchDir dir;
+  json task = json::parse(read_file(kRobots + "/tasks/sainsmart_pick_place.json"));
+  task["robot"] = kRobots + "/sainsmart_s5.json";
+  task["payload"]["mass"] = "8 kg";  // 16 N·m at the shoulder: beyond every bundled servo
+  const auto r =
+      run_cli("size " + kRobots + "/sainsmart_s5.json " + dir.write_json("heavy.json", task));
+  CHECK(r.exit_code == 3);
+  const auto table = r.output.find("what the task asks of each joint:");
+  REQUIRE(table != std::string::npos);
+  for (const char* joint : {"1 waist", "2 shoulder", "3 elbow", "4 wrist"})
+    CHECK(r.output.find(joint, table) != std::string::npos);
+  const auto shoulder = r.output.find("2 shoulder", table);
+  CHECK(r.output.find("NONE FITS", shoulder) < r.output.find("3 elbow", table));
+  CHECK(r.output.find("no answer: joint 2 (shoulder): no actuator in") != std::string::npos);
+}
+
 TEST_CASE("optimize: an arm held to effort limits has no continuous rating, and says so") {
   const auto r =
       run_cli("payload " + kRobots + "/urdf/open_manipulator_x.urdf --tip end_effector_link " +

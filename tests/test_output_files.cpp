@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -160,6 +161,19 @@ TEST_CASE("a report folder is written whole or not at all") {
       run_cli("report " + w.robot + " " + w.task + " --timing optimal --out " + kept, limit);
   CHECK(again.exit_code == 2);
   CHECK(contents(kept) == before);
+  // An immutable report.md (chattr +i, where the file system and the user allow it): refused
+  // before any other file is replaced.
+  if (std::system(("chattr +i " + kept + "/report.md 2>/dev/null").c_str()) == 0) {
+    const CommandResult immutable =
+        run_cli("report " + w.robot + " " + w.task + " --timing optimal --out " + kept);
+    const int unlocked = std::system(("chattr -i " + kept + "/report.md").c_str());
+    CHECK(unlocked == 0);
+    CHECK(immutable.exit_code == 2);
+    CHECK(immutable.output.find("report.md: cannot replace file") != std::string::npos);
+    CHECK(contents(kept) == before);
+  } else {
+    MESSAGE("chattr +i is not available here: the immutable report.md is not tried");
+  }
 }
 
 }  // namespace armcap::test

@@ -31,7 +31,15 @@ int run_size(const SizeOptions& o, const GlobalOptions& g) {
               << " s, " << samples.t.size() << " samples, payload "
               << fixed(task.payload.body.mass, 4) << " kg; candidates from " << catalog.file
               << (o.timing.optimal() ? "\n" + o.timing.describe(samples) : std::string()) << "\n\n";
-  const TaskSizing sizing = size_task(robot, task, samples, catalog, parse_objective(o.objective));
+  const TaskSizing sizing = [&] {
+    try {
+      return size_task(robot, task, samples, catalog, parse_objective(o.objective));
+    } catch (const NoActuatorFits& e) {
+      // What the task asks of every joint, then (from main) which one nothing fits.
+      if (!g.json) print_requirements(std::cout, robot, e.requirements(), e.joint());
+      throw;
+    }
+  }();
   if (g.json) {
     nlohmann::json out = sizing_json(sizing, robot, samples);
     out["robot"] = robot.name();

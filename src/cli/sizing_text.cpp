@@ -21,6 +21,22 @@ SizingObjective parse_objective(const std::string& name) {
                             : SizingObjective::Mass;
 }
 
+void print_requirements(std::ostream& out, const Robot& robot, const TaskRequirements& req,
+                        int unfitted) {
+  Table table({"joint", "peak |τ|", "RMS τ", "peak |q̇|", "peak power", "actuator"});
+  for (int j = 0; j < robot.dof(); ++j) {
+    const JointRequirement& q = req.joints[static_cast<std::size_t>(j)];
+    table.add_row({std::to_string(j + 1) + " " + robot.joint(j).name,
+                   fixed(q.peak_torque, 4) + " N·m", fixed(q.rms_torque, 4) + " N·m",
+                   fixed(q.peak_speed, 3) + " rad/s", fixed(q.peak_power, 3) + " W",
+                   j == unfitted ? "NONE FITS" : ""});
+  }
+  out << "what the task asks of each joint:\n";
+  table.print(out);
+  out << "\n";
+  out.flush();  // before the reason, which goes to stderr
+}
+
 void print_sizing(std::ostream& out, const Robot& robot, const TaskSizing& s) {
   Table table({"joint", "peak |τ|", "RMS τ", "peak |q̇|", "peak power", "actuator",
                "peak / RMS / speed", "motor I peak / RMS", "robot's own"});

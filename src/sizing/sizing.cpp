@@ -147,8 +147,12 @@ SizingResult size_actuators(const Robot& robot, const TrajectorySamples& samples
     bool changed = false;
     for (int j = n - 1; j >= 0; --j) {
       update_requirements();
-      JointSizing s =
-          choose(robot, j, samples, out.requirements, catalog, entries, task, objective);
+      JointSizing s;
+      try {
+        s = choose(robot, j, samples, out.requirements, catalog, entries, task, objective);
+      } catch (const NoAnswerError& e) {
+        throw NoActuatorFits(e.what(), j, out.requirements);
+      }
       changed = changed || s.chosen.actuator.get() != chosen[static_cast<std::size_t>(j)];
       chosen[static_cast<std::size_t>(j)] = s.chosen.actuator.get();
       out.joints[static_cast<std::size_t>(j)] = std::move(s);

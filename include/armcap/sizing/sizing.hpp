@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "armcap/core/error.hpp"
 #include "armcap/model/actuator.hpp"
 #include "armcap/model/actuator_masses.hpp"
 #include "armcap/model/task.hpp"
@@ -57,9 +58,23 @@ struct SizingResult {
   TaskRequirements requirements;  // with the chosen actuators' masses, when they are added
 };
 
-/// Throws NoAnswerError naming the joint, its requirement and the closest candidate when no
-/// actuator fits; InputError for a prismatic joint (the catalog's actuators are rotary) or, with
-/// the cost objective, a catalog without prices.
+/// No actuator of the catalog fits `joint` (0-based): the message names it, its requirement and
+/// the closest candidate; `requirements` are every joint's (with the actuators chosen so far where
+/// their masses ride on the links), so that what the task asks can be shown whole.
+class NoActuatorFits : public NoAnswerError {
+ public:
+  NoActuatorFits(const std::string& what, int joint, TaskRequirements requirements)
+      : NoAnswerError(what), joint_(joint), requirements_(std::move(requirements)) {}
+  int joint() const { return joint_; }
+  const TaskRequirements& requirements() const { return requirements_; }
+
+ private:
+  int joint_;
+  TaskRequirements requirements_;
+};
+
+/// Throws NoActuatorFits when no actuator fits a joint; InputError for a prismatic joint (the
+/// catalog's actuators are rotary) or, with the cost objective, a catalog without prices.
 SizingResult size_actuators(const Robot& robot, const TrajectorySamples& samples,
                             const Payload* payload, const ActuatorCatalog& catalog,
                             const Task& task, SizingObjective objective);
