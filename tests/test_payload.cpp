@@ -386,6 +386,24 @@ TEST_CASE("payload command: the paper's figure, the exact answer, and errors") {
   CHECK(r.exit_code == 3);
   CHECK(r.output.find("cannot hold even zero payload: joint 2 (shoulder)") != std::string::npos);
 
+  // A motion only too fast: the OpenManipulator-X's waist would hold its torque at rest (the
+  // XM430-W350's 4.1 N·m stall torque) but not at the speed the motion turns it, at ×0.75.
+  const auto fast = run_cli("payload " + test::source_path("robots/open_manipulator_x.json") + " " +
+                            test::source_path("robots/tasks/open_manipulator_x_pick_place.json") +
+                            " --time-scale 0.75");
+  CHECK(fast.exit_code == 3);
+  CHECK(fast.output.find("the motion is too fast even with zero payload: joint 1 (joint1)") !=
+        std::string::npos);
+  CHECK(fast.output.find("(4.1 N·m at rest)") != std::string::npos);
+  // The same in optimize's duration table (and the report's).
+  const auto table =
+      run_cli("payload " + test::source_path("robots/open_manipulator_x.json") + " " +
+              test::source_path("robots/tasks/open_manipulator_x_pick_place.json") +
+              " --method optimize --scales 0.75,1");
+  CHECK(table.exit_code == 0);
+  CHECK(table.output.find("0.750       1.8750 s  too fast even with zero payload") !=
+        std::string::npos);
+
   nlohmann::json fine = nlohmann::json::parse(std::ifstream(row1));
   fine["robot"] = robot;
   fine["search"] = {{"increment", "0.0001 kg"}, {"max", "5 kg"}};

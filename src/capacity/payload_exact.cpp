@@ -13,11 +13,28 @@ namespace armcap {
 
 namespace {
 
-std::string cannot_hold(const TorqueLimits& limits, int j, double t, double needed, double limit) {
+// Why zero payload is already beyond joint j's limit at time t, turning at `speed`: the servo
+// turns faster than it can, or the motion is too fast for its envelope at that speed though it
+// would hold the torque at rest, or the torque is beyond even the limit at rest.
+std::string cannot_hold(const TorqueLimits& limits, int j, double t, double speed, double needed,
+                        double limit) {
   std::ostringstream msg;
   msg.precision(6);
-  msg << "the arm cannot hold even zero payload: " << limits.joint_label(j) << " needs " << needed
-      << " N·m at t = " << t << " s, above its limit of " << limit << " N·m";
+  const double at_rest = limits.peak(j, 0.0);
+  if (limit <= 0.0) {
+    msg << "the motion is too fast even with zero payload: " << limits.joint_label(j)
+        << " turns at " << std::abs(speed) << " rad/s at t = " << t
+        << " s, where its servo's torque-speed envelope gives no torque (past its no-load "
+           "speed); slow the motion (--time-scale) or time it with armcap timing";
+  } else if (needed <= at_rest) {
+    msg << "the motion is too fast even with zero payload: " << limits.joint_label(j) << " needs "
+        << needed << " N·m at t = " << t << " s turning at " << std::abs(speed)
+        << " rad/s, where its torque-speed envelope allows " << limit << " N·m (" << at_rest
+        << " N·m at rest); slow the motion (--time-scale) or time it with armcap timing";
+  } else {
+    msg << "the arm cannot hold even zero payload: " << limits.joint_label(j) << " needs " << needed
+        << " N·m at t = " << t << " s, above its limit of " << limit << " N·m";
+  }
   return msg.str();
 }
 
@@ -65,7 +82,8 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
       const double L = limits.peak(j, samples.qd(j, k));
       const double t0 = torques.tau0(j, k), t1 = torques.tau1(j, k);
       if (std::abs(t0) > L)
-        throw NoAnswerError(cannot_hold(limits, j, samples.t(k), std::abs(t0), L));
+        throw NoAnswerError(
+            cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(t0), L));
       if (!payload_felt(t1, L)) continue;
       const double bound = payload_bound(t0, t1, L);
       if (bound < best.payload_kg)

@@ -129,13 +129,19 @@ ScaledLimit exact_limit_at_scale(const DynamicsModel& model, const TrajectorySpe
     out.reason = "more samples than a motion may have";
     out.sampling_error = "the motion " + e.message();
     return out;
+  } catch (const NoAnswerError&) {  // speeds past the accepted range
+    out.reason = "too fast for any servo";
+    return out;
   }
   DynamicsData data;
   payload_torques(model, data, samples, unit, torques);
   try {
     out.payload_kg = exact_payload_limit(torques, samples, limits).payload_kg;
-  } catch (const NoAnswerError&) {
-    out.reason = "cannot hold zero payload";
+  } catch (const NoAnswerError& e) {
+    // Say what fails: the speed (the envelope at the motion's speed) or the holding.
+    out.reason = std::string(e.what()).rfind("the motion is too fast", 0) == 0
+                     ? "too fast even with zero payload"
+                     : "cannot hold zero payload";
   }
   return out;
 }
