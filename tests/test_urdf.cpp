@@ -208,6 +208,30 @@ TEST_CASE("XML that TinyXML lets through is refused: nesting, entities, comments
   CHECK(load_robot(dir.write("hundred.urdf", hundred)).dof() == 1);
 }
 
+TEST_CASE("the chain read is listed, and a default chain ending in a gripper joint is named") {
+  // The OpenManipulator-X's URDF without --tip: its default chain ends in the left jaw, which
+  // the right jaw mimics, one joint more than the arm's four.
+  std::vector<std::string> warnings;
+  const std::string omx = test::source_path("robots/urdf/open_manipulator_x.urdf");
+  const Robot robot = load_robot(omx, nullptr, &warnings);
+  CHECK(robot.dof() == 5);
+  CHECK(robot.description().notes.front() ==
+        "chain world -> gripper_left_link, 5 joints: joint1, joint2, joint3, joint4, "
+        "gripper_left_joint");
+  CHECK(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+    return w.find(
+               "joint gripper_left_joint: the default chain ends in it, a gripper or finger "
+               "joint (mimic joint gripper_right_joint follows it); --tip link5 leaves it "
+               "out") != std::string::npos;
+  }));
+  // With the tip the warning names, four joints and no such warning.
+  warnings.clear();
+  CHECK(load_robot(omx, nullptr, &warnings, {"link5", "", {}}).dof() == 4);
+  CHECK(std::none_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+    return w.find("gripper or finger joint") != std::string::npos;
+  }));
+}
+
 TEST_CASE("a tip or base is only for URDF robots") {
   check_input_error(
       [&] {

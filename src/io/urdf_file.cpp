@@ -97,6 +97,11 @@ class ChainBuilder {
     d.notes = notes_;
     if (!ground_links_.empty())
       d.notes.push_back("fixed to the base, moved by no joint: " + ground_links_);
+    std::string names;
+    for (const JointDescription& j : joints_) names += (names.empty() ? "" : ", ") + j.name;
+    d.notes.insert(d.notes.begin(), "chain " + base->name + " -> " + tip->name + ", " +
+                                        std::to_string(joints_.size()) + " joints: " + names);
+    warn_gripper_at_the_end(tip);
     return d;
   }
 
@@ -130,6 +135,26 @@ class ChainBuilder {
 
   // The tip: given, or the deepest link moved by a joint that is neither held nor a mimic,
   // when those links lie on one path.
+  // A default chain (no tip given) that ends in a gripper's jaw or finger joint: a prismatic
+  // joint, or one a mimic joint follows (the other jaw). The Unitree Z1's and the Panda's
+  // default chains end so, one joint more than the arm has.
+  void warn_gripper_at_the_end(const urdf::LinkConstSharedPtr& tip) const {
+    if (!chain_.tip.empty() || joints_.empty()) return;
+    const JointDescription& last = joints_.back();
+    std::string follower;
+    for (const auto& [name, j] : model_.joints_)
+      if (j->mimic && j->mimic->joint_name == last.name) follower = name;
+    if (last.type != JointType::Prismatic && follower.empty()) return;
+    urdf::LinkConstSharedPtr before = tip;
+    while (before && !(before->parent_joint && before->parent_joint->name == last.name))
+      before = before->getParent();
+    const std::string parent = before && before->getParent() ? before->getParent()->name : "";
+    warn("joint " + last.name,
+         std::string("the default chain ends in it, a gripper or finger joint (") +
+             (follower.empty() ? "prismatic" : "mimic joint " + follower + " follows it") +
+             "); --tip " + parent + " leaves it out");
+  }
+
   urdf::LinkConstSharedPtr tip_link(const urdf::LinkConstSharedPtr& base) const {
     if (!chain_.tip.empty()) {
       const auto tip = link_named(chain_.tip, "tip");
