@@ -131,7 +131,7 @@ std::vector<PathPiece> path_pieces(const DynamicsModel& model, const TrajectoryS
     piece.segments = each_segment ? 1 : segments;
     const Eigen::Index first = seg * (per - 1LL), last = first + piece.segments * (per - 1LL);
     piece.path = slice(all, first, last);
-    piece.hold = piece.path.qd.cwiseAbs().maxCoeff() <= 1e-9 * largest_rate;
+    piece.hold = piece.path.qd.cwiseAbs().maxCoeff() <= kStillRateFraction * largest_rate;
     piece.straight = lines && !piece.hold;
     const Eigen::Index N = piece.path.t.size();
     piece.p.resize(2 * N - 1);

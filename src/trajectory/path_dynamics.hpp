@@ -11,6 +11,10 @@
 
 namespace armcap::detail {
 
+/// Where a path stands still: every joint's rate at most this fraction of the path's largest
+/// rate (the round-off of a rate that is zero). One rule for holds, stops and still intervals.
+inline constexpr double kStillRateFraction = 1e-9;
+
 /// A stretch of the path timed on its own: one segment of a profile that stops at every waypoint
 /// (the arm is at rest between them, so their timings do not interact), or the whole path of one
 /// that does not (a spline, blends, given waypoint velocities).

@@ -352,7 +352,8 @@ PieceTiming fastest_piece(Problem& pb, const Eigen::VectorXd& y_start, double ca
     // Where the path stops (q' = 0) ṗ is 0 as well. Any ṗ would keep the arm still there, but a
     // large one makes x, linear over the next interval, change so fast that the torque between
     // grid points leaves the limits the grid points keep.
-    const bool stops = pb.path.dq.col(k).cwiseAbs().maxCoeff() <= 1e-9 * largest_rate;
+    const bool stops =
+        pb.path.dq.col(k).cwiseAbs().maxCoeff() <= detail::kStillRateFraction * largest_rate;
     double bound = stops ? 0.0 : cap;
     for (int j = 0; j < pb.joints; ++j) {
       const double rate = std::abs(pb.path.dq(j, k));
@@ -418,7 +419,7 @@ double still_time(const detail::PathPiece& piece, Eigen::Index first, Eigen::Ind
   const auto& qd = piece.path.qd;
   const double largest_rate = qd.cwiseAbs().maxCoeff();
   const auto still = [&](Eigen::Index i) {
-    return qd.col(i).cwiseAbs().maxCoeff() <= 1e-9 * largest_rate;
+    return qd.col(i).cwiseAbs().maxCoeff() <= detail::kStillRateFraction * largest_rate;
   };
   double time = 0.0;
   for (Eigen::Index i = first; i < last; ++i)
