@@ -316,6 +316,69 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("convert --to urdf reads back, by default, to the same answers for every bundled arm") {
+  // The issue's case: the S5 written as URDF gave fk (0.064299, 0.037123, 0.074246) m at
+  // (30, 45, 150, 0) deg, the tip link4 instead of the tool, and 1.4813 kg (0.7073 kg with
+  // --tip tool_link: the servos' envelopes lost) instead of 0.6321 kg on its pick and place.
+  struct Arm {
+    std::string name;
+    int dof;
+    std::vector<std::string> tasks;
+  };
+  const std::vector<Arm> arms = {{"sainsmart_s5",
+                                  4,
+                                  {"sainsmart_pick_place", "sainsmart_straight_line",
+                                   "cardoso_table8_link2", "cardoso_table8_link3"}},
+                                 {"open_manipulator_x", 4, {"open_manipulator_x_pick_place"}},
+                                 {"so101", 5, {"so101_pick_place", "so101_fast_transfer"}},
+                                 {"ipn_anthropomorphic_4dof", 4, {"ipn_reach_hold"}},
+                                 {"puma560", 6, {}}};
+  for (const auto& [arm, dof, tasks] : arms) {
+    CAPTURE(arm);
+    ScratchDir dir;
+    const std::string original = kRobots + "/" + arm + ".json", urdf = dir.path(arm + ".urdf");
+    REQUIRE(run_cli("convert " + original + " --to urdf --out " + urdf).exit_code == 0);
+    const auto validated = run_cli("validate " + urdf);
+    CHECK(validated.exit_code == 0);
+    CHECK(validated.output.find("-> tool_link") != std::string::npos);
+    std::string q;
+    for (int i = 0; i < dof; ++i) q += (i ? "," : "") + std::to_string(0.3 + 0.1 * i);
+    const json a = json::parse(run_cli("fk " + original + " --q " + q + " --json").output);
+    const json b = json::parse(run_cli("fk " + urdf + " --q " + q + " --json").output);
+    // To a nanometre: the URDF's roll-pitch-yaw text near pitch = 90 deg (the SO-101's
+    // joints) loses digits that the rotation matrices kept.
+    for (int k = 0; k < 3; ++k)
+      CHECK(std::abs(b["position"][k].get<double>() - a["position"][k].get<double>()) < 1e-9);
+    for (const std::string& task : tasks) {
+      CAPTURE(task);
+      const std::string t = " " + kRobots + "/tasks/" + task + ".json --json";
+      const auto pa = run_cli("payload " + original + t), pb = run_cli("payload " + urdf + t);
+      REQUIRE(pa.exit_code == pb.exit_code);
+      if (pa.exit_code == 0)
+        CHECK(json::parse(pb.output)["payload_kg"].get<double>() ==
+              doctest::Approx(json::parse(pa.output)["payload_kg"].get<double>()).epsilon(1e-9));
+      else  // the same reason (so101_fast_transfer at its own timing is too fast)
+        CHECK(pb.output == pa.output);
+    }
+  }
+  // The 11.1 V battery task takes the XM430-W350 between its 12 V catalog entry and another: the
+  // URDF carries each servo at its own voltage, so the catalog is given.
+  ScratchDir dir;
+  const std::string omx = dir.path("omx.urdf"),
+                    task = " " + kRobots + "/tasks/open_manipulator_x_battery.json --json";
+  REQUIRE(
+      run_cli("convert " + kRobots + "/open_manipulator_x.json --to urdf --out " + omx).exit_code ==
+      0);
+  const auto alone = run_cli("payload " + omx + task);
+  CHECK(alone.exit_code == 2);
+  CHECK(alone.output.find("goes in --catalog") != std::string::npos);
+  const auto pa = run_cli("payload " + kRobots + "/open_manipulator_x.json" + task);
+  const auto pb = run_cli("payload " + omx + task + " --catalog " + kRobots + "/actuators.json");
+  REQUIRE(pb.exit_code == pa.exit_code);
+  CHECK(json::parse(pb.output)["payload_kg"].get<double>() ==
+        doctest::Approx(json::parse(pa.output)["payload_kg"].get<double>()).epsilon(1e-9));
+}
+
 TEST_CASE("URDF robots on the command line: --tip, convert, validate --strict, ik --pitch") {
   const std::string omx = kRobots + "/urdf/open_manipulator_x.urdf";
   // Without --tip the chain runs to the last moving link: the left finger (the right one is a
@@ -340,16 +403,6 @@ TEST_CASE("URDF robots on the command line: --tip, convert, validate --strict, i
   CHECK(r.exit_code == 0);
   CHECK(r.output.find("every joint has the effort limit 1000.000 N·m") != std::string::npos);
   CHECK(run_cli("validate --strict " + omx).exit_code == 2);
-  // convert: a URDF that armcap reads back to the same tool point.
-  ScratchDir dir;
-  const std::string out = dir.path("omx.urdf");
-  REQUIRE(
-      run_cli("convert " + kRobots + "/open_manipulator_x.json --to urdf --out " + out).exit_code ==
-      0);
-  r = run_cli("fk " + out + " --tip tool_link --q 0,0,0,0 --json");
-  REQUIRE(r.exit_code == 0);
-  CHECK(json::parse(r.output)["position"][0].get<double>() ==
-        doctest::Approx(0.286).epsilon(1e-12));
   CHECK(run_cli("convert " + kRobots + "/sainsmart_s5.json --to yaml").exit_code == 2);
   // --pitch: the closed form on the OpenManipulator-X, refused on the S5's rolling wrist.
   r = run_cli("ik " + kRobots + "/open_manipulator_x.json --xyz 0.2,0.05,0.1 --deg --pitch -30");

@@ -34,11 +34,16 @@ std::optional<double> holding_limit(const JointDescription& j) {
 std::vector<std::string> lint_robot(const Robot& robot) {
   std::vector<std::string> found;
   const int n = robot.dof();
-  bool same_effort = n > 1;
+  // One effort on every joint is a placeholder unless it is what the servos give: a URDF
+  // written from identical servos carries their stall torque as every joint's effort.
+  bool same_effort = n > 1, all_stall_torques = true;
   for (int i = 0; i < n; ++i) {
-    const auto& e = robot.joint(i).effort_limit;
-    same_effort = same_effort && e && *e == *robot.joint(0).effort_limit;
+    const JointDescription& j = robot.joint(i);
+    same_effort = same_effort && j.effort_limit && *j.effort_limit == *robot.joint(0).effort_limit;
+    all_stall_torques = all_stall_torques && j.actuator && j.effort_limit &&
+                        *j.effort_limit == j.actuator->stall_torque;
   }
+  same_effort = same_effort && !all_stall_torques;
   if (same_effort)
     found.push_back("every joint has the effort limit " + fixed(*robot.joint(0).effort_limit, 3) +
                     effort_unit(robot.joint(0)) +

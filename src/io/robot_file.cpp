@@ -208,12 +208,13 @@ Robot with_supply_checked(Robot robot, const std::string& path, const CatalogSou
   return robot;
 }
 
-// An overlay names a URDF and adds what the vendor's file lacks: the chain, held joints,
-// actuators by joint name, a tool point.
-Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource& catalogs,
-                   const UrdfChain& given, Warnings* warnings) {
-  root.expect_object({"schema", "name", "source", "urdf", "tip", "base", "frozen", "actuators",
-                      "tool", "gravity", "supply", "link_masses_include_actuators"});
+// What an overlay adds to the URDF's chain: the chain itself, held joints, actuators by joint
+// name, a tool point and where payloads go (both in the tip's frame), gravity, a supply.
+// `keys` are the fields the overlay's kind allows; `urdf` the file it overlays.
+Robot overlaid_urdf(const JsonNode& root, std::initializer_list<std::string_view> keys,
+                    const std::string& urdf, const std::string& path, CatalogSource& catalogs,
+                    const UrdfChain& given, Warnings* warnings) {
+  root.expect_object(keys);
   UrdfChain chain = given;
   if (const auto t = root.find("tip"); t && chain.tip.empty()) chain.tip = t->string();
   if (const auto b = root.find("base"); b && chain.base.empty()) chain.base = b->string();
@@ -222,26 +223,15 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
     for (const auto& item : f->json().items())
       chain.frozen[item.key()] = f->at(item.key()).quantity({Dimension::Angle, Dimension::Length});
   }
-  const JsonNode urdf_node = root.at("urdf");
-  const std::string named = urdf_node.string();
-  if (named.empty()) urdf_node.fail("must name the URDF file, got \"\"");
-  const std::string urdf = detail::sibling_path(path, named);
-  // The URDF's own errors name the URDF and its line; one that is not there at all is this
-  // file's error.
-  try {
-    detail::require_regular_file(urdf);
-  } catch (const InputError&) {
-    urdf_node.fail("names " + quoted_value(urdf) + ", which " +
-                   (detail::path_exists(urdf) ? "is not a regular file" : "does not exist"));
-  }
   RobotDescription d = urdf_description(urdf, chain, warnings);
   if (const auto n = root.find("name")) d.name = n->name();
   if (const auto s = root.find("source")) d.source = s->string() + " (" + d.source + ")";
   if (const auto g = root.find("gravity")) d.gravity = g->vector3(Dimension::LinearAcceleration);
-  if (const auto t = root.find("tool")) {
-    const Eigen::Isometry3d tool = pose_transform(d.tool) * pose_transform(detail::pose(*t));
-    d.tool = transform_pose(tool);
-  }
+  const Eigen::Isometry3d tip = pose_transform(d.tool);
+  if (const auto t = root.find("tool"))
+    d.tool = transform_pose(tip * pose_transform(detail::pose(*t)));
+  if (const auto p = root.find("payload_frame"))
+    d.payload_frame = transform_pose(tip * pose_transform(detail::pose(*p)));
   if (const auto a = root.find("actuators")) {
     if (!a->json().is_object()) a->fail("must be an object of joint name: actuator");
     for (const auto& item : a->json().items()) {
@@ -263,11 +253,50 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
   return with_supply_checked(built(std::move(d), path), path, catalogs);
 }
 
+// An overlay robot file names a URDF and adds what the vendor's file lacks.
+Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource& catalogs,
+                   const UrdfChain& given, Warnings* warnings) {
+  const JsonNode urdf_node = root.at("urdf");
+  const std::string named = urdf_node.string();
+  if (named.empty()) urdf_node.fail("must name the URDF file, got \"\"");
+  const std::string urdf = detail::sibling_path(path, named);
+  // The URDF's own errors name the URDF and its line; one that is not there at all is this
+  // file's error.
+  try {
+    detail::require_regular_file(urdf);
+  } catch (const InputError&) {
+    urdf_node.fail("names " + quoted_value(urdf) + ", which " +
+                   (detail::path_exists(urdf) ? "is not a regular file" : "does not exist"));
+  }
+  return overlaid_urdf(
+      root,
+      {"schema", "name", "source", "urdf", "tip", "base", "frozen", "actuators", "tool",
+       "payload_frame", "gravity", "supply", "link_masses_include_actuators"},
+      urdf, path, catalogs, given, warnings);
+}
+
+// A URDF that carries its own overlay in an <armcap> element (as `convert --to urdf` writes
+// it): errors in it name the file and the element.
+Robot load_urdf(const std::string& path, const ActuatorCatalog* catalog, Warnings* warnings,
+                const UrdfChain& chain) {
+  const std::optional<std::string> own = urdf_armcap_element(path);
+  if (!own) return built(urdf_description(path, chain, warnings), path);
+  const std::string label = path + " <armcap>";
+  const nlohmann::json doc = detail::parse_json_text(*own, label);
+  const JsonNode root(doc, label);
+  detail::expect_schema(root, kRobotSchema);
+  CatalogSource catalogs(path, catalog);
+  return overlaid_urdf(root,
+                       {"schema", "name", "source", "tip", "base", "frozen", "actuators", "tool",
+                        "payload_frame", "gravity", "supply", "link_masses_include_actuators"},
+                       path, path, catalogs, chain, warnings);
+}
+
 }  // namespace
 
 Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnings* warnings,
                  const UrdfChain& chain) {
-  if (is_urdf_path(path)) return built(urdf_description(path, chain, warnings), path);
+  if (is_urdf_path(path)) return load_urdf(path, catalog, warnings, chain);
   const nlohmann::json doc = detail::read_json_file(path);
   const JsonNode root(doc, path);
   CatalogSource catalogs(path, catalog);
@@ -309,11 +338,42 @@ Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnin
   return with_supply_checked(built(std::move(d), path), path, catalogs);
 }
 
+namespace {
+
+nlohmann::json pose_json(const PoseDescription& p) {
+  return nlohmann::json{{"xyz", vector_json(p.xyz)}, {"rpy", vector_json(p.rpy)}};
+}
+
+nlohmann::json supply_json(const Supply& supply) {
+  nlohmann::json out = {{"voltage", supply.voltage}, {"regeneration", supply.regeneration}};
+  if (supply.current_limit) out["current_limit"] = *supply.current_limit;
+  if (supply.capacity) out["capacity"] = *supply.capacity;
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json urdf_overlay_json(const Robot& robot) {
+  const RobotDescription& d = robot.description();
+  nlohmann::json out = {{"schema", kRobotSchema},
+                        {"tip", "tool_link"},
+                        {"gravity", vector_json(d.gravity)},
+                        {"link_masses_include_actuators", d.link_masses_include_actuators}};
+  if (!d.source.empty()) out["source"] = d.source;
+  const Eigen::Isometry3d payload_in_tool =
+      pose_transform(d.tool).inverse() * pose_transform(d.payload_frame);
+  if (!payload_in_tool.isApprox(Eigen::Isometry3d::Identity(), 1e-15))
+    out["payload_frame"] = pose_json(transform_pose(payload_in_tool));
+  if (d.supply) out["supply"] = supply_json(*d.supply);
+  nlohmann::json actuators = nlohmann::json::object();
+  for (const auto& j : d.joints)
+    if (j.actuator) actuators[j.name] = actuator_to_json(*j.actuator);
+  if (!actuators.empty()) out["actuators"] = actuators;
+  return out;
+}
+
 nlohmann::json robot_to_json(const Robot& robot) {
   const RobotDescription& d = robot.description();
-  const auto pose_json = [](const PoseDescription& p) {
-    return nlohmann::json{{"xyz", vector_json(p.xyz)}, {"rpy", vector_json(p.rpy)}};
-  };
   nlohmann::json out = {
       {"schema", kRobotSchema},
       {"name", d.name},
@@ -324,11 +384,7 @@ nlohmann::json robot_to_json(const Robot& robot) {
       {"tool", pose_json(d.tool)}};
   if (!is_identity(d.base)) out["base"] = pose_json(d.base);
   if (!is_identity(d.payload_frame)) out["payload_frame"] = pose_json(d.payload_frame);
-  if (d.supply) {
-    out["supply"] = {{"voltage", d.supply->voltage}, {"regeneration", d.supply->regeneration}};
-    if (d.supply->current_limit) out["supply"]["current_limit"] = *d.supply->current_limit;
-    if (d.supply->capacity) out["supply"]["capacity"] = *d.supply->capacity;
-  }
+  if (d.supply) out["supply"] = supply_json(*d.supply);
   out["joints"] = nlohmann::json::array();
   for (const auto& j : d.joints) {
     const Eigen::Matrix3d& I = j.link.inertia;

@@ -1,8 +1,10 @@
 // Writing a robot as URDF.
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "armcap/io/robot_file.hpp"
 #include "armcap/io/urdf_file.hpp"
 #include "armcap/model/origin_form.hpp"
 #include "core/xml_text.hpp"
@@ -32,9 +34,6 @@ class UrdfWriter {
     out_ << "<?xml version=\"1.0\"?>\n<!-- " << comment_text(d.name)
          << ", written by armcap from its robot description.";
     if (!d.source.empty()) out_ << "\n     Source: " << comment_text(d.source);
-    if (d.gravity != Eigen::Vector3d(0.0, 0.0, -9.81))
-      out_ << "\n     Gravity in the base frame: (" << d.gravity.x() << ", " << d.gravity.y()
-           << ", " << d.gravity.z() << ") m/s^2 (URDF has no place for it).";
     out_ << " -->\n<robot name=\"" << detail::xml_escape(d.name) << "\">\n";
     out_ << "  <link name=\"base_link\"/>\n";
     std::string parent = "base_link";
@@ -47,11 +46,29 @@ class UrdfWriter {
     out_ << "  <joint name=\"tool\" type=\"fixed\">\n    <parent link=\"" << parent
          << "\"/>\n    <child link=\"tool_link\"/>\n";
     origin(transform_pose(robot.tool()));
-    out_ << "  </joint>\n  <link name=\"tool_link\"/>\n</robot>\n";
+    out_ << "  </joint>\n  <link name=\"tool_link\"/>\n";
+    armcap_element(robot);
+    out_ << "</robot>\n";
     return out_.str();
   }
 
  private:
+  // What URDF has no place for (the servos, gravity, the tip it was written for), as the
+  // overlay armcap reads back from it; other readers skip an element they do not know. In
+  // CDATA, so that the JSON keeps its spacing; a '>' can only be inside a JSON string, where
+  // \u003e is the same character and "]]>" cannot end the section early.
+  void armcap_element(const Robot& robot) {
+    std::string json =
+        urdf_overlay_json(robot).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+    for (auto at = json.find('>'); at != std::string::npos; at = json.find('>', at))
+      json.replace(at, 1, "\\u003e");
+    std::string indented;
+    for (const char c : json) indented += c == '\n' ? std::string("\n    ") : std::string(1, c);
+    out_ << "  <!-- For armcap: the actuators, gravity and tip of the robot it was written from."
+            " -->\n  <armcap><![CDATA[\n    "
+         << indented << "\n  ]]></armcap>\n";
+  }
+
   void origin(const PoseDescription& p) {
     out_ << "    <origin xyz=\"" << shown(p.xyz.x()) << ' ' << shown(p.xyz.y()) << ' '
          << shown(p.xyz.z()) << "\" rpy=\"" << shown(p.rpy.x()) << ' ' << shown(p.rpy.y()) << ' '

@@ -422,6 +422,21 @@ std::string checked_xml(const std::string& path, const std::string& text) {
 
 }  // namespace
 
+std::optional<std::string> urdf_armcap_element(const std::string& path) {
+  const std::string text = detail::read_input_file(path, "XML");
+  detail::check_xml_structure(path, text);
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  const TiXmlElement* root = doc.Error() ? nullptr : doc.RootElement();
+  if (!root) return std::nullopt;  // urdf_description names what is wrong
+  const TiXmlElement* own = root->FirstChildElement("armcap");
+  if (!own) return std::nullopt;
+  if (own->NextSiblingElement("armcap"))
+    throw InputError(path, "<armcap>", "appears twice; a URDF carries one");
+  const char* json = own->GetText();
+  return std::string(json ? json : "");
+}
+
 bool is_urdf_path(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   return ext == ".urdf" || ext == ".xacro";

@@ -5,6 +5,7 @@
 // on the tip, and fixed joints merge their links' inertias. Meshes are never opened.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,11 +37,17 @@ bool is_urdf_path(const std::string& path);
 RobotDescription urdf_description(const std::string& path, const UrdfChain& chain = {},
                                   std::vector<std::string>* warnings = nullptr);
 
-/// The robot as a URDF document: links base_link, link1..linkN and tool_link (the tool point,
-/// where a payload goes when the file is read back with tip tool_link), joints by origin and
-/// axis (origin_form), inertials, position and velocity limits, the effort limit (the
-/// actuator's stall torque, else the joint's effort limit, else 0: none), damping and friction.
-/// Meant for RViz, MoveIt, Gazebo, DART or Pinocchio, and for reading back.
+/// The text of the URDF's `<armcap>` element, a child of `<robot>` that other URDF readers
+/// ignore: the JSON of an overlay (README, "URDF robots") without "urdf", which names the file
+/// itself. Written by robot_to_urdf so that the file reads back as the robot it was (its tip,
+/// actuators, gravity, supply). std::nullopt when the file has none.
+std::optional<std::string> urdf_armcap_element(const std::string& path);
+
+/// The robot as a URDF document: links base_link, link1..linkN and tool_link (the tool point),
+/// joints by origin and axis (origin_form), inertials, position and velocity limits, the effort
+/// limit (the actuator's stall torque, else the joint's effort limit, else 0: none), damping and
+/// friction, and an `<armcap>` element (urdf_overlay_json) with the rest. Meant for RViz,
+/// MoveIt, Gazebo, DART or Pinocchio, and for reading back as the same robot.
 std::string robot_to_urdf(const Robot& robot);
 
 }  // namespace armcap
