@@ -103,9 +103,47 @@ TEST_CASE("payload's peak |τ| is the peak torque, as size finds it, beside |τ|
           doctest::Approx(z["joints"][j]["peak_torque_Nm"].get<double>()).epsilon(1e-9));
     CHECK(p["joints"][j]["torque_at_peak_utilization_Nm"].get<double>() <=
           p["joints"][j]["peak_torque_Nm"].get<double>());
+    // The RMS over the cycle beside the peak, against the STS3215's rated 5 kgf·cm (Feetech):
+    // the same RMS as size's pass.
+    CHECK(p["joints"][j]["rms_torque_Nm"].get<double>() ==
+          doctest::Approx(z["joints"][j]["rms_torque_Nm"].get<double>()).epsilon(1e-9));
+    CHECK(p["joints"][j]["rms_utilization"].get<double>() ==
+          doctest::Approx(p["joints"][j]["rms_torque_Nm"].get<double>() / (5 * 0.0980665))
+              .epsilon(1e-12));
   }
   CHECK(p["joints"][1]["torque_at_peak_utilization_Nm"].get<double>() <
         p["joints"][1]["peak_torque_Nm"].get<double>() - 0.05);
+}
+
+TEST_CASE("a servo over its continuous rating is marked in every table, whatever the task checks") {
+  // The issue's case: the SO-101's own servos on its pick and place at its own 100 g, a task
+  // that checks peaks only, run at 100.4 % (shoulder) and 103.1 % (elbow) of their rated
+  // 5 kgf·cm; size showed their peak utilizations only (40.2 %, 31.4 %).
+  const std::string args = kRobots + "/so101.json " + kRobots + "/tasks/so101_pick_place.json";
+  const auto text = run_cli("size " + args);
+  REQUIRE(text.exit_code == 0);
+  const json z = json::parse(run_cli("--json size " + args).output);
+  for (const std::size_t j : {1, 2}) {
+    CAPTURE(j);
+    const double rms = z["joints"][j]["rms_torque_Nm"].get<double>();
+    CHECK(z["joints"][j]["given_rms_utilization"].get<double>() ==
+          doctest::Approx(rms / (5 * 0.0980665)).epsilon(1e-12));
+    CHECK(z["joints"][j]["given_rms_utilization"].get<double>() > 1.0);
+    CHECK(z["joints"][j]["given_over_a_rating"].get<bool>());
+  }
+  CHECK(text.output.find("STS3215-C001 40.2 % / 100.4 %* ! / 30.0 %") != std::string::npos);
+  CHECK(text.output.find("STS3215-C001 31.4 % / 103.1 %* ! / 0.0 %") != std::string::npos);
+  CHECK(text.output.find("! above 100 %: beyond the servo's rating") != std::string::npos);
+  // payload's table: the RMS at the payload found, marked where above the rating.
+  const auto payload = run_cli("payload " + args);
+  CHECK(payload.output.find("RMS / rating") != std::string::npos);
+  CHECK(payload.output.find("% !") != std::string::npos);
+  // The report: both utilizations of the chosen and the robot's own servos.
+  ScratchDir dir;
+  REQUIRE(run_cli("report " + args + " --out " + dir.path("r")).exit_code == 0);
+  const std::string md = read_file(dir.path("r/report.md"));
+  CHECK(md.find("| STS3215-C001 | 40.2 % / 100.4 % ! / 30.0 % |") != std::string::npos);
+  CHECK(md.find("! above 100 %") != std::string::npos);
 }
 
 TEST_CASE("size: when nothing fits one joint, every joint's requirement, then which one") {

@@ -1,6 +1,7 @@
 #include "armcap/capacity/payload_problem.hpp"
 
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "armcap/core/error.hpp"
@@ -44,15 +45,18 @@ PayloadProblem::PayloadProblem(const Robot& robot_in, const Task& task_in, Traje
 std::vector<JointUtilization> joint_utilization(const PayloadProblem& p, double payload_kg) {
   const double m = std::isfinite(payload_kg) ? payload_kg : 0.0;
   const Eigen::MatrixXd u = torque_utilization(p.torques, p.samples, p.limits, m);
+  const CycleWeights w = cycle_weights(p.samples);
   std::vector<JointUtilization> out;
   for (int j = 0; j < p.robot.dof(); ++j) {
     Eigen::Index k = 0, t = 0;
     const double peak = u.row(j).maxCoeff(&k);
-    const double peak_torque =
-        (p.torques.tau0.row(j) + m * p.torques.tau1.row(j)).cwiseAbs().maxCoeff(&t);
+    const Eigen::VectorXd tau = (p.torques.tau0.row(j) + m * p.torques.tau1.row(j)).transpose();
+    const double peak_torque = tau.cwiseAbs().maxCoeff(&t);
+    const double rms = w.rms(tau, p.torques.hold0(j) + m * p.torques.hold1(j));
     out.push_back({j, peak_torque, static_cast<std::size_t>(t), peak, static_cast<std::size_t>(k),
-                   std::abs(p.torques.tau0(j, k) + m * p.torques.tau1(j, k)),
-                   u.row(j).transpose()});
+                   std::abs(tau(k)), u.row(j).transpose(), rms,
+                   p.limits.has_rating(j) ? rms / p.limits.rms(j)
+                                          : std::numeric_limits<double>::quiet_NaN()});
   }
   return out;
 }

@@ -2,6 +2,7 @@
 
 #include "payload_text.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "args.hpp"
@@ -61,7 +62,7 @@ void print_utilization(std::ostream& out, const PayloadProblem& p,
   // The peak torque and the torque where the utilization peaks differ: the limit falls with the
   // speed (the torque-speed envelope), so the limiting instant is often not the torque's peak.
   Table table({"joint", "limit from", "checked", "peak |τ|", "at t", "peak utilization",
-               "|τ| there", "at t"});
+               "|τ| there", "at t", "RMS τ", "RMS / rating"});
   const auto at = [&](std::size_t k) {
     return fixed(p.samples.t(static_cast<Eigen::Index>(k)), 4) + " s";
   };
@@ -69,11 +70,16 @@ void print_utilization(std::ostream& out, const PayloadProblem& p,
     table.add_row({std::to_string(j.joint + 1) + " " + p.robot.joint(j.joint).name,
                    p.limits.source(j.joint), p.limits.checked(j.joint) ? "yes" : "no",
                    fixed(j.peak_torque, 4) + " N·m", at(j.peak_torque_sample),
-                   std::isfinite(j.peak_utilization) ? fixed(j.peak_utilization * 100.0, 1) + " %"
-                                                     : "beyond no-load speed",
-                   fixed(j.torque_at_peak_utilization, 4) + " N·m", at(j.peak_sample)});
+                   std::isfinite(j.peak_utilization) ? utilization_text(j.peak_utilization)
+                                                     : "beyond no-load speed !",
+                   fixed(j.torque_at_peak_utilization, 4) + " N·m", at(j.peak_sample),
+                   fixed(j.rms_torque, 4) + " N·m", utilization_text(j.rms_utilization)});
   out << "\nwith " << kg(std::isfinite(payload_kg) ? payload_kg : 0.0) << " along the motion:\n";
   table.print(out);
+  const bool over = std::any_of(u.begin(), u.end(), [](const JointUtilization& j) {
+    return j.peak_utilization > 1.0 || j.rms_utilization > 1.0;
+  });
+  if (over) out << kOverRatingNote << "\n";
 }
 
 void print_payload(std::ostream& out, const PayloadProblem& p, const PaperPayload& r) {

@@ -9,8 +9,11 @@ namespace armcap::cli {
 
 namespace {
 
-std::string percent(double u) {
-  return std::isfinite(u) ? fixed(u * 100.0, 1) + " %" : "∞";
+// A fit's three utilizations; the RMS marked "*" where the task does not check it.
+std::string fit_text(const ActuatorFit& fit) {
+  return utilization_text(fit.peak_utilization) + " / " +
+         utilization_text(fit.rms_utilization, fit.rms_checked ? "" : "*") + " / " +
+         utilization_text(fit.speed_utilization);
 }
 
 }  // namespace
@@ -39,21 +42,19 @@ void print_requirements(std::ostream& out, const Robot& robot, const TaskRequire
 
 void print_sizing(std::ostream& out, const Robot& robot, const TaskSizing& s) {
   Table table({"joint", "peak |τ|", "RMS τ", "peak |q̇|", "peak power", "actuator",
-               "peak / RMS / speed", "motor I peak / RMS", "robot's own"});
+               "peak / RMS / speed", "motor I peak / RMS", "robot's own: peak / RMS / speed"});
   for (int j = 0; j < robot.dof(); ++j) {
     const JointSizing& js = s.result.joints[static_cast<std::size_t>(j)];
     const JointRequirement& q = s.result.requirements.joints[static_cast<std::size_t>(j)];
     const auto& own = s.given[static_cast<std::size_t>(j)];
-    table.add_row(
-        {std::to_string(j + 1) + " " + robot.joint(j).name, fixed(q.peak_torque, 4) + " N·m",
-         fixed(q.rms_torque, 4) + " N·m", fixed(q.peak_speed, 3) + " rad/s",
-         fixed(q.peak_power, 3) + " W", js.chosen.actuator->name,
-         percent(js.chosen.peak_utilization) + " / " + percent(js.chosen.rms_utilization) +
-             (js.chosen.rms_checked ? "" : "*") + " / " + percent(js.chosen.speed_utilization),
-         js.chosen.motor_current_peak ? fixed(*js.chosen.motor_current_peak, 3) + " / " +
-                                            fixed(*js.chosen.motor_current_rms, 3) + " A"
-                                      : "no stall current",
-         own ? own->actuator->name + " " + percent(own->utilization()) : "none"});
+    table.add_row({std::to_string(j + 1) + " " + robot.joint(j).name,
+                   fixed(q.peak_torque, 4) + " N·m", fixed(q.rms_torque, 4) + " N·m",
+                   fixed(q.peak_speed, 3) + " rad/s", fixed(q.peak_power, 3) + " W",
+                   js.chosen.actuator->name, fit_text(js.chosen),
+                   js.chosen.motor_current_peak ? fixed(*js.chosen.motor_current_peak, 3) + " / " +
+                                                      fixed(*js.chosen.motor_current_rms, 3) + " A"
+                                                : "no stall current",
+                   own ? own->actuator->name + " " + fit_text(*own) : "none"});
   }
   table.print(out);
   out << "\nchosen for the least " << sizing_objective_name(s.objective) << ", with factors "
@@ -67,8 +68,12 @@ void print_sizing(std::ostream& out, const Robot& robot, const TaskSizing& s) {
               : "the robot's link masses already include the actuators: nothing added\n");
   if (!s.check_rms)
     out << "* the RMS is not checked (the task's check_rms is false): a fit needs the peak and "
-           "the speed only, as payload does; above 100 % the servo overheats on a repeating "
-           "cycle\n";
+           "the speed only, as payload does\n";
+  bool over = false;
+  for (std::size_t j = 0; j < s.result.joints.size(); ++j)
+    over = over || s.result.joints[j].chosen.over_a_rating() ||
+           (s.given[j] && s.given[j]->over_a_rating());
+  if (over) out << kOverRatingNote << "\n";
 }
 
 }  // namespace armcap::cli

@@ -21,4 +21,10 @@ std::string scientific(double v, int digits) {
   return out.str();
 }
 
+std::string utilization_text(double u, const std::string& mark) {
+  if (std::isnan(u)) return "—" + mark;
+  if (!std::isfinite(u)) return "∞" + mark + " !";
+  return fixed(u * 100.0, 1) + " %" + mark + (u > 1.0 ? " !" : "");
+}
+
 }  // namespace armcap

@@ -157,6 +157,8 @@ json utilization_json(const PayloadProblem& p, const std::vector<JointUtilizatio
          {"peak_utilization", optional_number(j.peak_utilization)},
          {"peak_time_s", p.samples.t(static_cast<Eigen::Index>(j.peak_sample))},
          {"torque_at_peak_utilization_Nm", j.torque_at_peak_utilization},
+         {"rms_torque_Nm", j.rms_torque},
+         {"rms_utilization", optional_number(j.rms_utilization)},
          {"utilization", vector_json(j.utilization)}});
   return joints;
 }
@@ -194,6 +196,11 @@ json sizing_json(const TaskSizing& s, const Robot& robot, const TrajectorySample
          {"peak_time_s", samples.t(static_cast<Eigen::Index>(js.chosen.peak_sample))},
          {"given_actuator", own ? json(own->actuator->name) : nullptr},
          {"given_utilization", own ? optional_number(own->utilization()) : json(nullptr)},
+         {"given_peak_utilization", own ? optional_number(own->peak_utilization) : json(nullptr)},
+         {"given_rms_utilization", own ? optional_number(own->rms_utilization) : json(nullptr)},
+         {"given_speed_utilization", own ? optional_number(own->speed_utilization) : json(nullptr)},
+         {"over_a_rating", js.chosen.over_a_rating()},
+         {"given_over_a_rating", own ? json(own->over_a_rating()) : json(nullptr)},
          {"candidates", candidates}});
   }
   return {{"objective", sizing_objective_name(s.objective)},

@@ -85,6 +85,10 @@ double ActuatorFit::utilization() const {
   return std::max({peak_utilization, rms_checked ? rms_utilization : 0.0, speed_utilization});
 }
 
+bool ActuatorFit::over_a_rating() const {
+  return std::max({peak_utilization, rms_utilization, speed_utilization}) > 1.0;
+}
+
 ActuatorFit fit_actuator(std::shared_ptr<const Actuator> candidate, int joint,
                          const TrajectorySamples& samples, const TaskRequirements& requirements,
                          const Task& task) {

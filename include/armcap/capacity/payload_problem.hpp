@@ -47,6 +47,10 @@ struct JointUtilization {
   std::size_t peak_sample = 0;    // where the utilization peaks
   double torque_at_peak_utilization = 0.0;  // |τ| there, N·m (N): the limit is speed-dependent
   Eigen::VectorXd utilization;              // at every sample
+  double rms_torque = 0.0;                  // over the cycle (the rest included), N·m (N)
+  /// rms_torque against the continuous rating over the continuous factor, whether or not the
+  /// task checks it (above 1 the servo overheats on a repeating cycle); NaN without a rating.
+  double rms_utilization = 0.0;
 };
 
 /// Every joint's utilization along the motion with `payload_kg` (an unbounded payload is shown

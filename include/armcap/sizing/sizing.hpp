@@ -39,6 +39,8 @@ struct ActuatorFit {
   /// check_rms).
   double utilization() const;
   bool feasible() const { return utilization() <= 1.0; }
+  /// Whether any utilization is above 1, checked or not (the servo beyond one of its ratings).
+  bool over_a_rating() const;
 };
 
 ActuatorFit fit_actuator(std::shared_ptr<const Actuator> candidate, int joint,
