@@ -62,14 +62,13 @@ Actuator actuator_at_voltage(const Actuator& actuator, double voltage,
   std::string known;
   for (const Actuator* a : entries)
     known += (known.empty() ? "" : ", ") + fixed(a->voltage, 2) + " V";
-  throw InputError("", where,
-                   "a " + fixed(voltage, 2) + " V supply is outside the voltages " +
-                       quoted_value(family(actuator.name)) + " is described at in " +
-                       (catalog.file.empty() ? "its robot file" : catalog.file) + " (" + known +
-                       ")" +
-                       (catalog.file.empty()
-                            ? "; a catalog that describes it at more voltages goes in --catalog"
-                            : ""));
+  throw InputError(
+      "", where,
+      "a " + fixed(voltage, 2) + " V supply is outside the voltages " +
+          quoted_value(family(actuator.name)) + " is described at in " +
+          (catalog.file.empty() ? "its robot file" : catalog.file) + " (" + known + ")" +
+          (catalog.file.empty() ? "; a catalog that describes it at more voltages goes in --catalog"
+                                : ""));
 }
 
 Robot robot_at_supply(const Robot& robot, const Task& task, const ActuatorCatalog& catalog) {
