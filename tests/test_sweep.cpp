@@ -137,6 +137,57 @@ TEST_CASE("sweep: a design's payload is the payload command's on that design's r
   }
 }
 
+TEST_CASE("sweep: servos of several voltages on one arm, with a supply and without") {
+  const ScratchDir dir;
+  const std::string omx = source_path("robots/open_manipulator_x.json");
+  const std::string battery = source_path("robots/tasks/open_manipulator_x_battery.json");
+  json spec = {
+      {"schema", "armcap.sweep/1"},
+      {"robot", omx},
+      {"catalog", source_path("robots/actuators.json")},
+      {"task", battery},
+      {"axes",
+       {{"actuators",
+         {{"XM430-W350", "STS3215-C001"}, {"XM430-W350"}, {"XM430-W350"}, {"XM430-W350"}}}}}};
+  // The battery's 11.1 V is beyond the STS3215's one catalog entry (7.4 V): refused, as power
+  // refuses it, naming the candidate.
+  auto r = run_cli("sweep " + dir.write_json("a.json", spec));
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("a.json: /axes/actuators/0/1: a 11.10 V supply is outside the voltages "
+                      "\"STS3215-C001\" is described at") != std::string::npos);
+  // With the robot's own servos only, the design is the robot at 11.1 V: payload's answer.
+  spec["axes"]["actuators"][0] = {"XM430-W350"};
+  r = run_cli("sweep " + dir.write_json("b.json", spec) + " --out " + dir.path("b.jsonl"));
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("warning") == std::string::npos);
+  const json design = json::parse(read_file(dir.path("b.jsonl")));
+  const auto p = run_cli("--json payload " + omx + " " + battery);
+  REQUIRE(p.exit_code == 0);
+  CHECK(design["payload_kg"].get<double>() ==
+        doctest::Approx(json::parse(p.output)["peak"]["payload_kg"].get<double>()).epsilon(1e-12));
+  CHECK(design["continuous_payload_kg"].get<double>() ==
+        doctest::Approx(json::parse(p.output)["continuous"]["payload_kg"].get<double>())
+            .epsilon(1e-12));
+  // The OpenManipulator-X's own 12 V supply holds too: the STS3215 is refused at it.
+  spec["task"] = source_path("robots/tasks/open_manipulator_x_pick_place.json");
+  spec["axes"]["actuators"][0] = {"XM430-W350", "STS3215-C001"};
+  r = run_cli("sweep " + dir.write_json("c.json", spec));
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("a 12.00 V supply is outside") != std::string::npos);
+  // Without a supply (the SainSmart's), 4.8 V and 12 V servos on one arm are each evaluated at
+  // their own voltage, with a warning that names the voltages.
+  spec["robot"] = source_path("robots/sainsmart_s5.json");
+  spec["task"] = source_path("robots/tasks/sainsmart_pick_place.json");
+  spec["axes"]["actuators"] = {
+      {"MG996R@4.8V", "XM430-W350"}, {"DS3218@5V"}, {"MG996R@4.8V"}, {"MG996R@4.8V"}};
+  r = run_cli("sweep " + dir.write_json("d.json", spec) + " --out " + dir.path("d.jsonl"));
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.find("warning: " + dir.path("d.json") +
+                      ": /axes/actuators: the candidates are described at 4.80 V, 5.00 V, "
+                      "12.00 V and neither the task nor the robot gives a supply") !=
+        std::string::npos);
+}
+
 TEST_CASE("sweep: a bad spec is exit 2 with its JSON path") {
   const ScratchDir dir;
   json spec = json::parse(read_file(small_spec(dir)));

@@ -60,6 +60,7 @@ int run_sweep(const SweepOptions& o, const GlobalOptions&) {
   const Robot robot = load_robot(spec.robot_file, &catalog);
   const Task task = load_task(spec.task_file, &robot);
   const SweepEvaluator sweep(spec, robot, task, catalog);
+  for (const std::string& w : sweep.warnings()) std::cerr << "warning: " << w << '\n';
   const Shard shard = parse_shard(o.shard);
   const unsigned threads = o.threads > 0 ? static_cast<unsigned>(o.threads)
                                          : std::max(1u, std::thread::hardware_concurrency());

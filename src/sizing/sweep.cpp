@@ -11,6 +11,7 @@
 #include "armcap/core/number_text.hpp"
 #include "armcap/dynamics/model.hpp"
 #include "armcap/model/link_scaling.hpp"
+#include "armcap/model/supply_voltage.hpp"
 #include "armcap/model/torque_limits.hpp"
 
 namespace armcap {
@@ -32,6 +33,11 @@ SweepEvaluator::SweepEvaluator(const SweepSpec& spec, const Robot& robot, const 
                          " candidate lists, but robot \"" + robot.name() + "\" has " +
                          std::to_string(robot.dof()) + " joints");
   shares_ = robot.description().link_masses_include_actuators;
+  // One arm runs from one supply: with one, every candidate is taken at its voltage (refused
+  // where the catalog does not reach it, as power refuses it); without, each candidate keeps its
+  // own voltage, which a design of several voltages cannot have, so the sweep says so.
+  const std::optional<Supply>& supply = task.supply ? task.supply : robot.description().supply;
+  std::vector<double> voltages;
   for (int j = 0; j < robot.dof(); ++j) {
     const auto& own = robot.joint(j).actuator;
     if (own && moves_its_rotor(*own)) shares_ = false;
@@ -43,11 +49,35 @@ SweepEvaluator::SweepEvaluator(const SweepSpec& spec, const Robot& robot, const 
         throw InputError(spec.file,
                          "/axes/actuators/" + std::to_string(j) + "/" + std::to_string(k),
                          "no actuator " + quoted_value(name) + " in " + catalog.file);
-      if (moves_its_rotor(*a)) shares_ = false;
-      list.push_back(*a);
+      const std::string pointer = "/axes/actuators/" + std::to_string(j) + "/" + std::to_string(k);
+      Actuator candidate = *a;
+      if (supply) {
+        try {
+          candidate = actuator_at_voltage(*a, supply->voltage, catalog, pointer);
+        } catch (const InputError& e) {
+          throw InputError(
+              spec.file, pointer,
+              e.message() + " (the supply of " + (task.supply ? task.file : "the robot") + ")");
+        }
+      } else if (std::none_of(voltages.begin(), voltages.end(),
+                              [&](double v) { return std::abs(v - a->voltage) <= 1e-9 * v; })) {
+        voltages.push_back(a->voltage);
+      }
+      if (moves_its_rotor(candidate)) shares_ = false;
+      list.push_back(candidate);
     }
     combinations_ *= list.size();
     candidates_.push_back(list);
+  }
+  if (voltages.size() > 1) {
+    std::sort(voltages.begin(), voltages.end());
+    std::string list;
+    for (const double v : voltages) list += (list.empty() ? "" : ", ") + fixed(v, 2) + " V";
+    warnings_.push_back(
+        spec.file + ": /axes/actuators: the candidates are described at " + list +
+        " and neither the task nor the robot gives a supply, so each is taken at its own voltage, "
+        "though one arm's servos share one supply; a \"supply\" in the task takes "
+        "every candidate at its voltage");
   }
   if (spec_.payloads.empty()) spec_.payloads = {task.payload.body.mass};
   std::size_t variants = 1;
@@ -121,7 +151,7 @@ DesignResult SweepEvaluator::evaluate(std::size_t index) const {
     const Actuator& a = candidates_[j][choice[j]];
     d.joints[j].actuator = a;
     d.joints[j].actuator_inline = false;
-    out.actuators.push_back(a.name);
+    out.actuators.push_back(spec_.actuators[j][choice[j]]);  // as named, whatever the supply
     if (a.mass)
       mass += *a.mass;
     else

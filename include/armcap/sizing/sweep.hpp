@@ -46,6 +46,9 @@ class SweepEvaluator {
                  const ActuatorCatalog& catalog);
 
   std::size_t count() const { return count_; }
+  /// What is legal but doubtful in the sweep (candidates of several voltages and no supply),
+  /// each naming the sweep file and pointer.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   /// Design `index`'s answers; thread-safe.
   DesignResult evaluate(std::size_t index) const;
   /// Whether the designs share their torques (the fast path).
@@ -76,6 +79,7 @@ class SweepEvaluator {
   Payload unit_;
   std::size_t count_ = 0, combinations_ = 1;
   bool shares_ = false;
+  std::vector<std::string> warnings_;
 };
 
 /// `budget` designs spread over the space by a Latin hypercube over its axes (each axis cut into
