@@ -144,6 +144,15 @@ TEST_CASE("a servo over its continuous rating is marked in every table, whatever
   const std::string md = read_file(dir.path("r/report.md"));
   CHECK(md.find("| STS3215-C001 | 40.2 % / 100.4 % ! / 30.0 % |") != std::string::npos);
   CHECK(md.find("! above 100 %") != std::string::npos);
+  // The torque plot: the continuous rating's lines beside the RMS (0.505 N·m against 0.49 N·m on
+  // the elbow), the RMS on the torque's side, the payload in the title; the operating points'
+  // continuous lines dotted, apart from the dashed envelope of the robot's own servo.
+  const std::string torques = read_file(dir.path("r/torques.svg"));
+  CHECK(torques.find("SO-101 follower arm with 0.1000 kg") != std::string::npos);
+  CHECK(torques.find(">continuous rating</text>") != std::string::npos);
+  const std::string points = read_file(dir.path("r/operating_points.svg"));
+  CHECK(points.find("stroke-dasharray=\"1.5,3\"") != std::string::npos);
+  CHECK(points.find("stroke-dasharray=\"6,4\"") != std::string::npos);
 }
 
 TEST_CASE("size: when nothing fits one joint, every joint's requirement, then which one") {

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "armcap/report/plots.hpp"
 #include "support.hpp"
 #include "xml_check.hpp"
 
@@ -150,4 +151,64 @@ TEST_CASE("report: the fastest motion and the cycle time against the payload") {
   CHECK(md.find("## Fastest motion") != std::string::npos);
   CHECK(md.find("cycle_time.svg") != std::string::npos);
   CHECK(std::ifstream(dir.path("r") + "/cycle_time.svg").good());
+}
+
+namespace {
+
+// Every number of an SVG attribute `name` (cx="12.5" ...), in document order.
+std::vector<double> attribute_values(const std::string& svg, const std::string& name) {
+  std::vector<double> out;
+  const std::string key = " " + name + "=\"";
+  for (auto at = svg.find(key); at != std::string::npos; at = svg.find(key, at + 1))
+    out.push_back(std::stod(svg.substr(at + key.size())));
+  return out;
+}
+
+// The texts of the <text> elements anchored "middle" under the panel (the x axis's ticks).
+std::vector<std::string> x_tick_texts(const std::string& svg, double below_y) {
+  std::vector<std::string> out;
+  for (auto at = svg.find("<text "); at != std::string::npos; at = svg.find("<text ", at + 1)) {
+    const std::string element = svg.substr(at, svg.find("</text>", at) - at);
+    if (element.find("text-anchor=\"middle\"") == std::string::npos ||
+        element.find("rotate") != std::string::npos)
+      continue;
+    const double y = std::stod(element.substr(element.find(" y=\"") + 4));
+    if (y > below_y && y < below_y + 20) out.push_back(element.substr(element.find('>') + 1));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("charts: every point inside the frame, no negative axis for masses, a vertical y label") {
+  // The issue's Pareto plot: every design of one servo mass gave a mass axis from -0.4 to 0.6,
+  // and a front point at the payload axis's top sat on the frame.
+  armcap::ChartPanel panel{"designs", "servo mass (g)", "payload limit (kg)", {}};
+  panel.series.push_back({{132.6, 132.6, 132.6}, {0.5, 1.0, 2.0}, "design", "#000", false, true});
+  const std::string svg = armcap::charts_svg("t", {panel});
+  CHECK(armcap::test::xml_problem(svg) == "");
+  // The panel's frame: the second <rect> (the first is the background).
+  const auto second_rect = svg.find("<rect", svg.find("<rect") + 1);
+  const std::string frame = svg.substr(second_rect, svg.find('>', second_rect) - second_rect);
+  const double left = attribute_values(frame, "x")[0], top = attribute_values(frame, "y")[0];
+  const double right = left + attribute_values(frame, "width")[0],
+               bottom = top + attribute_values(frame, "height")[0];
+  int points = 0;
+  for (auto at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) {
+    const std::string c = svg.substr(at, svg.find('>', at) - at);
+    const double cx = attribute_values(c, "cx")[0], cy = attribute_values(c, "cy")[0];
+    if (cx > right) continue;  // the legend's mark
+    ++points;
+    CHECK(cx > left + 2);
+    CHECK(cx < right - 2);
+    CHECK(cy > top + 2);
+    CHECK(cy < bottom - 2);
+  }
+  CHECK(points == 3);
+  const std::vector<std::string> ticks = x_tick_texts(svg, bottom);
+  REQUIRE(ticks.size() >= 2);
+  for (const std::string& t : ticks) CHECK(std::stod(t) >= 0.0);
+  // The y label whole, read along its axis.
+  CHECK(svg.find("transform=\"rotate(-90") != std::string::npos);
+  CHECK(svg.find(">payload limit (kg)</text>") != std::string::npos);
 }

@@ -83,28 +83,91 @@ TEST_CASE("sweep: shards hold every design once, and threads give the same bytes
 
 TEST_CASE("pareto: the front equals a brute-force one over the sweep's designs") {
   const ScratchDir dir;
-  REQUIRE(run_cli("sweep " + small_spec(dir) + " --out " + dir.path("d.jsonl")).exit_code == 0);
+  // The small sweep at 100 g and at 600 g, which some designs cannot carry.
+  json spec = json::parse(read_file(small_spec(dir)));
+  spec["axes"]["payload"] = {"100 g", "600 g"};
+  REQUIRE(run_cli("sweep " + dir.write_json("s.json", spec) + " --out " + dir.path("d.jsonl"))
+              .exit_code == 0);
   std::vector<json> designs;
   for (const std::string& line : lines_of(read_file(dir.path("d.jsonl"))))
     designs.push_back(json::parse(line));
   // Brute force: a design is on the front unless another carries at least as much with at most
-  // as much servo mass, and is better in one.
-  std::vector<std::size_t> expected;
-  for (const json& a : designs) {
-    if (!a["payload_kg"].is_number()) continue;
-    bool dominated = false;
-    for (const json& b : designs) {
-      if (!b["payload_kg"].is_number()) continue;
-      const double pa = a["payload_kg"], pb = b["payload_kg"], ma = a["actuator_mass_kg"],
-                   mb = b["actuator_mass_kg"];
-      if (pb >= pa && mb <= ma && (pb > pa || mb < ma)) dominated = true;
+  // as much servo mass, and is better in one; by default among the feasible designs only.
+  const auto brute_force = [&](bool all) {
+    std::vector<std::size_t> expected;
+    const auto counts = [&](const json& d) {
+      return d["payload_kg"].is_number() && (all || d["feasible"].get<bool>());
+    };
+    for (const json& a : designs) {
+      if (!counts(a)) continue;
+      bool dominated = false;
+      for (const json& b : designs) {
+        if (!counts(b)) continue;
+        const double pa = a["payload_kg"], pb = b["payload_kg"], ma = a["actuator_mass_kg"],
+                     mb = b["actuator_mass_kg"];
+        if (pb >= pa && mb <= ma && (pb > pa || mb < ma)) dominated = true;
+      }
+      if (!dominated) expected.push_back(a["index"]);
     }
-    if (!dominated) expected.push_back(a["index"]);
+    return expected;
+  };
+  const auto feasible = run_cli("--json pareto " + dir.path("d.jsonl"));
+  const auto all = run_cli("--json pareto --all " + dir.path("d.jsonl"));
+  REQUIRE(feasible.exit_code == 0);
+  REQUIRE(all.exit_code == 0);
+  CHECK(json::parse(feasible.output)["front"].get<std::vector<std::size_t>>() ==
+        brute_force(false));
+  CHECK(json::parse(all.output)["front"].get<std::vector<std::size_t>>() == brute_force(true));
+  // The fronts differ: an infeasible design at 600 g is on the front of all of them.
+  CHECK(brute_force(false) != brute_force(true));
+  CHECK(!brute_force(false).empty());
+}
+
+TEST_CASE("pareto: designs equal in every objective are ties, one row, the objectives' columns") {
+  // The issue's case: rows 2573, 2948 and 3323 of the bundled sweep differ only in the design
+  // payload (50, 100, 200 g), with the same payload limit and servo mass.
+  const ScratchDir dir;
+  json spec = json::parse(read_file(source_path("robots/sweeps/sainsmart_servos.json")));
+  spec["robot"] = source_path("robots/sainsmart_s5.json");
+  spec["task"] = source_path("robots/tasks/sainsmart_pick_place.json");
+  spec["catalog"] = source_path("robots/actuators.json");
+  spec["axes"]["actuators"] = {{"SG90"}, {"DS3218@5V", "AX-12A"}, {"AX-12A"}, {"SG90"}};
+  spec["axes"].erase("links");
+  spec["axes"]["time_scale"] = {2};
+  REQUIRE(run_cli("sweep " + dir.write_json("s.json", spec) + " --out " + dir.path("d.jsonl"))
+              .exit_code == 0);
+  const auto j = run_cli("--json pareto " + dir.path("d.jsonl"));
+  REQUIRE(j.exit_code == 0);
+  const json front = json::parse(j.output);
+  std::vector<json> designs;
+  for (const std::string& line : lines_of(read_file(dir.path("d.jsonl"))))
+    designs.push_back(json::parse(line));
+  REQUIRE(!front["ties"].empty());
+  for (const json& group : front["ties"]) {
+    REQUIRE(group.size() >= 2);
+    const json& first = designs[group[0].get<std::size_t>()];
+    for (const json& index : group) {
+      const json& d = designs[index.get<std::size_t>()];
+      CHECK(d["payload_kg"] == first["payload_kg"]);
+      CHECK(d["actuator_mass_kg"] == first["actuator_mass_kg"]);
+      CHECK(d["feasible"].get<bool>());
+    }
+    CHECK(designs[group[1].get<std::size_t>()]["design"]["payload_kg"] !=
+          first["design"]["payload_kg"]);
   }
-  const auto r = run_cli("--json pareto " + dir.path("d.jsonl"));
-  REQUIRE(r.exit_code == 0);
-  CHECK(json::parse(r.output)["front"].get<std::vector<std::size_t>>() == expected);
-  CHECK(!expected.empty());
+  // The text: one row a group, its ties named, the design payload shown; duration's column when
+  // it is an objective.
+  const auto text = run_cli("pareto " + dir.path("d.jsonl"));
+  const std::string& t0 = std::to_string(front["ties"][0][0].get<int>());
+  CHECK(text.output.find("design payload") != std::string::npos);
+  CHECK(text.output.find(std::to_string(front["ties"][0][1].get<int>()) + ", " +
+                         std::to_string(front["ties"][0][2].get<int>())) != std::string::npos);
+  CHECK(lines_of(text.output).size() == 3 + front["ties"].size());
+  CHECK(t0 == std::to_string(front["front"][0].get<int>()));
+  const auto with_duration =
+      run_cli("pareto " + dir.path("d.jsonl") + " --objectives payload,mass,duration");
+  CHECK(with_duration.output.find("duration") != std::string::npos);
+  CHECK(with_duration.output.find("7.600 s") != std::string::npos);  // 3.8 s at time scale 2
 }
 
 TEST_CASE("sweep: a design's payload is the payload command's on that design's robot") {

@@ -135,20 +135,29 @@ int run_sweep(const SweepOptions& o, const GlobalOptions&) {
 struct ParetoOptions {
   std::vector<std::string> files;
   std::string objectives = "payload,mass", svg;
+  bool all = false;  // infeasible designs too
 };
 
-// An objective of the front: the design line's key, whether more is better, and its label.
+// An objective of the front: the design line's key, whether more is better, and its axis in a
+// plot (in the unit the table prints it in).
 struct Objective {
   std::string name, key;
   bool maximize;
   std::string label;
+  double plot_scale = 1.0;  // the line's SI value times this is the axis's unit
+
+  double of(const nlohmann::json& design) const {
+    return design.contains(key) && design[key].is_number()
+               ? design[key].get<double>()
+               : std::numeric_limits<double>::quiet_NaN();
+  }
 };
 
 std::vector<Objective> parse_objectives(const std::string& text) {
   const std::vector<Objective> known = {
       {"payload", "payload_kg", true, "payload limit (kg)"},
       {"continuous", "continuous_payload_kg", true, "continuous payload limit (kg)"},
-      {"mass", "actuator_mass_kg", false, "servo mass (kg)"},
+      {"mass", "actuator_mass_kg", false, "servo mass (g)", 1000.0},
       {"cost", "cost", false, "cost"},
       {"duration", "duration_s", false, "motion duration (s)"}};
   std::vector<Objective> out;
@@ -173,59 +182,110 @@ int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
   std::vector<std::string> designs;
   std::vector<long long> indices;
   std::vector<std::vector<double>> points;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<bool> feasible;
+  // The designs the front leaves out (infeasible ones, without --all), kept only as the plot's
+  // points: the first objective against the second.
+  ChartSeries left_out{{}, {}, "infeasible design", "#e8a0a0", false, true};
+  const auto plotted = [&](const nlohmann::json& d, std::size_t k) {
+    return objectives[k].of(d) * objectives[k].plot_scale;
+  };
+  std::size_t read = 0;
   read_sweep_designs(o.files, [&](const nlohmann::json& d, const std::string& line, std::size_t) {
-    std::vector<double> point;
-    for (const Objective& ob : objectives) {
-      const double v = d.contains(ob.key) && d[ob.key].is_number() ? d[ob.key].get<double>() : nan;
-      point.push_back(ob.maximize ? v : -v);  // the front maximizes every objective
+    ++read;
+    const bool ok = d["feasible"].get<bool>();
+    if (!o.all && !ok) {
+      left_out.x.push_back(plotted(d, 1));
+      left_out.y.push_back(plotted(d, 0));
+      return;
     }
+    std::vector<double> point;
+    for (const Objective& ob : objectives)
+      point.push_back(ob.maximize ? ob.of(d) : -ob.of(d));  // the front maximizes every objective
     points.push_back(point);
+    feasible.push_back(ok);
     designs.push_back(line);
     indices.push_back(d["index"].get<long long>());
   });
   const std::vector<std::size_t> front = pareto_front(points);
+  // Designs of the front with the same objectives (the same servos and timing at different
+  // design payloads, for one) are ties: one row each, the first index standing for the others.
+  std::vector<std::vector<std::size_t>> ties;
+  for (const std::size_t i : front) {
+    const auto same = std::find_if(ties.begin(), ties.end(), [&](const auto& group) {
+      return points[group.front()] == points[i];
+    });
+    if (same == ties.end())
+      ties.push_back({i});
+    else
+      same->push_back(i);
+  }
   if (!o.svg.empty()) {
-    // The first objective against the second: every design, and the front over them.
     ChartPanel panel{"designs and their front", objectives[1].label, objectives[0].label, {}};
-    ChartSeries all{{}, {}, "design", "#c7c7c7", false, true},
+    ChartSeries ok{{}, {}, "feasible design", "#c7c7c7", false, true},
         best{{}, {}, "front", "#1f77b4", false, true};
     const auto value = [&](std::size_t i, std::size_t k) {
-      return objectives[k].maximize ? points[i][k] : -points[i][k];
+      return (objectives[k].maximize ? points[i][k] : -points[i][k]) * objectives[k].plot_scale;
     };
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (!std::isnan(points[i][0]) && !std::isnan(points[i][1])) {
-        all.x.push_back(value(i, 1));
-        all.y.push_back(value(i, 0));
-      }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      ChartSeries& series = feasible[i] ? ok : left_out;
+      series.x.push_back(value(i, 1));
+      series.y.push_back(value(i, 0));
+    }
     for (const std::size_t i : front) {
       best.x.push_back(value(i, 1));
       best.y.push_back(value(i, 0));
     }
-    panel.series = {all, best};
-    write_file_atomically(
-        o.svg,
-        charts_svg("Pareto front of " + std::to_string(designs.size()) + " designs", {panel}));
+    panel.series = {left_out, ok, best};
+    const std::string title =
+        "Pareto front: " + std::to_string(front.size()) + " of " +
+        (o.all ? std::to_string(read) + " designs"
+               : "the " + std::to_string(designs.size()) + " feasible designs (" +
+                     std::to_string(read) + " in all)");
+    write_file_atomically(o.svg, charts_svg(title, {panel}));
   }
   if (g.json) {
-    nlohmann::json front_indices = nlohmann::json::array();
+    nlohmann::json front_indices = nlohmann::json::array(), tie_groups = nlohmann::json::array();
     for (const std::size_t i : front) front_indices.push_back(indices[i]);
-    print_json(
-        {{"front", front_indices}, {"designs", designs.size()}, {"objectives", o.objectives}});
+    for (const auto& group : ties)
+      if (group.size() > 1) {
+        nlohmann::json members = nlohmann::json::array();
+        for (const std::size_t i : group) members.push_back(indices[i]);
+        tie_groups.push_back(members);
+      }
+    print_json({{"front", front_indices},
+                {"ties", tie_groups},
+                {"designs", read},
+                {"considered", designs.size()},
+                {"feasible_only", !o.all},
+                {"objectives", o.objectives}});
     return 0;
   }
-  std::cout << front.size() << " of " << designs.size() << " designs are on the front (";
+  std::cout << front.size() << " of " << designs.size()
+            << (o.all ? " designs (infeasible ones too)"
+                      : " feasible designs (" + std::to_string(read) + " in all)")
+            << " are on the front (";
   for (std::size_t k = 0; k < objectives.size(); ++k)
     std::cout << (k ? ", " : "") << objectives[k].name
               << (objectives[k].maximize ? " up" : " down");
-  std::cout << ")\n\n";
-  Table table({"index", "actuators", "links", "time scale", "payload", "continuous", "servo mass",
-               "feasible"});
+  std::cout << ")";
+  if (ties.size() < front.size())
+    std::cout << ", in " << ties.size() << " rows: designs equal in every objective share one";
+  std::cout << "\n\n";
+  const auto has = [&](const char* name) {
+    return std::any_of(objectives.begin(), objectives.end(),
+                       [&](const Objective& ob) { return ob.name == name; });
+  };
+  std::vector<std::string> header = {"index", "actuators", "links", "time scale"};
+  if (has("duration")) header.push_back("duration");
+  header.insert(header.end(), {"design payload", "payload", "continuous", "servo mass"});
+  if (has("cost")) header.push_back("cost");
+  header.insert(header.end(), {"feasible", "ties"});
+  Table table(header);
   const auto kg = [](const nlohmann::json& v) {
     return v.is_number() ? fixed(v.get<double>(), 4) + " kg" : std::string("none");
   };
-  for (const std::size_t i : front) {
-    const nlohmann::json d = nlohmann::json::parse(designs[i]);
+  for (const auto& group : ties) {
+    const nlohmann::json d = nlohmann::json::parse(designs[group.front()]);
     std::string names;
     for (const auto& a : d["design"]["actuators"])
       names += (names.empty() ? "" : ", ") + a.get<std::string>();
@@ -234,11 +294,20 @@ int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
     if (d["design"].contains("links"))
       for (const auto& [joint, factor] : d["design"]["links"].items())
         links += (links.empty() ? "" : ", ") + joint + " ×" + fixed(factor.get<double>(), 2);
-    table.add_row({std::to_string(d["index"].get<std::size_t>()), names,
-                   links.empty() ? "—" : links, fixed(d["design"]["time_scale"].get<double>(), 3),
-                   kg(d["payload_kg"]), kg(d["continuous_payload_kg"]),
-                   mass.is_number() ? fixed(mass.get<double>() * 1000.0, 1) + " g" : "unknown",
-                   d["feasible"].get<bool>() ? "yes" : "no"});
+    std::string tied;
+    for (std::size_t k = 1; k < group.size(); ++k)
+      tied += (tied.empty() ? "" : ", ") + std::to_string(indices[group[k]]);
+    std::vector<std::string> row = {std::to_string(d["index"].get<std::size_t>()), names,
+                                    links.empty() ? "—" : links,
+                                    fixed(d["design"]["time_scale"].get<double>(), 3)};
+    if (has("duration")) row.push_back(fixed(d["duration_s"].get<double>(), 3) + " s");
+    row.insert(row.end(),
+               {kg(d["design"]["payload_kg"]), kg(d["payload_kg"]), kg(d["continuous_payload_kg"]),
+                mass.is_number() ? fixed(mass.get<double>() * 1000.0, 1) + " g" : "unknown"});
+    if (has("cost"))
+      row.push_back(d["cost"].is_number() ? fixed(d["cost"].get<double>(), 2) : "unknown");
+    row.insert(row.end(), {d["feasible"].get<bool>() ? "yes" : "no", tied.empty() ? "—" : tied});
+    table.add_row(row);
   }
   table.print(std::cout);
   if (!o.svg.empty()) std::cout << "wrote " << o.svg << "\n";
@@ -291,6 +360,16 @@ void add_sweep_command(CLI::App& app, const GlobalOptions& global, Action& run) 
       ->type_name("LIST");
   pareto->add_option("--svg", p->svg, "Plot the first objective against the second")
       ->type_name("F.svg");
+  pareto->add_flag("--all", p->all,
+                   "Infeasible designs too (by default the front is of the feasible designs: "
+                   "those whose payload the task's checks let them carry)");
+  pareto->footer(
+      "A design is on the front when no other is as good in every objective and better in one.\n"
+      "Designs equal in every objective (the same servos and timing at different design payloads)\n"
+      "are ties: one row, the others under 'ties'; JSON front lists them all, ties groups them.\n\n"
+      "Examples:\n"
+      "  armcap pareto designs.jsonl\n"
+      "  armcap pareto designs.jsonl --objectives payload,mass,duration --svg front.svg");
   pareto->callback([&run, &global, p] { run = [&global, p] { return run_pareto(*p, global); }; });
 }
 

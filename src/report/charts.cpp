@@ -6,23 +6,17 @@
 #include <sstream>
 
 #include "armcap/report/plots.hpp"
+#include "report/axis_ticks.hpp"
 #include "report/svg_writer.hpp"
 
 namespace armcap {
 
 namespace {
 
-constexpr double kWidth = 760, kPanelHeight = 200, kLeft = 80, kRight = 170, kTop = 50, kGap = 60;
+using detail::nice_step;
+using detail::tick_text;
 
-// Tick spacing of 1, 2 or 5 times a power of ten giving about five intervals (Heckbert,
-// "Nice numbers for graph labels", Graphics Gems, 1990).
-double nice_step(double span) {
-  if (!(span > 0.0)) return 1.0;
-  const double raw = span / 5.0;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  const double f = raw / power;
-  return (f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0) * power;
-}
+constexpr double kWidth = 760, kPanelHeight = 200, kLeft = 80, kRight = 170, kTop = 50, kGap = 60;
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
@@ -30,10 +24,19 @@ struct Range {
   void add(double v) {
     if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   }
-  // Widened to whole ticks, never empty.
+  // Widened by a margin (so that no point lies on the frame) to whole ticks, never empty, and
+  // never below zero for values that are not (masses, payloads, durations).
   double step() {
     if (!(hi >= lo)) lo = 0.0, hi = 1.0;
-    if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) lo -= 0.5, hi += 0.5;
+    const bool nonnegative = lo >= 0.0;
+    if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
+      const double half = hi != 0.0 ? 0.1 * std::abs(hi) : 0.5;  // one value: ±10 % around it
+      lo -= half, hi += half;
+    } else {
+      const double margin = 0.03 * (hi - lo);
+      lo -= margin, hi += margin;
+    }
+    if (nonnegative) lo = std::max(lo, 0.0);
     const double s = nice_step(hi - lo);
     lo = std::floor(lo / s + 1e-9) * s;
     hi = std::ceil(hi / s - 1e-9) * s;
@@ -41,13 +44,8 @@ struct Range {
   }
 };
 
-std::string tick_text(double v, double step) {
-  std::ostringstream out;
-  const int digits = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-  out.setf(std::ios::fixed);
-  out.precision(digits);
-  out << (std::abs(v) < 0.5 * step * 1e-6 ? 0.0 : v);
-  return out.str();
+const char* dash(const ChartSeries& s) {
+  return s.dotted ? "1.5,3" : s.dashed ? "6,4" : "";
 }
 
 void draw_panel(detail::SvgWriter& svg, const ChartPanel& panel, double y0) {
@@ -71,7 +69,7 @@ void draw_panel(detail::SvgWriter& svg, const ChartPanel& panel, double y0) {
   }
   svg.text(kLeft, y0 - 8, panel.title, 13, "start", "bold");
   svg.text(kLeft + w / 2, y0 + h + 32, panel.x_label, 11, "middle");
-  svg.text(kLeft - 6, y0 - 8, panel.y_label, 11, "end");
+  svg.vertical_text(16, y0 + h / 2, panel.y_label, 11);
   double legend_y = y0 + 12;
   for (const auto& s : panel.series) {
     if (s.points) {
@@ -84,14 +82,14 @@ void draw_panel(detail::SvgWriter& svg, const ChartPanel& panel, double y0) {
       for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
         if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
           pts << X(s.x[i]) << ',' << Y(s.y[i]) << ' ';
-      svg.polyline(pts.str(), s.color, 1.5, s.dashed ? "6,4" : "");
+      svg.polyline(pts.str(), s.color, 1.5, dash(s));
     }
     if (s.label.empty()) continue;
     const double lx = kLeft + w + 12;
     if (s.points)
       svg.circle(lx + 9, legend_y - 4, 3, s.color);
     else
-      svg.line(lx, legend_y - 4, lx + 18, legend_y - 4, s.color, 2, s.dashed ? "6,4" : "");
+      svg.line(lx, legend_y - 4, lx + 18, legend_y - 4, s.color, 2, dash(s));
     svg.text(lx + 24, legend_y, s.label, 10);
     legend_y += 16;
   }

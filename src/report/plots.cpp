@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "report/axis_ticks.hpp"
 #include "report/svg_writer.hpp"
 
 namespace armcap {
@@ -51,13 +52,21 @@ std::string workspace_projections_svg(const WorkspaceResult& ws, const std::stri
         svg.rect(x0 + start * cell, y0 + row * cell, (col - start) * cell, cell, "#4a7fb5");
       }
     }
-    svg.line(x0 + kPanel / 2, y0, x0 + kPanel / 2, y0 + kPanel, "#bbbbbb", 0.5, "3,3");
-    svg.line(x0, y0 + kPanel / 2, x0 + kPanel, y0 + kPanel / 2, "#bbbbbb", 0.5, "3,3");
-    svg.text(x0 + kPanel / 2, y0 + kPanel + 20, std::string(panel.h) + " (m)", 12, "middle");
-    svg.text(x0 - 8, y0 + kPanel / 2, std::string(panel.v), 12, "end");
+    // Round-number ticks on both axes, the same in metres: the panel is square and centered
+    // on the base.
+    const double step = detail::nice_step(2 * r.extent);
+    for (double v = -std::floor(r.extent / step) * step; v <= r.extent + 1e-9 * step; v += step) {
+      const double at = kPanel / 2 + v / r.extent * (kPanel / 2);
+      const char* dash = std::abs(v) < 1e-9 * step ? "3,3" : "";
+      const char* color = std::abs(v) < 1e-9 * step ? "#bbbbbb" : "#e0e0e0";
+      svg.line(x0 + at, y0, x0 + at, y0 + kPanel, color, 0.5, dash);
+      svg.line(x0, y0 + kPanel - at, x0 + kPanel, y0 + kPanel - at, color, 0.5, dash);
+      svg.text(x0 + at, y0 + kPanel + 13, detail::tick_text(v, step), 9, "middle");
+      svg.text(x0 - 4, y0 + kPanel - at + 3, detail::tick_text(v, step), 9, "end");
+    }
+    svg.text(x0 + kPanel / 2, y0 + kPanel + 28, std::string(panel.h) + " (m)", 12, "middle");
+    svg.vertical_text(x0 - 34, y0 + kPanel / 2, std::string(panel.v) + " (m)", 12);
     svg.text(x0, y0 - 6, std::string(panel.h) + panel.v + " projection", 12);
-    svg.text(x0, y0 + kPanel + 20, meters(-r.extent), 10);
-    svg.text(x0 + kPanel, y0 + kPanel + 20, meters(r.extent), 10, "end");
     if (!path.empty()) {
       std::ostringstream pts;
       const double scale = kPanel / (2 * r.extent);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "armcap/core/number_text.hpp"
 #include "armcap/report/plots.hpp"
 #include "armcap/report/report.hpp"
 
@@ -27,15 +28,32 @@ std::map<std::string, std::string> report_plots(const Report& r) {
     const std::vector<double> lim = row_of(r.peak_limit, j);
     std::vector<double> neg(lim.size());
     for (std::size_t k = 0; k < lim.size(); ++k) neg[k] = -lim[k];
-    const double rms = r.requirements.joints[static_cast<std::size_t>(j)].rms_torque;
-    const std::vector<double> rms_line(t.size(), rms);
-    torques.push_back({"joint " + name,
-                       "t (s)",
-                       "τ (N·m)",
-                       {{t, tau, "torque", "#1f77b4", false, false},
-                        {t, lim, "limit (" + p.limits.source(j) + ")", "#d62728", true, false},
-                        {t, neg, "", "#d62728", true, false},
-                        {t, rms_line, "RMS over the cycle", "#9467bd", true, false}}});
+    // The RMS on the side the torque mostly is, beside the continuous rating it heats against.
+    double mean = 0.0;
+    for (const double v : tau) mean += v;
+    const double rms = std::copysign(r.requirements.joints[static_cast<std::size_t>(j)].rms_torque,
+                                     mean < 0.0 ? -1.0 : 1.0);
+    ChartPanel panel_t{
+        "joint " + name,
+        "t (s)",
+        "τ (N·m)",
+        {{t, tau, "torque", "#1f77b4", false, false},
+         {t, lim, "limit (" + p.limits.source(j) + ")", "#d62728", true, false},
+         {t, neg, "", "#d62728", true, false},
+         {t, std::vector<double>(t.size(), rms), "RMS over the cycle", "#9467bd", true, false}}};
+    if (p.limits.has_rating(j)) {
+      const double rating = p.limits.rms(j);
+      panel_t.series.push_back({{t.front(), t.back()},
+                                {rating, rating},
+                                "continuous rating",
+                                "#ff7f0e",
+                                false,
+                                false,
+                                true});
+      panel_t.series.push_back(
+          {{t.front(), t.back()}, {-rating, -rating}, "", "#ff7f0e", false, false, true});
+    }
+    torques.push_back(panel_t);
     std::vector<double> speed = row_of(p.samples.qd, j), abs_tau = tau;
     for (auto& v : speed) v = std::abs(v);
     for (auto& v : abs_tau) v = std::abs(v);
@@ -65,16 +83,17 @@ std::map<std::string, std::string> report_plots(const Report& r) {
                               {continuous, continuous},
                               std::string(key) + ": continuous",
                               color,
-                              true,
-                              false});
+                              false,
+                              false,
+                              true});
     }
     points.push_back(panel);
   }
   std::map<std::string, std::string> out;
   const std::string robot = p.robot.name();
-  out["torques.svg"] = charts_svg(robot + ": joint torques along the task", torques);
-  out["operating_points.svg"] =
-      charts_svg(robot + ": operating points against the envelopes", points);
+  const std::string carrying = robot + " with " + fixed(p.task.payload.body.mass, 4) + " kg";
+  out["torques.svg"] = charts_svg(carrying + ": joint torques along the task", torques);
+  out["operating_points.svg"] = charts_svg(carrying + ": operating points, envelopes", points);
   ChartPanel duration{"payload limit (exact method)", "move duration (s)", "payload (kg)", {}};
   if (r.optimize.value) {
     const OptimizePayload& opt = *r.optimize.value;

@@ -33,6 +33,12 @@ void SvgWriter::text(double x, double y, std::string_view content, double size,
        << xml_escape(content) << "</text>\n";
 }
 
+void SvgWriter::vertical_text(double x, double y, std::string_view content, double size) {
+  out_ << "<text x=\"" << x << "\" y=\"" << y << "\" font-size=\"" << size
+       << "\" text-anchor=\"middle\" transform=\"rotate(-90 " << x << ' ' << y << ")\">"
+       << xml_escape(content) << "</text>\n";
+}
+
 void SvgWriter::polyline(const std::string& points, std::string_view stroke, double width,
                          std::string_view dash) {
   out_ << "<polyline points=\"" << xml_escape(points) << "\" fill=\"none\" stroke=\""

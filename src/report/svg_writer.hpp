@@ -18,6 +18,8 @@ class SvgWriter {
             std::string_view dash = "");
   void text(double x, double y, std::string_view content, double size = 12,
             std::string_view anchor = "start", std::string_view weight = "normal");
+  /// Text read bottom to top, centered on (x, y): an axis label along a vertical axis.
+  void vertical_text(double x, double y, std::string_view content, double size = 12);
   /// A polyline through the points "x1,y1 x2,y2 ...".
   void polyline(const std::string& points, std::string_view stroke, double width = 1.5,
                 std::string_view dash = "");

@@ -22,6 +22,7 @@ struct ChartSeries {
   std::string color = "#1f77b4";
   bool dashed = false;
   bool points = false;  // dots instead of a line
+  bool dotted = false;  // a dotted line (a rating), apart from the dashed ones (limits)
 };
 
 struct ChartPanel {
