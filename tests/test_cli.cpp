@@ -459,3 +459,20 @@ TEST_CASE("URDF robots on the command line: --tip, convert, validate --strict, i
   CHECK(r.exit_code == 2);
   CHECK(r.output.find("--pitch") != std::string::npos);
 }
+
+TEST_CASE("messages give each quantity its own unit") {
+  // The issue's cases: "misses it by 0.0716994 (m and rad)", and a pose in radians inside an
+  // optimize block whose every other pose is in degrees.
+  const auto ik = run_cli("ik " + kRobots + "/puma560.json --xyz 0.8,0.3,0.3 --rpy 0,90,0 --deg");
+  CHECK(ik.exit_code == 3);
+  CHECK(ik.output.find("(m and rad)") == std::string::npos);
+  CHECK(ik.output.find(" mm and ") != std::string::npos);
+  CHECK(ik.output.find("°") != std::string::npos);
+  // The S5's pick and place box has the shoulder and elbow at 30° and 110° at its worst corner.
+  const auto opt = run_cli("payload " + kRobots + "/sainsmart_s5.json " + kRobots +
+                           "/tasks/sainsmart_pick_place.json --method optimize");
+  CHECK(opt.exit_code == 0);
+  CHECK(opt.output.find("at the pose [0.0000°, 30.0000°, 110.0000°, 0.0000°]") !=
+        std::string::npos);
+  CHECK(opt.output.find("] rad") == std::string::npos);
+}

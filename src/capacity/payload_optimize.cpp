@@ -12,6 +12,7 @@
 #include "armcap/core/error.hpp"
 #include "armcap/core/number_text.hpp"
 #include "armcap/dynamics/rnea.hpp"
+#include "armcap/model/joint_text.hpp"
 #include "dynamics/detail.hpp"
 
 namespace armcap {
@@ -287,10 +288,9 @@ RatedPayload rated_payload(const DynamicsModel& model, const Payload& unit,
   if (out.grid_payload_kg >= kUnboundedKg) out.grid_payload_kg = kInf;
   if (out.payload_kg < 0.0) {
     std::ostringstream msg;
-    msg << "the arm cannot hold even zero payload at the pose q = [";
-    for (int j = 0; j < model.dof(); ++j) msg << (j ? ", " : "") << out.pose(j);
-    msg << "] rad: " << limits.joint_label(out.joint) << " exceeds its "
-        << (rating == HoldRating::Peak ? "stall limit" : "continuous rating");
+    msg << "the arm cannot hold even zero payload at the pose "
+        << pose_text(model.robot(), out.pose) << ": " << limits.joint_label(out.joint)
+        << " exceeds its " << (rating == HoldRating::Peak ? "stall limit" : "continuous rating");
     throw NoAnswerError(msg.str());
   }
   return out;

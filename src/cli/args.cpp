@@ -255,9 +255,4 @@ void print_json(const nlohmann::json& doc) {
   std::cout << json_text(doc, 2) << '\n';
 }
 
-std::string joint_value_text(const Robot& robot, int i, double q) {
-  if (robot.joint(i).type == JointType::Revolute) return fixed(q * 180.0 / kPi, 4) + "°";
-  return fixed(q * 1000.0, 3) + " mm";
-}
-
 }  // namespace armcap::cli

@@ -12,6 +12,7 @@
 #include "armcap/io/output_file.hpp"
 #include "armcap/io/urdf_file.hpp"
 #include "armcap/model/actuator.hpp"
+#include "armcap/model/joint_text.hpp"
 #include "armcap/model/robot.hpp"
 #include "armcap/model/task.hpp"
 #include "armcap/trajectory/time_optimal.hpp"
@@ -104,7 +105,5 @@ void warn_outside_limits(const Robot& robot, const JointVector& q, bool degrees,
 /// Prints one JSON document, indented, on standard output (json_text).
 void print_json(const nlohmann::json& doc);
 
-/// A joint value for people: degrees for revolute joints, mm for prismatic ones.
-std::string joint_value_text(const Robot& robot, int i, double q);
 
 }  // namespace armcap::cli

@@ -16,12 +16,6 @@ std::string kg(double m) {
   return std::isfinite(m) ? fixed(m, 4) + " kg" : "unbounded";
 }
 
-std::string pose_text(const Robot& robot, const JointVector& q) {
-  std::string s = "[";
-  for (int j = 0; j < robot.dof(); ++j) s += (j ? ", " : "") + joint_value_text(robot, j, q(j));
-  return s + "]";
-}
-
 std::string limiting_text(const PayloadProblem& p, int joint, std::size_t sample, bool rms) {
   if (joint < 0) return kUnfeltReason;
   const std::string who = p.limits.joint_label(joint);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "armcap/core/error.hpp"
+#include "armcap/core/number_text.hpp"
 #include "armcap/core/units.hpp"
 #include "armcap/kinematics/kinematics.hpp"
 
@@ -282,6 +283,7 @@ IkResult levenberg_marquardt(const Robot& robot, const Eigen::Vector3d& target,
     seeds.push_back(q);
   }
   double best = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd best_error;  // the closest pose's error: position (m), then rotation (rad)
   for (const JointVector& seed : seeds) {
     JointVector q = seed;
     Eigen::VectorXd error = pose_error(robot, q, target, options.orientation);
@@ -304,15 +306,19 @@ IkResult levenberg_marquardt(const Robot& robot, const Eigen::Vector3d& target,
         if (lambda > 1e8) break;
       }
     }
-    best = std::min(best, error.norm());
+    if (error.norm() < best) {
+      best = error.norm();
+      best_error = error;
+    }
     if (error.norm() <= options.tolerance)
       add_solution(result, robot, target, q, "numerical", options.orientation);
   }
   if (result.solutions.empty()) {
     std::ostringstream out;
     out << "target " << format_point(target) << (full ? " with the given orientation" : "")
-        << " is out of reach within the joint limits: the closest pose found misses it by " << best
-        << (full ? " (m and rad)" : " m");
+        << " is out of reach within the joint limits: the closest pose found misses it by "
+        << fixed(best_error.head<3>().norm() * 1000.0, 3) << " mm";
+    if (full) out << " and " << fixed(best_error.tail<3>().norm() * 180.0 / kPi, 4) << "°";
     throw NoAnswerError(out.str());
   }
   return result;

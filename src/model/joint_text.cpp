@@ -1,0 +1,19 @@
+#include "armcap/model/joint_text.hpp"
+
+#include "armcap/core/number_text.hpp"
+#include "armcap/core/units.hpp"
+
+namespace armcap {
+
+std::string joint_value_text(const Robot& robot, int i, double q) {
+  if (robot.joint(i).type == JointType::Revolute) return fixed(q * 180.0 / kPi, 4) + "°";
+  return fixed(q * 1000.0, 3) + " mm";
+}
+
+std::string pose_text(const Robot& robot, const JointVector& q) {
+  std::string s = "[";
+  for (int j = 0; j < robot.dof(); ++j) s += (j ? ", " : "") + joint_value_text(robot, j, q(j));
+  return s + "]";
+}
+
+}  // namespace armcap
