@@ -476,3 +476,45 @@ TEST_CASE("messages give each quantity its own unit") {
         std::string::npos);
   CHECK(opt.output.find("] rad") == std::string::npos);
 }
+
+TEST_CASE("timing: an arm without torque limits is timed kinematically, --kinematic asks for it") {
+  // The PUMA 560 file has no actuators and no effort limits: with the task's velocity and
+  // acceleration limits a waist move is the trapezoid T = θ/v + v/a, which the task's own
+  // trapezoidal profile already is (the case: 0.38 % slower at 1,000 grid points).
+  ScratchDir dir;
+  const json task = {{"schema", "armcap.task/1"},
+                     {"name", "two poses"},
+                     {"trajectory",
+                      {{"space", "joint"},
+                       {"profile", "trapezoidal"},
+                       {"waypoints", {{0, 0, 0, 0, 0, 0}, {1.2, 0, 0, 0, 0, 0}}},
+                       {"max_velocity", {2}},
+                       {"max_acceleration", {8}}}}};
+  const std::string t = dir.write_json("t.json", task);
+  const auto r = run_cli("--json timing " + kRobots + "/puma560.json " + t);
+  REQUIRE(r.exit_code == 0);
+  const json out = json::parse(r.output);
+  CHECK(out["kinematic"].get<bool>());
+  const double exact = 1.2 / 2.0 + 2.0 / 8.0;
+  const double estimate = out["grid_error_estimate"].get<double>();
+  const double error = out["duration_s"].get<double>() / exact - 1;
+  CHECK(error >= -1e-12);
+  CHECK(error < 5e-3);
+  CHECK(estimate == doctest::Approx(error).epsilon(0.1));  // the estimate, to 10 %
+  // Four times the grid: the error first order in the spacing, about a quarter of it.
+  const json finer = json::parse(
+      run_cli("--json timing " + kRobots + "/puma560.json " + t + " --grid 4000").output);
+  const double finer_error = finer["duration_s"].get<double>() / exact - 1;
+  CHECK(finer_error >= 0.2 * error);
+  CHECK(finer_error <= 0.3 * error);
+  const auto text = run_cli("timing " + kRobots + "/puma560.json " + t);
+  CHECK(text.output.find("kinematic: velocity and acceleration limits only") != std::string::npos);
+  // An arm with servos is timed by its torques, unless asked: the SO-101's pick and place is
+  // faster with its STS3215s' torques left free.
+  const std::string so101 = kRobots + "/so101.json " + kRobots + "/tasks/so101_fast_transfer.json";
+  const json with_torque = json::parse(run_cli("--json timing " + so101).output);
+  const json free = json::parse(run_cli("--json timing " + so101 + " --kinematic").output);
+  CHECK(!with_torque["kinematic"].get<bool>());
+  CHECK(free["kinematic"].get<bool>());
+  CHECK(free["duration_s"].get<double>() < with_torque["duration_s"].get<double>());
+}

@@ -102,6 +102,46 @@ TEST_CASE("with a velocity limit the timing is the trapezoid's closed form") {
   CHECK(r.motion.qd.cwiseAbs().maxCoeff() >= v * (1 - 1e-6));  // it cruises at the limit
 }
 
+TEST_CASE("kinematic timing: velocity and acceleration limits only, the trapezoid, no dynamics") {
+  // A joint with a velocity and an acceleration limit and no torque limit anywhere (no actuator,
+  // effort or task torque_limits: an industrial URDF and a planner's accelerations) is timed, not
+  // refused: accelerate at α to v, cruise, brake, T = θ/v + v/α, whatever the arm weighs.
+  const double v = 2.0, alpha = 8.0, theta = 1.2;
+  REQUIRE(theta > v * v / alpha);
+  const double exact = theta / v + v / alpha;
+  Task task = quintic_task(0.0, theta);
+  task.trajectory.max_acceleration = {alpha};
+  std::vector<double> durations;
+  for (const double mass_factor : {1.0, 1000.0}) {
+    RobotDescription d = one_link(true);  // a vertical pendulum: gravity would matter
+    d.joints[0].limits.velocity = v;
+    d.joints[0].link.mass *= mass_factor;
+    d.joints[0].link.inertia *= mass_factor;
+    const Robot robot(d);
+    const TimeOptimalTiming r = fastest_motion(robot, task, 0.0);
+    CHECK(r.kinematic);
+    CHECK(r.duration >= exact * (1 - 1e-12));
+    CHECK(r.duration <= exact * 1.002);
+    CHECK(r.motion.qd.cwiseAbs().maxCoeff() <= v * (1 + 1e-9));
+    CHECK(r.motion.qdd.cwiseAbs().maxCoeff() <= alpha * (1 + 1e-9));
+    durations.push_back(r.duration);
+    // The grid's error estimate (half the grid) against the closed form's: never below it. On
+    // a straight segment the error falls faster than the spacing, and the estimate is larger.
+    TimingOptions options;
+    for (const int grid : {250, 1000, 4000}) {
+      CAPTURE(grid);
+      options.grid_points = grid;
+      const TimeOptimalTiming at = fastest_motion(robot, task, 0.0, options);
+      const double estimate = grid_error_estimate(robot, task, 0.0, options, at);
+      const double actual = at.duration / exact - 1.0;
+      CHECK(actual > 0.0);
+      CHECK(estimate >= actual);
+      CHECK(estimate < 1e-4);
+    }
+  }
+  CHECK(durations[0] == durations[1]);  // no dynamics in it
+}
+
 namespace {
 
 // The fastest rest-to-rest motion of a 1-joint arm from q0 to q1 by dynamic programming over a
@@ -252,6 +292,27 @@ TEST_CASE("on the bundled arms: faster than uniform, the same path, limits activ
       drift = std::max(drift, (q - r.motion.q.col(k)).cwiseAbs().maxCoeff());
     }
     CHECK(drift <= 1e-3);
+  }
+}
+
+TEST_CASE("the grid's error estimate where the error is first order: the blended trapezoids") {
+  // so101_fast_transfer.json's blends, timed in the task's time, converge as the spacing: the
+  // estimate from half the grid is within a factor of two of the difference from a grid 16 times
+  // finer (itself 1/16 of the error left, the error being first order), at 500 and 1,000 points.
+  const Robot robot = load_robot(source_path("robots/so101.json"));
+  const Task task = load_task(source_path("robots/tasks/so101_fast_transfer.json"), &robot);
+  for (const int grid : {500, 1000}) {
+    CAPTURE(grid);
+    TimingOptions options, fine;
+    options.grid_points = grid;
+    fine.grid_points = 16 * grid;
+    const TimeOptimalTiming at = fastest_motion(robot, task, 0.1, options);
+    const double reference = fastest_motion(robot, task, 0.1, fine).duration;
+    const double actual = (at.duration / reference - 1.0) * 16.0 / 15.0;
+    const double estimate = grid_error_estimate(robot, task, 0.1, options, at);
+    CHECK(actual > 1e-3);
+    CHECK(estimate >= 0.5 * actual);
+    CHECK(estimate <= 2.0 * actual);
   }
 }
 

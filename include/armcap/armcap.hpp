@@ -12,8 +12,8 @@
 
 #include "armcap/model/actuator.hpp"
 #include "armcap/model/actuator_masses.hpp"
-#include "armcap/model/joint_text.hpp"
 #include "armcap/model/joint_limits.hpp"
+#include "armcap/model/joint_text.hpp"
 #include "armcap/model/link_scaling.hpp"
 #include "armcap/model/origin_form.hpp"
 #include "armcap/model/robot.hpp"

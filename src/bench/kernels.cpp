@@ -148,6 +148,17 @@ Runner rated_payload_runner(const Robot& robot) {
   };
 }
 
+// Each joint's largest |τ| along a motion, by inverse dynamics at its samples.
+JointVector peak_torques(const Robot& robot, const TrajectorySamples& motion) {
+  const DynamicsModel model(robot);
+  DynamicsData data;
+  JointVector peak = JointVector::Zero(robot.dof());
+  for (Eigen::Index k = 0; k < motion.t.size(); ++k)
+    peak = peak.cwiseMax(
+        rnea(model, data, motion.q.col(k), motion.qd.col(k), motion.qdd.col(k)).cwiseAbs());
+  return peak;
+}
+
 // One call = the time-optimal timing of a quintic between two drawn poses on 1,000 grid points:
 // the path's dynamics, the uniform scaling, `passes` passes of the linearized envelope (at most;
 // the default ends when the duration settles) and the re-check. Each joint gets a servo whose
@@ -158,15 +169,10 @@ Runner time_optimal_runner(const Robot& robot, int passes) {
   task.torque_limits.clear();
   task.trajectory.samples_per_segment = 200;
   const TrajectorySamples uniform = sample_trajectory(task.trajectory);
-  const DynamicsModel bare(robot);
-  DynamicsData data;
+  const JointVector peak = peak_torques(robot, uniform);
   RobotDescription d = robot.description();
   for (int j = 0; j < robot.dof(); ++j) {
-    double torque = 0.0;
-    for (Eigen::Index k = 0; k < uniform.t.size(); ++k) {
-      const JointVector q = uniform.q.col(k), qd = uniform.qd.col(k), qdd = uniform.qdd.col(k);
-      torque = std::max(torque, std::abs(rnea(bare, data, q, qd, qdd)(j)));
-    }
+    const double torque = peak(j);
     Actuator servo;
     servo.name = "bench servo";
     servo.stall_torque = 1.5 * torque + 1e-3;
@@ -185,6 +191,58 @@ Runner time_optimal_runner(const Robot& robot, int passes) {
       sum += time_optimal_timing(*model, *spec, *limits, nullptr, options).duration;
     return sum;
   };
+}
+
+// The runner of the time-optimal timing of `task`'s path for `robot` at default options,
+// within the task's torque limits or (without `torques`) none.
+Runner limited_timing_runner(const Robot& robot, const Task& task, bool torques) {
+  auto model = std::make_shared<DynamicsModel>(robot);
+  auto limits = std::make_shared<TorqueLimits>(torques ? TorqueLimits(robot, task)
+                                                       : TorqueLimits::none(robot));
+  auto spec = std::make_shared<TrajectorySpec>(task.trajectory);
+  return [model, limits, spec](long long calls) {
+    double sum = 0.0;
+    for (long long c = 0; c < calls; ++c)
+      sum += time_optimal_timing(*model, *spec, *limits).duration;
+    return sum;
+  };
+}
+
+// One call = the same quintic timed kinematically: each joint's velocity limit 3 times its peak
+// speed and its acceleration limit 1.5 times its peak acceleration in the task's own 2 s timing,
+// no torque limit (an industrial URDF's limits and a planner's accelerations), so the timing
+// needs the path alone and no inverse dynamics.
+Runner time_optimal_kinematic_runner(const Robot& robot) {
+  Task task = payload_task(robot, random_states(robot, 2, kSeed));
+  task.torque_limits.clear();
+  task.trajectory.samples_per_segment = 200;
+  const TrajectorySamples uniform = sample_trajectory(task.trajectory);
+  RobotDescription d = robot.description();
+  task.trajectory.max_acceleration.clear();
+  for (int j = 0; j < robot.dof(); ++j) {
+    d.joints[static_cast<std::size_t>(j)].limits.velocity =
+        3.0 * uniform.qd.row(j).cwiseAbs().maxCoeff() + 1e-3;
+    task.trajectory.max_acceleration.push_back(1.5 * uniform.qdd.row(j).cwiseAbs().maxCoeff() +
+                                               1e-3);
+  }
+  return limited_timing_runner(Robot(d), task, false);
+}
+
+// One call = the same quintic within constant torque limits (1.5 times each joint's peak torque
+// in the task's own timing) and velocity limits (3 times its peak speed): the problem a planner
+// with constant limits solves (toppra's JointTorque and LinearJointVelocity), one pass.
+Runner time_optimal_constant_torque_runner(const Robot& robot) {
+  Task task = payload_task(robot, random_states(robot, 2, kSeed));
+  task.trajectory.samples_per_segment = 200;
+  const TrajectorySamples uniform = sample_trajectory(task.trajectory);
+  const JointVector peak = peak_torques(robot, uniform);
+  RobotDescription d = robot.description();
+  for (int j = 0; j < robot.dof(); ++j) {
+    task.torque_limits[static_cast<std::size_t>(j)] = 1.5 * peak(j) + 1e-3;
+    d.joints[static_cast<std::size_t>(j)].limits.velocity =
+        3.0 * uniform.qd.row(j).cwiseAbs().maxCoeff() + 1e-3;
+  }
+  return limited_timing_runner(Robot(d), task, true);
 }
 
 // One call = one design of a sweep: the robot with one combination of four catalog servos per
@@ -243,6 +301,12 @@ const std::vector<Kernel>& kernels() {
       {"sweep_design", "one design of a sweep, 200-sample task", sweep_design_runner, 20'000},
       {"time_optimal_1pass", "time-optimal timing, 1,000 grid points, one pass",
        [](const Robot& r) { return time_optimal_runner(r, 1); }, 200},
+      {"time_optimal_constant_torque",
+       "time-optimal timing, 1,000 grid points, constant torque and velocity limits",
+       time_optimal_constant_torque_runner, 200},
+      {"time_optimal_kinematic",
+       "time-optimal timing, 1,000 grid points, velocity and acceleration limits only",
+       time_optimal_kinematic_runner, 200},
   };
   return all;
 }

@@ -13,13 +13,28 @@ namespace armcap {
 TimeOptimalTiming fastest_motion(const Robot& robot, const Task& task, double payload_kg,
                                  const TimingOptions& options) {
   const Robot moving = with_own_actuator_masses(robot);
-  const TorqueLimits limits = in_file(task.file, [&] { return TorqueLimits(moving, task); });
+  // An arm without a torque limit anywhere (an industrial URDF's velocity limits and the task's
+  // accelerations) is timed kinematically, as it is when asked.
+  const bool kinematic = options.kinematic || !TorqueLimits::any_given(moving, task);
+  const TorqueLimits limits = in_file(task.file, [&] {
+    return kinematic ? TorqueLimits::none(moving) : TorqueLimits(moving, task);
+  });
   const DynamicsModel model(moving);
   const Payload payload = scaled_payload(unit_payload(task.payload.body), payload_kg);
   return in_file(task.file, [&] {
     return time_optimal_timing(model, task.trajectory, limits,
                                payload_kg > 0.0 ? &payload : nullptr, options);
   });
+}
+
+double grid_error_estimate(const Robot& robot, const Task& task, double payload_kg,
+                           const TimingOptions& options, const TimeOptimalTiming& timing) {
+  const int segments = static_cast<int>(timing.motion.durations.size());
+  TimingOptions half = options;
+  half.grid_points = (timing.grid_points + 1) / 2;
+  if (half.grid_points < 2 * segments + 1) return std::numeric_limits<double>::quiet_NaN();
+  const TimeOptimalTiming coarse = fastest_motion(robot, task, payload_kg, half);
+  return (coarse.duration - timing.duration) / timing.duration;
 }
 
 std::vector<CycleTimePoint> cycle_time_vs_payload(const Robot& robot, const Task& task,

@@ -1,5 +1,7 @@
 // armcap timing ROBOT TASK : the fastest timing of the task's path within the servos' limits.
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -19,6 +21,7 @@ struct TimingCommandOptions {
   RobotArgument robot;
   std::string task, payload, out;
   int grid_points = TimingOptions{}.grid_points;
+  bool kinematic = false;
 };
 
 std::string timing_csv(const TimeOptimalTiming& r) {
@@ -71,12 +74,17 @@ void print_timing(std::ostream& out, const Robot& robot, const TimeOptimalTiming
             << ": " << fixed(100.0 * c / samples, 1) << " %";
     }
   const Eigen::Index k = static_cast<Eigen::Index>(r.max_sample);
-  out << "\nlargest utilization by full inverse dynamics at every sample: "
-      << fixed(r.max.utilization, 6) << " (joint " << r.max.joint + 1 << " "
+  out << "\nlargest utilization "
+      << (r.kinematic ? "of the velocity and acceleration limits" : "by full inverse dynamics")
+      << " at every sample: " << fixed(r.max.utilization, 6) << " (joint " << r.max.joint + 1 << " "
       << timing_limit_name(r.max.limit) << ", t = " << fixed(r.motion.t(k), 4) << " s)\n"
-      << r.grid_points << " grid points, limits held at both ends of every interval; "
-      << "speed-dependent limits linearized in " << r.iterations << " pass(es), within "
-      << scientific(r.envelope_gap, 1) << " of the exact envelope at the solution\n";
+      << r.grid_points << " grid points, limits held at both ends of every interval; ";
+  if (r.kinematic)
+    out << "kinematic: velocity and acceleration limits only, torques neither limited nor "
+           "computed\n";
+  else
+    out << "speed-dependent limits linearized in " << r.iterations << " pass(es), within "
+        << scientific(r.envelope_gap, 1) << " of the exact envelope at the solution\n";
 }
 
 int run_timing(const TimingCommandOptions& o, const GlobalOptions& g) {
@@ -91,10 +99,13 @@ int run_timing(const TimingCommandOptions& o, const GlobalOptions& g) {
                      "must be a mass of 0 or more, got " + quoted_value(o.payload));
   TimingOptions options;
   options.grid_points = o.grid_points;
+  options.kinematic = o.kinematic;
   const TimeOptimalTiming r = fastest_motion(robot, task, payload_kg, options);
+  const double grid_error = grid_error_estimate(robot, task, payload_kg, options, r);
   if (!o.out.empty()) write_file_atomically(o.out, timing_csv(r));
   if (g.json) {
     nlohmann::json out = timing_json(r, robot);
+    out["grid_error_estimate"] = optional_number(grid_error);
     out["robot"] = robot.name();
     out["task"] = task.name;
     out["payload_kg"] = payload_kg;
@@ -104,6 +115,13 @@ int run_timing(const TimingCommandOptions& o, const GlobalOptions& g) {
   std::cout << robot.name() << ", task \"" << task.name << "\", payload " << fixed(payload_kg, 4)
             << " kg\n";
   print_timing(std::cout, robot, r);
+  if (std::isfinite(grid_error))
+    std::cout << "the grid's own error: about " << fixed(100.0 * grid_error, 3)
+              << " % of the duration (the same timing on half the points is that much slower; "
+                 "the error falls as the spacing or faster: --grid "
+              << std::min(4 * r.grid_points, kMaxGridPoints) << " for "
+              << (4 * r.grid_points <= kMaxGridPoints ? "a quarter of it or less" : "less")
+              << ")\n";
   if (!o.out.empty()) std::cout << "wrote " << o.out << "\n";
   return 0;
 }
@@ -128,6 +146,9 @@ void add_timing_command(CLI::App& app, const GlobalOptions& global, Action& run)
   cmd->add_option("--out", o->out,
                   "Write the re-timed motion to a CSV file: t, s, q, q̇, q̈ and the active limit")
       ->type_name("F.csv");
+  cmd->add_flag("--kinematic", o->kinematic,
+                "Velocity and acceleration limits only, torques left free (and not computed), as "
+                "a kinematic planner times an arm; the default where no joint has a torque limit");
   cmd->footer(
       "The path is the task's own; only its timing changes. Along it, with p its parameter (a\n"
       "straight segment's length, else the task's time), τ = a(p)·p̈ + b(p)·ṗ² + c(p) + f(p)·ṗ,\n"
@@ -135,7 +156,9 @@ void add_timing_command(CLI::App& app, const GlobalOptions& global, Action& run)
       "2018), the limits held at both ends of every grid interval and the envelope's speed\n"
       "dependence linearized from the safe side and iterated. Rest-to-rest segments are timed one\n"
       "by one; a segment that does not move keeps its duration. The timing is re-checked by full\n"
-      "inverse dynamics at every sample. Exit 3 when the arm cannot hold a pose of the path.\n\n"
+      "inverse dynamics at every sample. Exit 3 when the arm cannot hold a pose of the path.\n"
+      "An arm with no torque limit (no actuator, effort or task torque_limits: an industrial\n"
+      "URDF's velocity limits and the task's max_acceleration) is timed kinematically.\n\n"
       "Example:\n"
       "  armcap timing robots/sainsmart_s5.json robots/tasks/sainsmart_pick_place.json");
   cmd->callback([&run, &global, o] { run = [&global, o] { return run_timing(*o, global); }; });

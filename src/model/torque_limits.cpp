@@ -2,6 +2,7 @@
 
 #include "armcap/model/torque_limits.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -51,6 +52,30 @@ TorqueLimits::TorqueLimits(const Robot& robot, const Task& task)
     sources_.push_back(source);
     labels_.push_back(who);
   }
+}
+
+TorqueLimits TorqueLimits::none(const Robot& robot) {
+  TorqueLimits out;
+  for (int j = 0; j < robot.dof(); ++j) {
+    out.constant_.push_back(std::numeric_limits<double>::quiet_NaN());
+    out.actuators_.push_back(std::nullopt);
+    out.rms_.push_back(0.0);
+    out.checked_.push_back(0);
+    out.sources_.push_back("none");
+    out.labels_.push_back("joint " + std::to_string(j + 1) + " (" + robot.joint(j).name + ")");
+  }
+  return out;
+}
+
+bool TorqueLimits::any_given(const Robot& robot, const Task& task) {
+  if (!task.torque_limits.empty()) return true;
+  for (int j = 0; j < robot.dof(); ++j)
+    if (robot.joint(j).actuator || robot.joint(j).effort_limit) return true;
+  return false;
+}
+
+bool TorqueLimits::any_checked() const {
+  return std::any_of(checked_.begin(), checked_.end(), [](char c) { return c != 0; });
 }
 
 double TorqueLimits::peak(int j, double speed) const {

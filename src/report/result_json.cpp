@@ -293,7 +293,8 @@ json timing_summary_json(const TimeOptimalTiming& r, const Robot& robot) {
           {"samples", r.motion.t.size()},
           {"active_share", r.active_share},
           {"iterations", r.iterations},
-          {"envelope_gap", r.envelope_gap}};
+          {"envelope_gap", r.envelope_gap},
+          {"kinematic", r.kinematic}};
 }
 
 json timing_json(const TimeOptimalTiming& r, const Robot& robot) {

@@ -78,9 +78,14 @@ void piece_dynamics(const DynamicsModel& model, const Payload* payload, PathPiec
       piece.f(j, k) = friction.viscous * v;
     }
   }
+}
+
+// The midpoints' path (and dynamics, when computed): the mean of their interval's ends.
+void midpoints(PathPiece& piece) {
+  const Eigen::Index C = 2 * piece.path.t.size() - 1;
   for (Eigen::Index k = 1; k < C; k += 2) {
     for (Eigen::MatrixXd* m : {&piece.dq, &piece.ddq, &piece.a, &piece.b, &piece.c, &piece.f})
-      m->col(k) = 0.5 * (m->col(k - 1) + m->col(k + 1));
+      if (m->cols() == C) m->col(k) = 0.5 * (m->col(k - 1) + m->col(k + 1));
     piece.p(k) = 0.5 * (piece.p(k - 1) + piece.p(k + 1));
   }
 }
@@ -88,7 +93,7 @@ void piece_dynamics(const DynamicsModel& model, const Payload* payload, PathPiec
 }  // namespace
 
 std::vector<PathPiece> path_pieces(const DynamicsModel& model, const TrajectorySpec& spec,
-                                   const Payload* payload, int grid_points) {
+                                   const Payload* payload, int grid_points, bool dynamics) {
   const Robot& robot = model.robot();
   const int n = robot.dof();
   const int segments = static_cast<int>(segment_durations(spec).size());
@@ -157,7 +162,8 @@ std::vector<PathPiece> path_pieces(const DynamicsModel& model, const TrajectoryS
         piece.ddq.col(2 * i) = piece.path.qdd.col(i);
       }
     }
-    if (!piece.hold) piece_dynamics(model, payload, piece);
+    if (!piece.hold && dynamics) piece_dynamics(model, payload, piece);
+    if (!piece.hold) midpoints(piece);
     pieces.push_back(std::move(piece));
   }
   return pieces;

@@ -44,9 +44,10 @@ struct PathPiece {
 /// segments within kMaxGridPoints, 3 at the least), with their dynamics with `payload`. Throws
 /// ArgumentError ("grid") when the grid has fewer than 3 points a segment or more than
 /// kMaxGridPoints, or needs more samples than a motion may have, and InputError
-/// (/trajectory/waypoints) when the path has more segments than any grid allows.
+/// (/trajectory/waypoints) when the path has more segments than any grid allows. Without
+/// `dynamics` (no torque is limited) a, b, c and f are left empty: the path alone.
 std::vector<PathPiece> path_pieces(const DynamicsModel& model, const TrajectorySpec& spec,
-                                   const Payload* payload, int grid_points);
+                                   const Payload* payload, int grid_points, bool dynamics);
 
 /// Each joint's limits other than torque, from the robot and the task (infinite: none).
 struct KinematicLimits {

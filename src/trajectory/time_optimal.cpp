@@ -280,10 +280,10 @@ double best_uniform_speed(const Problem& pb) {
       // The coefficients in the task's time s, by the chain rule: q'(s) = q'(p)·p', and so on.
       const double rate = std::abs(d.dq(j, k) * dp),
                    curve = d.dq(j, k) * d2p + d.ddq(j, k) * dp * dp;
-      const double b = d.a(j, k) * d2p + d.b(j, k) * dp * dp, f = d.f(j, k) * dp;
       double y = rate > 0.0 ? pb.speed_bound[jj] / rate : kInfinity;
       if (curve != 0.0) y = std::min(y, std::sqrt(pb.kinematic.acceleration[jj] / std::abs(curve)));
       for (const EnvelopeLine& line : pb.envelopes[jj].lines) {
+        const double b = d.a(j, k) * d2p + d.b(j, k) * dp * dp, f = d.f(j, k) * dp;
         const double speed_term = line.slope * rate;
         y = std::min(y, first_crossing(b, f + speed_term, d.c(j, k) - line.intercept));
         y = std::min(y, first_crossing(-b, speed_term - f, -d.c(j, k) - line.intercept));
@@ -433,8 +433,10 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
                                       const TorqueLimits& limits, const Payload* payload,
                                       const TimingOptions& options) {
   const Robot& robot = model.robot();
+  // Without a torque limit the timing needs the path alone: no inverse dynamics anywhere.
+  const bool dynamics = limits.any_checked();
   const std::vector<detail::PathPiece> pieces =
-      detail::path_pieces(model, spec, payload, options.grid_points);
+      detail::path_pieces(model, spec, payload, options.grid_points, dynamics);
   const JointBounds bounds(robot, limits, detail::kinematic_limits(robot, spec));
   std::vector<Problem> problems;
   problems.reserve(pieces.size());
@@ -465,6 +467,7 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
   m.qdd.resize(n, samples);
   Eigen::Index next = 0;
   DynamicsData data;
+  const JointVector zero = JointVector::Zero(n);
   int moving = 0, active = 0;
   double offset = 0.0;
   for (std::size_t piece_index = 0; piece_index < pieces.size(); ++piece_index) {
@@ -496,14 +499,14 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
         v = piece.dq.col(k) * y;
         acc = piece.dq.col(k) * u + piece.ddq.col(k) * (y * y);
       }
-      const JointVector tau = rnea(model, data, qi, v, acc, payload);
+      const JointVector tau = dynamics ? rnea(model, data, qi, v, acc, payload) : zero;
       ActiveLimit worst = worst_limit(pb, tau, v, acc);
       if (!piece.hold && i > 0 && i < N) {
         // The grid point also ends the interval before, at its p̈: inverse dynamics is linear in
         // q̈, and q̈ differs by q'·Δp̈, so τ differs by exactly a·Δp̈ (a = M q', rotors included).
         const double du = timing.profile.u(i - 1) - u;
-        const ActiveLimit before =
-            worst_limit(pb, tau + piece.a.col(k) * du, v, acc + piece.dq.col(k) * du);
+        const ActiveLimit before = worst_limit(pb, dynamics ? tau + piece.a.col(k) * du : tau, v,
+                                               acc + piece.dq.col(k) * du);
         if (before.utilization > worst.utilization) worst = before;
       }
       piece_active.push_back(worst);
@@ -547,6 +550,7 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
       out.max_sample = static_cast<std::size_t>(k);
     }
   out.duration = offset;
+  out.kinematic = !dynamics;
   out.grid_points = static_cast<int>(samples);
   out.active_share = moving > 0 ? static_cast<double>(active) / moving : 1.0;
   m.duration = out.duration;

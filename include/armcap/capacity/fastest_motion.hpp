@@ -18,6 +18,13 @@ namespace armcap {
 TimeOptimalTiming fastest_motion(const Robot& robot, const Task& task, double payload_kg,
                                  const TimingOptions& options = {});
 
+/// The timing's own error from its grid, relative to its duration, estimated by the same
+/// timing on half as many grid points, T(N/2) − T(N): where the error falls as the spacing (the
+/// paths kept in the task's time) that is T(N) − T(∞); where it falls faster (straight segments)
+/// it is more. NaN where half the grid would have fewer than 3 points a segment.
+double grid_error_estimate(const Robot& robot, const Task& task, double payload_kg,
+                           const TimingOptions& options, const TimeOptimalTiming& timing);
+
 /// The minimum cycle time (motion and the task's rest) at one payload, time-optimal and uniformly
 /// scaled; NaN, with the reason, where the arm cannot carry that payload along the path at all.
 struct CycleTimePoint {

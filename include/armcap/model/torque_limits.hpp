@@ -42,6 +42,14 @@ class TorqueLimits {
   /// a checked joint has neither a torque limit in the task nor an actuator (which the RMS check
   /// needs too).
   TorqueLimits(const Robot& robot, const Task& task);
+  /// No torque limit on any joint (none checked): a timing by the velocity and acceleration
+  /// limits alone, as a kinematic planner times an industrial arm.
+  static TorqueLimits none(const Robot& robot);
+  /// Whether `task` could hold any joint of `robot` to a torque: its own torque_limits, or a
+  /// joint with an actuator or an effort limit.
+  static bool any_given(const Robot& robot, const Task& task);
+  /// Whether any joint's torque is checked at all.
+  bool any_checked() const;
 
   int dof() const { return static_cast<int>(checked_.size()); }
   /// Whether joint j (0-based) limits the payload (the task's check_joints; all by default).
@@ -65,6 +73,8 @@ class TorqueLimits {
   const std::string& joint_label(int j) const { return labels_[static_cast<std::size_t>(j)]; }
 
  private:
+  TorqueLimits() = default;
+
   std::vector<double> constant_;  // the task's limit; NaN: the actuator's envelope
   std::vector<std::optional<Actuator>> actuators_;  // copies: the limits outlive any robot
   std::vector<double> rms_;                         // 0: no rating

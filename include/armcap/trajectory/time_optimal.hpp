@@ -41,6 +41,9 @@ struct TimingOptions {
   /// `tolerance` (relative).
   int max_iterations = 30;
   double tolerance = 1e-4;
+  /// Velocity and acceleration limits only, the torques left free (and never computed), as a
+  /// kinematic planner times an arm; also taken where no joint has a torque limit at all.
+  bool kinematic = false;
 };
 
 /// The most grid points a timing may use, and the grid it uses unless told otherwise.
@@ -82,6 +85,7 @@ struct TimeOptimalTiming {
   std::vector<double> uniform_segment_durations;
   int grid_points = 0;
   int iterations = 0;
+  bool kinematic = false;  // timed by velocity and acceleration limits alone, no dynamics
   /// How far the linearized limits lie inside the exact ones at the solution: the largest
   /// |difference| / limit over every joint, line and sample. 0 when no limit depends on speed.
   double envelope_gap = 0.0;
@@ -90,8 +94,10 @@ struct TimeOptimalTiming {
 /// The minimum-time timing of `spec`'s path for `model`'s robot carrying `payload` (nullptr:
 /// none), within the checked joints' peak limits (`limits`, speed-dependent), every joint's
 /// velocity limit (the robot's and the task's max_velocity) and the task's max_acceleration. The
-/// motion starts and ends at rest. Throws NoAnswerError when no timing follows the path (the arm
-/// cannot hold a pose of it), ArgumentError for a grid beyond kMaxGridPoints or the sample limit.
+/// motion starts and ends at rest. Where no joint's torque is checked (TorqueLimits::none) the
+/// path's dynamics are never computed. Throws NoAnswerError when no timing follows the path (the
+/// arm cannot hold a pose of it), ArgumentError for a grid beyond kMaxGridPoints or the sample
+/// limit.
 TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const TrajectorySpec& spec,
                                       const TorqueLimits& limits, const Payload* payload = nullptr,
                                       const TimingOptions& options = {});
