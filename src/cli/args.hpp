@@ -105,5 +105,4 @@ void warn_outside_limits(const Robot& robot, const JointVector& q, bool degrees,
 /// Prints one JSON document, indented, on standard output (json_text).
 void print_json(const nlohmann::json& doc);
 
-
 }  // namespace armcap::cli
