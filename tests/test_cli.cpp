@@ -5,6 +5,9 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Geometry>
+
+#include "armcap/core/units.hpp"
 #include "support.hpp"
 
 using armcap::test::read_file;
@@ -517,4 +520,50 @@ TEST_CASE("timing: an arm without torque limits is timed kinematically, --kinema
   CHECK(!with_torque["kinematic"].get<bool>());
   CHECK(free["kinematic"].get<bool>());
   CHECK(free["duration_s"].get<double>() < with_torque["duration_s"].get<double>());
+}
+
+TEST_CASE("ik on a 5-joint arm: the gripper's pitch and roll, not an arbitrary wrist roll") {
+  // The issue's case: the SO-101's ik listed 11 position-only solutions with an arbitrary wrist
+  // roll, and --pitch was refused. Its gripper points along the wrist roll's axis, which lies
+  // horizontal along +x at q = 0 (the URDF's zero: the Jacobian's ω₅ is (-1, 0, 0) there).
+  const std::string so101 = kRobots + "/so101.json";
+  const auto r = run_cli("--json ik " + so101 + " --xyz 0.25,0,0.1 --deg --pitch -45 --roll 90");
+  REQUIRE(r.exit_code == 0);
+  const json ik = json::parse(r.output);
+  REQUIRE(!ik["solutions"].empty());
+  // The roll axis at q = 0 as the URDF has it, (-1, 0, 0) to 1e-5 rad, reversed to point out of
+  // the wrist, carried by the tool's rotation to any pose.
+  const json rest = json::parse(run_cli("--json fk " + so101 + " --q 0,0,0,0,0").output);
+  const json jacobian = json::parse(run_cli("--json jacobian " + so101 + " --q 0,0,0,0,0").output);
+  Eigen::Matrix3d R0;
+  Eigen::Vector3d approach0;
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) R0(i, k) = rest["rotation"][i][k].get<double>();
+    approach0(i) = -jacobian["jacobian"][3 + i][4].get<double>();
+  }
+  CHECK(approach0.x() == doctest::Approx(1).epsilon(1e-9));
+  const Eigen::Vector3d approach_in_tool = R0.transpose() * approach0;
+  for (const json& s : ik["solutions"]) {
+    std::string q;
+    for (const auto& v : s["q"]) q += (q.empty() ? "" : ",") + std::to_string(v.get<double>());
+    const json fk = json::parse(run_cli("--json fk " + so101 + " --q " + q).output);
+    Eigen::Matrix3d R;
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) R(i, k) = fk["rotation"][i][k].get<double>();
+    // to_string keeps 6 decimals of each joint angle: the check is to 1e-5.
+    const Eigen::Vector3d approach = R * approach_in_tool;
+    CHECK(std::asin(approach.z()) * 180 / armcap::kPi == doctest::Approx(-45).epsilon(1e-5));
+    CHECK(fk["position"][0].get<double>() == doctest::Approx(0.25).epsilon(1e-5));
+    CHECK(std::abs(fk["position"][1].get<double>()) < 1e-5);
+    CHECK(fk["position"][2].get<double>() == doctest::Approx(0.1).epsilon(1e-5));
+    CHECK(s["q"][4].get<double>() == doctest::Approx(armcap::kPi / 2).epsilon(1e-12));
+  }
+  // Without --roll the roll joint keeps --q0's value (0 by default), and says so.
+  const auto kept = run_cli("ik " + so101 + " --xyz 0.25,0,0.1 --deg --pitch -45");
+  CHECK(kept.exit_code == 0);
+  CHECK(kept.output.find("joint 5 kept at 0.0000°") != std::string::npos);
+  // --roll belongs to such arms, with --pitch.
+  CHECK(run_cli("ik " + so101 + " --xyz 0.25,0,0.1 --roll 1").exit_code == 2);
+  CHECK(run_cli("ik " + kRobots + "/open_manipulator_x.json --xyz 0.2,0.05,0.1 --pitch 0 --roll 1")
+            .exit_code == 2);
 }

@@ -15,7 +15,7 @@ namespace {
 
 struct IkCommandOptions {
   RobotArgument robot;
-  std::string xyz, units = "m", pitch, rpy, q0;
+  std::string xyz, units = "m", pitch, roll, rpy, q0;
 };
 
 int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
@@ -25,6 +25,8 @@ int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
   IkOptions options;
   if (!o.pitch.empty())
     options.wrist_pitch = parse_joint_value(o.pitch, JointType::Revolute, g.deg, "--pitch");
+  if (!o.roll.empty())
+    options.wrist_roll = parse_joint_value(o.roll, JointType::Revolute, g.deg, "--roll");
   if (!o.rpy.empty()) {
     // Angles as for --pitch: radians, degrees with --deg, or with their unit.
     const Eigen::Vector3d rpy =
@@ -44,7 +46,7 @@ int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
                                   {"residual", s.residual},
                                   {"within_limits", s.within_limits},
                                   {"branch", s.branch}});
-      if (options.orientation)
+      if (options.orientation || options.wrist_pitch)
         out["solutions"].back()["orientation_residual"] = s.orientation_residual;
     }
     print_json(out);
@@ -59,7 +61,8 @@ int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
   std::vector<std::string> header = {"#", "branch"};
   for (int i = 0; i < robot.dof(); ++i) header.push_back(robot.joint(i).name);
   header.push_back("residual");
-  if (options.orientation) header.push_back("rotation residual");
+  const bool angles = options.orientation || result.method.find("gripper") != std::string::npos;
+  if (angles) header.push_back("rotation residual");
   header.push_back("limits");
   Table table(header);
   for (std::size_t k = 0; k < result.solutions.size(); ++k) {
@@ -70,7 +73,7 @@ int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
     res.precision(2);
     res << std::scientific << s.residual << " m";
     row.push_back(res.str());
-    if (options.orientation) {
+    if (angles) {
       std::ostringstream turned;
       turned.precision(2);
       turned << std::scientific << s.orientation_residual << " rad";
@@ -100,8 +103,13 @@ void add_ik_command(CLI::App& app, const GlobalOptions& global, Action& run) {
       ->check(CLI::IsMember({"m", "cm", "mm"}));
   cmd->add_option("--pitch", o->pitch,
                   "For 4-joint arms whose wrist pitches the tool point: the last link's angle "
-                  "above the horizontal in the arm's plane (rad, \"30 deg\", or degrees with "
-                  "--deg); refused for any other arm")
+                  "above the horizontal in the arm's plane; for 5-joint arms whose last joint "
+                  "rolls the gripper (the SO-101): the roll axis's (rad, \"30 deg\", or degrees "
+                  "with --deg); refused for any other arm")
+      ->type_name("ANGLE");
+  cmd->add_option("--roll", o->roll,
+                  "With --pitch on a 5-joint arm: the wrist roll joint's angle (default: --q0's, "
+                  "or 0)")
       ->type_name("ANGLE");
   cmd->add_option("--rpy", o->rpy,
                   "Full pose, for arms of six or more joints: the tool's roll, pitch, yaw in the "
@@ -119,6 +127,7 @@ void add_ik_command(CLI::App& app, const GlobalOptions& global, Action& run) {
       "Example (seed 001, Example 2):\n"
       "  armcap ik robots/sainsmart_s5.json --xyz 10,10,15 --units cm\n"
       "  armcap ik robots/open_manipulator_x.json --xyz 0.2,0.05,0.1 --deg --pitch -30\n"
+      "  armcap ik robots/so101.json --xyz 0.25,0,0.1 --deg --pitch -45 --roll 90\n"
       "  armcap ik robots/puma560.json --xyz 0.5,0.2,0.3 --deg --rpy 0,90,0");
   cmd->callback([&run, &global, o] { run = [&global, o] { return run_ik(*o, global); }; });
 }

@@ -248,29 +248,62 @@ JointVector clamp_to_limits(const Robot& robot, JointVector q) {
   return q;
 }
 
-// The error a step must remove: the position's, and for a full pose the rotation vector of
-// R_target·Rᵀ (world frame), the angular rows of the geometric Jacobian's velocity.
-Eigen::VectorXd pose_error(const Robot& robot, const JointVector& q, const Eigen::Vector3d& target,
-                           const std::optional<Eigen::Matrix3d>& orientation) {
+// What a step must remove at q, and how the joints move it: e = wanted − actual, J = ∂actual/∂q.
+struct Residual {
+  Eigen::VectorXd e;
+  Eigen::MatrixXd J;
+};
+
+// The position's error, and for a full pose the rotation vector of R_target·Rᵀ (world frame),
+// with the geometric Jacobian's rows.
+Residual pose_residual(const Robot& robot, const JointVector& q, const Eigen::Vector3d& target,
+                       const std::optional<Eigen::Matrix3d>& orientation) {
   const Eigen::Isometry3d t = fkine(robot, q);
-  Eigen::VectorXd e(orientation ? 6 : 3);
-  e.head<3>() = target - t.translation();
+  const int rows = orientation ? 6 : 3;
+  Residual r{Eigen::VectorXd(rows), jacob0(robot, q).topRows(rows)};
+  r.e.head<3>() = target - t.translation();
   if (orientation) {
     const Eigen::AngleAxisd rotation(*orientation * t.linear().transpose());
-    e.tail<3>() = rotation.angle() * rotation.axis();
+    r.e.tail<3>() = rotation.angle() * rotation.axis();
   }
-  return e;
+  return r;
 }
 
-// Damped least squares with Marquardt's adaptive λ, projected onto the joint limits.
-IkResult levenberg_marquardt(const Robot& robot, const Eigen::Vector3d& target,
-                             const IkOptions& options) {
-  IkResult result;
-  const bool full = options.orientation.has_value();
-  result.method = full ? "levenberg-marquardt (position and orientation, joint limits honoured)"
-                       : "levenberg-marquardt (position only, joint limits honoured)";
+// A 5-joint arm's gripper angles: the pitch of the last joint's axis (the roll axis, pointing
+// away from the wrist) above the horizontal, and the roll joint's own angle.
+struct GripperAngles {
+  double pitch, roll;
+  double sense;  // +1 or -1: the last joint's axis, or its opposite, points out of the wrist
+};
+
+// The position's error, the pitch's and the roll's: the pitch's gradient from the joint axes
+// (∂ω₅/∂q_k = ω_k × ω₅ for the joints before the roll), the roll's the unit row of its joint.
+Residual gripper_residual(const Robot& robot, const JointVector& q, const Eigen::Vector3d& target,
+                          const GripperAngles& wanted) {
   const int n = robot.dof();
-  const int rows = full ? 6 : 3;
+  const Jacobian J = jacob0(robot, q);
+  Residual r{Eigen::VectorXd(5), Eigen::MatrixXd::Zero(5, n)};
+  r.e.head<3>() = target - fkine(robot, q).translation();
+  r.J.topRows(3) = J.topRows(3);
+  const Eigen::Vector3d approach = wanted.sense * J.block<3, 1>(3, n - 1);
+  const double sine = std::clamp(approach.z(), -1.0, 1.0);
+  const double cosine = std::max(std::sqrt(1.0 - sine * sine), 1e-9);
+  r.e(3) = wanted.pitch - std::asin(sine);
+  for (int k = 0; k < n - 1; ++k)
+    r.J(3, k) = Eigen::Vector3d(J.block<3, 1>(3, k)).cross(approach).z() / cosine;
+  r.e(4) = std::remainder(wanted.roll - q(n - 1), 2 * kPi);
+  r.J(4, n - 1) = 1.0;
+  return r;
+}
+
+// Damped least squares with Marquardt's adaptive λ, projected onto the joint limits, from the
+// current pose, zero and random seeds; every pose whose residual vanishes is a solution.
+template <typename ResidualAt>
+double levenberg_marquardt(const Robot& robot, const IkOptions& options, IkResult& result,
+                           const Eigen::Vector3d& target, ResidualAt residual_at,
+                           const std::optional<Eigen::Matrix3d>& orientation,
+                           Eigen::VectorXd& best_error) {
+  const int n = robot.dof();
   std::vector<JointVector> seeds;
   if (options.current) seeds.push_back(clamp_to_limits(robot, *options.current));
   seeds.push_back(clamp_to_limits(robot, JointVector::Zero(n)));
@@ -283,42 +316,108 @@ IkResult levenberg_marquardt(const Robot& robot, const Eigen::Vector3d& target,
     seeds.push_back(q);
   }
   double best = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd best_error;  // the closest pose's error: position (m), then rotation (rad)
   for (const JointVector& seed : seeds) {
     JointVector q = seed;
-    Eigen::VectorXd error = pose_error(robot, q, target, options.orientation);
+    Residual r = residual_at(q);
     double lambda = 1e-3;
-    for (int it = 0; it < options.max_iterations && error.norm() > options.tolerance; ++it) {
-      const Eigen::MatrixXd J = jacob0(robot, q).topRows(rows);
-      const Eigen::MatrixXd JtJ = J.transpose() * J;
+    for (int it = 0; it < options.max_iterations && r.e.norm() > options.tolerance; ++it) {
+      const Eigen::MatrixXd JtJ = r.J.transpose() * r.J;
       const Eigen::VectorXd step = (JtJ + lambda * (JtJ.diagonal().asDiagonal().toDenseMatrix() +
                                                     Eigen::MatrixXd::Identity(n, n)))
                                        .ldlt()
-                                       .solve(J.transpose() * error);
+                                       .solve(r.J.transpose() * r.e);
       const JointVector trial = clamp_to_limits(robot, q + step);
-      const Eigen::VectorXd trial_error = pose_error(robot, trial, target, options.orientation);
-      if (trial_error.norm() < error.norm()) {
+      Residual trial_r = residual_at(trial);
+      if (trial_r.e.norm() < r.e.norm()) {
         q = trial;
-        error = trial_error;
+        r = std::move(trial_r);
         lambda = std::max(lambda / 3, 1e-12);
       } else {
         lambda *= 4;
         if (lambda > 1e8) break;
       }
     }
-    if (error.norm() < best) {
-      best = error.norm();
-      best_error = error;
+    if (r.e.norm() < best) {
+      best = r.e.norm();
+      best_error = r.e;
     }
-    if (error.norm() <= options.tolerance)
-      add_solution(result, robot, target, q, "numerical", options.orientation);
+    if (r.e.norm() <= options.tolerance)
+      add_solution(result, robot, target, q, "numerical", orientation);
   }
+  return best;
+}
+
+// The position (and with `options.orientation` the whole pose) by damped least squares.
+IkResult numerical_pose(const Robot& robot, const Eigen::Vector3d& target,
+                        const IkOptions& options) {
+  IkResult result;
+  const bool full = options.orientation.has_value();
+  result.method = full ? "levenberg-marquardt (position and orientation, joint limits honoured)"
+                       : "levenberg-marquardt (position only, joint limits honoured)";
+  Eigen::VectorXd best_error;
+  levenberg_marquardt(
+      robot, options, result, target,
+      [&](const JointVector& q) { return pose_residual(robot, q, target, options.orientation); },
+      options.orientation, best_error);
   if (result.solutions.empty()) {
     std::ostringstream out;
     out << "target " << format_point(target) << (full ? " with the given orientation" : "")
         << " is out of reach within the joint limits: the closest pose found misses it by "
         << fixed(best_error.head<3>().norm() * 1000.0, 3) << " mm";
     if (full) out << " and " << fixed(best_error.tail<3>().norm() * 180.0 / kPi, 4) << "°";
+    throw NoAnswerError(out.str());
+  }
+  return result;
+}
+
+// Whether the last of five revolute joints rolls about an axis square to the joint before it
+// (the SO-101's wrist roll after its wrist flex), at q = 0; the sense that points its axis out of
+// the wrist, toward the tool, or 0 when it does not. To 10⁻⁴ rad: vendor URDFs round their axes.
+double rolling_last_joint(const Robot& robot) {
+  const int n = robot.dof();
+  if (n != 5) return 0.0;
+  for (int i = 0; i < n; ++i)
+    if (robot.joint(i).type != JointType::Revolute) return 0.0;
+  const JointVector zero = JointVector::Zero(n);
+  const Jacobian J = jacob0(robot, zero);
+  const Eigen::Vector3d roll = J.block<3, 1>(3, n - 1), before = J.block<3, 1>(3, n - 2);
+  if (std::abs(roll.dot(before)) > 1e-4) return 0.0;
+  // The tool moves along ω₄ × (tool − wrist) as the joint before turns; its lever is that
+  // vector's cross with ω₄ again, pointing from the wrist's axis to the tool.
+  const Eigen::Vector3d moved = J.block<3, 1>(0, n - 2), lever = moved.cross(before);
+  if (lever.norm() < 1e-9) return 0.0;
+  return roll.dot(lever) >= 0.0 ? 1.0 : -1.0;
+}
+
+// The position with the gripper's pitch and roll, for a 5-joint arm with a rolling last joint.
+IkResult numerical_gripper(const Robot& robot, const Eigen::Vector3d& target,
+                           const IkOptions& options, double sense) {
+  IkResult result;
+  const int n = robot.dof();
+  const JointVector current = options.current.value_or(JointVector::Zero(n));
+  const GripperAngles wanted{*options.wrist_pitch, options.wrist_roll.value_or(current(n - 1)),
+                             sense};
+  result.method = "levenberg-marquardt (position, gripper pitch and roll, joint limits honoured)";
+  if (!options.wrist_roll)
+    result.notes.push_back("the wrist roll was not given (--roll): joint " + std::to_string(n) +
+                           " kept at " + fixed(wanted.roll * 180.0 / kPi, 4) + "°");
+  Eigen::VectorXd best_error;
+  levenberg_marquardt(
+      robot, options, result, target,
+      [&](const JointVector& q) { return gripper_residual(robot, q, target, wanted); },
+      std::nullopt, best_error);
+  for (IkSolution& s : result.solutions) {
+    const Residual r = gripper_residual(robot, s.q, target, wanted);
+    s.orientation_residual = r.e.tail<2>().norm();
+  }
+  if (result.solutions.empty()) {
+    std::ostringstream out;
+    out << "target " << format_point(target) << " with the gripper's pitch of "
+        << fixed(wanted.pitch * 180.0 / kPi, 4) << "° and roll of "
+        << fixed(wanted.roll * 180.0 / kPi, 4)
+        << "° is out of reach within the joint limits: the closest pose found misses it by "
+        << fixed(best_error.head<3>().norm() * 1000.0, 3) << " mm and "
+        << fixed(best_error.tail<2>().norm() * 180.0 / kPi, 4) << "°";
     throw NoAnswerError(out.str());
   }
   return result;
@@ -353,20 +452,28 @@ IkResult inverse_kinematics(const Robot& robot, const Eigen::Vector3d& target,
                               robot.name() + "\" has " + std::to_string(robot.dof()));
     if (options.wrist_pitch)
       throw ArgumentError("pitch", "goes with a tool position; --rpy gives the whole orientation");
-    return levenberg_marquardt(robot, target, options);
+    return numerical_pose(robot, target, options);
   }
+  if (options.wrist_roll && !std::isfinite(*options.wrist_roll))
+    throw ArgumentError("roll", "must be a finite angle");
+  const double sense = rolling_last_joint(robot);
+  if (options.wrist_roll && !(sense != 0.0 && options.wrist_pitch))
+    throw ArgumentError("roll",
+                        "goes with --pitch on a 5-joint arm whose last joint rolls the gripper");
+  if (options.wrist_pitch && sense != 0.0) return numerical_gripper(robot, target, options, sense);
   const auto arm = planar_arm(robot);
   if (options.wrist_pitch && !(arm && arm->pitching_wrist))
     throw ArgumentError("pitch",
                         "applies to 4-joint arms whose fourth joint pitches the tool point in the "
-                        "arm's vertical plane; robot \"" +
+                        "arm's vertical plane, and to 5-joint arms whose last joint rolls the "
+                        "gripper; robot \"" +
                             robot.name() + "\" " +
                             (arm ? "has a wrist that does not move the tool point"
                                  : "does not have that shape (a vertical waist, then joints "
                                    "turning in the vertical plane through it)"));
   if (arm && (!arm->pitching_wrist || options.wrist_pitch))
     return closed_form(robot, *arm, target, options);
-  IkResult result = levenberg_marquardt(robot, target, options);
+  IkResult result = numerical_pose(robot, target, options);
   if (arm) {
     result.closed_form_needs_pitch = true;
     result.notes.push_back(

@@ -23,7 +23,12 @@ struct IkOptions {
   /// Pitch of the last link (from the wrist axis to the tool point) above the horizontal, in
   /// the arm's vertical plane (rad; θ2 + θ3 + θ4 for the IPN arm's DH angles), needed by the
   /// closed form when a pitching wrist moves the tool point. An ArgumentError for any other arm.
+  /// On a 5-joint arm whose last joint rolls the gripper (the SO-101): the pitch of that roll
+  /// axis, pointing out of the wrist, above the horizontal; solved numerically with the roll.
   std::optional<double> wrist_pitch;
+  /// With wrist_pitch on such an arm, the roll joint's angle (default: kept at `current`'s, or
+  /// 0). An ArgumentError on any other arm.
+  std::optional<double> wrist_roll;
   /// The tool's orientation in the base frame, for a full pose (arms of six or more joints):
   /// solved by damped least squares on the position and orientation error.
   std::optional<Eigen::Matrix3d> orientation;
