@@ -178,6 +178,41 @@ TEST_CASE("reflected rotor inertia adds N² J_m on the diagonal and N² J_m q̈ 
   CHECK(M(0, 0) - M0(0, 0) == doctest::Approx(2e-3).epsilon(1e-12));
 }
 
+TEST_CASE("an armature is the output-side inertia: A on the diagonal and A q̈ in τ") {
+  // BAM's STS3215 (params/feetech_sts3215_7_4V/m1.json, commit 1b5a1ce): armature
+  // 0.02840336348682085 kg·m² at the output, of a 1:345 gearbox.
+  const double A = 0.02840336348682085;
+  RobotDescription d = planar_arm(1, std::array{0.3}.data(), std::array{0.1}.data(),
+                                  std::array{0.5}.data(), std::array{0.01}.data());
+  Actuator servo;
+  servo.name = "STS3215";
+  servo.stall_torque = 1.9;
+  servo.no_load_speed = 5.4;
+  servo.gear_ratio = 345;
+  servo.armature = A;
+  d.joints[0].actuator = servo;
+  const Robot with_armature(d);
+  d.joints[0].actuator->armature.reset();
+  d.joints[0].actuator->rotor_inertia = A / (345.0 * 345.0);
+  const Robot with_rotor(d);
+  DynamicsData data;
+  JointVector q(1), qd(1), qdd(1);
+  q << 0.3;
+  qd << 0.7;
+  qdd << 2.0;
+  DynamicsTerms off;
+  off.rotor_inertia = false;
+  const DynamicsModel model(with_armature), same(with_rotor);
+  CHECK(rnea(model, data, q, qd, qdd)(0) - rnea(model, data, q, qd, qdd, nullptr, off)(0) ==
+        doctest::Approx(A * 2.0).epsilon(1e-12));
+  CHECK(rnea(model, data, q, qd, qdd)(0) ==
+        doctest::Approx(rnea(same, data, q, qd, qdd)(0)).epsilon(1e-14));
+  JointMatrix M, M0;
+  crba(model, data, q, M);
+  crba(model, data, q, M0, nullptr, off);
+  CHECK(M(0, 0) - M0(0, 0) == doctest::Approx(A).epsilon(1e-12));
+}
+
 TEST_CASE("Coulomb friction: sign, and the smooth tanh option") {
   RobotDescription d = planar_arm(1, std::array{0.3}.data(), std::array{0.1}.data(),
                                   std::array{0.5}.data(), std::array{0.01}.data());

@@ -64,10 +64,7 @@ DynamicsConstants derive_constants(const Robot& robot) {
     b.at_origin = OriginInertia::of_body(b.mass, b.com, b.inertia);
     b.viscous = j.friction.viscous;
     b.coulomb = j.friction.coulomb;
-    b.reflected_inertia = 0.0;
-    if (j.actuator && j.actuator->rotor_inertia)
-      b.reflected_inertia =
-          j.actuator->gear_ratio * j.actuator->gear_ratio * *j.actuator->rotor_inertia;
+    b.reflected_inertia = j.actuator ? j.actuator->output_inertia() : 0.0;
     k.has_friction = k.has_friction || b.viscous != 0.0 || b.coulomb != 0.0;
     k.has_rotor_inertia = k.has_rotor_inertia || b.reflected_inertia != 0.0;
     k.bodies.push_back(b);

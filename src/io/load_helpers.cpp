@@ -139,7 +139,7 @@ Eigen::Matrix3d inertia_tensor(const JsonNode& node, Warnings* warnings) {
 
 Actuator actuator(const JsonNode& node) {
   node.expect_object({"name", "vendor", "voltage", "stall_torque", "no_load_speed", "rated_torque",
-                      "mass", "gear_ratio", "rotor_inertia", "source", "notes",
+                      "mass", "gear_ratio", "rotor_inertia", "armature", "source", "notes",
                       "torque_speed_curve", "cost", "stall_current", "no_load_current",
                       "idle_current"});
   Actuator a;
@@ -158,6 +158,13 @@ Actuator actuator(const JsonNode& node) {
   if (const auto n = node.find("gear_ratio")) a.gear_ratio = positive(*n, Dimension::Dimensionless);
   if (const auto n = node.find("rotor_inertia"))
     a.rotor_inertia = non_negative(*n, Dimension::Inertia);
+  if (const auto n = node.find("armature")) {
+    if (a.rotor_inertia)
+      n->fail(
+          "gives the inertia at the output that \"rotor_inertia\" gives at the motor (times "
+          "gear_ratio²): give one of them");
+    a.armature = non_negative(*n, Dimension::Inertia);
+  }
   if (const auto n = node.find("source")) a.source = n->string();
   if (const auto n = node.find("cost")) {
     a.cost = n->quantity(Dimension::Dimensionless);

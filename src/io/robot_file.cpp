@@ -173,6 +173,7 @@ nlohmann::json actuator_to_json(const Actuator& a) {
   if (a.rated_torque) out["rated_torque"] = *a.rated_torque;
   if (a.mass) out["mass"] = *a.mass;
   if (a.rotor_inertia) out["rotor_inertia"] = *a.rotor_inertia;
+  if (a.armature) out["armature"] = *a.armature;
   if (a.cost) out["cost"] = *a.cost;
   if (a.stall_current) out["stall_current"] = *a.stall_current;
   if (a.no_load_current) out["no_load_current"] = *a.no_load_current;

@@ -24,6 +24,11 @@ double Actuator::peak_torque_at(double speed) const {
   return 0.0;
 }
 
+double Actuator::output_inertia() const {
+  if (armature) return *armature;
+  return rotor_inertia ? gear_ratio * gear_ratio * *rotor_inertia : 0.0;
+}
+
 double Actuator::continuous_torque() const {
   return rated_torque ? *rated_torque : kContinuousFractionOfStall * stall_torque;
 }

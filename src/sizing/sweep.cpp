@@ -19,7 +19,7 @@ namespace armcap {
 namespace {
 
 bool moves_its_rotor(const Actuator& a) {
-  return a.rotor_inertia && *a.rotor_inertia > 0.0;
+  return a.output_inertia() > 0.0;
 }
 
 }  // namespace

@@ -25,6 +25,9 @@ struct Actuator {
   std::optional<double> mass;          // kg
   double gear_ratio = 1.0;
   std::optional<double> rotor_inertia;  // kg·m², at the motor side of the gear
+  /// kg·m², the rotor and gears as the output sees them (BAM's and MuJoCo's `armature`): what
+  /// rotor_inertia gives times gear_ratio². A catalog entry gives one or the other.
+  std::optional<double> armature;
   std::vector<TorqueSpeedPoint> curve;  // empty: the straight line stall -> no-load
   std::optional<double> cost;           // price in the catalog's currency, for the cost objective
   /// Electrical figures at `voltage` (A), where the datasheet gives them: the motor's current at
@@ -35,6 +38,9 @@ struct Actuator {
   /// when one is given, else from the line (0, stall_torque) -> (no_load_speed, 0).
   /// Zero at and beyond the no-load speed.
   double peak_torque_at(double speed) const;
+  /// The inertia the rotor and gears add at the output (kg·m²): `armature`, else
+  /// gear_ratio²·rotor_inertia, else 0.
+  double output_inertia() const;
   /// The torque it may deliver continuously (N·m): the rated torque when the vendor gives one,
   /// else kContinuousFractionOfStall of the stall torque.
   double continuous_torque() const;
