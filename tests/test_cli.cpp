@@ -120,8 +120,9 @@ TEST_CASE("payload's peak |τ| is the peak torque, as size finds it, beside |τ|
 
 TEST_CASE("a servo over its continuous rating is marked in every table, whatever the task checks") {
   // The issue's case: the SO-101's own servos on its pick and place at its own 100 g, a task
-  // that checks peaks only, run at 100.4 % (shoulder) and 103.1 % (elbow) of their rated
-  // 5 kgf·cm; size showed their peak utilizations only (40.2 %, 31.4 %).
+  // that checks peaks only, run above their rated 5 kgf·cm: the shoulder (100.4 % then, more
+  // since the STS3215's armature counts) and the still elbow at 103.1 %, which no inertia
+  // changes; size showed their peak utilizations only.
   const std::string args = kRobots + "/so101.json " + kRobots + "/tasks/so101_pick_place.json";
   const auto text = run_cli("size " + args);
   REQUIRE(text.exit_code == 0);
@@ -134,7 +135,15 @@ TEST_CASE("a servo over its continuous rating is marked in every table, whatever
     CHECK(z["joints"][j]["given_rms_utilization"].get<double>() > 1.0);
     CHECK(z["joints"][j]["given_over_a_rating"].get<bool>());
   }
-  CHECK(text.output.find("STS3215-C001 40.2 % / 100.4 %* ! / 30.0 %") != std::string::npos);
+  const auto row = [](const std::string& text, const std::string& start) {
+    const auto at = text.find("\n" + start);
+    return at == std::string::npos ? std::string()
+                                   : text.substr(at + 1, text.find('\n', at + 1) - at);
+  };
+  const std::string shoulder = row(text.output, "2 shoulder_lift");
+  CHECK(shoulder.find("STS3215-C001 ") != std::string::npos);
+  CHECK(shoulder.substr(shoulder.find("STS3215-C001 ")).find(" %* ! / 30.0 %") !=
+        std::string::npos);
   CHECK(text.output.find("STS3215-C001 31.4 % / 103.1 %* ! / 0.0 %") != std::string::npos);
   CHECK(text.output.find("! above 100 %: beyond the servo's rating") != std::string::npos);
   // payload's table: the RMS at the payload found, marked where above the rating.
@@ -145,7 +154,10 @@ TEST_CASE("a servo over its continuous rating is marked in every table, whatever
   ScratchDir dir;
   REQUIRE(run_cli("report " + args + " --out " + dir.path("r")).exit_code == 0);
   const std::string md = read_file(dir.path("r/report.md"));
-  CHECK(md.find("| STS3215-C001 | 40.2 % / 100.4 % ! / 30.0 % |") != std::string::npos);
+  CHECK(md.find("| STS3215-C001 | 31.4 % / 103.1 % ! / 0.0 % |") != std::string::npos);
+  const std::string md_shoulder =
+      row(md.substr(md.find("## Requirements and actuators")), "| 2 shoulder_lift");
+  CHECK(md_shoulder.find("% ! / 30.0 % |") != std::string::npos);
   CHECK(md.find("! above 100 %") != std::string::npos);
   // The torque plot: the continuous rating's lines beside the RMS (0.505 N·m against 0.49 N·m on
   // the elbow), the RMS on the torque's side, the payload in the title; the operating points'
@@ -191,7 +203,8 @@ TEST_CASE("validate accepts every bundled file") {
   const auto j =
       run_cli("validate --json " + kRobots + "/sainsmart_s5.json " + kRobots + "/actuators.json");
   REQUIRE(j.exit_code == 0);
-  const json doc = json::parse(j.output);
+  // stdout's JSON object, then stderr's warning lines (the S5's servos give no armature)
+  const json doc = json::parse(j.output.substr(0, j.output.rfind("\n}") + 2));
   REQUIRE(doc["files"].size() == 2);
   CHECK(doc["files"][0]["kind"] == "robot");
   CHECK(doc["files"][0]["ok"] == true);
