@@ -159,6 +159,9 @@ TEST_CASE("a servo over its continuous rating is marked in every table, whatever
       row(md.substr(md.find("## Requirements and actuators")), "| 2 shoulder_lift");
   CHECK(md_shoulder.find("% ! / 30.0 % |") != std::string::npos);
   CHECK(md.find("! above 100 %") != std::string::npos);
+  // The report says the STS3215's armature counts (BAM's 0.02840 kg·m²).
+  CHECK(md.find("armature (their rotor and gears as the joint sees them), counted in every "
+                "torque: joint 1 0.0284 kg·m²") != std::string::npos);
   // The torque plot: the continuous rating's lines beside the RMS (0.505 N·m against 0.49 N·m on
   // the elbow), the RMS on the torque's side, the payload in the title; the operating points'
   // continuous lines dotted, apart from the dashed envelope of the robot's own servo.

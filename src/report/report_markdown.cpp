@@ -87,6 +87,18 @@ void robot_section(std::ostringstream& md, const Robot& robot) {
     t.row(row);
   }
   md << t.out.str() << '\n';
+  // The servos' own inertia at the output, where they give it: the dynamics count it.
+  std::string armatures;
+  for (std::size_t i = 0; i < d.joints.size(); ++i) {
+    const auto& a = d.joints[i].actuator;
+    if (a && a->output_inertia() > 0.0)
+      armatures += (armatures.empty() ? "" : ", ") + std::string("joint ") + std::to_string(i + 1) +
+                   " " + num(a->output_inertia(), 4, "kg·m²");
+  }
+  if (!armatures.empty())
+    md << "The servos' armature (their rotor and gears as the joint sees them), counted in every "
+          "torque: "
+       << armatures << ".\n\n";
 }
 
 void task_section(std::ostringstream& md, const Task& task, const TrajectorySamples& samples) {
