@@ -151,66 +151,66 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("reflected rotor inertia adds N² J_m on the diagonal and N² J_m q̈ to τ") {
+namespace {
+
+// What one link's actuator inertia adds at (q, q̇, q̈): the whole τ, its part from the actuator
+// (τ with it less τ without), and its part of the mass matrix's diagonal.
+struct ActuatorInertiaAdded {
+  double tau, tau_added, mass_added;
+};
+
+ActuatorInertiaAdded actuator_inertia_added(const Actuator& actuator, double q_value,
+                                            double qd_value, double qdd_value) {
   RobotDescription d = planar_arm(1, std::array{0.3}.data(), std::array{0.1}.data(),
                                   std::array{0.5}.data(), std::array{0.01}.data());
+  d.joints[0].actuator = actuator;
+  const Robot robot(d);
+  const DynamicsModel model(robot);
+  DynamicsData data;
+  JointVector q(1), qd(1), qdd(1);
+  q << q_value;
+  qd << qd_value;
+  qdd << qdd_value;
+  DynamicsTerms off;
+  off.rotor_inertia = false;
+  const double tau = rnea(model, data, q, qd, qdd)(0);
+  JointMatrix M, M0;
+  crba(model, data, q, M);
+  crba(model, data, q, M0, nullptr, off);
+  return {tau, tau - rnea(model, data, q, qd, qdd, nullptr, off)(0), M(0, 0) - M0(0, 0)};
+}
+
+}  // namespace
+
+TEST_CASE("reflected rotor inertia adds N² J_m on the diagonal and N² J_m q̈ to τ") {
   Actuator motor;
   motor.name = "geared";
   motor.stall_torque = 1;
   motor.no_load_speed = 1;
   motor.gear_ratio = 100;
   motor.rotor_inertia = 2e-7;
-  d.joints[0].actuator = motor;
-  const Robot robot(d);
-  const DynamicsModel model(robot);
-  DynamicsData data;
-  JointVector q(1), zero(1), qdd(1);
-  q << 0.3;
-  zero << 0;
-  qdd << 2.0;
-  DynamicsTerms off;
-  off.rotor_inertia = false;
-  CHECK(rnea(model, data, q, zero, qdd)(0) - rnea(model, data, q, zero, qdd, nullptr, off)(0) ==
-        doctest::Approx(100.0 * 100.0 * 2e-7 * 2.0).epsilon(1e-12));
-  JointMatrix M, M0;
-  crba(model, data, q, M);
-  crba(model, data, q, M0, nullptr, off);
-  CHECK(M(0, 0) - M0(0, 0) == doctest::Approx(2e-3).epsilon(1e-12));
+  const ActuatorInertiaAdded added = actuator_inertia_added(motor, 0.3, 0.0, 2.0);
+  CHECK(added.tau_added == doctest::Approx(100.0 * 100.0 * 2e-7 * 2.0).epsilon(1e-12));
+  CHECK(added.mass_added == doctest::Approx(2e-3).epsilon(1e-12));
 }
 
 TEST_CASE("an armature is the output-side inertia: A on the diagonal and A q̈ in τ") {
   // BAM's STS3215 (params/feetech_sts3215_7_4V/m1.json, commit 1b5a1ce): armature
   // 0.02840336348682085 kg·m² at the output, of a 1:345 gearbox.
   const double A = 0.02840336348682085;
-  RobotDescription d = planar_arm(1, std::array{0.3}.data(), std::array{0.1}.data(),
-                                  std::array{0.5}.data(), std::array{0.01}.data());
   Actuator servo;
   servo.name = "STS3215";
   servo.stall_torque = 1.9;
   servo.no_load_speed = 5.4;
   servo.gear_ratio = 345;
   servo.armature = A;
-  d.joints[0].actuator = servo;
-  const Robot with_armature(d);
-  d.joints[0].actuator->armature.reset();
-  d.joints[0].actuator->rotor_inertia = A / (345.0 * 345.0);
-  const Robot with_rotor(d);
-  DynamicsData data;
-  JointVector q(1), qd(1), qdd(1);
-  q << 0.3;
-  qd << 0.7;
-  qdd << 2.0;
-  DynamicsTerms off;
-  off.rotor_inertia = false;
-  const DynamicsModel model(with_armature), same(with_rotor);
-  CHECK(rnea(model, data, q, qd, qdd)(0) - rnea(model, data, q, qd, qdd, nullptr, off)(0) ==
-        doctest::Approx(A * 2.0).epsilon(1e-12));
-  CHECK(rnea(model, data, q, qd, qdd)(0) ==
-        doctest::Approx(rnea(same, data, q, qd, qdd)(0)).epsilon(1e-14));
-  JointMatrix M, M0;
-  crba(model, data, q, M);
-  crba(model, data, q, M0, nullptr, off);
-  CHECK(M(0, 0) - M0(0, 0) == doctest::Approx(A).epsilon(1e-12));
+  const ActuatorInertiaAdded with_armature = actuator_inertia_added(servo, 0.3, 0.7, 2.0);
+  servo.armature.reset();
+  servo.rotor_inertia = A / (345.0 * 345.0);
+  const ActuatorInertiaAdded with_rotor = actuator_inertia_added(servo, 0.3, 0.7, 2.0);
+  CHECK(with_armature.tau_added == doctest::Approx(A * 2.0).epsilon(1e-12));
+  CHECK(with_armature.tau == doctest::Approx(with_rotor.tau).epsilon(1e-14));
+  CHECK(with_armature.mass_added == doctest::Approx(A).epsilon(1e-12));
 }
 
 TEST_CASE("Coulomb friction: sign, and the smooth tanh option") {

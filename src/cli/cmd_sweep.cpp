@@ -275,10 +275,11 @@ int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
     return std::any_of(objectives.begin(), objectives.end(),
                        [&](const Objective& ob) { return ob.name == name; });
   };
+  const bool with_duration = has("duration"), with_cost = has("cost");
   std::vector<std::string> header = {"index", "actuators", "links", "time scale"};
-  if (has("duration")) header.push_back("duration");
+  if (with_duration) header.push_back("duration");
   header.insert(header.end(), {"design payload", "payload", "continuous", "servo mass"});
-  if (has("cost")) header.push_back("cost");
+  if (with_cost) header.push_back("cost");
   header.insert(header.end(), {"feasible", "ties"});
   Table table(header);
   const auto kg = [](const nlohmann::json& v) {
@@ -300,11 +301,11 @@ int run_pareto(const ParetoOptions& o, const GlobalOptions& g) {
     std::vector<std::string> row = {std::to_string(d["index"].get<std::size_t>()), names,
                                     links.empty() ? "—" : links,
                                     fixed(d["design"]["time_scale"].get<double>(), 3)};
-    if (has("duration")) row.push_back(fixed(d["duration_s"].get<double>(), 3) + " s");
+    if (with_duration) row.push_back(fixed(d["duration_s"].get<double>(), 3) + " s");
     row.insert(row.end(),
                {kg(d["design"]["payload_kg"]), kg(d["payload_kg"]), kg(d["continuous_payload_kg"]),
                 mass.is_number() ? fixed(mass.get<double>() * 1000.0, 1) + " g" : "unknown"});
-    if (has("cost"))
+    if (with_cost)
       row.push_back(d["cost"].is_number() ? fixed(d["cost"].get<double>(), 2) : "unknown");
     row.insert(row.end(), {d["feasible"].get<bool>() ? "yes" : "no", tied.empty() ? "—" : tied});
     table.add_row(row);

@@ -7,17 +7,6 @@
 
 namespace armcap::cli {
 
-namespace {
-
-// A fit's three utilizations; the RMS marked "*" where the task does not check it.
-std::string fit_text(const ActuatorFit& fit) {
-  return utilization_text(fit.peak_utilization) + " / " +
-         utilization_text(fit.rms_utilization, fit.rms_checked ? "" : "*") + " / " +
-         utilization_text(fit.speed_utilization);
-}
-
-}  // namespace
-
 SizingObjective parse_objective(const std::string& name) {
   return name == "cost"     ? SizingObjective::Cost
          : name == "margin" ? SizingObjective::Margin
@@ -50,11 +39,11 @@ void print_sizing(std::ostream& out, const Robot& robot, const TaskSizing& s) {
     table.add_row({std::to_string(j + 1) + " " + robot.joint(j).name,
                    fixed(q.peak_torque, 4) + " N·m", fixed(q.rms_torque, 4) + " N·m",
                    fixed(q.peak_speed, 3) + " rad/s", fixed(q.peak_power, 3) + " W",
-                   js.chosen.actuator->name, fit_text(js.chosen),
+                   js.chosen.actuator->name, js.chosen.utilizations_text("*"),
                    js.chosen.motor_current_peak ? fixed(*js.chosen.motor_current_peak, 3) + " / " +
                                                       fixed(*js.chosen.motor_current_rms, 3) + " A"
                                                 : "no stall current",
-                   own ? own->actuator->name + " " + fit_text(*own) : "none"});
+                   own ? own->actuator->name + " " + own->utilizations_text("*") : "none"});
   }
   table.print(out);
   out << "\nchosen for the least " << sizing_objective_name(s.objective) << ", with factors "
@@ -69,11 +58,7 @@ void print_sizing(std::ostream& out, const Robot& robot, const TaskSizing& s) {
   if (!s.check_rms)
     out << "* the RMS is not checked (the task's check_rms is false): a fit needs the peak and "
            "the speed only, as payload does\n";
-  bool over = false;
-  for (std::size_t j = 0; j < s.result.joints.size(); ++j)
-    over = over || s.result.joints[j].chosen.over_a_rating() ||
-           (s.given[j] && s.given[j]->over_a_rating());
-  if (over) out << kOverRatingNote << "\n";
+  if (s.over_a_rating()) out << kOverRatingNote << "\n";
 }
 
 }  // namespace armcap::cli

@@ -7,6 +7,7 @@
 #include "armcap/core/number_text.hpp"
 #include "armcap/dynamics/model.hpp"
 #include "armcap/dynamics/rnea.hpp"
+#include "armcap/model/joint_text.hpp"
 
 namespace armcap {
 
@@ -15,10 +16,6 @@ namespace {
 constexpr double kPlaceholderFactor = 3.0;
 constexpr double kNearMassless = 1e-6;    // kg
 constexpr double kFarCenterOfMass = 1.0;  // m
-
-std::string joint_label(const Robot& robot, int i) {
-  return "joint " + std::to_string(i + 1) + " (" + robot.joint(i).name + ")";
-}
 
 std::string effort_unit(const JointDescription& j) {
   return j.type == JointType::Revolute ? " N·m" : " N";

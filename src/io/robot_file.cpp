@@ -211,10 +211,10 @@ Robot with_supply_checked(Robot robot, const std::string& path, const CatalogSou
 
 // What an overlay adds to the URDF's chain: the chain itself, held joints, actuators by joint
 // name, a tool point and where payloads go (both in the tip's frame), gravity, a supply.
-// `keys` are the fields the overlay's kind allows; `urdf` the file it overlays.
+// `keys` are the fields the overlay's kind allows; `urdf` the file it overlays, `text` its text.
 Robot overlaid_urdf(const JsonNode& root, std::initializer_list<std::string_view> keys,
-                    const std::string& urdf, const std::string& path, CatalogSource& catalogs,
-                    const UrdfChain& given, Warnings* warnings) {
+                    const std::string& urdf, const std::string& text, const std::string& path,
+                    CatalogSource& catalogs, const UrdfChain& given, Warnings* warnings) {
   root.expect_object(keys);
   UrdfChain chain = given;
   if (const auto t = root.find("tip"); t && chain.tip.empty()) chain.tip = t->string();
@@ -224,7 +224,7 @@ Robot overlaid_urdf(const JsonNode& root, std::initializer_list<std::string_view
     for (const auto& item : f->json().items())
       chain.frozen[item.key()] = f->at(item.key()).quantity({Dimension::Angle, Dimension::Length});
   }
-  RobotDescription d = urdf_description(urdf, chain, warnings);
+  RobotDescription d = urdf_description(urdf, text, chain, warnings);
   if (const auto n = root.find("name")) d.name = n->name();
   if (const auto s = root.find("source")) d.source = s->string() + " (" + d.source + ")";
   if (const auto g = root.find("gravity")) d.gravity = g->vector3(Dimension::LinearAcceleration);
@@ -273,15 +273,16 @@ Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource&
       root,
       {"schema", "name", "source", "urdf", "tip", "base", "frozen", "actuators", "tool",
        "payload_frame", "gravity", "supply", "link_masses_include_actuators"},
-      urdf, path, catalogs, given, warnings);
+      urdf, detail::read_input_file(urdf, "XML"), path, catalogs, given, warnings);
 }
 
-// A URDF that carries its own overlay in an <armcap> element (as `convert --to urdf` writes
-// it): errors in it name the file and the element.
+// A URDF, read once, that may carry its own overlay in an <armcap> element (as `convert --to
+// urdf` writes it): errors in it name the file and the element.
 Robot load_urdf(const std::string& path, const ActuatorCatalog* catalog, Warnings* warnings,
                 const UrdfChain& chain) {
-  const std::optional<std::string> own = urdf_armcap_element(path);
-  if (!own) return built(urdf_description(path, chain, warnings), path);
+  const std::string text = detail::read_input_file(path, "XML");
+  const std::optional<std::string> own = urdf_armcap_element(path, text);
+  if (!own) return built(urdf_description(path, text, chain, warnings), path);
   const std::string label = path + " <armcap>";
   const nlohmann::json doc = detail::parse_json_text(*own, label);
   const JsonNode root(doc, label);
@@ -290,7 +291,7 @@ Robot load_urdf(const std::string& path, const ActuatorCatalog* catalog, Warning
   return overlaid_urdf(root,
                        {"schema", "name", "source", "tip", "base", "frozen", "actuators", "tool",
                         "payload_frame", "gravity", "supply", "link_masses_include_actuators"},
-                       path, path, catalogs, chain, warnings);
+                       path, text, path, catalogs, chain, warnings);
 }
 
 }  // namespace

@@ -422,8 +422,7 @@ std::string checked_xml(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-std::optional<std::string> urdf_armcap_element(const std::string& path) {
-  const std::string text = detail::read_input_file(path, "XML");
+std::optional<std::string> urdf_armcap_element(const std::string& path, const std::string& text) {
   detail::check_xml_structure(path, text);
   TiXmlDocument doc;
   doc.Parse(text.c_str());
@@ -444,7 +443,11 @@ bool is_urdf_path(const std::string& path) {
 
 RobotDescription urdf_description(const std::string& path, const UrdfChain& chain,
                                   std::vector<std::string>* warnings) {
-  const std::string text = detail::read_input_file(path, "XML");
+  return urdf_description(path, detail::read_input_file(path, "XML"), chain, warnings);
+}
+
+RobotDescription urdf_description(const std::string& path, const std::string& text,
+                                  const UrdfChain& chain, std::vector<std::string>* warnings) {
   const std::string kinematics = checked_xml(path, text);
   urdf::ModelInterfaceSharedPtr model;
   {

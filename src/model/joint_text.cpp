@@ -10,6 +10,10 @@ std::string joint_value_text(const Robot& robot, int i, double q) {
   return fixed(q * 1000.0, 3) + " mm";
 }
 
+std::string joint_label(const Robot& robot, int i) {
+  return "joint " + std::to_string(i + 1) + " (" + robot.joint(i).name + ")";
+}
+
 std::string pose_text(const Robot& robot, const JointVector& q) {
   std::string s = "[";
   for (int j = 0; j < robot.dof(); ++j) s += (j ? ", " : "") + joint_value_text(robot, j, q(j));

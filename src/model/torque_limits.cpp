@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "armcap/core/error.hpp"
+#include "armcap/model/joint_text.hpp"
 
 namespace armcap {
 
@@ -27,7 +28,7 @@ TorqueLimits::TorqueLimits(const Robot& robot, const Task& task)
     const Actuator* actuator = joint.actuator ? &*joint.actuator : nullptr;
     bool checked = task.check_joints.empty();
     for (const int c : task.check_joints) checked = checked || c == j + 1;
-    const std::string who = "joint " + std::to_string(j + 1) + " (" + joint.name + ")";
+    const std::string who = armcap::joint_label(robot, j);
     double constant = std::numeric_limits<double>::quiet_NaN();
     std::string source = actuator ? actuator->name : "none";
     if (!task.torque_limits.empty()) {
@@ -62,7 +63,7 @@ TorqueLimits TorqueLimits::none(const Robot& robot) {
     out.rms_.push_back(0.0);
     out.checked_.push_back(0);
     out.sources_.push_back("none");
-    out.labels_.push_back("joint " + std::to_string(j + 1) + " (" + robot.joint(j).name + ")");
+    out.labels_.push_back(armcap::joint_label(robot, j));
   }
   return out;
 }

@@ -130,25 +130,19 @@ void sizing_section(std::ostringstream& md, const Robot& robot, const Outcome<Ta
              : "The link masses already include the actuators.\n\n");
   MarkdownTable t({"joint", "peak torque", "RMS torque", "peak speed", "peak power", "chosen",
                    "peak / RMS / speed", "robot's actuator", "peak / RMS / speed"});
-  // Every utilization, checked or not: a servo over its continuous rating shows here even when
-  // the task checks peaks only.
-  const auto fit_text = [](const ActuatorFit& f) {
-    return utilization_text(f.peak_utilization) + " / " + utilization_text(f.rms_utilization) +
-           " / " + utilization_text(f.speed_utilization);
-  };
-  bool over = false;
+  // Every utilization, checked or not (the text above says which count): a servo over its
+  // continuous rating shows here even when the task checks peaks only.
   for (int j = 0; j < robot.dof(); ++j) {
     const JointSizing& js = s.result.joints[static_cast<std::size_t>(j)];
     const JointRequirement& q = s.result.requirements.joints[static_cast<std::size_t>(j)];
     const auto& own = s.given[static_cast<std::size_t>(j)];
     t.row({std::to_string(j + 1) + " " + robot.joint(j).name, num(q.peak_torque, 4, "N·m"),
            num(q.rms_torque, 4, "N·m"), num(q.peak_speed, 3, "rad/s"), num(q.peak_power, 3, "W"),
-           js.chosen.actuator->name, fit_text(js.chosen), own ? own->actuator->name : "—",
-           own ? fit_text(*own) : "—"});
-    over = over || js.chosen.over_a_rating() || (own && own->over_a_rating());
+           js.chosen.actuator->name, js.chosen.utilizations_text(), own ? own->actuator->name : "—",
+           own ? own->utilizations_text() : "—"});
   }
   md << t.out.str() << "\n";
-  if (over) md << kOverRatingNote << ".\n\n";
+  if (s.over_a_rating()) md << kOverRatingNote << ".\n\n";
   md << "Actuators chosen: " << num(s.total_actuator_mass_kg, 4, "kg") << " in all.\n\n";
 }
 

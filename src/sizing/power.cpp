@@ -11,6 +11,7 @@
 #include "armcap/core/number_text.hpp"
 #include "armcap/dynamics/model.hpp"
 #include "armcap/model/actuator_masses.hpp"
+#include "armcap/model/joint_text.hpp"
 #include "armcap/sizing/requirements.hpp"
 
 namespace armcap {
@@ -25,7 +26,7 @@ PowerResult power_analysis(const Robot& robot_as_named, const Task& task,
   const std::optional<Supply>& supply = out.supply;
   std::map<std::string, std::vector<int>> without_no_load;  // actuator -> joints (from 1)
   for (int j = 0; j < n; ++j) {
-    const std::string who = "joint " + std::to_string(j + 1) + " (" + robot.joint(j).name + ")";
+    const std::string who = joint_label(robot, j);
     if (!robot.joint(j).actuator)
       throw InputError(task.file, "", who + " has no actuator, whose current the analysis needs");
     const Actuator& a = *robot.joint(j).actuator;

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "armcap/core/error.hpp"
+#include "armcap/core/number_text.hpp"
+#include "armcap/model/joint_text.hpp"
 #include "armcap/model/torque_limits.hpp"
 #include "armcap/sizing/electrical.hpp"
 
@@ -60,7 +62,7 @@ JointSizing choose(const Robot& robot, int j, const TrajectorySamples& samples,
     const double key = objective_key(fit, objective), best_key = objective_key(*best, objective);
     if (key < best_key || (key == best_key && fit.utilization() < best->utilization())) best = &fit;
   }
-  const std::string who = "joint " + std::to_string(j + 1) + " (" + robot.joint(j).name + ")";
+  const std::string who = joint_label(robot, j);
   if (!best) {
     std::ostringstream msg;
     msg << who << ": no actuator in " << catalog.file << " meets "
@@ -87,6 +89,12 @@ double ActuatorFit::utilization() const {
 
 bool ActuatorFit::over_a_rating() const {
   return std::max({peak_utilization, rms_utilization, speed_utilization}) > 1.0;
+}
+
+std::string ActuatorFit::utilizations_text(const std::string& unchecked) const {
+  return utilization_text(peak_utilization) + " / " +
+         utilization_text(rms_utilization, rms_checked ? "" : unchecked) + " / " +
+         utilization_text(speed_utilization);
 }
 
 ActuatorFit fit_actuator(std::shared_ptr<const Actuator> candidate, int joint,
@@ -125,8 +133,7 @@ SizingResult size_actuators(const Robot& robot, const TrajectorySamples& samples
   for (int j = 0; j < n; ++j)
     if (robot.joint(j).type == JointType::Prismatic)
       throw InputError(task.file, "",
-                       "joint " + std::to_string(j + 1) + " (" + robot.joint(j).name +
-                           ") is prismatic; the catalog's actuators are rotary");
+                       joint_label(robot, j) + " is prismatic; the catalog's actuators are rotary");
   if (catalog.actuators.empty()) throw InputError(catalog.file, "", "the catalog is empty");
   SizingResult out;
   out.actuator_masses_added = !robot.description().link_masses_include_actuators;

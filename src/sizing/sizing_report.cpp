@@ -2,6 +2,13 @@
 
 namespace armcap {
 
+bool TaskSizing::over_a_rating() const {
+  for (std::size_t j = 0; j < result.joints.size(); ++j)
+    if (result.joints[j].chosen.over_a_rating() || (given[j] && given[j]->over_a_rating()))
+      return true;
+  return false;
+}
+
 std::vector<std::optional<ActuatorFit>> given_actuator_fits(const Robot& robot, const Task& task,
                                                             const TrajectorySamples& samples) {
   const Payload* payload = task.payload.carried();

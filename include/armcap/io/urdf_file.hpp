@@ -36,12 +36,15 @@ bool is_urdf_path(const std::string& path);
 /// effort="0") go to `warnings`, each naming the file and the element.
 RobotDescription urdf_description(const std::string& path, const UrdfChain& chain = {},
                                   std::vector<std::string>* warnings = nullptr);
+/// The same of the file's `text`, already read (so that a loader reads a file once).
+RobotDescription urdf_description(const std::string& path, const std::string& text,
+                                  const UrdfChain& chain, std::vector<std::string>* warnings);
 
 /// The text of the URDF's `<armcap>` element, a child of `<robot>` that other URDF readers
 /// ignore: the JSON of an overlay (README, "URDF robots") without "urdf", which names the file
 /// itself. Written by robot_to_urdf so that the file reads back as the robot it was (its tip,
-/// actuators, gravity, supply). std::nullopt when the file has none.
-std::optional<std::string> urdf_armcap_element(const std::string& path);
+/// actuators, gravity, supply). std::nullopt when the file has none. `text` is the file's.
+std::optional<std::string> urdf_armcap_element(const std::string& path, const std::string& text);
 
 /// The robot as a URDF document: links base_link, link1..linkN and tool_link (the tool point),
 /// joints by origin and axis (origin_form), inertials, position and velocity limits, the effort

@@ -41,6 +41,9 @@ struct ActuatorFit {
   bool feasible() const { return utilization() <= 1.0; }
   /// Whether any utilization is above 1, checked or not (the servo beyond one of its ratings).
   bool over_a_rating() const;
+  /// "peak / RMS / speed" utilizations for people (utilization_text), `unchecked` after the RMS
+  /// where the task does not check it.
+  std::string utilizations_text(const std::string& unchecked = "") const;
 };
 
 ActuatorFit fit_actuator(std::shared_ptr<const Actuator> candidate, int joint,

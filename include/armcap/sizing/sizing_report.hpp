@@ -23,6 +23,9 @@ struct TaskSizing {
   /// none); its masses are added to the links as the sizing adds the chosen ones.
   std::vector<std::optional<ActuatorFit>> given;
   double total_actuator_mass_kg = 0.0;  // of the chosen actuators
+
+  /// Whether a chosen or a given actuator is beyond any of its ratings, checked or not.
+  bool over_a_rating() const;
 };
 
 /// How the robot's own actuators fare on the task's motion with its payload, their masses added
