@@ -5,9 +5,11 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "armcap/dynamics/model.hpp"
+#include "armcap/model/gearbox_friction.hpp"
 
 namespace armcap::detail {
 
@@ -51,6 +53,9 @@ struct DynamicsConstants {
   /// Whether any joint has friction / a reflected rotor inertia (lets rnea skip the terms).
   bool has_friction = false;
   bool has_rotor_inertia = false;
+  // Each joint's servo's gearbox friction, where it gives one (gearbox_balance.hpp).
+  std::vector<std::optional<GearboxFriction>> gearbox;
+  bool has_gearbox_friction = false;
   /// Whether every joint is revolute and every fixed transform a twist Rx(α) with its origin at
   /// (a, 0, d), as DH parameters give in either convention: the recursions then run a version
   /// compiled for that shape.

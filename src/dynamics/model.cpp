@@ -34,7 +34,7 @@ OriginInertia OriginInertia::of_body(double m, const Eigen::Vector3d& c,
 namespace {
 
 DynamicsConstants derive_constants(const Robot& robot) {
-  DynamicsConstants k{robot, {}, robot.gravity(), {}, {}};
+  DynamicsConstants k{robot, {}, robot.gravity(), {}, {}, false, false, {}, false};
   // Body frame i = body frame i-1 · (after_{i-1} · before_i) · motion_i(q): the joint axis is
   // the body frame's z axis through its origin.
   Eigen::Isometry3d previous_after = Eigen::Isometry3d::Identity();
@@ -67,6 +67,8 @@ DynamicsConstants derive_constants(const Robot& robot) {
     b.reflected_inertia = j.actuator ? j.actuator->output_inertia() : 0.0;
     k.has_friction = k.has_friction || b.viscous != 0.0 || b.coulomb != 0.0;
     k.has_rotor_inertia = k.has_rotor_inertia || b.reflected_inertia != 0.0;
+    k.gearbox.push_back(j.actuator ? j.actuator->friction : std::nullopt);
+    k.has_gearbox_friction = k.has_gearbox_friction || k.gearbox.back().has_value();
     k.bodies.push_back(b);
     previous_after = p.after;
   }

@@ -7,6 +7,7 @@
 
 #include "armcap/core/text_distance.hpp"
 #include "armcap/io/robot_file.hpp"
+#include "io/bam_friction.hpp"
 
 namespace armcap::detail {
 
@@ -141,7 +142,7 @@ Actuator actuator(const JsonNode& node) {
   node.expect_object({"name", "vendor", "voltage", "stall_torque", "no_load_speed", "rated_torque",
                       "mass", "gear_ratio", "rotor_inertia", "armature", "source", "notes",
                       "torque_speed_curve", "cost", "stall_current", "no_load_current",
-                      "idle_current"});
+                      "idle_current", "friction"});
   Actuator a;
   a.name = node.at("name").name();
   if (a.name.empty()) node.at("name").fail("must not be empty");
@@ -179,6 +180,7 @@ Actuator actuator(const JsonNode& node) {
   if (const auto n = node.find("idle_current"))
     a.idle_current = non_negative(*n, Dimension::Current);
   if (const auto n = node.find("notes")) n->string();
+  if (const auto n = node.find("friction")) read_gearbox_friction(*n, a);
   if (const auto curve = node.find("torque_speed_curve")) {
     const std::size_t count = curve->expect_array(2, 1000);
     for (std::size_t i = 0; i < count; ++i) {

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "armcap/model/gearbox_friction.hpp"
+
 namespace armcap {
 
 struct TorqueSpeedPoint {
@@ -28,6 +30,12 @@ struct Actuator {
   /// kg·m², the rotor and gears as the output sees them (BAM's and MuJoCo's `armature`): what
   /// rotor_inertia gives times gear_ratio². A catalog entry gives one or the other.
   std::optional<double> armature;
+  /// The gearbox's friction as BAM identifies it, where it is known: the servo's torque τm then
+  /// solves BAM's balance (gearbox_balance.hpp), and the envelope and the ratings bound τm.
+  std::optional<GearboxFriction> friction;
+  /// The motor's torque constant (N·m/A at the output) and winding resistance (ohm), BAM's `kt`
+  /// and `R`, where they are known.
+  std::optional<double> torque_constant, winding_resistance;
   std::vector<TorqueSpeedPoint> curve;  // empty: the straight line stall -> no-load
   std::optional<double> cost;           // price in the catalog's currency, for the cost objective
   /// Electrical figures at `voltage` (A), where the datasheet gives them: the motor's current at

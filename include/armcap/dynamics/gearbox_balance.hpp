@@ -1,0 +1,44 @@
+#pragma once
+// The motor torque a servo with BAM gearbox friction (model/gearbox_friction.hpp) must produce.
+// BAM's balance at the output shaft, with the joint torque τj (what an ideal servo would give:
+// the arm's inverse dynamics and the servo's own armature·q̈) and the external torque
+// τe = armature·q̈ − τj (everything the arm and payload put on the shaft):
+//
+//   armature·q̈ = τm + τe − s·(F(τm, τe, q̇) + d·|q̇|),  i.e.  τm = τj + d·q̇ + s·F(τm, τe, q̇),
+//
+// s the sign of q̇, of q̈ when the joint starts from rest. At rest (q̇ = q̈ = 0) the friction holds
+// what it can: τm is the smallest |τm| with |τm + τe| ≤ F(τm, τe, 0). F is BAM's budget, linear
+// or quadratic on each piece of the (τm, τe) plane, so the balance is solved piece by piece,
+// exactly: no iteration.
+
+#include <Eigen/Core>
+
+#include "armcap/dynamics/model.hpp"
+#include "armcap/model/gearbox_friction.hpp"
+
+namespace armcap {
+
+struct MotorTorque {
+  double torque = 0.0;    // τm, N·m; ±inf where the gears lock (friction grows faster than τm)
+  double friction = 0.0;  // τm − τj: what the gearbox takes (or, holding, gives), N·m
+  double slope = 1.0;     // dτm/dτj at the same speed, acceleration and armature torque
+};
+
+/// The motor torque for joint torque `joint_torque`, of which `armature_torque` (armature·q̈)
+/// drives the servo's own rotor, at joint speed `speed` and acceleration `acceleration`.
+MotorTorque motor_torque(const GearboxFriction& f, double joint_torque, double armature_torque,
+                         double speed, double acceleration);
+
+/// The smallest payload m ≥ 0 at which |τm| reaches `limit` when the joint torque is t0 + m·t1
+/// (the same speed, acceleration and armature torque): the balance solved for m with τm = ±limit.
+/// Infinite when no payload reaches it. The caller has checked that m = 0 is within the limit.
+double payload_at_motor_limit(const GearboxFriction& f, double t0, double t1,
+                              double armature_torque, double speed, double acceleration,
+                              double limit);
+
+/// The motor torques of every joint: joint_torque where the joint's servo gives no gearbox
+/// friction (the robot file's Coulomb-viscous friction is then in joint_torque already).
+JointVector motor_torques(const DynamicsModel& model, const JointVector& qd, const JointVector& qdd,
+                          const JointVector& joint_torque);
+
+}  // namespace armcap

@@ -1,0 +1,63 @@
+#pragma once
+// A servo's gearbox friction as Rhoban's BAM identifies it (Duclusaud, Passault et al., "Better
+// Actuator Models", ICRA 2025; github.com/Rhoban/bam, bam/model.py): a friction budget that may
+// grow with the torques the gears carry, from the motor and from the load, and differently for
+// each, plus a viscous term. Six models, m1 (Coulomb) to m6 (Stribeck, load-dependent,
+// directional, quadratic); every parameter BAM's m6 lacks is zero here.
+
+#include <array>
+#include <string>
+
+namespace armcap {
+
+struct GearboxFriction {
+  int model = 1;  // BAM's m1 ... m6
+  // N·m: always there, and added near rest (weighted by the Stribeck coefficient).
+  double friction_base = 0.0, friction_stribeck = 0.0;
+  // m3, m4: a share of |τe − τm| (and its Stribeck share).
+  double load_friction_base = 0.0, load_friction_stribeck = 0.0;
+  // m5, m6: |τe·external − τm·motor| (and the Stribeck pair).
+  double load_friction_motor = 0.0, load_friction_external = 0.0;
+  double load_friction_motor_stribeck = 0.0, load_friction_external_stribeck = 0.0;
+  // m6, 1/(N·m): near rest, τe² when the motor drives, τm² when the load does.
+  double load_friction_motor_quad = 0.0, load_friction_external_quad = 0.0;
+  double dtheta_stribeck = 1.0;   // rad/s, the Stribeck speed
+  double alpha = 1.0;             // the Stribeck curvature
+  double friction_viscous = 0.0;  // N·m·s/rad: BAM's `damping`, d·|q̇| beside the budget
+  std::string source;             // the BAM file (or the inline entry) it came from
+
+  bool stribeck() const { return model >= 2 && model != 3; }
+  bool load_dependent() const { return model >= 3; }
+  bool directional() const { return model >= 5; }
+  bool quadratic() const { return model == 6; }
+
+  /// BAM's Stribeck coefficient exp(−|q̇ / dtheta_stribeck|^alpha): 1 at rest, 0 fast; 0 for the
+  /// models without a Stribeck term.
+  double stribeck_coefficient(double speed) const;
+  /// BAM's friction budget (compute_frictions' `frictionloss`, N·m) with motor torque τm,
+  /// external torque τe and Stribeck coefficient c.
+  double budget(double motor_torque, double external_torque, double stribeck) const;
+};
+
+/// The budget on the part of the (τm, τe) plane where every absolute value and every switch of
+/// BAM's budget keeps its side: k0 + km·τm + ke·τe + qm·τm² + qe·τe².
+struct LocalBudget {
+  double k0 = 0.0, km = 0.0, ke = 0.0, qm = 0.0, qe = 0.0;
+  double at(double tm, double te) const { return k0 + km * tm + ke * te + qm * tm * tm + qe * te * te; }
+};
+/// The piece of `f`'s budget (Stribeck coefficient c) that holds at (τm, τe).
+LocalBudget budget_piece(const GearboxFriction& f, double stribeck, double motor_torque,
+                         double external_torque);
+
+/// The lines motor·τm + external·τe = 0 across which the budget changes piece: at most six
+/// (the absolute values' arguments, and m6's switches τe = 0, τm = 0, τe = ±τm).
+struct BudgetSwitch {
+  double motor = 0.0, external = 0.0;
+};
+struct BudgetSwitches {
+  std::array<BudgetSwitch, 6> lines;
+  int count = 0;
+};
+BudgetSwitches budget_switches(const GearboxFriction& f);
+
+}  // namespace armcap

@@ -1,0 +1,109 @@
+// BAM's parameter files as armcap reads them. BAM's own loader (bam/model.py,
+// load_parameters_from_dict) takes from the file the parameters its model has and ignores the
+// rest; here a parameter the model does not have is refused, so that a value that would change
+// nothing is never given by mistake, and every parameter the model has is required.
+
+#include "io/bam_friction.hpp"
+
+#include <array>
+#include <string_view>
+
+#include "io/load_helpers.hpp"
+
+namespace armcap::detail {
+
+namespace {
+
+// The parameters of BAM's models (bam/model.py, Model.set_actuator), and which models have each.
+struct Parameter {
+  std::string_view name;
+  double GearboxFriction::*field;
+  Dimension dim;
+  std::string_view models;  // digits of the models that have it
+};
+constexpr std::array<Parameter, 13> kParameters{{
+    {"friction_base", &GearboxFriction::friction_base, Dimension::Torque, "123456"},
+    {"friction_stribeck", &GearboxFriction::friction_stribeck, Dimension::Torque, "2456"},
+    {"load_friction_base", &GearboxFriction::load_friction_base, Dimension::Dimensionless, "34"},
+    {"load_friction_stribeck", &GearboxFriction::load_friction_stribeck, Dimension::Dimensionless,
+     "4"},
+    {"load_friction_motor", &GearboxFriction::load_friction_motor, Dimension::Dimensionless, "56"},
+    {"load_friction_external", &GearboxFriction::load_friction_external, Dimension::Dimensionless,
+     "56"},
+    {"load_friction_motor_stribeck", &GearboxFriction::load_friction_motor_stribeck,
+     Dimension::Dimensionless, "56"},
+    {"load_friction_external_stribeck", &GearboxFriction::load_friction_external_stribeck,
+     Dimension::Dimensionless, "56"},
+    {"load_friction_motor_quad", &GearboxFriction::load_friction_motor_quad,
+     Dimension::Dimensionless, "6"},
+    {"load_friction_external_quad", &GearboxFriction::load_friction_external_quad,
+     Dimension::Dimensionless, "6"},
+    {"dtheta_stribeck", &GearboxFriction::dtheta_stribeck, Dimension::AngularVelocity, "2456"},
+    {"alpha", &GearboxFriction::alpha, Dimension::Dimensionless, "2456"},
+    {"friction_viscous", &GearboxFriction::friction_viscous, Dimension::RotaryDamping, "123456"},
+}};
+
+std::string models_text(std::string_view digits) {
+  std::string text;
+  for (std::size_t i = 0; i < digits.size(); ++i)
+    text += std::string(i == 0 ? "" : i + 1 == digits.size() ? " and " : ", ") + "m" + digits[i];
+  return text;
+}
+
+double positive_number(const JsonNode& node) {
+  const double v = node.number();
+  if (!(v > 0.0)) node.fail("must be positive, got " + node.shown());
+  return v;
+}
+
+void read_bam_object(const JsonNode& node, Actuator& a, const std::string& source) {
+  node.expect_object({"model", "kt", "R", "armature", "q_offset", "actuator", "source", "notes",
+                      "friction_base", "friction_stribeck", "load_friction_base",
+                      "load_friction_stribeck", "load_friction_motor", "load_friction_external",
+                      "load_friction_motor_stribeck", "load_friction_external_stribeck",
+                      "load_friction_motor_quad", "load_friction_external_quad", "dtheta_stribeck",
+                      "alpha", "friction_viscous"});
+  GearboxFriction f;
+  const std::string model = choice(node.at("model"), {"m1", "m2", "m3", "m4", "m5", "m6"});
+  f.model = model[1] - '0';
+  for (const Parameter& p : kParameters) {
+    const bool has = p.models.find(model[1]) != std::string_view::npos;
+    const auto n = node.find(p.name);
+    if (!has && n)
+      n->fail("BAM's " + model + " has no " + std::string(p.name) + " (" + models_text(p.models) +
+              " have it)");
+    if (!has) continue;
+    if (!n) node.fail("BAM's " + model + " needs \"" + std::string(p.name) + "\"");
+    const bool stribeck_shape = p.name == "dtheta_stribeck" || p.name == "alpha";
+    f.*p.field = stribeck_shape ? positive(*n, p.dim) : non_negative(*n, p.dim);
+  }
+  if (const auto n = node.find("q_offset")) n->number();  // the test bench's, not the servo's
+  if (const auto n = node.find("actuator")) n->string();
+  if (const auto n = node.find("notes")) n->string();
+  f.source = source;
+  if (const auto n = node.find("source")) f.source = n->string();
+  if (const auto n = node.find("armature"))
+    if (!a.armature && !a.rotor_inertia) a.armature = non_negative(*n, Dimension::Inertia);
+  if (const auto n = node.find("kt"))
+    if (!a.torque_constant) a.torque_constant = positive_number(*n);
+  if (const auto n = node.find("R"))
+    if (!a.winding_resistance) a.winding_resistance = positive_number(*n);
+  a.friction = f;
+}
+
+}  // namespace
+
+void read_gearbox_friction(const JsonNode& node, Actuator& a) {
+  if (!node.json().is_object()) node.fail("must be a BAM parameter object or {\"bam\": FILE}");
+  if (!node.has("bam")) {
+    read_bam_object(node, a, node.file() + " " + node.path());
+    return;
+  }
+  node.expect_object({"bam"});
+  const std::string named = node.at("bam").string();
+  const std::string path = sibling_path(node.file(), named);
+  const nlohmann::json doc = read_json_file(path);
+  read_bam_object(JsonNode(doc, path), a, named);
+}
+
+}  // namespace armcap::detail

@@ -1,0 +1,156 @@
+// BAM's gearbox friction (Rhoban/bam, bam/model.py) on BAM's own test bench, a pendulum: the
+// motor torque of every model m1-m6, at rest and moving both ways, against BAM's budget worked
+// by hand for the case's signs, with the MX-64's identified parameters (bam/params/mx64,
+// commit 1b5a1ce, copied to tests/data/bam/mx64).
+
+#include <cmath>
+
+#include "armcap/dynamics/gearbox_balance.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "armcap/io/catalog_file.hpp"
+#include "planar_arm.hpp"
+#include "support.hpp"
+
+using namespace armcap;
+using armcap::test::planar_arm;
+using armcap::test::ScratchDir;
+using armcap::test::source_path;
+
+namespace {
+
+constexpr double kMass = 1.0, kLength = 0.1, kInertia = 1e-4, kG = 9.81;
+
+nlohmann::json bam_file(int model) {
+  return nlohmann::json::parse(
+      test::read_file(source_path("tests/data/bam/mx64/m" + std::to_string(model) + ".json")));
+}
+
+// A catalog naming the BAM file, loaded as a user's would be.
+Actuator mx64(int model) {
+  ScratchDir dir;
+  nlohmann::json entry = {{"name", "MX-64"},        {"vendor", "ROBOTIS"},
+                          {"voltage", 12.0},        {"stall_torque", 6.0},
+                          {"no_load_speed", 6.6},   {"friction", {{"bam", ""}}}};
+  entry["friction"]["bam"] = source_path("tests/data/bam/mx64/m" + std::to_string(model) + ".json");
+  const ActuatorCatalog catalog = load_catalog(dir.write_json("catalog.json", nlohmann::json::array({entry})));
+  return catalog.actuators.at(0);
+}
+
+// The pendulum of BAM's bench: one link, its center of mass kLength from the axis, level at q = 0.
+Robot pendulum(const Actuator& servo) {
+  RobotDescription d = planar_arm(1, &kLength, &kLength, &kMass, &kInertia);
+  d.joints[0].actuator = servo;
+  return Robot(d);
+}
+
+// The motor torque armcap gives on the pendulum at (q, q̇, q̈).
+double armcap_motor_torque(const Robot& robot, double q, double qd, double qdd) {
+  const DynamicsModel model(robot);
+  DynamicsData data;
+  JointVector vq(1), vqd(1), vqdd(1);
+  vq << q;
+  vqd << qd;
+  vqdd << qdd;
+  return motor_torques(model, vqd, vqdd, rnea(model, data, vq, vqd, vqdd))(0);
+}
+
+// BAM's balance τm = τj + d·q̇ + s·F worked by hand for a load that pulls the pendulum down
+// (τe = −E, E > 0) and a motor torque 0 < τm: every absolute value in BAM's budget then has a
+// known sign, |external·τe − motor·τm| = external·E + motor·τm, and τm is linear in itself
+// (quadratic in m6 when the load backdrives, E > τm).
+double worked_by_hand(const nlohmann::json& p, double tj, double E, double qd, double s) {
+  const auto v = [&](const char* k) { return p.contains(k) ? p[k].get<double>() : 0.0; };
+  const int model = p["model"].get<std::string>()[1] - '0';
+  const bool stribeck = model == 2 || model >= 4;
+  const double c =
+      stribeck ? std::exp(-std::pow(std::abs(qd / v("dtheta_stribeck")), v("alpha"))) : 0.0;
+  const double F0 = v("friction_base") + c * v("friction_stribeck");
+  // The budget's shares of E and of τm.
+  double share_e = 0.0, share_m = 0.0;
+  if (model == 3 || model == 4) share_e = share_m = v("load_friction_base") + c * v("load_friction_stribeck");
+  if (model >= 5) {
+    share_e = v("load_friction_external") + c * v("load_friction_external_stribeck");
+    share_m = v("load_friction_motor") + c * v("load_friction_motor_stribeck");
+  }
+  const double rhs = tj + v("friction_viscous") * qd + s * (F0 + share_e * E);
+  const double linear = rhs / (1.0 - s * share_m);
+  if (model != 6) return linear;
+  // m6, the torques opposing: + c·external_quad·E² while τm > E, + c·motor_quad·τm² while E > τm.
+  const double driving = (rhs + s * c * v("load_friction_external_quad") * E * E) / (1.0 - s * share_m);
+  if (driving > E) return driving;
+  const double a = -s * c * v("load_friction_motor_quad"), b = 1.0 - s * share_m;
+  return (-b + std::sqrt(b * b - 4.0 * a * -rhs)) / (2.0 * a);  // the root near rhs / b
+}
+
+void check_close(double got, double expected) {
+  CHECK(std::abs(got - expected) <= 1e-12 * std::max(1.0, std::abs(expected)));
+}
+
+}  // namespace
+
+TEST_CASE("BAM's balance on its pendulum bench: every model, lifting, lowering and holding") {
+  for (int m = 1; m <= 6; ++m) {
+    CAPTURE(m);
+    const nlohmann::json p = bam_file(m);
+    const Actuator servo = mx64(m);
+    REQUIRE(servo.friction.has_value());
+    CHECK(servo.friction->model == m);
+    CHECK(servo.armature.value() == p["armature"].get<double>());
+    CHECK(servo.torque_constant.value() == p["kt"].get<double>());
+    CHECK(servo.winding_resistance.value() == p["R"].get<double>());
+    const Robot robot = pendulum(servo);
+    const double q = 0.3, G = kMass * kG * kLength * std::cos(q);
+    // At constant speed the joint torque is gravity's: lifting (q̇ > 0) the motor drives the
+    // load, lowering (q̇ < 0) the load backdrives the motor.
+    for (const double qd : {0.5, 2.0, -0.5, -2.0}) {
+      CAPTURE(qd);
+      const double s = qd > 0 ? 1.0 : -1.0;
+      const double expected = worked_by_hand(p, G, G, qd, s);
+      REQUIRE(expected > 0.0);
+      check_close(armcap_motor_torque(robot, q, qd, 0.0), expected);
+    }
+    // Lifting it from rest (q̇ = 0, q̈ > 0): s follows q̈, the Stribeck coefficient is 1, and the
+    // load on the gears is everything beyond the servo's own armature.
+    const double qdd = 3.0, J = kInertia + kMass * kLength * kLength;
+    check_close(armcap_motor_torque(robot, q, 0.0, qdd),
+                worked_by_hand(p, G + (J + p["armature"].get<double>()) * qdd, G + J * qdd, 0.0,
+                               1.0));
+    // Holding at rest: the friction helps, as when the load is about to backdrive the servo.
+    check_close(armcap_motor_torque(robot, q, 0.0, 0.0), worked_by_hand(p, G, G, 0.0, -1.0));
+    // Nearly upright, gravity's torque is within the budget with the motor off: no torque at all.
+    const double q_up = 1.5, G_up = kMass * kG * kLength * std::cos(q_up);
+    REQUIRE(servo.friction->budget(0.0, -G_up, servo.friction->stribeck_coefficient(0.0)) > G_up);
+    CHECK(armcap_motor_torque(robot, q_up, 0.0, 0.0) == 0.0);
+    // The mirror image (the pendulum on the other side) gives the opposite torque.
+    check_close(armcap_motor_torque(robot, kPi - q, -0.5, 0.0), -worked_by_hand(p, G, G, 0.5, 1.0));
+  }
+}
+
+TEST_CASE("BAM's m1 without armature is the robot file's Coulomb and viscous friction, to the bit") {
+  const nlohmann::json p = bam_file(1);
+  const double fb = p["friction_base"].get<double>(), d = p["friction_viscous"].get<double>();
+  Actuator servo;
+  servo.name = "ideal";
+  servo.stall_torque = 6.0;
+  servo.no_load_speed = 6.6;
+  GearboxFriction f;
+  f.model = 1;
+  f.friction_base = fb;
+  f.friction_viscous = d;
+  Actuator with_bam = servo;
+  with_bam.friction = f;
+  RobotDescription coulomb = planar_arm(1, &kLength, &kLength, &kMass, &kInertia);
+  coulomb.joints[0].actuator = servo;
+  coulomb.joints[0].friction = {d, fb};
+  const DynamicsModel today((Robot(coulomb)));
+  const Robot bam = pendulum(with_bam);
+  DynamicsData data;
+  for (const double qd : {-3.0, -0.2, 0.1, 1.7})
+    for (const double qdd : {-2.0, 0.0, 4.0}) {
+      JointVector vq(1), vqd(1), vqdd(1);
+      vq << 0.7;
+      vqd << qd;
+      vqdd << qdd;
+      CHECK(armcap_motor_torque(bam, 0.7, qd, qdd) == rnea(today, data, vq, vqd, vqdd)(0));
+    }
+}
