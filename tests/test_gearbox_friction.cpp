@@ -5,9 +5,14 @@
 
 #include <cmath>
 
+#include "armcap/capacity/payload_exact.hpp"
+#include "armcap/capacity/payload_problem.hpp"
 #include "armcap/dynamics/gearbox_balance.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/io/catalog_file.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/io/task_file.hpp"
+#include "armcap/sizing/requirements.hpp"
 #include "planar_arm.hpp"
 #include "support.hpp"
 
@@ -28,11 +33,12 @@ nlohmann::json bam_file(int model) {
 // A catalog naming the BAM file, loaded as a user's would be.
 Actuator mx64(int model) {
   ScratchDir dir;
-  nlohmann::json entry = {{"name", "MX-64"},        {"vendor", "ROBOTIS"},
-                          {"voltage", 12.0},        {"stall_torque", 6.0},
-                          {"no_load_speed", 6.6},   {"friction", {{"bam", ""}}}};
+  nlohmann::json entry = {{"name", "MX-64"},      {"vendor", "ROBOTIS"},
+                          {"voltage", 12.0},      {"stall_torque", 6.0},
+                          {"no_load_speed", 6.6}, {"friction", {{"bam", ""}}}};
   entry["friction"]["bam"] = source_path("tests/data/bam/mx64/m" + std::to_string(model) + ".json");
-  const ActuatorCatalog catalog = load_catalog(dir.write_json("catalog.json", nlohmann::json::array({entry})));
+  const ActuatorCatalog catalog =
+      load_catalog(dir.write_json("catalog.json", nlohmann::json::array({entry})));
   return catalog.actuators.at(0);
 }
 
@@ -67,7 +73,8 @@ double worked_by_hand(const nlohmann::json& p, double tj, double E, double qd, d
   const double F0 = v("friction_base") + c * v("friction_stribeck");
   // The budget's shares of E and of τm.
   double share_e = 0.0, share_m = 0.0;
-  if (model == 3 || model == 4) share_e = share_m = v("load_friction_base") + c * v("load_friction_stribeck");
+  if (model == 3 || model == 4)
+    share_e = share_m = v("load_friction_base") + c * v("load_friction_stribeck");
   if (model >= 5) {
     share_e = v("load_friction_external") + c * v("load_friction_external_stribeck");
     share_m = v("load_friction_motor") + c * v("load_friction_motor_stribeck");
@@ -76,7 +83,8 @@ double worked_by_hand(const nlohmann::json& p, double tj, double E, double qd, d
   const double linear = rhs / (1.0 - s * share_m);
   if (model != 6) return linear;
   // m6, the torques opposing: + c·external_quad·E² while τm > E, + c·motor_quad·τm² while E > τm.
-  const double driving = (rhs + s * c * v("load_friction_external_quad") * E * E) / (1.0 - s * share_m);
+  const double driving =
+      (rhs + s * c * v("load_friction_external_quad") * E * E) / (1.0 - s * share_m);
   if (driving > E) return driving;
   const double a = -s * c * v("load_friction_motor_quad"), b = 1.0 - s * share_m;
   return (-b + std::sqrt(b * b - 4.0 * a * -rhs)) / (2.0 * a);  // the root near rhs / b
@@ -112,9 +120,9 @@ TEST_CASE("BAM's balance on its pendulum bench: every model, lifting, lowering a
     // Lifting it from rest (q̇ = 0, q̈ > 0): s follows q̈, the Stribeck coefficient is 1, and the
     // load on the gears is everything beyond the servo's own armature.
     const double qdd = 3.0, J = kInertia + kMass * kLength * kLength;
-    check_close(armcap_motor_torque(robot, q, 0.0, qdd),
-                worked_by_hand(p, G + (J + p["armature"].get<double>()) * qdd, G + J * qdd, 0.0,
-                               1.0));
+    check_close(
+        armcap_motor_torque(robot, q, 0.0, qdd),
+        worked_by_hand(p, G + (J + p["armature"].get<double>()) * qdd, G + J * qdd, 0.0, 1.0));
     // Holding at rest: the friction helps, as when the load is about to backdrive the servo.
     check_close(armcap_motor_torque(robot, q, 0.0, 0.0), worked_by_hand(p, G, G, 0.0, -1.0));
     // Nearly upright, gravity's torque is within the budget with the motor off: no torque at all.
@@ -126,7 +134,8 @@ TEST_CASE("BAM's balance on its pendulum bench: every model, lifting, lowering a
   }
 }
 
-TEST_CASE("BAM's m1 without armature is the robot file's Coulomb and viscous friction, to the bit") {
+TEST_CASE(
+    "BAM's m1 without armature is the robot file's Coulomb and viscous friction, to the bit") {
   const nlohmann::json p = bam_file(1);
   const double fb = p["friction_base"].get<double>(), d = p["friction_viscous"].get<double>();
   Actuator servo;
@@ -153,4 +162,56 @@ TEST_CASE("BAM's m1 without armature is the robot file's Coulomb and viscous fri
       vqdd << qdd;
       CHECK(armcap_motor_torque(bam, 0.7, qd, qdd) == rnea(today, data, vq, vqd, vqdd)(0));
     }
+}
+
+namespace {
+
+// The SO-101 with every servo's gearbox friction replaced by the MX-64's load-dependent model
+// `model`: its budget's shares reach the arm's torques, which a Coulomb model's do not.
+Robot so101_with_friction(int model) {
+  const Robot so101 = load_robot(source_path("robots/so101.json"));
+  RobotDescription d = so101.description();
+  const Actuator servo = mx64(model);
+  for (auto& j : d.joints) j.actuator->friction = servo.friction;
+  return Robot(d);
+}
+
+// The largest payload with every utilization at most 1, by bisection on full evaluations:
+// inverse dynamics with the payload at every sample, then BAM's balance.
+double bisected_payload(const Robot& robot, const Task& task, bool rms) {
+  const PayloadProblem p(robot, task);
+  const auto fits = [&](double kg) {
+    const Payload payload = scaled_payload(p.unit, kg);
+    const TaskRequirements r = task_requirements(p.model, p.samples, &payload);
+    for (int j = 0; j < robot.dof(); ++j) {
+      if (!p.limits.checked(j)) continue;
+      if (rms) {
+        if (p.limits.has_rating(j) && r.joints[j].rms_torque > p.limits.rms(j)) return false;
+        continue;
+      }
+      for (Eigen::Index k = 0; k < p.samples.t.size(); ++k)
+        if (std::abs(r.torque(j, k)) > p.limits.peak(j, p.samples.qd(j, k))) return false;
+    }
+    return true;
+  };
+  double lo = 0.0, hi = 10.0;
+  REQUIRE(fits(lo));
+  REQUIRE(!fits(hi));
+  for (int i = 0; i < 200 && hi - lo > 1e-13; ++i)
+    (fits(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+  return lo;
+}
+
+}  // namespace
+
+TEST_CASE("the exact payload with BAM's friction equals a bisection on full evaluations") {
+  const Task task = load_task(source_path("robots/tasks/so101_pick_place.json"));
+  for (int model = 1; model <= 6; ++model) {
+    CAPTURE(model);
+    const Robot robot = so101_with_friction(model);
+    const PayloadProblem p(robot, task);
+    const PayloadLimits limits = exact_payload_limits(p.torques, p.samples, p.limits);
+    CHECK(std::abs(limits.peak.payload_kg - bisected_payload(robot, task, false)) < 1e-9);
+    CHECK(std::abs(limits.continuous.payload_kg - bisected_payload(robot, task, true)) < 1e-9);
+  }
 }

@@ -38,6 +38,53 @@ std::string cannot_hold(const TorqueLimits& limits, int j, double t, double spee
   return msg.str();
 }
 
+// The mean square of joint j's servo torque over the cycle with payload m, and its derivative
+// in m, for a servo with gearbox friction.
+struct MeanSquare {
+  double value = 0.0, slope = 0.0;
+};
+MeanSquare gearbox_mean_square(const PayloadTorques& torques, const TrajectorySamples& samples,
+                               const CycleWeights& w, int j, double m) {
+  MeanSquare ms;
+  const auto add = [&](double weight, const MotorTorque& t, double t1) {
+    ms.value += weight * t.torque * t.torque;
+    ms.slope += 2.0 * weight * t.torque * t.slope * t1;
+  };
+  for (Eigen::Index k = 0; k < samples.t.size(); ++k)
+    add(w.samples(k), torques.servo_torque(samples, j, k, m), torques.tau1(j, k));
+  if (w.rest > 0.0) add(w.rest, torques.servo_hold(j, m), torques.hold1(j));
+  return ms;
+}
+
+// The first payload at which joint j's mean square servo torque reaches R2, the mean square at
+// zero payload being below it: Newton's method on the mean square (a quadratic in m between
+// the payloads where a sample's torque changes budget piece, so a few steps), kept inside a
+// bracket that bisection narrows whenever a step would leave it. `guess` is the answer without
+// the gearbox's load dependence.
+double gearbox_continuous_bound(const PayloadTorques& torques, const TrajectorySamples& samples,
+                                const CycleWeights& w, int j, double R2, double guess) {
+  constexpr double kHeaviest = 1e7;  // kg: beyond it, no limit
+  double lo = 0.0, hi = std::max(guess, 1e-6);
+  MeanSquare at = gearbox_mean_square(torques, samples, w, j, hi);
+  while (at.value <= R2) {
+    lo = hi;
+    hi *= 2.0;
+    if (hi > kHeaviest) return std::numeric_limits<double>::infinity();
+    at = gearbox_mean_square(torques, samples, w, j, hi);
+  }
+  double m = hi;
+  for (int step = 0; step < 100 && hi - lo > 1e-14 * hi; ++step) {
+    const double newton = at.slope > 0.0 ? m - (at.value - R2) / at.slope : lo;
+    const double next = newton > lo && newton < hi ? newton : 0.5 * (lo + hi);
+    if (std::abs(next - m) <= 1e-15 * m) return next;
+    m = next;
+    at = gearbox_mean_square(torques, samples, w, j, m);
+    if (at.value == R2) return m;
+    (at.value < R2 ? lo : hi) = m;
+  }
+  return m;
+}
+
 }  // namespace
 
 Payload unit_payload(const RigidBody& task_payload) {
@@ -69,6 +116,26 @@ void payload_torques(const DynamicsModel& model, DynamicsData& data,
   const JointVector rest = JointVector::Zero(n);
   out.hold0 = rnea(model, data, samples.q.col(count - 1), rest, rest);
   out.hold1 = detail::payload_torque(model, data, body);
+  const detail::DynamicsConstants& k = detail::constants(model);
+  out.gearbox = k.gearbox;
+  out.armature_torque.resize(k.has_gearbox_friction ? n : 0, count);
+  for (int j = 0; j < out.armature_torque.rows(); ++j)
+    out.armature_torque.row(j) = k.body(j).reflected_inertia * samples.qdd.row(j);
+}
+
+MotorTorque PayloadTorques::servo_torque(const TrajectorySamples& samples, int j, Eigen::Index k,
+                                         double m) const {
+  const double tau = tau0(j, k) + m * tau1(j, k);
+  const auto& f = gearbox[static_cast<std::size_t>(j)];
+  if (!f) return {tau, 0.0, 1.0};
+  return motor_torque(*f, tau, armature_torque(j, k), samples.qd(j, k), samples.qdd(j, k));
+}
+
+MotorTorque PayloadTorques::servo_hold(int j, double m) const {
+  const double tau = hold0(j) + m * hold1(j);
+  const auto& f = gearbox[static_cast<std::size_t>(j)];
+  if (!f) return {tau, 0.0, 1.0};
+  return motor_torque(*f, tau, 0.0, 0.0, 0.0);
 }
 
 PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySamples& samples,
@@ -78,14 +145,19 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
   const Eigen::Index count = samples.t.size();
   for (int j = 0; j < limits.dof(); ++j) {
     if (!limits.checked(j)) continue;
+    const auto& gearbox = torques.gearbox[static_cast<std::size_t>(j)];
     for (Eigen::Index k = 0; k < count; ++k) {
       const double L = limits.peak(j, samples.qd(j, k));
       const double t0 = torques.tau0(j, k), t1 = torques.tau1(j, k);
-      if (std::abs(t0) > L)
+      const double unloaded = gearbox ? torques.servo_torque(samples, j, k, 0.0).torque : t0;
+      if (std::abs(unloaded) > L)
         throw NoAnswerError(
-            cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(t0), L));
+            cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(unloaded), L));
       if (!payload_felt(t1, L)) continue;
-      const double bound = payload_bound(t0, t1, L);
+      const double bound =
+          gearbox ? payload_at_motor_limit(*gearbox, t0, t1, torques.armature_torque(j, k),
+                                           samples.qd(j, k), samples.qdd(j, k), L)
+                  : payload_bound(t0, t1, L);
       if (bound < best.payload_kg)
         best = {bound, j, static_cast<std::size_t>(k), samples.t(k), false, ""};
     }
@@ -108,8 +180,10 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
     const Eigen::ArrayXd t1 = torques.tau1.row(j).transpose().array();
     const double h0 = torques.hold0(j), h1 = torques.hold1(j);
     const double a = w.mean((t1 * t1).matrix(), h1 * h1), b = w.mean((t0 * t1).matrix(), h0 * h1);
-    const double c = w.mean((t0 * t0).matrix(), h0 * h0);
+    double c = w.mean((t0 * t0).matrix(), h0 * h0);
     const double R = limits.rms(j), R2 = R * R;
+    const auto& gearbox = torques.gearbox[static_cast<std::size_t>(j)];
+    if (gearbox) c = gearbox_mean_square(torques, samples, w, j, 0.0).value;
     if (c > R2) {
       std::ostringstream why;
       why.precision(6);
@@ -120,7 +194,8 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
       return {std::numeric_limits<double>::quiet_NaN(), j, 0, 0.0, true, why.str()};
     }
     if (!payload_felt(std::sqrt(a), R)) continue;  // the RMS of τ₁ per kg
-    const double bound = (-b + std::sqrt(b * b - a * (c - R2))) / a;
+    double bound = (-b + std::sqrt(b * b - a * (c - R2))) / a;
+    if (gearbox) bound = gearbox_continuous_bound(torques, samples, w, j, R2, bound);
     if (bound < best.payload_kg) best = {bound, j, 0, 0.0, true, ""};
   }
   if (!rated) best.reason = kUnratedReason;
@@ -148,8 +223,9 @@ Eigen::MatrixXd torque_utilization(const PayloadTorques& torques, const Trajecto
   Eigen::MatrixXd u(torques.tau0.rows(), torques.tau0.cols());
   for (Eigen::Index j = 0; j < u.rows(); ++j)
     for (Eigen::Index k = 0; k < u.cols(); ++k) {
-      u(j, k) = utilization_ratio(torques.tau0(j, k) + payload_kg * torques.tau1(j, k),
-                                  limits.peak(static_cast<int>(j), samples.qd(j, k)));
+      u(j, k) = utilization_ratio(
+          torques.servo_torque(samples, static_cast<int>(j), k, payload_kg).torque,
+          limits.peak(static_cast<int>(j), samples.qd(j, k)));
     }
   return u;
 }
@@ -163,8 +239,9 @@ PeakUtilization peak_utilization(const DynamicsModel& model, DynamicsData& data,
   const CycleWeights w = cycle_weights(samples);
   JointVector mean_square = JointVector::Zero(n);
   for (Eigen::Index k = 0; k < count; ++k) {
-    const JointVector tau =
-        rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k), payload);
+    const JointVector tau = motor_torques(
+        model, samples.qd.col(k), samples.qdd.col(k),
+        rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k), payload));
     for (int j = 0; j < n; ++j) {
       if (!limits.checked(j)) continue;
       mean_square(j) += w.samples(k) * tau(j) * tau(j);
@@ -174,7 +251,8 @@ PeakUtilization peak_utilization(const DynamicsModel& model, DynamicsData& data,
   }
   if (w.rest > 0.0) {
     const JointVector rest = JointVector::Zero(n);
-    const JointVector hold = rnea(model, data, samples.q.col(count - 1), rest, rest, payload);
+    const JointVector hold = motor_torques(
+        model, rest, rest, rnea(model, data, samples.q.col(count - 1), rest, rest, payload));
     mean_square += w.rest * hold.cwiseAbs2();
   }
   for (int j = 0; j < n; ++j)

@@ -50,9 +50,11 @@ std::vector<JointUtilization> joint_utilization(const PayloadProblem& p, double 
   for (int j = 0; j < p.robot.dof(); ++j) {
     Eigen::Index k = 0, t = 0;
     const double peak = u.row(j).maxCoeff(&k);
-    const Eigen::VectorXd tau = (p.torques.tau0.row(j) + m * p.torques.tau1.row(j)).transpose();
+    Eigen::VectorXd tau(p.samples.t.size());
+    for (Eigen::Index i = 0; i < tau.size(); ++i)
+      tau(i) = p.torques.servo_torque(p.samples, j, i, m).torque;
     const double peak_torque = tau.cwiseAbs().maxCoeff(&t);
-    const double rms = w.rms(tau, p.torques.hold0(j) + m * p.torques.hold1(j));
+    const double rms = w.rms(tau, p.torques.servo_hold(j, m).torque);
     out.push_back({j, peak_torque, static_cast<std::size_t>(t), peak, static_cast<std::size_t>(k),
                    std::abs(tau(k)), u.row(j).transpose(), rms,
                    p.limits.has_rating(j) ? rms / p.limits.rms(j)

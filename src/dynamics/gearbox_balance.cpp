@@ -35,8 +35,7 @@ struct Quadratic {
 // r on the budget piece that holds at x_rep, times `sense`.
 Quadratic residual_piece(const GearboxFriction& f, const BalanceLine& l, double x_rep,
                          double sense) {
-  const LocalBudget b =
-      budget_piece(f, l.c, l.tm0 + l.tm1 * x_rep, l.te0 + l.te1 * x_rep);
+  const LocalBudget b = budget_piece(f, l.c, l.tm0 + l.tm1 * x_rep, l.te0 + l.te1 * x_rep);
   Quadratic r;
   r.c0 = l.tm0 - l.a0 - l.s * b.at(l.tm0, l.te0);
   r.c1 = l.tm1 - l.a1 -
@@ -87,7 +86,9 @@ double first_crossing(const GearboxFriction& f, const BalanceLine& l, double x0,
   return kInf;
 }
 
-double sign_of(double v) { return (v > 0.0) - (v < 0.0); }
+double sign_of(double v) {
+  return (v > 0.0) - (v < 0.0);
+}
 
 }  // namespace
 

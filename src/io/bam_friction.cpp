@@ -57,12 +57,27 @@ double positive_number(const JsonNode& node) {
 }
 
 void read_bam_object(const JsonNode& node, Actuator& a, const std::string& source) {
-  node.expect_object({"model", "kt", "R", "armature", "q_offset", "actuator", "source", "notes",
-                      "friction_base", "friction_stribeck", "load_friction_base",
-                      "load_friction_stribeck", "load_friction_motor", "load_friction_external",
-                      "load_friction_motor_stribeck", "load_friction_external_stribeck",
-                      "load_friction_motor_quad", "load_friction_external_quad", "dtheta_stribeck",
-                      "alpha", "friction_viscous"});
+  node.expect_object({"model",
+                      "kt",
+                      "R",
+                      "armature",
+                      "q_offset",
+                      "actuator",
+                      "source",
+                      "notes",
+                      "friction_base",
+                      "friction_stribeck",
+                      "load_friction_base",
+                      "load_friction_stribeck",
+                      "load_friction_motor",
+                      "load_friction_external",
+                      "load_friction_motor_stribeck",
+                      "load_friction_external_stribeck",
+                      "load_friction_motor_quad",
+                      "load_friction_external_quad",
+                      "dtheta_stribeck",
+                      "alpha",
+                      "friction_viscous"});
   GearboxFriction f;
   const std::string model = choice(node.at("model"), {"m1", "m2", "m3", "m4", "m5", "m6"});
   f.model = model[1] - '0';

@@ -12,8 +12,7 @@ double GearboxFriction::stribeck_coefficient(double speed) const {
   return std::exp(-std::pow(std::abs(speed / dtheta_stribeck), alpha));
 }
 
-double GearboxFriction::budget(double motor_torque, double external_torque,
-                               double stribeck) const {
+double GearboxFriction::budget(double motor_torque, double external_torque, double stribeck) const {
   return budget_piece(*this, stribeck, motor_torque, external_torque)
       .at(motor_torque, external_torque);
 }
@@ -48,7 +47,8 @@ LocalBudget budget_piece(const GearboxFriction& f, double c, double tm, double t
 BudgetSwitches budget_switches(const GearboxFriction& f) {
   BudgetSwitches s;
   const auto add = [&](double motor, double external) {
-    if (motor != 0.0 || external != 0.0) s.lines[static_cast<std::size_t>(s.count++)] = {motor, external};
+    if (motor != 0.0 || external != 0.0)
+      s.lines[static_cast<std::size_t>(s.count++)] = {motor, external};
   };
   if (!f.load_dependent()) return s;
   if (!f.directional()) {

@@ -1,6 +1,7 @@
 // Per-joint requirements of a task from inverse dynamics along its samples.
 
 #include "armcap/sizing/requirements.hpp"
+#include "armcap/dynamics/gearbox_balance.hpp"
 #include "armcap/dynamics/rnea.hpp"
 
 #include <cmath>
@@ -14,12 +15,15 @@ TaskRequirements task_requirements(const DynamicsModel& model, const TrajectoryS
   TaskRequirements out;
   out.torque.resize(n, count);
   DynamicsData data;
+  // The servos' torques: the joint torques, through the gearbox's friction where BAM gives it.
   for (Eigen::Index k = 0; k < count; ++k)
-    out.torque.col(k) =
-        rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k), payload);
+    out.torque.col(k) = motor_torques(
+        model, samples.qd.col(k), samples.qdd.col(k),
+        rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k), payload));
   out.weights = cycle_weights(samples);
   const JointVector rest = JointVector::Zero(n);
-  out.hold = rnea(model, data, samples.q.col(count - 1), rest, rest, payload);
+  out.hold = motor_torques(model, rest, rest,
+                           rnea(model, data, samples.q.col(count - 1), rest, rest, payload));
   for (int j = 0; j < n; ++j) {
     JointRequirement r;
     Eigen::Index peak = 0;

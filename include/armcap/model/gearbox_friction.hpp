@@ -43,7 +43,9 @@ struct GearboxFriction {
 /// BAM's budget keeps its side: k0 + km·τm + ke·τe + qm·τm² + qe·τe².
 struct LocalBudget {
   double k0 = 0.0, km = 0.0, ke = 0.0, qm = 0.0, qe = 0.0;
-  double at(double tm, double te) const { return k0 + km * tm + ke * te + qm * tm * tm + qe * te * te; }
+  double at(double tm, double te) const {
+    return k0 + km * tm + ke * te + qm * tm * tm + qe * te * te;
+  }
 };
 /// The piece of `f`'s budget (Stribeck coefficient c) that holds at (τm, τe).
 LocalBudget budget_piece(const GearboxFriction& f, double stribeck, double motor_torque,
