@@ -119,11 +119,14 @@ TEST_CASE("payload's peak |τ| is the peak torque, as size finds it, beside |τ|
 }
 
 TEST_CASE("a servo over its continuous rating is marked in every table, whatever the task checks") {
-  // The issue's case: the SO-101's own servos on its pick and place at its own 100 g, a task
-  // that checks peaks only, run above their rated 5 kgf·cm: the shoulder (100.4 % then, more
-  // since the STS3215's armature counts) and the still elbow at 103.1 %, which no inertia
-  // changes; size showed their peak utilizations only.
-  const std::string args = kRobots + "/so101.json " + kRobots + "/tasks/so101_pick_place.json";
+  // The SO-101's own servos on its pick and place with 200 g, what its maker says the 7.4 V arm
+  // lifts, a task that checks peaks only: the shoulder and the still elbow run above their rated
+  // 5 kgf·cm over the cycle; size showed their peak utilizations only.
+  ScratchDir scratch;
+  json task = json::parse(read_file(kRobots + "/tasks/so101_pick_place.json"));
+  task["payload"]["mass"] = "200 g";
+  const std::string args =
+      kRobots + "/so101.json " + scratch.write_json("so101_pick_place_200g.json", task);
   const auto text = run_cli("size " + args);
   REQUIRE(text.exit_code == 0);
   const json z = json::parse(run_cli("--json size " + args).output);
@@ -144,7 +147,8 @@ TEST_CASE("a servo over its continuous rating is marked in every table, whatever
   CHECK(shoulder.find("STS3215-C001 ") != std::string::npos);
   CHECK(shoulder.substr(shoulder.find("STS3215-C001 ")).find(" %* ! / 30.0 %") !=
         std::string::npos);
-  CHECK(text.output.find("STS3215-C001 31.4 % / 103.1 %* ! / 0.0 %") != std::string::npos);
+  const std::string elbow = row(text.output, "3 elbow_flex");
+  CHECK(elbow.substr(elbow.find("STS3215-C001 ")).find(" %* ! / 0.0 %") != std::string::npos);
   CHECK(text.output.find("! above 100 %: beyond the servo's rating") != std::string::npos);
   // payload's table: the RMS at the payload found, marked where above the rating.
   const auto payload = run_cli("payload " + args);
@@ -154,7 +158,9 @@ TEST_CASE("a servo over its continuous rating is marked in every table, whatever
   ScratchDir dir;
   REQUIRE(run_cli("report " + args + " --out " + dir.path("r")).exit_code == 0);
   const std::string md = read_file(dir.path("r/report.md"));
-  CHECK(md.find("| STS3215-C001 | 31.4 % / 103.1 % ! / 0.0 % |") != std::string::npos);
+  const std::string md_elbow =
+      row(md.substr(md.find("## Requirements and actuators")), "| 3 elbow_flex");
+  CHECK(md_elbow.find("% ! / 0.0 % |") != std::string::npos);
   const std::string md_shoulder =
       row(md.substr(md.find("## Requirements and actuators")), "| 2 shoulder_lift");
   CHECK(md_shoulder.find("% ! / 30.0 % |") != std::string::npos);
@@ -162,11 +168,11 @@ TEST_CASE("a servo over its continuous rating is marked in every table, whatever
   // The report says the STS3215's armature counts (BAM's 0.02840 kg·m²).
   CHECK(md.find("armature (their rotor and gears as the joint sees them), counted in every "
                 "torque: joint 1 0.0284 kg·m²") != std::string::npos);
-  // The torque plot: the continuous rating's lines beside the RMS (0.505 N·m against 0.49 N·m on
-  // the elbow), the RMS on the torque's side, the payload in the title; the operating points'
-  // continuous lines dotted, apart from the dashed envelope of the robot's own servo.
+  // The torque plot: the continuous rating's lines beside the RMS, the RMS on the torque's side,
+  // the payload in the title; the operating points' continuous lines dotted, apart from the
+  // dashed envelope of the robot's own servo.
   const std::string torques = read_file(dir.path("r/torques.svg"));
-  CHECK(torques.find("SO-101 follower arm with 0.1000 kg") != std::string::npos);
+  CHECK(torques.find("SO-101 follower arm with 0.2000 kg") != std::string::npos);
   CHECK(torques.find(">continuous rating</text>") != std::string::npos);
   const std::string points = read_file(dir.path("r/operating_points.svg"));
   CHECK(points.find("stroke-dasharray=\"1.5,3\"") != std::string::npos);

@@ -42,6 +42,7 @@ struct Workplace {
   Workplace() {
     fs::copy_file(kRobots + "/sainsmart_s5.json", robot);
     fs::copy_file(kRobots + "/actuators.json", dir.path("actuators.json"));
+    fs::copy(kRobots + "/bam", dir.path("bam"), fs::copy_options::recursive);  // the catalog's
     const std::string text = read_file(kRobots + "/tasks/sainsmart_pick_place.json");
     nlohmann::json t = nlohmann::json::parse(text);
     t["robot"] = "s5.json";

@@ -134,6 +134,44 @@ Runner payload_exact_runner(const Robot& robot) {
   };
 }
 
+// The robot with every joint on a servo whose gearbox friction is BAM's m6 for the ROBOTIS
+// MX-64 (Rhoban/bam, bam/params/mx64/m6.json, commit 1b5a1ce): the model with the most pieces.
+Robot with_mx64_m6_friction(const Robot& robot) {
+  GearboxFriction f;
+  f.model = 6;
+  f.friction_base = 6.217919698787649e-07;
+  f.friction_stribeck = 0.12269525980968875;
+  f.load_friction_motor = 0.3114720375111298;
+  f.load_friction_external = 2.0462014258729542e-08;
+  f.load_friction_motor_stribeck = 0.18774381222411038;
+  f.load_friction_external_stribeck = 0.014065853481003015;
+  f.load_friction_motor_quad = 0.006908512882777861;
+  f.load_friction_external_quad = 0.009999980627672081;
+  f.dtheta_stribeck = 2.575277366960116;
+  f.alpha = 0.8409018066017007;
+  f.friction_viscous = 0.02533701181690149;
+  RobotDescription d = robot.description();
+  for (auto& j : d.joints) {
+    if (!j.actuator) {
+      j.actuator = Actuator{};
+      j.actuator->name = "servo";
+      j.actuator->stall_torque = 1000.0;
+      j.actuator->no_load_speed = 100.0;
+    }
+    j.actuator->friction = f;
+    j.actuator->armature = 0.012265893049213158;
+    j.actuator->rotor_inertia.reset();
+  }
+  return Robot(d);
+}
+
+// One call = the exact payload limit along the same 10,000-sample quintic with BAM's m6 friction
+// on every joint: the balance solved for the payload at every sample, Newton's method on the
+// mean square for the continuous limit.
+Runner payload_exact_bam_runner(const Robot& robot) {
+  return payload_exact_runner(with_mx64_m6_friction(robot));
+}
+
 // One call = the rated payload over the whole joint-limit box: DIRECT-L, BOBYQA and the grid.
 Runner rated_payload_runner(const Robot& robot) {
   auto task = std::make_shared<Task>(payload_task(robot, random_states(robot, 2, kSeed)));
@@ -295,6 +333,8 @@ const std::vector<Kernel>& kernels() {
       {"jacobian", "geometric Jacobian", jacobian_runner},
       {"workspace", "workspace pose (grid walk)", workspace_runner},
       {"payload_exact", "exact payload limit, 10,000-sample trajectory", payload_exact_runner, 200},
+      {"payload_exact_bam", "exact payload limit, 10,000-sample trajectory, BAM m6 friction",
+       payload_exact_bam_runner, 200},
       {"rated_payload", "rated payload over the joint-limit box", rated_payload_runner, 5},
       {"time_optimal", "time-optimal timing, 1,000 grid points",
        [](const Robot& r) { return time_optimal_runner(r, TimingOptions{}.max_iterations); }, 200},

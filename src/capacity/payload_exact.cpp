@@ -38,49 +38,46 @@ std::string cannot_hold(const TorqueLimits& limits, int j, double t, double spee
   return msg.str();
 }
 
-// The mean square of joint j's servo torque over the cycle with payload m, and its derivative
-// in m, for a servo with gearbox friction.
+// The mean square over the cycle of joint j's servo torque with payload m + Δ, each sample's
+// torque taken on its tangent at m: a·Δ² + 2b·Δ + c (c the mean square at m itself).
 struct MeanSquare {
-  double value = 0.0, slope = 0.0;
+  double a = 0.0, b = 0.0, c = 0.0;
 };
 MeanSquare gearbox_mean_square(const PayloadTorques& torques, const TrajectorySamples& samples,
                                const CycleWeights& w, int j, double m) {
   MeanSquare ms;
   const auto add = [&](double weight, const MotorTorque& t, double t1) {
-    ms.value += weight * t.torque * t.torque;
-    ms.slope += 2.0 * weight * t.torque * t.slope * t1;
+    const double slope = t.slope * t1;  // dτm/dm
+    ms.a += weight * slope * slope;
+    ms.b += weight * t.torque * slope;
+    ms.c += weight * t.torque * t.torque;
   };
   for (Eigen::Index k = 0; k < samples.t.size(); ++k)
-    add(w.samples(k), torques.servo_torque(samples, j, k, m), torques.tau1(j, k));
+    add(w.samples(k), torques.servo_torque(j, k, m), torques.tau1(j, k));
   if (w.rest > 0.0) add(w.rest, torques.servo_hold(j, m), torques.hold1(j));
   return ms;
 }
 
-// The first payload at which joint j's mean square servo torque reaches R2, the mean square at
-// zero payload being below it: Newton's method on the mean square (a quadratic in m between
-// the payloads where a sample's torque changes budget piece, so a few steps), kept inside a
-// bracket that bisection narrows whenever a step would leave it. `guess` is the answer without
-// the gearbox's load dependence.
+// The first payload at which joint j's mean square servo torque reaches R2, given its mean
+// square `at0` at zero payload, below R2. Gauss-Newton: every sample's servo torque is affine in
+// m on its budget piece (m1-m5; m6 adds a square), so the tangents' mean square is the true one
+// until a sample changes piece, and its larger root is the next m: exact once no sample does.
+// A step that leaves the bracket of payloads known below and above R2 is replaced by bisection.
 double gearbox_continuous_bound(const PayloadTorques& torques, const TrajectorySamples& samples,
-                                const CycleWeights& w, int j, double R2, double guess) {
+                                const CycleWeights& w, int j, double R2, MeanSquare at) {
   constexpr double kHeaviest = 1e7;  // kg: beyond it, no limit
-  double lo = 0.0, hi = std::max(guess, 1e-6);
-  MeanSquare at = gearbox_mean_square(torques, samples, w, j, hi);
-  while (at.value <= R2) {
-    lo = hi;
-    hi *= 2.0;
-    if (hi > kHeaviest) return std::numeric_limits<double>::infinity();
-    at = gearbox_mean_square(torques, samples, w, j, hi);
-  }
-  double m = hi;
-  for (int step = 0; step < 100 && hi - lo > 1e-14 * hi; ++step) {
-    const double newton = at.slope > 0.0 ? m - (at.value - R2) / at.slope : lo;
-    const double next = newton > lo && newton < hi ? newton : 0.5 * (lo + hi);
-    if (std::abs(next - m) <= 1e-15 * m) return next;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lo = 0.0, hi = kInf, m = 0.0;
+  for (int step = 0; step < 200; ++step) {
+    (at.c <= R2 ? lo : hi) = m;
+    const double disc = at.b * at.b - at.a * (at.c - R2);
+    double next = at.a > 0.0 && disc >= 0.0 ? m + (-at.b + std::sqrt(disc)) / at.a : kInf;
+    if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 2.0 * lo + 1e-6;
+    if (next > kHeaviest) return kInf;
+    if (std::abs(next - m) <= 1e-15 * next || (std::isfinite(hi) && hi - lo <= 1e-15 * hi))
+      return next;
     m = next;
     at = gearbox_mean_square(torques, samples, w, j, m);
-    if (at.value == R2) return m;
-    (at.value < R2 ? lo : hi) = m;
   }
   return m;
 }
@@ -118,24 +115,30 @@ void payload_torques(const DynamicsModel& model, DynamicsData& data,
   out.hold1 = detail::payload_torque(model, data, body);
   const detail::DynamicsConstants& k = detail::constants(model);
   out.gearbox = k.gearbox;
-  out.armature_torque.resize(k.has_gearbox_friction ? n : 0, count);
-  for (int j = 0; j < out.armature_torque.rows(); ++j)
-    out.armature_torque.row(j) = k.body(j).reflected_inertia * samples.qdd.row(j);
+  out.motions.assign(static_cast<std::size_t>(n), {});
+  for (int j = 0; j < n; ++j) {
+    const auto& f = k.gearbox[static_cast<std::size_t>(j)];
+    if (!f) continue;
+    auto& motion = out.motions[static_cast<std::size_t>(j)];
+    motion.resize(static_cast<std::size_t>(count));
+    for (Eigen::Index i = 0; i < count; ++i)
+      motion[static_cast<std::size_t>(i)] = gearbox_motion(
+          *f, k.body(j).reflected_inertia * samples.qdd(j, i), samples.qd(j, i), samples.qdd(j, i));
+  }
 }
 
-MotorTorque PayloadTorques::servo_torque(const TrajectorySamples& samples, int j, Eigen::Index k,
-                                         double m) const {
+MotorTorque PayloadTorques::servo_torque(int j, Eigen::Index k, double m) const {
   const double tau = tau0(j, k) + m * tau1(j, k);
   const auto& f = gearbox[static_cast<std::size_t>(j)];
   if (!f) return {tau, 0.0, 1.0};
-  return motor_torque(*f, tau, armature_torque(j, k), samples.qd(j, k), samples.qdd(j, k));
+  return motor_torque(*f, motions[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)], tau);
 }
 
 MotorTorque PayloadTorques::servo_hold(int j, double m) const {
   const double tau = hold0(j) + m * hold1(j);
   const auto& f = gearbox[static_cast<std::size_t>(j)];
   if (!f) return {tau, 0.0, 1.0};
-  return motor_torque(*f, tau, 0.0, 0.0, 0.0);
+  return motor_torque(*f, gearbox_motion(*f, 0.0, 0.0, 0.0), tau);
 }
 
 PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySamples& samples,
@@ -149,14 +152,16 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
     for (Eigen::Index k = 0; k < count; ++k) {
       const double L = limits.peak(j, samples.qd(j, k));
       const double t0 = torques.tau0(j, k), t1 = torques.tau1(j, k);
-      const double unloaded = gearbox ? torques.servo_torque(samples, j, k, 0.0).torque : t0;
+      const double unloaded = gearbox ? torques.servo_torque(j, k, 0.0).torque : t0;
       if (std::abs(unloaded) > L)
         throw NoAnswerError(
             cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(unloaded), L));
       if (!payload_felt(t1, L)) continue;
       const double bound =
-          gearbox ? payload_at_motor_limit(*gearbox, t0, t1, torques.armature_torque(j, k),
-                                           samples.qd(j, k), samples.qdd(j, k), L)
+          gearbox ? payload_at_motor_limit(
+                        *gearbox,
+                        torques.motions[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)],
+                        t0, t1, L)
                   : payload_bound(t0, t1, L);
       if (bound < best.payload_kg)
         best = {bound, j, static_cast<std::size_t>(k), samples.t(k), false, ""};
@@ -183,7 +188,8 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
     double c = w.mean((t0 * t0).matrix(), h0 * h0);
     const double R = limits.rms(j), R2 = R * R;
     const auto& gearbox = torques.gearbox[static_cast<std::size_t>(j)];
-    if (gearbox) c = gearbox_mean_square(torques, samples, w, j, 0.0).value;
+    MeanSquare unloaded;
+    if (gearbox) c = (unloaded = gearbox_mean_square(torques, samples, w, j, 0.0)).c;
     if (c > R2) {
       std::ostringstream why;
       why.precision(6);
@@ -195,7 +201,7 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
     }
     if (!payload_felt(std::sqrt(a), R)) continue;  // the RMS of τ₁ per kg
     double bound = (-b + std::sqrt(b * b - a * (c - R2))) / a;
-    if (gearbox) bound = gearbox_continuous_bound(torques, samples, w, j, R2, bound);
+    if (gearbox) bound = gearbox_continuous_bound(torques, samples, w, j, R2, unloaded);
     if (bound < best.payload_kg) best = {bound, j, 0, 0.0, true, ""};
   }
   if (!rated) best.reason = kUnratedReason;
@@ -223,9 +229,8 @@ Eigen::MatrixXd torque_utilization(const PayloadTorques& torques, const Trajecto
   Eigen::MatrixXd u(torques.tau0.rows(), torques.tau0.cols());
   for (Eigen::Index j = 0; j < u.rows(); ++j)
     for (Eigen::Index k = 0; k < u.cols(); ++k) {
-      u(j, k) = utilization_ratio(
-          torques.servo_torque(samples, static_cast<int>(j), k, payload_kg).torque,
-          limits.peak(static_cast<int>(j), samples.qd(j, k)));
+      u(j, k) = utilization_ratio(torques.servo_torque(static_cast<int>(j), k, payload_kg).torque,
+                                  limits.peak(static_cast<int>(j), samples.qd(j, k)));
     }
   return u;
 }

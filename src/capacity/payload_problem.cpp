@@ -51,8 +51,7 @@ std::vector<JointUtilization> joint_utilization(const PayloadProblem& p, double 
     Eigen::Index k = 0, t = 0;
     const double peak = u.row(j).maxCoeff(&k);
     Eigen::VectorXd tau(p.samples.t.size());
-    for (Eigen::Index i = 0; i < tau.size(); ++i)
-      tau(i) = p.torques.servo_torque(p.samples, j, i, m).torque;
+    for (Eigen::Index i = 0; i < tau.size(); ++i) tau(i) = p.torques.servo_torque(j, i, m).torque;
     const double peak_torque = tau.cwiseAbs().maxCoeff(&t);
     const double rms = w.rms(tau, p.torques.servo_hold(j, m).torque);
     out.push_back({j, peak_torque, static_cast<std::size_t>(t), peak, static_cast<std::size_t>(k),

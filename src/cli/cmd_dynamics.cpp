@@ -6,6 +6,7 @@
 #include "armcap/core/error.hpp"
 #include "armcap/dynamics/christoffel.hpp"
 #include "armcap/dynamics/crba.hpp"
+#include "armcap/dynamics/gearbox_balance.hpp"
 #include "armcap/dynamics/model.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "table.hpp"
@@ -51,6 +52,10 @@ int run_dynamics(const DynamicsOptions& o, const GlobalOptions& g) {
   const JointVector gravity = gravity_torque(model, data, q, p);
   const JointVector friction = friction_torque(model, qd);
   const JointVector rotor = rotor_inertia_torque(model, qdd);
+  const JointVector motor = motor_torques(model, qd, qdd, tau);
+  bool gearbox = false;
+  for (int i = 0; i < n; ++i)
+    gearbox = gearbox || (robot.joint(i).actuator && robot.joint(i).actuator->friction);
   if (g.json) {
     const nlohmann::json out = {{"robot", robot.name()},
                                 {"q", vector_json(q)},
@@ -63,7 +68,9 @@ int run_dynamics(const DynamicsOptions& o, const GlobalOptions& g) {
                                 {"coriolis_torque", vector_json(C * qd)},
                                 {"gravity", vector_json(gravity)},
                                 {"friction", vector_json(friction)},
-                                {"rotor_inertia_torque", vector_json(rotor)}};
+                                {"rotor_inertia_torque", vector_json(rotor)},
+                                {"motor_torque", vector_json(motor)},
+                                {"gearbox_friction", vector_json(motor - tau)}};
     print_json(out);
     return 0;
   }
@@ -71,6 +78,7 @@ int run_dynamics(const DynamicsOptions& o, const GlobalOptions& g) {
   if (p) std::cout << " with a " << fixed(payload.mass, 4) << " kg payload";
   std::cout << "\n\n";
   std::vector<std::string> header = {"joint", "τ"};
+  if (gearbox) header.insert(header.end(), {"servo τm", "gearbox friction"});
   if (o.terms) header.insert(header.end(), {"M q̈", "C q̇", "g", "friction", "rotor"});
   Table table(header);
   const JointVector inertial = M * qdd, coriolis = C * qd;
@@ -78,6 +86,7 @@ int run_dynamics(const DynamicsOptions& o, const GlobalOptions& g) {
     const std::string u = " " + torque_unit(robot, i);
     std::vector<std::string> row = {std::to_string(i + 1) + " " + robot.joint(i).name,
                                     fixed(tau(i), 6) + u};
+    if (gearbox) row.insert(row.end(), {fixed(motor(i), 6) + u, fixed(motor(i) - tau(i), 6) + u});
     if (o.terms)
       for (const double v :
            {inertial(i) - rotor(i), coriolis(i), gravity(i), friction(i), rotor(i)})
@@ -85,6 +94,10 @@ int run_dynamics(const DynamicsOptions& o, const GlobalOptions& g) {
     table.add_row(row);
   }
   table.print(std::cout);
+  if (gearbox)
+    std::cout
+        << "\nservo τm: the motor torque of BAM's balance, armature·q̈ = τm + τe − s·(F + d·|q̇|) "
+           "with τe = armature·q̈ − τ; gearbox friction: τm − τ\n";
   if (o.terms) {
     const auto print_matrix = [n](const char* title, const JointMatrix& A) {
       std::cout << title;
@@ -127,7 +140,11 @@ void add_dynamics_command(CLI::App& app, const GlobalOptions& global, Action& ru
   cmd->add_flag("--terms", o->terms,
                 "Also print M q̈, C q̇, g, friction and rotor inertia, and the matrices M and C");
   cmd->footer(
-      "τ = M(q) q̈ + C(q, q̇) q̇ + g(q) + B q̇ + Tc sign(q̇) + N² J_m q̈.\n\n"
+      "τ = M(q) q̈ + C(q, q̇) q̇ + g(q) + B q̇ + Tc sign(q̇) + N² J_m q̈.\n"
+      "Where a servo gives BAM gearbox friction (\"friction\" in its actuator entry), its motor\n"
+      "torque τm solves BAM's balance armature·q̈ = τm + τe − s·(F(τm, τe, q̇) + d·|q̇|) with\n"
+      "τe = armature·q̈ − τ; the JSON gives motor_torque and gearbox_friction (τm − τ) for every "
+      "joint.\n\n"
       "Example (seed 001, the arm horizontal, forearm straight out, holding 0.2 kg at the tool):\n"
       "  armcap dynamics robots/sainsmart_s5.json --deg --q 0,0,90,0 --payload 0.2 --terms");
   cmd->callback([&run, &global, o] { run = [&global, o] { return run_dynamics(*o, global); }; });

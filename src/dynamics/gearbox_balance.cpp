@@ -58,18 +58,32 @@ double first_root_after(const Quadratic& p, double l) {
   return best;
 }
 
-// The smallest x ≥ x0 with sense·r(x) ≥ 0 along the line; inf when none.
-double first_crossing(const GearboxFriction& f, const BalanceLine& l, double x0, double sense) {
+// The smallest x ≥ x0 with sense·r(x) ≥ 0 along the line; inf when none. The piece holding
+// `guess` is tried first: where r rises through zero once (BAM's fitted budgets), r < 0 at the
+// piece's start and a zero inside it is the first one. Otherwise the pieces are walked from x0.
+double first_crossing(const GearboxFriction& f, const BalanceLine& l, double x0, double sense,
+                      double guess) {
   const BudgetSwitches switches = budget_switches(f);
   std::array<double, 6> at{};
   int n = 0;
+  double before = x0, after = kInf;  // the switches around the guess
   for (int i = 0; i < switches.count; ++i) {
     const BudgetSwitch& w = switches.lines[static_cast<std::size_t>(i)];
     const double u0 = w.motor * l.tm0 + w.external * l.te0;
     const double u1 = w.motor * l.tm1 + w.external * l.te1;
     if (u1 == 0.0) continue;
     const double x = -u0 / u1;
-    if (x > x0) at[static_cast<std::size_t>(n++)] = x;
+    if (!(x > x0)) continue;
+    at[static_cast<std::size_t>(n++)] = x;
+    if (x <= guess) before = std::max(before, x);
+    if (x > guess) after = std::min(after, x);
+  }
+  if (guess >= x0 && guess < kInf) {
+    const Quadratic p = residual_piece(f, l, guess, sense);
+    if (p.at(before) < 0.0) {
+      const double y = first_root_after(p, before);
+      if (before + y <= after) return before + y;
+    }
   }
   std::sort(at.begin(), at.begin() + n);
   double lo = x0;
@@ -92,11 +106,16 @@ double sign_of(double v) {
 
 }  // namespace
 
-MotorTorque motor_torque(const GearboxFriction& f, double joint_torque, double armature_torque,
-                         double speed, double acceleration) {
-  const double te = armature_torque - joint_torque;
-  const double c = f.stribeck_coefficient(speed);
-  double s = sign_of(speed != 0.0 ? speed : acceleration);
+GearboxMotion gearbox_motion(const GearboxFriction& f, double armature_torque, double speed,
+                             double acceleration) {
+  return {speed, acceleration, armature_torque, f.stribeck_coefficient(speed)};
+}
+
+MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion,
+                         double joint_torque) {
+  const double speed = motion.speed, c = motion.stribeck;
+  const double te = motion.armature_torque - joint_torque;
+  double s = sign_of(speed != 0.0 ? speed : motion.acceleration);
   if (s == 0.0) {
     // At rest: friction alone holds what its budget covers with the motor off; beyond that the
     // motor gives the rest, and the friction pushes with it (the balance of a load about to
@@ -119,7 +138,8 @@ MotorTorque motor_torque(const GearboxFriction& f, double joint_torque, double a
   line.te0 = s * te;
   line.a0 = s * a;
   line.c = c;
-  m.torque = s * first_crossing(f, line, s * a, 1.0);
+  // The first guess: A plus the budget there, which the load's shares raise a little more.
+  m.torque = s * first_crossing(f, line, s * a, 1.0, s * a + f.budget(s * a, s * te, c));
   m.friction = m.torque - joint_torque;
   if (!std::isfinite(m.torque)) return m;
   const LocalBudget b = budget_piece(f, c, m.torque, te);
@@ -127,26 +147,23 @@ MotorTorque motor_torque(const GearboxFriction& f, double joint_torque, double a
   return m;
 }
 
-double payload_at_motor_limit(const GearboxFriction& f, double t0, double t1,
-                              double armature_torque, double speed, double acceleration,
-                              double limit) {
-  const double c = f.stribeck_coefficient(speed);
-  const double moving = sign_of(speed != 0.0 ? speed : acceleration);
+double payload_at_motor_limit(const GearboxFriction& f, const GearboxMotion& motion, double t0,
+                              double t1, double limit) {
+  const double moving = sign_of(motion.speed != 0.0 ? motion.speed : motion.acceleration);
   BalanceLine line;
-  line.te0 = armature_torque - t0;
+  line.te0 = motion.armature_torque - t0;
   line.te1 = -t1;
-  line.a0 = t0 + f.friction_viscous * speed;
+  line.a0 = t0 + f.friction_viscous * motion.speed;
   line.a1 = t1;
-  line.c = c;
-  double best = kInf;
-  // τm = +limit is reached where r(+limit) falls to zero, −limit where r(−limit) rises to it.
-  // At rest the load is about to backdrive the servo: s opposite to τm.
-  for (const double side : {1.0, -1.0}) {
-    line.tm0 = side * limit;
-    line.s = moving != 0.0 ? moving : -side;
-    best = std::min(best, first_crossing(f, line, 0.0, -side));
-  }
-  return best;
+  line.c = motion.stribeck;
+  // τm rises with the joint torque, so only the limit on the side the payload pushes it to can
+  // be reached: +limit where r(+limit) falls to zero, −limit where r(−limit) rises to it. At rest
+  // the load is about to backdrive the servo: s opposite to τm. The first guess: the payload at
+  // the limit without friction.
+  const double side = t1 > 0.0 ? 1.0 : -1.0;
+  line.tm0 = side * limit;
+  line.s = moving != 0.0 ? moving : -side;
+  return first_crossing(f, line, 0.0, -side, std::max(0.0, (side * limit - t0) / t1));
 }
 
 JointVector motor_torques(const DynamicsModel& model, const JointVector& qd, const JointVector& qdd,
@@ -158,7 +175,7 @@ JointVector motor_torques(const DynamicsModel& model, const JointVector& qd, con
     const auto& f = k.gearbox[static_cast<std::size_t>(j)];
     if (!f) continue;
     const double armature = k.body(j).reflected_inertia * qdd(j);
-    tau(j) = motor_torque(*f, joint_torque(j), armature, qd(j), qdd(j)).torque;
+    tau(j) = motor_torque(*f, gearbox_motion(*f, armature, qd(j), qdd(j)), joint_torque(j)).torque;
   }
   return tau;
 }

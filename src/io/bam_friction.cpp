@@ -121,4 +121,16 @@ void read_gearbox_friction(const JsonNode& node, Actuator& a) {
   read_bam_object(JsonNode(doc, path), a, named);
 }
 
+nlohmann::json gearbox_friction_json(const Actuator& a) {
+  const GearboxFriction& f = a.friction.value();
+  const char digit = static_cast<char>('0' + f.model);
+  nlohmann::json out = {{"model", std::string("m") + digit}};
+  for (const Parameter& p : kParameters)
+    if (p.models.find(digit) != std::string_view::npos) out[std::string(p.name)] = f.*p.field;
+  if (a.torque_constant) out["kt"] = *a.torque_constant;
+  if (a.winding_resistance) out["R"] = *a.winding_resistance;
+  if (!f.source.empty()) out["source"] = f.source;
+  return out;
+}
+
 }  // namespace armcap::detail

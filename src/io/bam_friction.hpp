@@ -11,4 +11,8 @@ namespace armcap::detail {
 /// torque constant and winding resistance where a has none of its own.
 void read_gearbox_friction(const JsonNode& node, Actuator& a);
 
+/// a.friction as the BAM object read_gearbox_friction reads back (with a's torque constant and
+/// winding resistance as BAM's `kt` and `R`).
+nlohmann::json gearbox_friction_json(const Actuator& a);
+
 }  // namespace armcap::detail

@@ -14,6 +14,7 @@
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/urdf_file.hpp"
 #include "armcap/model/supply_voltage.hpp"
+#include "io/bam_friction.hpp"
 #include "io/input_file.hpp"
 #include "io/load_helpers.hpp"
 
@@ -175,6 +176,7 @@ nlohmann::json actuator_to_json(const Actuator& a) {
   if (a.rotor_inertia) out["rotor_inertia"] = *a.rotor_inertia;
   if (a.armature) out["armature"] = *a.armature;
   if (a.cost) out["cost"] = *a.cost;
+  if (a.friction) out["friction"] = detail::gearbox_friction_json(a);
   if (a.stall_current) out["stall_current"] = *a.stall_current;
   if (a.no_load_current) out["no_load_current"] = *a.no_load_current;
   if (a.idle_current) out["idle_current"] = *a.idle_current;

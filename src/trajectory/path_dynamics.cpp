@@ -72,10 +72,17 @@ void piece_dynamics(const DynamicsModel& model, const Payload* payload, PathPiec
     piece.c.col(k) = gravity_torque(model, data, q, payload);
     for (int j = 0; j < n; ++j) {
       const Friction& friction = robot.joint(j).friction;
+      double coulomb = friction.coulomb, viscous = friction.viscous;
+      // A servo's gearbox friction adds its base budget and its viscous term: all of BAM's m1,
+      // the part of the other models that depends on neither the load nor the speed.
+      if (const auto& a = robot.joint(j).actuator; a && a->friction) {
+        coulomb += a->friction->friction_base;
+        viscous += a->friction->friction_viscous;
+      }
       const double v = dq(j);
       // ṗ > 0, so q̇ has the sign of q': Coulomb friction is a constant of the point.
-      piece.c(j, k) += friction.coulomb * static_cast<double>((v > 0) - (v < 0));
-      piece.f(j, k) = friction.viscous * v;
+      piece.c(j, k) += coulomb * static_cast<double>((v > 0) - (v < 0));
+      piece.f(j, k) = viscous * v;
     }
   }
 }

@@ -13,6 +13,7 @@
 
 #include "armcap/core/error.hpp"
 #include "armcap/core/number_text.hpp"
+#include "armcap/dynamics/gearbox_balance.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "trajectory/path_dynamics.hpp"
 #include "trajectory/stage_lp.hpp"
@@ -499,14 +500,18 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
         v = piece.dq.col(k) * y;
         acc = piece.dq.col(k) * u + piece.ddq.col(k) * (y * y);
       }
+      // The servos' torques: through their gearbox friction, where BAM gives it.
       const JointVector tau = dynamics ? rnea(model, data, qi, v, acc, payload) : zero;
-      ActiveLimit worst = worst_limit(pb, tau, v, acc);
+      ActiveLimit worst =
+          worst_limit(pb, dynamics ? motor_torques(model, v, acc, tau) : tau, v, acc);
       if (!piece.hold && i > 0 && i < N) {
         // The grid point also ends the interval before, at its p̈: inverse dynamics is linear in
         // q̈, and q̈ differs by q'·Δp̈, so τ differs by exactly a·Δp̈ (a = M q', rotors included).
         const double du = timing.profile.u(i - 1) - u;
-        const ActiveLimit before = worst_limit(pb, dynamics ? tau + piece.a.col(k) * du : tau, v,
-                                               acc + piece.dq.col(k) * du);
+        const JointVector acc_before = acc + piece.dq.col(k) * du;
+        const ActiveLimit before = worst_limit(
+            pb, dynamics ? motor_torques(model, v, acc_before, tau + piece.a.col(k) * du) : tau, v,
+            acc_before);
         if (before.utilization > worst.utilization) worst = before;
       }
       piece_active.push_back(worst);

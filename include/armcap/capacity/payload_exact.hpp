@@ -60,16 +60,16 @@ inline double payload_bound(double t0, double t1, double limit) {
 /// τ = tau0 + m·tau1 at every sample (joints x samples), friction and rotor inertia included,
 /// and hold0 + m·hold1 holding the last pose at rest (the cycle's rest): the joint torques. A
 /// joint whose servo gives gearbox friction (BAM's) delivers the motor torque of BAM's balance on
-/// them, which is not affine in m: `gearbox` holds its friction, `armature_torque` its
-/// armature·q̈ at every sample.
+/// them, which is not affine in m: `gearbox` holds its friction, `motions` what the
+/// balance needs of every sample (empty for the other joints).
 struct PayloadTorques {
   Eigen::MatrixXd tau0, tau1;
   JointVector hold0, hold1;
   std::vector<std::optional<GearboxFriction>> gearbox;
-  Eigen::MatrixXd armature_torque;
+  std::vector<std::vector<GearboxMotion>> motions;
 
   /// The servo's torque at sample k with payload m: the joint torque, or BAM's balance on it.
-  MotorTorque servo_torque(const TrajectorySamples& samples, int j, Eigen::Index k, double m) const;
+  MotorTorque servo_torque(int j, Eigen::Index k, double m) const;
   /// The same holding the last pose.
   MotorTorque servo_hold(int j, double m) const;
 };

@@ -24,17 +24,24 @@ struct MotorTorque {
   double slope = 1.0;     // dτm/dτj at the same speed, acceleration and armature torque
 };
 
-/// The motor torque for joint torque `joint_torque`, of which `armature_torque` (armature·q̈)
-/// drives the servo's own rotor, at joint speed `speed` and acceleration `acceleration`.
-MotorTorque motor_torque(const GearboxFriction& f, double joint_torque, double armature_torque,
-                         double speed, double acceleration);
+/// What the balance needs of a joint's motion at one instant, worked out once per instant.
+struct GearboxMotion {
+  double speed = 0.0, acceleration = 0.0;  // q̇, q̈
+  double armature_torque = 0.0;            // armature·q̈: what drives the servo's own rotor
+  double stribeck = 0.0;                   // BAM's Stribeck coefficient at the speed
+};
+GearboxMotion gearbox_motion(const GearboxFriction& f, double armature_torque, double speed,
+                             double acceleration);
+
+/// The motor torque for joint torque `joint_torque` (which includes the armature torque).
+MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion,
+                         double joint_torque);
 
 /// The smallest payload m ≥ 0 at which |τm| reaches `limit` when the joint torque is t0 + m·t1
-/// (the same speed, acceleration and armature torque): the balance solved for m with τm = ±limit.
-/// Infinite when no payload reaches it. The caller has checked that m = 0 is within the limit.
-double payload_at_motor_limit(const GearboxFriction& f, double t0, double t1,
-                              double armature_torque, double speed, double acceleration,
-                              double limit);
+/// in the same motion: the balance solved for m with τm = ±limit. Infinite when no payload
+/// reaches it. The caller has checked that m = 0 is within the limit.
+double payload_at_motor_limit(const GearboxFriction& f, const GearboxMotion& motion, double t0,
+                              double t1, double limit);
 
 /// The motor torques of every joint: joint_torque where the joint's servo gives no gearbox
 /// friction (the robot file's Coulomb-viscous friction is then in joint_torque already).
