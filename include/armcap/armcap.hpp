@@ -12,6 +12,7 @@
 
 #include "armcap/model/actuator.hpp"
 #include "armcap/model/actuator_masses.hpp"
+#include "armcap/model/gearbox_friction.hpp"
 #include "armcap/model/joint_limits.hpp"
 #include "armcap/model/joint_text.hpp"
 #include "armcap/model/link_scaling.hpp"
@@ -39,6 +40,7 @@
 
 #include "armcap/dynamics/christoffel.hpp"
 #include "armcap/dynamics/crba.hpp"
+#include "armcap/dynamics/gearbox_balance.hpp"
 #include "armcap/dynamics/model.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/dynamics/robot_lint.hpp"

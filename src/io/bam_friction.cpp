@@ -117,7 +117,12 @@ void read_gearbox_friction(const JsonNode& node, Actuator& a) {
   node.expect_object({"bam"});
   const std::string named = node.at("bam").string();
   const std::string path = sibling_path(node.file(), named);
-  const nlohmann::json doc = read_json_file(path);
+  nlohmann::json doc;
+  try {
+    doc = read_json_file(path);
+  } catch (const InputError& e) {  // said where it is named, so the user finds the reference
+    node.at("bam").fail("the BAM file " + path + ": " + e.message());
+  }
   read_bam_object(JsonNode(doc, path), a, named);
 }
 

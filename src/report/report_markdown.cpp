@@ -99,6 +99,18 @@ void robot_section(std::ostringstream& md, const Robot& robot) {
     md << "The servos' armature (their rotor and gears as the joint sees them), counted in every "
           "torque: "
        << armatures << ".\n\n";
+  // Their gearbox friction, where BAM gives it: every servo torque is the motor torque then.
+  std::string frictions;
+  for (std::size_t i = 0; i < d.joints.size(); ++i) {
+    const auto& a = d.joints[i].actuator;
+    if (a && a->friction)
+      frictions += (frictions.empty() ? "" : ", ") + std::string("joint ") + std::to_string(i + 1) +
+                   " m" + std::to_string(a->friction->model) + " (" + a->friction->source + ")";
+  }
+  if (!frictions.empty())
+    md << "The servos' gearbox friction, BAM's model, in every servo torque (the motor torque of "
+          "BAM's balance): "
+       << frictions << ".\n\n";
 }
 
 void task_section(std::ostringstream& md, const Task& task, const TrajectorySamples& samples) {
