@@ -15,6 +15,7 @@
 #include "armcap/capacity/payload_exact.hpp"
 #include "armcap/capacity/payload_methods.hpp"
 #include "armcap/core/error.hpp"
+#include "armcap/dynamics/gearbox_balance.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/task_file.hpp"
@@ -237,7 +238,8 @@ double largest_utilization(const Robot& moving, const Task& task, const TimeOpti
   double worst = 0.0;
   for (Eigen::Index k = 0; k < r.motion.t.size(); ++k) {
     const JointVector q = r.motion.q.col(k), qd = r.motion.qd.col(k), qdd = r.motion.qdd.col(k);
-    const JointVector tau = rnea(model, data, q, qd, qdd, payload);
+    // The servos' torques: through their gearbox friction, where BAM gives it.
+    const JointVector tau = motor_torques(model, qd, qdd, rnea(model, data, q, qd, qdd, payload));
     for (int j = 0; j < moving.dof(); ++j) {
       if (limits.checked(j))
         worst = std::max(worst, utilization_ratio(tau(j), limits.peak(j, qd(j))));

@@ -2,6 +2,7 @@
 // every other method judges a payload by.
 
 #include <cmath>
+#include <deque>
 #include <sstream>
 
 #include "armcap/capacity/payload_exact.hpp"
@@ -164,7 +165,7 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
                         t0, t1, L)
                   : payload_bound(t0, t1, L);
       if (bound < best.payload_kg)
-        best = {bound, j, static_cast<std::size_t>(k), samples.t(k), false, ""};
+        best = {bound, j, static_cast<std::size_t>(k), samples.t(k), false, "", false};
     }
   }
   return best;
@@ -197,26 +198,99 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
           << " N·m over the cycle, above its continuous rating of " << R << " N·m";
       if (limits.has_rms(j))
         throw NoAnswerError("the arm cannot hold even zero payload: " + why.str());
-      return {std::numeric_limits<double>::quiet_NaN(), j, 0, 0.0, true, why.str()};
+      return {std::numeric_limits<double>::quiet_NaN(), j, 0, 0.0, true, why.str(), false};
     }
     if (!payload_felt(std::sqrt(a), R)) continue;  // the RMS of τ₁ per kg
     double bound = (-b + std::sqrt(b * b - a * (c - R2))) / a;
     if (gearbox) bound = gearbox_continuous_bound(torques, samples, w, j, R2, unloaded);
-    if (bound < best.payload_kg) best = {bound, j, 0, 0.0, true, ""};
+    if (bound < best.payload_kg) best = {bound, j, 0, 0.0, true, "", false};
   }
   if (!rated) best.reason = kUnratedReason;
   return best;
 }
 
+PayloadLimit exact_overload_limit(const PayloadTorques& torques, const TrajectorySamples& samples,
+                                  const TorqueLimits& limits) {
+  PayloadLimit best;
+  best.overload = true;
+  best.reason = kUnfeltReason;
+  const std::size_t count = static_cast<std::size_t>(samples.t.size());
+  const bool rest = samples.rest > 0.0;
+  // The samples, and the rest as one more point at its end (its torque is the hold's).
+  std::vector<double> times(count + (rest ? 1 : 0)), over(times.size());
+  for (std::size_t k = 0; k < count; ++k) times[k] = samples.t(static_cast<Eigen::Index>(k));
+  if (rest) times[count] = times[count - 1] + samples.rest;
+  for (int j = 0; j < limits.dof(); ++j) {
+    const auto protection = limits.overload(j);
+    if (!protection) continue;
+    const auto& gearbox = torques.gearbox[static_cast<std::size_t>(j)];
+    // The payload from which each point's servo torque is above the threshold.
+    const auto passes = [&](double t0, double t1, const MotorTorque& unloaded,
+                            const GearboxMotion* motion) {
+      if (std::abs(unloaded.torque) > protection->threshold) return 0.0;
+      if (!payload_felt(t1, protection->threshold)) return std::numeric_limits<double>::infinity();
+      return gearbox ? payload_at_motor_limit(*gearbox, *motion, t0, t1, protection->threshold)
+                     : payload_bound(t0, t1, protection->threshold);
+    };
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto i = static_cast<Eigen::Index>(k);
+      over[k] = passes(torques.tau0(j, i), torques.tau1(j, i), torques.servo_torque(j, i, 0.0),
+                       gearbox ? &torques.motions[static_cast<std::size_t>(j)][k] : nullptr);
+    }
+    if (rest) {
+      const GearboxMotion still{};
+      over[count] = passes(torques.hold0(j), torques.hold1(j), torques.servo_hold(j, 0.0),
+                           gearbox ? &still : nullptr);
+    }
+    // Every stretch [k, l] lasting the protection time trips it at its largest `over`; the
+    // answer is the least of those (the stretches by two pointers, their maxima by a deque).
+    std::deque<std::size_t> window;  // indices of decreasing `over`
+    std::size_t l = 0, pushed = 0;
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      l = std::max(l, k);
+      while (l < times.size() && times[l] - times[k] < protection->time) ++l;
+      if (l == times.size()) break;
+      for (; pushed <= l; ++pushed) {
+        while (!window.empty() && over[window.back()] <= over[pushed]) window.pop_back();
+        window.push_back(pushed);
+      }
+      while (window.front() < k) window.pop_front();
+      const std::size_t at = window.front();
+      if (!(over[at] < best.payload_kg)) continue;
+      const std::size_t sample = std::min(at, count - 1);
+      best = {over[at], j, sample, samples.t(static_cast<Eigen::Index>(sample)), false, "", true};
+    }
+  }
+  if (best.joint >= 0 && best.payload_kg <= 0.0) {
+    std::ostringstream why;
+    why.precision(6);
+    why << "the arm cannot hold even zero payload: " << limits.joint_label(best.joint)
+        << "'s servo stays above its overload threshold of "
+        << limits.overload(best.joint)->threshold << " N·m for its protection time of "
+        << limits.overload(best.joint)->time << " s, up to t = " << best.time << " s";
+    throw NoAnswerError(why.str());
+  }
+  return best;
+}
+
 const PayloadLimit& PayloadLimits::governing() const {
-  if (!continuous_checked || !(continuous.payload_kg < peak.payload_kg)) return peak;
-  return continuous;
+  const PayloadLimit* best = &peak;
+  if (overload_checked && overload.payload_kg < best->payload_kg) best = &overload;
+  if (continuous_checked && continuous.payload_kg < best->payload_kg) best = &continuous;
+  return *best;
 }
 
 PayloadLimits exact_payload_limits(const PayloadTorques& torques, const TrajectorySamples& samples,
                                    const TorqueLimits& limits) {
-  return {exact_peak_limit(torques, samples, limits),
-          exact_continuous_limit(torques, samples, limits), limits.checks_rms()};
+  bool overload = false;
+  for (int j = 0; j < limits.dof(); ++j) overload = overload || limits.overload(j).has_value();
+  PayloadLimits out{exact_peak_limit(torques, samples, limits),
+                    exact_continuous_limit(torques, samples, limits),
+                    limits.checks_rms(),
+                    {},
+                    overload};
+  if (overload) out.overload = exact_overload_limit(torques, samples, limits);
+  return out;
 }
 
 PayloadLimit exact_payload_limit(const PayloadTorques& torques, const TrajectorySamples& samples,

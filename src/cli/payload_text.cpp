@@ -34,8 +34,16 @@ std::string limit_text(const PayloadProblem& p, const PayloadLimit& l) {
 
 // The exact peak and continuous limits, and which one the task's checks make the answer.
 void print_limits(std::ostream& out, const PayloadProblem& p, const PayloadLimits& l) {
-  out << "\n  peak limit (the torque-speed envelope at every instant): " << limit_text(p, l.peak)
-      << "\n  continuous limit (RMS over the cycle against the continuous rating): "
+  out << "\n  peak limit (the torque-speed envelope at every instant): " << limit_text(p, l.peak);
+  if (l.peak.bounded() &&
+      p.limits.current_limited(
+          l.peak.joint, p.samples.qd(l.peak.joint, static_cast<Eigen::Index>(l.peak.sample))))
+    out << "; there its servo's current limit (" << fixed(*p.limits.current_limit(l.peak.joint), 3)
+        << " A) is below its envelope and governs";
+  if (l.overload_checked)
+    out << "\n  overload limit (a servo above its overload threshold for its protection time): "
+        << limit_text(p, l.overload);
+  out << "\n  continuous limit (RMS over the cycle against the continuous rating): "
       << limit_text(p, l.continuous) << "\n  governing: the " << l.governing_name() << " limit"
       << (l.continuous_checked
               ? " (the task checks both)"

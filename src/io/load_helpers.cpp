@@ -138,11 +138,60 @@ Eigen::Matrix3d inertia_tensor(const JsonNode& node, Warnings* warnings) {
   return I;
 }
 
+namespace {
+
+// The servo's current limit and overload protection, once its electrical figures and BAM's kt
+// are known (they turn a current into a torque).
+void read_protection(const JsonNode& node, Actuator& a) {
+  const auto as_torque = [&](const JsonNode& n, double amps) {
+    if (!a.torque_at_current(amps))
+      n.fail(
+          "a current needs the actuator's stall_current, or BAM's kt in its friction, to "
+          "become a torque");
+    if (amps <= a.no_load_current.value_or(0.0))
+      n.fail("must be above the no-load current, got " + n.shown());
+  };
+  if (const auto n = node.find("current_limit")) {
+    a.current_limit = positive(*n, Dimension::Current);
+    as_torque(*n, *a.current_limit);
+  }
+  const auto overload = node.find("overload");
+  if (!overload) return;
+  overload->expect_object({"torque", "current", "time"});
+  const auto torque = overload->find("torque"), current = overload->find("current");
+  if (torque.has_value() == current.has_value())
+    overload->fail("needs its threshold as \"torque\" or as \"current\" (one of them)");
+  if (torque) a.overload_torque = positive(*torque, Dimension::Torque);
+  if (current) {
+    a.overload_current = positive(*current, Dimension::Current);
+    as_torque(*current, *a.overload_current);
+  }
+  a.overload_time = non_negative(overload->at("time"), Dimension::Time);
+}
+
+}  // namespace
+
 Actuator actuator(const JsonNode& node) {
-  node.expect_object({"name", "vendor", "voltage", "stall_torque", "no_load_speed", "rated_torque",
-                      "mass", "gear_ratio", "rotor_inertia", "armature", "source", "notes",
-                      "torque_speed_curve", "cost", "stall_current", "no_load_current",
-                      "idle_current", "friction"});
+  node.expect_object({"name",
+                      "vendor",
+                      "voltage",
+                      "stall_torque",
+                      "no_load_speed",
+                      "rated_torque",
+                      "mass",
+                      "gear_ratio",
+                      "rotor_inertia",
+                      "armature",
+                      "source",
+                      "notes",
+                      "torque_speed_curve",
+                      "cost",
+                      "stall_current",
+                      "no_load_current",
+                      "idle_current",
+                      "friction",
+                      "current_limit",
+                      "overload"});
   Actuator a;
   a.name = node.at("name").name();
   if (a.name.empty()) node.at("name").fail("must not be empty");
@@ -181,6 +230,7 @@ Actuator actuator(const JsonNode& node) {
     a.idle_current = non_negative(*n, Dimension::Current);
   if (const auto n = node.find("notes")) n->string();
   if (const auto n = node.find("friction")) read_gearbox_friction(*n, a);
+  read_protection(node, a);
   if (const auto curve = node.find("torque_speed_curve")) {
     const std::size_t count = curve->expect_array(2, 1000);
     for (std::size_t i = 0; i < count; ++i) {

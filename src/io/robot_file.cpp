@@ -177,6 +177,12 @@ nlohmann::json actuator_to_json(const Actuator& a) {
   if (a.armature) out["armature"] = *a.armature;
   if (a.cost) out["cost"] = *a.cost;
   if (a.friction) out["friction"] = detail::gearbox_friction_json(a);
+  if (a.current_limit) out["current_limit"] = *a.current_limit;
+  if (a.overload_time) {
+    out["overload"] = {{"time", *a.overload_time}};
+    if (a.overload_torque) out["overload"]["torque"] = *a.overload_torque;
+    if (a.overload_current) out["overload"]["current"] = *a.overload_current;
+  }
   if (a.stall_current) out["stall_current"] = *a.stall_current;
   if (a.no_load_current) out["no_load_current"] = *a.no_load_current;
   if (a.idle_current) out["idle_current"] = *a.idle_current;

@@ -5,11 +5,14 @@
 
 namespace armcap {
 
-double Actuator::peak_torque_at(double speed) const {
+namespace {
+
+double envelope_torque_at(const Actuator& a, double speed) {
   const double w = std::abs(speed);
+  const auto& curve = a.curve;
   if (curve.empty()) {
-    if (w >= no_load_speed) return 0.0;
-    return stall_torque * (1.0 - w / no_load_speed);
+    if (w >= a.no_load_speed) return 0.0;
+    return a.stall_torque * (1.0 - w / a.no_load_speed);
   }
   // Piecewise-linear through the catalog points (sorted by speed at load time).
   if (w <= curve.front().speed) return curve.front().torque;
@@ -22,6 +25,30 @@ double Actuator::peak_torque_at(double speed) const {
     }
   }
   return 0.0;
+}
+
+}  // namespace
+
+double Actuator::peak_torque_at(double speed) const {
+  const double envelope = envelope_torque_at(*this, speed);
+  const auto cap = current_limit_torque();
+  return cap ? std::min(envelope, *cap) : envelope;
+}
+
+std::optional<double> Actuator::torque_at_current(double amps) const {
+  const double idle = no_load_current.value_or(0.0);
+  if (stall_current) return std::max(0.0, stall_torque * (amps - idle) / (*stall_current - idle));
+  if (torque_constant) return std::max(0.0, *torque_constant * (amps - idle));
+  return std::nullopt;
+}
+
+std::optional<double> Actuator::current_limit_torque() const {
+  return current_limit ? torque_at_current(*current_limit) : std::nullopt;
+}
+
+std::optional<double> Actuator::overload_threshold() const {
+  if (overload_torque) return overload_torque;
+  return overload_current ? torque_at_current(*overload_current) : std::nullopt;
 }
 
 double Actuator::output_inertia() const {

@@ -87,6 +87,27 @@ double TorqueLimits::peak(int j, double speed) const {
   return raw / peak_factor_;
 }
 
+bool TorqueLimits::current_limited(int j, double speed) const {
+  const auto& a = actuators_[static_cast<std::size_t>(j)];
+  if (!std::isnan(constant_[static_cast<std::size_t>(j)]) || !a) return false;
+  const auto cap = a->current_limit_torque();
+  Actuator uncapped = *a;
+  uncapped.current_limit.reset();
+  return cap && *cap < uncapped.peak_torque_at(std::abs(speed));
+}
+
+std::optional<double> TorqueLimits::current_limit(int j) const {
+  const auto& a = actuators_[static_cast<std::size_t>(j)];
+  if (!std::isnan(constant_[static_cast<std::size_t>(j)]) || !a) return std::nullopt;
+  return a->current_limit;
+}
+
+std::optional<TorqueLimits::Overload> TorqueLimits::overload(int j) const {
+  const auto& a = actuators_[static_cast<std::size_t>(j)];
+  if (!checked(j) || !a || !a->overload_time) return std::nullopt;
+  return Overload{*a->overload_threshold() / peak_factor_, *a->overload_time};
+}
+
 PeakEnvelope TorqueLimits::peak_envelope(int j) const {
   const std::size_t i = static_cast<std::size_t>(j);
   PeakEnvelope out;
@@ -94,6 +115,9 @@ PeakEnvelope TorqueLimits::peak_envelope(int j) const {
     out.lines.push_back({(std::isnan(constant_[i]) ? 0.0 : constant_[i]) / peak_factor_, 0.0});
     return out;
   }
+  // The current limit caps every speed: one more line, flat.
+  if (const auto cap = actuators_[i]->current_limit_torque())
+    out.lines.push_back({*cap / peak_factor_, 0.0});
   const std::vector<TorqueSpeedPoint> corners = actuators_[i]->envelope();
   // peak_torque_at holds the first corner's torque at lower speeds and nothing beyond the last.
   if (corners.front().speed > 0.0)

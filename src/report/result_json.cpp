@@ -43,6 +43,7 @@ json optimizer_json(const OptimizerReport& r) {
 json limit_json(const PayloadProblem& p, const PayloadLimit& l) {
   json out = {{"payload_kg", optional_number(l.payload_kg)}};
   add_limiting_point(out, p, l.joint, l.sample, l.rms);
+  if (l.overload && l.joint >= 0) out["limit_kind"] = "overload";
   if (!l.reason.empty()) out["reason"] = l.reason;
   return out;
 }
@@ -52,6 +53,14 @@ void add_limits(json& out, const PayloadProblem& p, const PayloadLimits& l) {
   out["peak"] = limit_json(p, l.peak);
   out["continuous"] = limit_json(p, l.continuous);
   out["continuous"]["checked"] = l.continuous_checked;
+  if (l.overload_checked) out["overload"] = limit_json(p, l.overload);
+  if (l.peak.joint >= 0)
+    out["peak"]["governed_by"] =
+        p.limits.current_limited(
+            l.peak.joint, p.samples.qd(l.peak.joint, static_cast<Eigen::Index>(l.peak.sample)))
+            ? "current_limit"
+        : p.limits.source(l.peak.joint) == "task" ? "task"
+                                                  : "envelope";
   out["governs"] = l.governing_name();
 }
 
@@ -84,6 +93,7 @@ json payload_json(const PayloadProblem& p, const IncrementPayload& r) {
 json payload_json(const PayloadProblem& p, const ExactPayload& r) {
   json out = {{"payload_kg", optional_number(r.limit.payload_kg)}};
   add_limiting_point(out, p, r.limit.joint, r.limit.sample, r.limit.rms);
+  if (r.limit.overload && r.limit.joint >= 0) out["limit_kind"] = "overload";
   if (!r.limit.bounded()) out["unbounded_reason"] = r.limit.reason;
   add_limits(out, p, r.limits);
   out["joints"] = utilization_json(p, r.joints);

@@ -87,6 +87,7 @@ struct PayloadLimit {
   double time = 0.0;       // s
   bool rms = false;        // the joint's RMS limit binds, not a peak
   std::string reason;      // why there is no finite answer, when there is none
+  bool overload = false;   // the servo's overload protection trips
   bool bounded() const { return joint >= 0 && std::isfinite(payload_kg); }
 };
 
@@ -103,14 +104,27 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
 PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const TrajectorySamples& samples,
                                     const TorqueLimits& limits);
 
+/// The overload limit: no checked joint's servo torque above its overload threshold for as long
+/// as its protection time, over the motion and the cycle's rest (which holds the last pose). The
+/// stretch of samples that trips it first: the least, over every stretch lasting the protection
+/// time, of the largest payload at which one of its samples is still below the threshold (a
+/// sliding-window maximum). Throws NoAnswerError when even zero payload trips it.
+PayloadLimit exact_overload_limit(const PayloadTorques& torques, const TrajectorySamples& samples,
+                                  const TorqueLimits& limits);
+
 /// Both limits side by side, and the one the task's checks ask for: the peak, or the lower of
 /// the two when the task checks RMS (check_rms).
 struct PayloadLimits {
   PayloadLimit peak, continuous;
   bool continuous_checked = false;
+  /// The overload protection's limit, where a checked joint's servo has one: it always counts.
+  PayloadLimit overload;
+  bool overload_checked = false;
   const PayloadLimit& governing() const;
-  /// "peak" or "continuous": which of the two governs, for people and for JSON.
-  const char* governing_name() const { return &governing() == &peak ? "peak" : "continuous"; }
+  /// "peak", "continuous" or "overload": which governs, for people and for JSON.
+  const char* governing_name() const {
+    return &governing() == &peak ? "peak" : &governing() == &overload ? "overload" : "continuous";
+  }
 };
 PayloadLimits exact_payload_limits(const PayloadTorques& torques, const TrajectorySamples& samples,
                                    const TorqueLimits& limits);

@@ -36,6 +36,12 @@ struct Actuator {
   /// The motor's torque constant (N·m/A at the output) and winding resistance (ohm), BAM's `kt`
   /// and `R`, where they are known.
   std::optional<double> torque_constant, winding_resistance;
+  /// The servo's own protection, as its control table sets it (Feetech: Protection_Current,
+  /// Overload_Torque, Protection_Time; Dynamixel: Current_Limit): a current it never exceeds
+  /// (A), and an overload threshold (a torque, N·m, or a current, A) that trips the protection
+  /// when held for overload_time (s).
+  std::optional<double> current_limit;
+  std::optional<double> overload_torque, overload_current, overload_time;
   std::vector<TorqueSpeedPoint> curve;  // empty: the straight line stall -> no-load
   std::optional<double> cost;           // price in the catalog's currency, for the cost objective
   /// Electrical figures at `voltage` (A), where the datasheet gives them: the motor's current at
@@ -43,9 +49,17 @@ struct Actuator {
   std::optional<double> stall_current, no_load_current, idle_current;
 
   /// Peak torque the actuator can deliver at the given output speed (N·m), from the curve
-  /// when one is given, else from the line (0, stall_torque) -> (no_load_speed, 0).
-  /// Zero at and beyond the no-load speed.
+  /// when one is given, else from the line (0, stall_torque) -> (no_load_speed, 0), and never
+  /// above the torque at its current limit. Zero at and beyond the no-load speed.
   double peak_torque_at(double speed) const;
+  /// The torque the motor gives at `amps` (N·m): the electrical model's line from the no-load
+  /// current (zero torque) to the stall current (stall torque), or BAM's kt·(amps − no-load
+  /// current) without a stall current; nullopt when neither is known.
+  std::optional<double> torque_at_current(double amps) const;
+  /// The torque at the current limit, where one is given (N·m).
+  std::optional<double> current_limit_torque() const;
+  /// The overload threshold as a torque (N·m), where one is given.
+  std::optional<double> overload_threshold() const;
   /// The inertia the rotor and gears add at the output (kg·m²): `armature`, else
   /// gear_ratio²·rotor_inertia, else 0.
   double output_inertia() const;

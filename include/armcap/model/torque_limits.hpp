@@ -58,6 +58,18 @@ class TorqueLimits {
   double peak(int j, double speed) const;
   /// Joint j's peak limit as lines in the speed, for solvers that keep it as constraints.
   PeakEnvelope peak_envelope(int j) const;
+  /// Whether joint j's peak limit at |q̇| is its servo's current limit, below the envelope there.
+  bool current_limited(int j, double speed) const;
+  /// Joint j's servo's current limit (A), where its peak limit comes from its actuator and the
+  /// actuator has one.
+  std::optional<double> current_limit(int j) const;
+  /// Joint j's overload protection: a threshold (N·m, N, divided by the peak factor) that trips
+  /// it when |τ| stays above it for `time` (s); nullopt when its servo has none or the task
+  /// does not check the joint.
+  struct Overload {
+    double threshold, time;
+  };
+  std::optional<Overload> overload(int j) const;
   /// Joint j's continuous rating divided by the continuous factor (N·m): what its RMS torque
   /// over the cycle may be; 0 when it has no actuator to rate it.
   double rms(int j) const { return rms_[static_cast<std::size_t>(j)]; }
