@@ -12,6 +12,7 @@
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/task_file.hpp"
+#include "armcap/sizing/electrical.hpp"
 #include "armcap/sizing/requirements.hpp"
 #include "planar_arm.hpp"
 #include "support.hpp"
@@ -214,4 +215,15 @@ TEST_CASE("the exact payload with BAM's friction equals a bisection on full eval
     CHECK(std::abs(limits.peak.payload_kg - bisected_payload(robot, task, false)) < 1e-9);
     CHECK(std::abs(limits.continuous.payload_kg - bisected_payload(robot, task, true)) < 1e-9);
   }
+}
+
+TEST_CASE("BAM's kt and R give the servo's current where the catalog has no stall current") {
+  // The MX-64 entry above gives no stall current: its electrical model is BAM's motor, the
+  // current kt⁻¹·|τ| (no no-load current given) and the stall current V / R.
+  const nlohmann::json p = bam_file(6);
+  const ElectricalModel m = ElectricalModel::of(mx64(6));
+  const double kt = p["kt"].get<double>(), R = p["R"].get<double>();
+  CHECK(m.motor_current(1.3) == doctest::Approx(1.3 / kt).epsilon(1e-15));
+  CHECK(m.stall_current == doctest::Approx(12.0 / R).epsilon(1e-15));
+  CHECK(m.resistance == R);
 }

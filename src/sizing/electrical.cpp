@@ -11,18 +11,27 @@
 namespace armcap {
 
 ElectricalModel ElectricalModel::of(const Actuator& a) {
-  if (!a.stall_current)
+  // Without a stall current, BAM's identified kt and R stand in: the stall current is V / R.
+  const bool identified = !a.stall_current && known(a);
+  if (!known(a))
     throw InputError("", "/actuators",
                      "actuator " + quoted_value(a.name) +
                          " has no stall_current, which the electrical model needs; add the "
-                         "datasheet's figure to its catalog entry");
+                         "datasheet's figure to its catalog entry, or BAM's kt and R in its "
+                         "friction");
   ElectricalModel m;
   m.voltage = a.voltage;
-  m.stall_current = *a.stall_current;
   m.no_load_current = a.no_load_current.value_or(0.0);
   m.idle_current = a.idle_current.value_or(0.0);
-  m.torque_constant = a.stall_torque / (m.stall_current - m.no_load_current);
-  m.resistance = m.voltage / m.stall_current;
+  if (identified) {
+    m.resistance = *a.winding_resistance;
+    m.stall_current = m.voltage / m.resistance;
+    m.torque_constant = *a.torque_constant;
+  } else {
+    m.stall_current = *a.stall_current;
+    m.torque_constant = a.stall_torque / (m.stall_current - m.no_load_current);
+    m.resistance = m.voltage / m.stall_current;
+  }
   m.back_emf_constant = (m.voltage - m.no_load_current * m.resistance) / a.no_load_speed;
   return m;
 }

@@ -15,15 +15,23 @@ TaskRequirements task_requirements(const DynamicsModel& model, const TrajectoryS
   TaskRequirements out;
   out.torque.resize(n, count);
   DynamicsData data;
+  out.joint_torque.resize(n, count);
   // The servos' torques: the joint torques, through the gearbox's friction where BAM gives it.
-  for (Eigen::Index k = 0; k < count; ++k)
-    out.torque.col(k) = motor_torques(
-        model, samples.qd.col(k), samples.qdd.col(k),
-        rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k), payload));
+  for (Eigen::Index k = 0; k < count; ++k) {
+    out.joint_torque.col(k) =
+        rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k), payload);
+    out.torque.col(k) =
+        motor_torques(model, samples.qd.col(k), samples.qdd.col(k), out.joint_torque.col(k));
+  }
   out.weights = cycle_weights(samples);
   const JointVector rest = JointVector::Zero(n);
-  out.hold = motor_torques(model, rest, rest,
-                           rnea(model, data, samples.q.col(count - 1), rest, rest, payload));
+  out.joint_hold = rnea(model, data, samples.q.col(count - 1), rest, rest, payload);
+  out.hold = motor_torques(model, rest, rest, out.joint_hold);
+  out.armature.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const auto& a = model.robot().joint(j).actuator;
+    out.armature(j) = a ? a->output_inertia() : 0.0;
+  }
   for (int j = 0; j < n; ++j) {
     JointRequirement r;
     Eigen::Index peak = 0;
@@ -34,6 +42,29 @@ TaskRequirements task_requirements(const DynamicsModel& model, const TrajectoryS
     r.peak_power = out.torque.row(j).cwiseProduct(samples.qd.row(j)).cwiseAbs().maxCoeff();
     out.joints.push_back(r);
   }
+  return out;
+}
+
+ServoTorques servo_torques(const Actuator& a, int joint, const TrajectorySamples& samples,
+                           const TaskRequirements& requirements) {
+  ServoTorques out;
+  const Eigen::Index count = samples.t.size();
+  out.torque.resize(count);
+  const double own = requirements.armature(joint), armature = a.output_inertia();
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const double qd = samples.qd(joint, k), qdd = samples.qdd(joint, k);
+    const double tau = requirements.joint_torque(joint, k) + (armature - own) * qdd;
+    out.torque(k) =
+        a.friction
+            ? motor_torque(*a.friction, gearbox_motion(*a.friction, armature * qdd, qd, qdd), tau)
+                  .torque
+            : tau;
+  }
+  const double hold = requirements.joint_hold(joint);
+  out.hold =
+      a.friction
+          ? motor_torque(*a.friction, gearbox_motion(*a.friction, 0.0, 0.0, 0.0), hold).torque
+          : hold;
   return out;
 }
 

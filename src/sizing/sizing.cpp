@@ -106,20 +106,23 @@ ActuatorFit fit_actuator(std::shared_ptr<const Actuator> candidate, int joint,
   fit.rms_checked = task.check_rms;
   const Actuator& actuator = *fit.actuator;
   const JointRequirement& r = requirements.joints[static_cast<std::size_t>(joint)];
+  // The candidate's own torques: its armature and gearbox friction, not the robot's servo's.
+  const ServoTorques tau = servo_torques(actuator, joint, samples, requirements);
   for (Eigen::Index k = 0; k < samples.t.size(); ++k) {
-    const double u = utilization_ratio(requirements.torque(joint, k),
+    const double u = utilization_ratio(tau.torque(k),
                                        actuator.peak_torque_at(samples.qd(joint, k)) / peak_factor);
     if (u > fit.peak_utilization) {
       fit.peak_utilization = u;
       fit.peak_sample = static_cast<std::size_t>(k);
     }
   }
-  fit.rms_utilization = r.rms_torque / (actuator.continuous_torque() / continuous_factor);
+  fit.rms_utilization = requirements.weights.rms(tau.torque, tau.hold) /
+                        (actuator.continuous_torque() / continuous_factor);
   fit.speed_utilization = r.peak_speed / actuator.no_load_speed;
-  if (actuator.stall_current) {
+  if (ElectricalModel::known(actuator)) {
     const ElectricalModel m = ElectricalModel::of(actuator);
-    const Eigen::VectorXd current = m.motor_currents(requirements.torque.row(joint).transpose());
-    const double hold = m.motor_current(requirements.hold(joint));
+    const Eigen::VectorXd current = m.motor_currents(tau.torque);
+    const double hold = m.motor_current(tau.hold);
     fit.motor_current_peak = requirements.weights.peak(current, hold);
     fit.motor_current_rms = requirements.weights.rms(current, hold);
   }

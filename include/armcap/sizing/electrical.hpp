@@ -25,6 +25,10 @@ struct ElectricalModel {
 
   /// The model of `actuator` at its own voltage. Throws InputError naming the actuator when its
   /// datasheet figures lack the stall current.
+  /// Whether `a` has what the model needs: a stall current, or BAM's kt and R.
+  static bool known(const Actuator& a) {
+    return a.stall_current || (a.torque_constant && a.winding_resistance);
+  }
   static ElectricalModel of(const Actuator& actuator);
 
   /// The motor's current at output torque τ: I₀ + |τ|/k_t (A); what heats the servo.

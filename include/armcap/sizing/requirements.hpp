@@ -20,10 +20,26 @@ struct JointRequirement {
 
 struct TaskRequirements {
   std::vector<JointRequirement> joints;
-  Eigen::MatrixXd torque;  // joints x samples, signed, friction and rotor inertia included
-  JointVector hold;        // holding the last pose during the cycle's rest
-  CycleWeights weights;    // of the samples and the rest, for every mean over the cycle
+  /// joints x samples, signed: the servos' torques, friction and rotor inertia included (through
+  /// the gearbox's friction where a servo gives BAM's)
+  Eigen::MatrixXd torque;
+  JointVector hold;      // holding the last pose during the cycle's rest
+  CycleWeights weights;  // of the samples and the rest, for every mean over the cycle
+  /// The joint torques before the gearbox (the robot's own servos' armature included, which
+  /// `armature` gives per joint), for judging other servos on the same motion.
+  Eigen::MatrixXd joint_torque;
+  JointVector joint_hold, armature;
 };
+
+/// The torques servo `a` would give at `joint` along the same motion (joints x samples of one
+/// row) and holding: the joint torques with a's armature in place of the robot's own servo's,
+/// through a's gearbox friction where it gives BAM's.
+struct ServoTorques {
+  Eigen::VectorXd torque;
+  double hold = 0.0;
+};
+ServoTorques servo_torques(const Actuator& a, int joint, const TrajectorySamples& samples,
+                           const TaskRequirements& requirements);
 
 /// Inverse dynamics at every sample with the payload (nullptr: none), and the per-joint figures.
 TaskRequirements task_requirements(const DynamicsModel& model, const TrajectorySamples& samples,
