@@ -14,6 +14,7 @@
 #include "armcap/io/task_file.hpp"
 #include "armcap/sizing/electrical.hpp"
 #include "armcap/sizing/requirements.hpp"
+#include "armcap/trajectory/trajectory.hpp"
 #include "planar_arm.hpp"
 #include "support.hpp"
 
@@ -226,4 +227,31 @@ TEST_CASE("BAM's kt and R give the servo's current where the catalog has no stal
   CHECK(m.motor_current(1.3) == doctest::Approx(1.3 / kt).epsilon(1e-15));
   CHECK(m.stall_current == doctest::Approx(12.0 / R).epsilon(1e-15));
   CHECK(m.resistance == R);
+}
+
+TEST_CASE("size judges a candidate servo on its own armature and friction, not the robot's") {
+  // The pendulum on the MX-64 with BAM's m6 swung through a quintic: a candidate without
+  // armature or friction needs exactly the pendulum's own torque, J·q̈ + m·g·lc·cos q; the robot's
+  // own servo needs what the requirements say.
+  const Robot robot = pendulum(mx64(6));
+  Task task;
+  task.name = "swing";
+  task.trajectory.waypoints = {{-0.5}, {1.0}};
+  task.trajectory.durations = {0.8};
+  task.trajectory.samples_per_segment = 200;
+  const TrajectorySamples samples = sample_trajectory(task.trajectory, &robot);
+  const TaskRequirements r = task_requirements(DynamicsModel(robot), samples, nullptr);
+  Actuator ideal;
+  ideal.name = "ideal";
+  ideal.stall_torque = 6.0;
+  ideal.no_load_speed = 6.6;
+  const ServoTorques bare = servo_torques(ideal, 0, samples, r);
+  const ServoTorques own = servo_torques(*robot.joint(0).actuator, 0, samples, r);
+  const double J = kInertia + kMass * kLength * kLength;
+  for (Eigen::Index k = 0; k < samples.t.size(); ++k) {
+    const double q = samples.q(0, k), qdd = samples.qdd(0, k);
+    CHECK(std::abs(bare.torque(k) - (J * qdd + kMass * kG * kLength * std::cos(q))) < 1e-12);
+    CHECK(own.torque(k) == r.torque(0, k));
+  }
+  CHECK(own.hold == r.hold(0));
 }
