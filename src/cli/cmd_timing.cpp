@@ -10,6 +10,7 @@
 #include "armcap/capacity/fastest_motion.hpp"
 #include "armcap/core/error.hpp"
 #include "armcap/io/task_file.hpp"
+#include "armcap/model/joint_text.hpp"
 #include "armcap/report/result_json.hpp"
 #include "table.hpp"
 
@@ -85,6 +86,13 @@ void print_timing(std::ostream& out, const Robot& robot, const TimeOptimalTiming
   else
     out << "speed-dependent limits linearized in " << r.iterations << " pass(es), within "
         << scientific(r.envelope_gap, 1) << " of the exact envelope at the solution\n";
+  for (int j = 0; j < robot.dof(); ++j)
+    if (const auto& a = robot.joint(j).actuator; a && a->friction && a->friction->model > 1) {
+      out << "BAM's m" << a->friction->model << " on " << joint_label(robot, j)
+          << ": the timing holds its base friction only (friction_base, friction_viscous); the "
+             "largest utilization above is on its full motor torque\n";
+      break;
+    }
 }
 
 int run_timing(const TimingCommandOptions& o, const GlobalOptions& g) {

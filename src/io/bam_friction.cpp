@@ -103,6 +103,15 @@ void read_bam_object(const JsonNode& node, Actuator& a, const std::string& sourc
     if (!a.torque_constant) a.torque_constant = positive_number(*n);
   if (const auto n = node.find("R"))
     if (!a.winding_resistance) a.winding_resistance = positive_number(*n);
+  // The budget's share of the motor's own torque, at rest where the Stribeck terms are whole:
+  // from 1 on, the friction grows as fast as the torque that drives the load, and the gears lock.
+  const double motor_share =
+      f.directional() ? f.load_friction_motor + f.load_friction_motor_stribeck
+                      : f.load_friction_base + (f.stribeck() ? f.load_friction_stribeck : 0.0);
+  if (f.load_dependent() && motor_share >= 1.0)
+    node.fail("the budget's shares of the motor torque add up to " + std::to_string(motor_share) +
+              " at rest: from 1 on the gears lock whenever the motor drives the load (BAM's fits "
+              "stay below 1)");
   a.friction = f;
 }
 
