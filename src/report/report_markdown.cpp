@@ -100,17 +100,28 @@ void robot_section(std::ostringstream& md, const Robot& robot) {
           "torque: "
        << armatures << ".\n\n";
   // Their gearbox friction, where BAM gives it: every servo torque is the motor torque then.
-  std::string frictions;
+  // One entry a model and file, with the joints that have it.
+  std::vector<std::pair<std::string, std::string>> frictions;  // "m1 (file)", "joints 1, 2"
   for (std::size_t i = 0; i < d.joints.size(); ++i) {
     const auto& a = d.joints[i].actuator;
-    if (a && a->friction)
-      frictions += (frictions.empty() ? "" : ", ") + std::string("joint ") + std::to_string(i + 1) +
-                   " m" + std::to_string(a->friction->model) + " (" + a->friction->source + ")";
+    if (!a || !a->friction) continue;
+    const std::string what =
+        "m" + std::to_string(a->friction->model) + " (" + a->friction->source + ")";
+    auto at = std::find_if(frictions.begin(), frictions.end(),
+                           [&](const auto& e) { return e.first == what; });
+    if (at == frictions.end()) at = frictions.insert(frictions.end(), {what, "joint"});
+    at->second += (at->second == "joint" ? " " : ", ") + std::to_string(i + 1);
   }
-  if (!frictions.empty())
+  if (!frictions.empty()) {
     md << "The servos' gearbox friction, BAM's model, in every servo torque (the motor torque of "
-          "BAM's balance): "
-       << frictions << ".\n\n";
+          "BAM's balance): ";
+    for (std::size_t k = 0; k < frictions.size(); ++k) {
+      const bool several = frictions[k].second.find(',') != std::string::npos;
+      md << (k ? "; " : "") << frictions[k].first << " on " << (several ? "joints" : "joint")
+         << frictions[k].second.substr(5);
+    }
+    md << ".\n\n";
+  }
 }
 
 void task_section(std::ostringstream& md, const Task& task, const TrajectorySamples& samples) {
