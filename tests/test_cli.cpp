@@ -589,3 +589,52 @@ TEST_CASE("ik on a 5-joint arm: the gripper's pitch and roll, not an arbitrary w
   CHECK(run_cli("ik " + kRobots + "/open_manipulator_x.json --xyz 0.2,0.05,0.1 --pitch 0 --roll 1")
             .exit_code == 2);
 }
+
+TEST_CASE("dynamics --json: the servo's motor torque through BAM's friction, and what it takes") {
+  // The SO-101 still, the shoulder and elbow held against gravity beyond what friction holds
+  // alone: BAM's m1 for the STS3215 helps each by its friction_base (its file's number), the
+  // motor giving τ − sign(τ)·friction_base; moving, the friction opposes the motion.
+  const double friction_base = 0.05239296084748866;  // bam/feetech_sts3215_7_4V/m1.json
+  const double viscous = 0.05908515565091076;
+  const std::string robot = kRobots + "/so101.json --q 0,-20,30,60,0 --deg --payload 0.2";
+  const json still = json::parse(run_cli("--json dynamics " + robot).output);
+  const json moving = json::parse(run_cli("--json dynamics " + robot + " --qd 0,30,0,0,0").output);
+  for (const int j : {1, 2}) {
+    CAPTURE(j);
+    const double tau = still["tau"][j].get<double>();
+    REQUIRE(std::abs(tau) > friction_base);
+    CHECK(still["gearbox_friction"][j].get<double>() ==
+          doctest::Approx(-std::copysign(friction_base, tau)).epsilon(1e-12));
+    CHECK(still["motor_torque"][j].get<double>() ==
+          doctest::Approx(tau - std::copysign(friction_base, tau)).epsilon(1e-12));
+  }
+  const double rate = 30.0 * armcap::kPi / 180.0;
+  CHECK(moving["gearbox_friction"][1].get<double>() ==
+        doctest::Approx(friction_base + viscous * rate).epsilon(1e-12));
+}
+
+TEST_CASE("payload --json says which protection governs: the current limit, the overload") {
+  ScratchDir dir;
+  json catalog = json::parse(read_file(kRobots + "/actuators.json"));
+  for (auto& a : catalog["actuators"])
+    if (a["name"] == "STS3215-C001") {
+      a["friction"]["bam"] = kRobots + "/bam/feetech_sts3215_7_4V/m1.json";
+      a["current_limit"] = "1.5 A";
+      a["overload"] = {{"torque", "0.6 N*m"}, {"time", "0.3 s"}};
+    }
+  const std::string args = kRobots + "/so101.json " + kRobots +
+                           "/tasks/so101_pick_place.json --catalog " +
+                           dir.write_json("catalog.json", catalog);
+  const json r = json::parse(run_cli("--json payload " + args).output);
+  CHECK(r["peak"]["governed_by"] == "current_limit");
+  REQUIRE(r.contains("overload"));
+  CHECK(r["overload"]["payload_kg"].get<double>() < r["peak"]["payload_kg"].get<double>());
+  CHECK(r["governs"] == "overload");
+  CHECK(r["limit_kind"] == "overload");
+  CHECK(r["payload_kg"] == r["overload"]["payload_kg"]);
+  const auto text = run_cli("payload " + args);
+  CHECK(text.output.find("is below its envelope and governs") != std::string::npos);
+  CHECK(text.output.find("overload limit (a servo above its overload threshold") !=
+        std::string::npos);
+  CHECK(text.output.find("governing: the overload limit") != std::string::npos);
+}
