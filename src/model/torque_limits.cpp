@@ -104,8 +104,9 @@ std::optional<double> TorqueLimits::current_limit(int j) const {
 
 std::optional<TorqueLimits::Overload> TorqueLimits::overload(int j) const {
   const auto& a = actuators_[static_cast<std::size_t>(j)];
-  if (!checked(j) || !a || !a->overload_time) return std::nullopt;
-  return Overload{*a->overload_threshold() / peak_factor_, *a->overload_time};
+  const auto threshold = a ? a->overload_threshold() : std::nullopt;
+  if (!checked(j) || !threshold || !a->overload_time) return std::nullopt;
+  return Overload{*threshold / peak_factor_, *a->overload_time};
 }
 
 PeakEnvelope TorqueLimits::peak_envelope(int j) const {
