@@ -91,6 +91,20 @@ TEST_CASE("the overload protection: a hold longer than its time trips it at its 
     const ExactPayload rested = exact_method(PayloadProblem(quick, hold(0.4, 1.0)));
     CHECK(rested.limits.overload.payload_kg == doctest::Approx(held_by(1.2)).epsilon(1e-12));
   }
+  SUBCASE("held by a gearbox with BAM's Stribeck friction, through the cycle's rest") {
+    // BAM's m2 at rest holds friction_base + friction_stribeck of the load (the Stribeck
+    // coefficient is 1 there), the motor the rest: it passes 1.2 N·m when the load does 1.35.
+    GearboxFriction f;
+    f.model = 2;
+    f.friction_base = 0.1;
+    f.friction_stribeck = 0.05;
+    f.dtheta_stribeck = 1.0;
+    f.alpha = 2.0;
+    a.friction = f;
+    a.overload_time = 0.45;
+    const ExactPayload rested = exact_method(PayloadProblem(link_on(a), hold(0.4, 1.0)));
+    CHECK(rested.limits.overload.payload_kg == doctest::Approx(held_by(1.35)).epsilon(1e-12));
+  }
   SUBCASE("even unloaded above the threshold for longer: no answer") {
     a.overload_torque = 0.9;  // the link alone needs 0.981 N·m
     const Robot weak = link_on(a);

@@ -238,7 +238,9 @@ PayloadLimit exact_overload_limit(const PayloadTorques& torques, const Trajector
                        gearbox ? &torques.motions[static_cast<std::size_t>(j)][k] : nullptr);
     }
     if (rest) {
-      const GearboxMotion still{};
+      // Still, as servo_hold has it: the Stribeck coefficient at zero speed, not zero.
+      const GearboxMotion still =
+          gearbox ? gearbox_motion(*gearbox, 0.0, 0.0, 0.0) : GearboxMotion{};
       over[count] = passes(torques.hold0(j), torques.hold1(j), torques.servo_hold(j, 0.0),
                            gearbox ? &still : nullptr);
     }
