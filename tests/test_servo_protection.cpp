@@ -91,9 +91,11 @@ TEST_CASE("the overload protection: a hold longer than its time trips it at its 
     const ExactPayload rested = exact_method(PayloadProblem(quick, hold(0.4, 1.0)));
     CHECK(rested.limits.overload.payload_kg == doctest::Approx(held_by(1.2)).epsilon(1e-12));
   }
-  SUBCASE("held by a gearbox with BAM's Stribeck friction, through the cycle's rest") {
+  SUBCASE("held by a gearbox with BAM's Stribeck friction, the cycle's rest too") {
     // BAM's m2 at rest holds friction_base + friction_stribeck of the load (the Stribeck
-    // coefficient is 1 there), the motor the rest: it passes 1.2 N·m when the load does 1.35.
+    // coefficient is 1 there), the motor the rest: it passes 1.2 N·m when the load does 1.35,
+    // during the hold and during the cycle's rest alike. A protection time of 0 trips at any one
+    // point, the rest's included.
     GearboxFriction f;
     f.model = 2;
     f.friction_base = 0.1;
@@ -101,7 +103,7 @@ TEST_CASE("the overload protection: a hold longer than its time trips it at its 
     f.dtheta_stribeck = 1.0;
     f.alpha = 2.0;
     a.friction = f;
-    a.overload_time = 0.45;
+    a.overload_time = 0.0;
     const ExactPayload rested = exact_method(PayloadProblem(link_on(a), hold(0.4, 1.0)));
     CHECK(rested.limits.overload.payload_kg == doctest::Approx(held_by(1.35)).epsilon(1e-12));
   }
