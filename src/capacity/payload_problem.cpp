@@ -42,6 +42,12 @@ PayloadProblem::PayloadProblem(const Robot& robot_in, const Task& task_in, Traje
       unit(unit_payload(task.payload.body)),
       torques(decompose(model, samples, unit)) {}
 
+bool peak_at_current_limit(const PayloadProblem& p, const PayloadLimit& peak) {
+  return peak.bounded() &&
+         p.limits.current_limited(peak.joint,
+                                  p.samples.qd(peak.joint, static_cast<Eigen::Index>(peak.sample)));
+}
+
 std::vector<JointUtilization> joint_utilization(const PayloadProblem& p, double payload_kg) {
   const double m = std::isfinite(payload_kg) ? payload_kg : 0.0;
   const Eigen::MatrixXd u = torque_utilization(p.torques, p.samples, p.limits, m);

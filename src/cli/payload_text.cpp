@@ -35,9 +35,7 @@ std::string limit_text(const PayloadProblem& p, const PayloadLimit& l) {
 // The exact peak and continuous limits, and which one the task's checks make the answer.
 void print_limits(std::ostream& out, const PayloadProblem& p, const PayloadLimits& l) {
   out << "\n  peak limit (the torque-speed envelope at every instant): " << limit_text(p, l.peak);
-  if (l.peak.bounded() &&
-      p.limits.current_limited(
-          l.peak.joint, p.samples.qd(l.peak.joint, static_cast<Eigen::Index>(l.peak.sample))))
+  if (peak_at_current_limit(p, l.peak))
     out << "; there its servo's current limit (" << fixed(*p.limits.current_limit(l.peak.joint), 3)
         << " A) is below its envelope and governs";
   if (l.overload_checked)

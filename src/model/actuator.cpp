@@ -5,14 +5,11 @@
 
 namespace armcap {
 
-namespace {
-
-double envelope_torque_at(const Actuator& a, double speed) {
+double Actuator::envelope_torque_at(double speed) const {
   const double w = std::abs(speed);
-  const auto& curve = a.curve;
   if (curve.empty()) {
-    if (w >= a.no_load_speed) return 0.0;
-    return a.stall_torque * (1.0 - w / a.no_load_speed);
+    if (w >= no_load_speed) return 0.0;
+    return stall_torque * (1.0 - w / no_load_speed);
   }
   // Piecewise-linear through the catalog points (sorted by speed at load time).
   if (w <= curve.front().speed) return curve.front().torque;
@@ -27,10 +24,8 @@ double envelope_torque_at(const Actuator& a, double speed) {
   return 0.0;
 }
 
-}  // namespace
-
 double Actuator::peak_torque_at(double speed) const {
-  const double envelope = envelope_torque_at(*this, speed);
+  const double envelope = envelope_torque_at(speed);
   const auto cap = current_limit_torque();
   return cap ? std::min(envelope, *cap) : envelope;
 }

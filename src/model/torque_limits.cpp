@@ -87,19 +87,20 @@ double TorqueLimits::peak(int j, double speed) const {
   return raw / peak_factor_;
 }
 
-bool TorqueLimits::current_limited(int j, double speed) const {
+const Actuator* TorqueLimits::limiting_actuator(int j) const {
   const auto& a = actuators_[static_cast<std::size_t>(j)];
-  if (!std::isnan(constant_[static_cast<std::size_t>(j)]) || !a) return false;
-  const auto cap = a->current_limit_torque();
-  Actuator uncapped = *a;
-  uncapped.current_limit.reset();
-  return cap && *cap < uncapped.peak_torque_at(std::abs(speed));
+  return std::isnan(constant_[static_cast<std::size_t>(j)]) && a ? &*a : nullptr;
+}
+
+bool TorqueLimits::current_limited(int j, double speed) const {
+  const Actuator* a = limiting_actuator(j);
+  const auto cap = a ? a->current_limit_torque() : std::nullopt;
+  return cap && *cap < a->envelope_torque_at(speed);
 }
 
 std::optional<double> TorqueLimits::current_limit(int j) const {
-  const auto& a = actuators_[static_cast<std::size_t>(j)];
-  if (!std::isnan(constant_[static_cast<std::size_t>(j)]) || !a) return std::nullopt;
-  return a->current_limit;
+  const Actuator* a = limiting_actuator(j);
+  return a ? a->current_limit : std::nullopt;
 }
 
 std::optional<TorqueLimits::Overload> TorqueLimits::overload(int j) const {

@@ -55,12 +55,9 @@ void add_limits(json& out, const PayloadProblem& p, const PayloadLimits& l) {
   out["continuous"]["checked"] = l.continuous_checked;
   if (l.overload_checked) out["overload"] = limit_json(p, l.overload);
   if (l.peak.joint >= 0)
-    out["peak"]["governed_by"] =
-        p.limits.current_limited(
-            l.peak.joint, p.samples.qd(l.peak.joint, static_cast<Eigen::Index>(l.peak.sample)))
-            ? "current_limit"
-        : p.limits.source(l.peak.joint) == "task" ? "task"
-                                                  : "envelope";
+    out["peak"]["governed_by"] = peak_at_current_limit(p, l.peak)          ? "current_limit"
+                                 : p.limits.source(l.peak.joint) == "task" ? "task"
+                                                                           : "envelope";
   out["governs"] = l.governing_name();
 }
 

@@ -38,6 +38,10 @@ class PayloadProblem {
   const PayloadTorques torques;
 };
 
+/// Whether `peak` (a peak limit of p) binds where its joint's servo's current limit is below its
+/// torque-speed envelope: the current limit, not the envelope, governs it.
+bool peak_at_current_limit(const PayloadProblem& p, const PayloadLimit& peak);
+
 /// One joint along the motion at a given payload.
 struct JointUtilization {
   int joint = 0;             // 0-based

@@ -52,6 +52,9 @@ struct Actuator {
   /// when one is given, else from the line (0, stall_torque) -> (no_load_speed, 0), and never
   /// above the torque at its current limit. Zero at and beyond the no-load speed.
   double peak_torque_at(double speed) const;
+  /// The torque-speed envelope alone at the given output speed (N·m): peak_torque_at without the
+  /// current limit.
+  double envelope_torque_at(double speed) const;
   /// The torque the motor gives at `amps` (N·m): the electrical model's line from the no-load
   /// current (zero torque) to the stall current (stall torque), or BAM's kt·(amps − no-load
   /// current) without a stall current; nullopt when neither is known.

@@ -86,6 +86,8 @@ class TorqueLimits {
 
  private:
   TorqueLimits() = default;
+  /// Joint j's actuator where its peak limit comes from it (not the task's constant), else null.
+  const Actuator* limiting_actuator(int j) const;
 
   std::vector<double> constant_;  // the task's limit; NaN: the actuator's envelope
   std::vector<std::optional<Actuator>> actuators_;  // copies: the limits outlive any robot
