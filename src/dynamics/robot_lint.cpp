@@ -73,16 +73,10 @@ std::vector<std::string> lint_robot(const Robot& robot) {
   }
   // A geared servo's rotor, seen through its gearbox, is often the largest inertia of a small
   // arm (the STS3215's 0.028 kg·m², BAM): one warning per servo that gives none.
-  std::map<std::string, std::string> without_armature;  // actuator -> its joints
-  for (int i = 0; i < n; ++i) {
-    const auto& a = robot.joint(i).actuator;
-    if (!a || a->output_inertia() > 0.0) continue;
-    std::string& joints = without_armature[a->name];
-    joints += (joints.empty() ? "" : ", ") + std::to_string(i + 1);
-  }
+  const auto without_armature = joints_by(
+      robot, [](const Actuator& a) { return a.output_inertia() > 0.0 ? std::string() : a.name; });
   for (const auto& [name, joints] : without_armature)
-    found.push_back(name + " (joint" + (joints.find(',') != std::string::npos ? "s " : " ") +
-                    joints +
+    found.push_back(name + " (" + joints_text(joints) +
                     ") gives no armature or rotor inertia: timings and peak limits are "
                     "optimistic without it");
   const DynamicsModel model(robot);

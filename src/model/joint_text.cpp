@@ -20,4 +20,11 @@ std::string pose_text(const Robot& robot, const JointVector& q) {
   return s + "]";
 }
 
+std::string joints_text(const std::vector<int>& joints) {
+  std::string text = joints.size() == 1 ? "joint " : "joints ";
+  for (std::size_t k = 0; k < joints.size(); ++k)
+    text += (k ? ", " : "") + std::to_string(joints[k] + 1);
+  return text;
+}
+
 }  // namespace armcap

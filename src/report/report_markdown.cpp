@@ -6,6 +6,7 @@
 
 #include "armcap/core/number_text.hpp"
 #include "armcap/core/units.hpp"
+#include "armcap/model/joint_text.hpp"
 #include "armcap/report/report.hpp"
 
 namespace armcap {
@@ -100,25 +101,17 @@ void robot_section(std::ostringstream& md, const Robot& robot) {
           "torque: "
        << armatures << ".\n\n";
   // Their gearbox friction, where BAM gives it: every servo torque is the motor torque then.
-  // One entry a model and file, with the joints that have it.
-  std::vector<std::pair<std::string, std::string>> frictions;  // "m1 (file)", "joints 1, 2"
-  for (std::size_t i = 0; i < d.joints.size(); ++i) {
-    const auto& a = d.joints[i].actuator;
-    if (!a || !a->friction) continue;
-    const std::string what =
-        "m" + std::to_string(a->friction->model) + " (" + a->friction->source + ")";
-    auto at = std::find_if(frictions.begin(), frictions.end(),
-                           [&](const auto& e) { return e.first == what; });
-    if (at == frictions.end()) at = frictions.insert(frictions.end(), {what, "joint"});
-    at->second += (at->second == "joint" ? " " : ", ") + std::to_string(i + 1);
-  }
+  const auto frictions = joints_by(robot, [](const Actuator& a) {
+    return a.friction ? "m" + std::to_string(a.friction->model) + " (" + a.friction->source + ")"
+                      : std::string();
+  });
   if (!frictions.empty()) {
     md << "The servos' gearbox friction, BAM's model, in every servo torque (the motor torque of "
           "BAM's balance): ";
-    for (std::size_t k = 0; k < frictions.size(); ++k) {
-      const bool several = frictions[k].second.find(',') != std::string::npos;
-      md << (k ? "; " : "") << frictions[k].first << " on " << (several ? "joints" : "joint")
-         << frictions[k].second.substr(5);
+    std::string sep;
+    for (const auto& [model, joints] : frictions) {
+      md << sep << model << " on " << joints_text(joints);
+      sep = "; ";
     }
     md << ".\n\n";
   }
