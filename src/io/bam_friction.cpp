@@ -50,12 +50,6 @@ std::string models_text(std::string_view digits) {
   return text;
 }
 
-double positive_number(const JsonNode& node) {
-  const double v = node.number();
-  if (!(v > 0.0)) node.fail("must be positive, got " + node.shown());
-  return v;
-}
-
 void read_bam_object(const JsonNode& node, Actuator& a, const std::string& source) {
   node.expect_object({"model",
                       "kt",
@@ -99,10 +93,11 @@ void read_bam_object(const JsonNode& node, Actuator& a, const std::string& sourc
   if (const auto n = node.find("source")) f.source = n->string();
   if (const auto n = node.find("armature"))
     if (!a.armature && !a.rotor_inertia) a.armature = non_negative(*n, Dimension::Inertia);
+  // kt (N·m/A) and R (ohm) as BAM writes them: plain SI numbers.
   if (const auto n = node.find("kt"))
-    if (!a.torque_constant) a.torque_constant = positive_number(*n);
+    if (!a.torque_constant) a.torque_constant = positive(*n, Dimension::Dimensionless);
   if (const auto n = node.find("R"))
-    if (!a.winding_resistance) a.winding_resistance = positive_number(*n);
+    if (!a.winding_resistance) a.winding_resistance = positive(*n, Dimension::Dimensionless);
   // The budget's share of the motor's own torque, at rest where the Stribeck terms are whole:
   // from 1 on, the friction grows as fast as the torque that drives the load, and the gears lock.
   const double motor_share =
