@@ -25,6 +25,11 @@ find_package(Boost 1.70 REQUIRED)  # header-only: Boost.Odeint for the simulator
 # URDF robots. urdfdom_model brings TinyXML, its XML parser, which armcap also calls to report
 # the line of a syntax error (urdfdom does not).
 find_package(urdfdom REQUIRED)
+# MJCF robots, compiled by MuJoCo itself (Debian libmujoco-dev 2.2). Found by its header and
+# library rather than its CMake package: Debian's package names /usr/include/libqhull_r/, which
+# no package installs, and CMake refuses an imported target whose include folder is absent.
+find_path(ARMCAP_MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(ARMCAP_MUJOCO_LIBRARY mujoco REQUIRED)
 
 set(ARMCAP_WARNINGS -Wall -Wextra -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
@@ -79,7 +84,9 @@ target_include_directories(armcap PUBLIC
 # The layers' internal headers (src/<layer>/*.hpp), never installed.
 target_include_directories(armcap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(armcap PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                             PRIVATE NLopt::nlopt Boost::headers urdfdom::urdfdom_model)
+                             PRIVATE NLopt::nlopt Boost::headers urdfdom::urdfdom_model
+                                     ${ARMCAP_MUJOCO_LIBRARY})
+target_include_directories(armcap SYSTEM PRIVATE ${ARMCAP_MUJOCO_INCLUDE_DIR})
 target_compile_options(armcap PRIVATE ${ARMCAP_WARNINGS})
 target_precompile_headers(armcap PRIVATE ${ARMCAP_COMMON_HEADERS})
 set_target_properties(armcap PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD ON
@@ -174,6 +181,31 @@ if(ARMCAP_BUILD_BENCH)
     endforeach()
   endif()
 endif()
+if(ARMCAP_BUILD_BENCH)
+  # A third engine: MuJoCo compiles the same MJCF (and URDF) files by itself and gives its own
+  # poses, rigid-body torques (mj_rne) and mass matrix with the armature (mj_crb).
+  add_executable(armcap-mujoco-check tests/mujoco/mujoco_agreement.cpp)
+  set_target_properties(armcap-mujoco-check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_link_libraries(armcap-mujoco-check PRIVATE armcap ${ARMCAP_MUJOCO_LIBRARY})
+  target_include_directories(armcap-mujoco-check SYSTEM PRIVATE ${ARMCAP_MUJOCO_INCLUDE_DIR})
+  target_compile_options(armcap-mujoco-check PRIVATE ${ARMCAP_WARNINGS})
+  set(ARMCAP_MJCF_DIR ${CMAKE_CURRENT_SOURCE_DIR}/robots/mjcf)
+  add_test(NAME "mujoco agrees: SO-ARM100 (Menagerie MJCF)"
+           COMMAND armcap-mujoco-check ${ARMCAP_MJCF_DIR}/so_arm100.xml Fixed_Jaw)
+  add_test(NAME "mujoco agrees: SO-ARM100 with its jaw"
+           COMMAND armcap-mujoco-check ${ARMCAP_MJCF_DIR}/so_arm100.xml Moving_Jaw)
+  add_test(NAME "mujoco agrees: awkward MJCF arm"
+           COMMAND armcap-mujoco-check ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/awkward_arm.xml pinch)
+  add_test(NAME "mujoco agrees: SO-101 URDF"
+           COMMAND armcap-mujoco-check ${CMAKE_CURRENT_SOURCE_DIR}/robots/urdf/so101_new_calib.urdf
+                   gripper_frame_link)
+  # Robot files through `armcap convert --to mjcf`, which MuJoCo then reads.
+  foreach(robot sainsmart_s5 ipn_anthropomorphic_4dof so101_12v)
+    add_test(NAME "mujoco agrees: ${robot} as MJCF"
+             COMMAND sh -c "$<TARGET_FILE:armcap_cli> convert ${CMAKE_CURRENT_SOURCE_DIR}/robots/${robot}.json --to mjcf --out ${robot}.xml && $<TARGET_FILE:armcap-mujoco-check> ${robot}.xml tool"
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  endforeach()
+endif()
 if(ARMCAP_BUILD_TESTS)
   find_package(doctest REQUIRED)
   file(GLOB ARMCAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
@@ -216,7 +248,8 @@ if(ARMCAP_FUZZ)
   target_include_directories(armcap-fuzz-loaders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
                              ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
   target_link_libraries(armcap-fuzz-loaders PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json
-                                                    urdfdom::urdfdom_model)
+                                                    urdfdom::urdfdom_model ${ARMCAP_MUJOCO_LIBRARY})
+  target_include_directories(armcap-fuzz-loaders SYSTEM PRIVATE ${ARMCAP_MUJOCO_INCLUDE_DIR})
   target_compile_options(armcap-fuzz-loaders PRIVATE ${ARMCAP_WARNINGS} -O1 -g1
                          -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
   target_link_options(armcap-fuzz-loaders PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -52,6 +52,23 @@ RobotDescription as_modified(const RobotDescription& standard) {
 
 }  // namespace
 
+TEST_CASE("roll, pitch, yaw give the rotation back to rounding, near pitch ±90° too") {
+  std::mt19937_64 rng(90);
+  std::uniform_real_distribution<double> angle(-kPi, kPi), near(-1e-3, 1e-3);
+  for (int s = 0; s < 2000; ++s) {
+    // Half the rotations within 1e-3 rad (down to exactly 0) of gimbal lock.
+    const double pitch =
+        s % 2 ? angle(rng) / 2 : (s % 4 ? 1.0 : -1.0) * (kPi / 2 - (s % 8 ? near(rng) : 0.0));
+    const Eigen::Matrix3d R = rpy_to_rotation(Eigen::Vector3d(angle(rng), pitch, angle(rng)));
+    const Eigen::Vector3d rpy = rotation_to_rpy(R);
+    CAPTURE(s);
+    // Rounding of the few products that rebuild it (the extraction from R's entries alone
+    // missed by ε/cos(pitch): 1e-13 at 1e-3 rad from the lock, anything at it).
+    CHECK((rpy_to_rotation(rpy) - R).cwiseAbs().maxCoeff() < 3e-15);
+    CHECK(std::abs(rpy.y()) <= kPi / 2);
+  }
+}
+
 TEST_CASE("the Jacobian equals central differences of forward kinematics on random arms") {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 40; ++trial) {

@@ -19,10 +19,13 @@
 #include "armcap/kinematics/kinematics.hpp"
 #include "armcap/model/torque_limits.hpp"
 #include "support.hpp"
+#include "torque_samples.hpp"
 
 using namespace armcap;
 using armcap::test::check_input_error;
+using armcap::test::largest_difference;
 using armcap::test::ScratchDir;
+using armcap::test::torques;
 
 namespace {
 
@@ -66,32 +69,6 @@ void check_urdf_error(const std::string& text, const std::string& element,
   ScratchDir dir;
   const std::string file = dir.write("arm.urdf", text);
   check_input_error([&] { load_robot(file, nullptr, nullptr, chain); }, element, message);
-}
-
-// Torques at a few random states.
-std::vector<JointVector> torques(const Robot& robot) {
-  const DynamicsModel model(robot);
-  DynamicsData data;
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<JointVector> out;
-  for (int s = 0; s < 50; ++s) {
-    JointVector q(robot.dof()), qd(robot.dof()), qdd(robot.dof());
-    for (int i = 0; i < robot.dof(); ++i) {
-      q(i) = 0.05 * u(rng);  // inside every joint's range, the slide's included
-      qd(i) = u(rng);
-      qdd(i) = 3.0 * u(rng);
-    }
-    out.push_back(rnea(model, data, q, qd, qdd));
-  }
-  return out;
-}
-
-double largest_difference(const std::vector<JointVector>& a, const std::vector<JointVector>& b) {
-  double worst = 0.0;
-  for (std::size_t s = 0; s < a.size(); ++s)
-    worst = std::max(worst, (a[s] - b[s]).cwiseAbs().maxCoeff());
-  return worst;
 }
 
 }  // namespace
@@ -238,7 +215,7 @@ TEST_CASE("a tip or base is only for URDF robots") {
         load_robot(test::source_path("robots/sainsmart_s5.json"), nullptr, nullptr,
                    {"link3", "", {}});
       },
-      "tip", "chooses a chain of a URDF robot");
+      "tip", "chooses a chain of a URDF or MJCF robot");
 }
 
 TEST_CASE("dummy fixed links change nothing") {
@@ -329,14 +306,7 @@ TEST_CASE("DH robots written as URDF and read back have the same dynamics and to
     const Robot dh = load_robot(test::source_path("robots/" + std::string(name) + ".json"));
     const Robot urdf = load_robot(dir.write("arm.urdf", robot_to_urdf(dh)), nullptr, nullptr,
                                   {"tool_link", "", {}});
-    REQUIRE(urdf.dof() == dh.dof());
-    CHECK(largest_difference(torques(dh), torques(urdf)) < 1e-12);
-    JointVector q = JointVector::Constant(dh.dof(), 0.3);
-    CHECK((fkine(dh, q).matrix() - fkine(urdf, q).matrix()).cwiseAbs().maxCoeff() < 1e-12);
-    for (int i = 0; i < dh.dof(); ++i) {
-      CHECK(urdf.joint(i).limits.lower == dh.joint(i).limits.lower);
-      CHECK(urdf.joint(i).friction.viscous == dh.joint(i).friction.viscous);
-    }
+    armcap::test::check_same_arm(dh, urdf);
   }
 }
 

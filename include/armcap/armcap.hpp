@@ -31,6 +31,7 @@
 
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/json_values.hpp"
+#include "armcap/io/mjcf_file.hpp"
 #include "armcap/io/output_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/sweep_file.hpp"

@@ -4,7 +4,7 @@
 ARMCAP_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 ARMCAP_PACKAGES=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libcli11-dev nlohmann-json3-dev
                  doctest-dev libboost-dev liborocos-kdl-dev liburdfdom-dev libdart-dev libdart-utils-urdf-dev
-                 clang-format cppcheck clang-14 libclang-rt-14-dev parallel)
+                 libmujoco-dev clang-format cppcheck clang-14 libclang-rt-14-dev parallel)
 
 armcap_install_packages() {
   local missing=()

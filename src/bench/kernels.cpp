@@ -82,10 +82,17 @@ Runner trajectory_runner(const Robot& robot) {
   for (const auto& s : states) spec.waypoints.emplace_back(s.data(), s.data() + s.size());
   spec.durations = {2.0};
   auto out = std::make_shared<TrajectorySamples>();
-  return [spec, out](long long calls) mutable {
-    spec.samples_per_segment = static_cast<int>(std::max<long long>(2, calls));
-    sample_trajectory(spec, nullptr, 1.0, *out);
-    return out->q(0, out->q.cols() / 2);
+  // A trajectory holds at most max_samples (the library's bound on a task's size): more calls
+  // are sampled as several trajectories of that many, into the same buffers.
+  const long long most = max_samples(static_cast<std::size_t>(robot.dof())) - 1;
+  return [spec, out, most](long long calls) mutable {
+    double middle = 0.0;
+    for (long long left = calls; left > 0; left -= *spec.samples_per_segment) {
+      spec.samples_per_segment = static_cast<int>(std::clamp<long long>(left, 2, most));
+      sample_trajectory(spec, nullptr, 1.0, *out);
+      middle = out->q(0, out->q.cols() / 2);
+    }
+    return middle;
   };
 }
 

@@ -115,9 +115,19 @@ int run_all() {
                 ("workspace 50^4 grid (" + std::to_string(ws.poses) + " poses), " + name).c_str(),
                 seconds_since(start) * 1e3);
   }
+  // Loading robot files, each the mean of 20 loads: an MJCF file is edited, compiled by MuJoCo
+  // twice (with two mesh sizes) and its tree read; a URDF is checked and parsed by urdfdom.
+  for (const char* file :
+       {"mjcf/so_arm100.xml", "so_arm100.json", "urdf/so101_new_calib.urdf", "so101.json"}) {
+    const std::string path = std::string(ARMCAP_ROBOTS_DIR) + "/" + file;
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < 20; ++k) load_robot(path);
+    std::printf("%-48s %12.2f\n", ("load robots/" + std::string(file)).c_str(),
+                seconds_since(start) * 1e3 / 20);
+  }
   {
-    // 10^6 samples of a quintic: the first call allocates and touches the buffers, the second
-    // reuses them.
+    // 10^6 samples of a quintic (in trajectories of the most samples a task may have): the
+    // first call allocates and touches the buffers, the second reuses them.
     const Robot robot = load_robot(robot_path("sainsmart_s5"));
     const bench::Runner run = bench::find_kernel("trajectory")->prepare(robot);
     for (const char* pass : {"first call", "buffers reused"}) {

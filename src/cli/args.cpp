@@ -69,18 +69,21 @@ double in_range(double si_value, Dimension dim, const char* option) {
 
 void RobotArgument::add_to(CLI::App& cmd) {
   cmd.add_option("robot", file,
-                 "Robot: a robot file (robots/*.json), a URDF file (*.urdf) or an overlay robot "
-                 "file naming a URDF")
+                 "Robot: a robot file (robots/*.json), a URDF file (*.urdf), a MuJoCo MJCF file "
+                 "(*.xml) or an overlay robot file naming a URDF or MJCF file")
       ->required()
       ->type_name("ROBOT");
   cmd.add_option("--catalog", catalog,
                  "Actuator catalog (default: actuators.json beside the robot)")
       ->type_name("FILE");
   cmd.add_option("--tip", chain.tip,
-                 "URDF robots: the chain's last link (a link after a fixed joint is a point on "
-                 "the chain; default: the last moving link, when the movable joints do not branch)")
+                 "URDF and MJCF robots: the chain's last link or body (a link after a fixed "
+                 "joint, or an MJCF site, is a point on the chain; default: the last moving "
+                 "link, when the movable joints do not branch)")
       ->type_name("LINK");
-  cmd.add_option("--base", chain.base, "URDF robots: the chain's first link (default: the root)")
+  cmd.add_option("--base", chain.base,
+                 "URDF and MJCF robots: the chain's first link or body (default: the root; an "
+                 "MJCF base keeps its pose in MuJoCo's world)")
       ->type_name("LINK");
 }
 

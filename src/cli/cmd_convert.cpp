@@ -1,9 +1,10 @@
-// armcap convert ROBOT --to urdf|json : any robot out as URDF or as an armcap robot file.
+// armcap convert ROBOT --to urdf|mjcf|json : any robot out as URDF, MJCF or an armcap robot file.
 
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "args.hpp"
+#include "armcap/io/mjcf_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/urdf_file.hpp"
 
@@ -18,8 +19,9 @@ struct ConvertOptions {
 
 int run_convert(const ConvertOptions& o) {
   const Robot robot = o.robot.load();
-  const std::string text =
-      o.to == "urdf" ? robot_to_urdf(robot) : json_text(robot_to_json(robot), 2) + "\n";
+  const std::string text = o.to == "urdf"   ? robot_to_urdf(robot)
+                           : o.to == "mjcf" ? robot_to_mjcf(robot)
+                                            : json_text(robot_to_json(robot), 2) + "\n";
   if (o.out.empty())
     std::cout << text;
   else
@@ -31,7 +33,8 @@ int run_convert(const ConvertOptions& o) {
 
 void add_convert_command(CLI::App& app, const GlobalOptions&, Action& run) {
   auto o = std::make_shared<ConvertOptions>();
-  CLI::App* cmd = app.add_subcommand("convert", "Write a robot as URDF or as an armcap robot file");
+  CLI::App* cmd =
+      app.add_subcommand("convert", "Write a robot as URDF, MJCF or an armcap robot file");
   cmd->footer(
       "--to urdf writes links base_link, link1..linkN and tool_link (the tool point), joints by\n"
       "origin and axis, inertials, limits (effort: the actuator's stall torque), damping and\n"
@@ -41,16 +44,22 @@ void add_convert_command(CLI::App& app, const GlobalOptions&, Action& run) {
       "gravity, the supply, the tip tool_link, where a payload goes) is in an <armcap> element\n"
       "that other readers skip: armcap reads the file back as the same robot, answers equal.\n"
       "A task's supply at another voltage than the servos' needs --catalog with their entries.\n"
+      "--to mjcf writes a MuJoCo model: bodies link1..linkN with their inertials, hinge and\n"
+      "slide joints with ranges, armature (the servo's output inertia), damping and\n"
+      "frictionloss, a site \"tool\" at the tool point, gravity, and a motor actuator per servo\n"
+      "whose forcerange is its stall torque; each value's source in a comment. MuJoCo compiles\n"
+      "and simulates it; armcap reads it back, with --tip tool, as the same arm.\n"
       "--to json writes an armcap robot file, SI units: a URDF robot (or overlay) in the\n"
       "origin-and-axis form, with its actuators, held joints folded in.\n\n"
       "Examples:\n"
       "  armcap convert robots/sainsmart_s5.json --to urdf --out s5.urdf\n"
+      "  armcap convert robots/sainsmart_s5.json --to mjcf --out s5.xml\n"
       "  armcap convert robots/open_manipulator_x.json --to json");
   o->robot.add_to(*cmd);
   cmd->add_option("--to", o->to, "Output format")
       ->required()
-      ->check(CLI::IsMember({"urdf", "json"}))
-      ->type_name("urdf|json");
+      ->check(CLI::IsMember({"urdf", "mjcf", "json"}))
+      ->type_name("urdf|mjcf|json");
   cmd->add_option("--out", o->out, "Output file (default: standard output)")->type_name("FILE");
   cmd->callback([&run, o] { run = [o] { return run_convert(*o); }; });
 }

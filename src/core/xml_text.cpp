@@ -43,4 +43,11 @@ std::string xml_escape(std::string_view text) {
   return out;
 }
 
+std::string xml_comment_text(std::string_view text) {
+  std::string out = xml_escape(text);
+  for (auto at = out.find("--"); at != std::string::npos; at = out.find("--", at))
+    out.replace(at, 2, "- -");
+  return out;
+}
+
 }  // namespace armcap::detail

@@ -1,5 +1,5 @@
 #pragma once
-// Text inside XML documents (the report's SVG plots, URDF files written out).
+// Text inside XML documents (the report's SVG plots, URDF and MJCF files written out).
 
 #include <string>
 #include <string_view>
@@ -10,5 +10,8 @@ namespace armcap::detail {
 /// tab, line feed and carriage return by reference, any other control character (which XML 1.0
 /// does not allow) as U+FFFD.
 std::string xml_escape(std::string_view text);
+
+/// Text for inside an XML comment, which may not hold "--": escaped, each "--" as "- -".
+std::string xml_comment_text(std::string_view text);
 
 }  // namespace armcap::detail

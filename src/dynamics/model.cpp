@@ -64,7 +64,7 @@ DynamicsConstants derive_constants(const Robot& robot) {
     b.at_origin = OriginInertia::of_body(b.mass, b.com, b.inertia);
     b.viscous = j.friction.viscous;
     b.coulomb = j.friction.coulomb;
-    b.reflected_inertia = j.actuator ? j.actuator->output_inertia() : 0.0;
+    b.reflected_inertia = joint_armature(j.actuator ? &*j.actuator : nullptr, j.armature);
     k.has_friction = k.has_friction || b.viscous != 0.0 || b.coulomb != 0.0;
     k.has_rotor_inertia = k.has_rotor_inertia || b.reflected_inertia != 0.0;
     k.gearbox.push_back(j.actuator ? j.actuator->friction : std::nullopt);

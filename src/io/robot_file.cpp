@@ -9,9 +9,11 @@
 #include <set>
 
 #include "armcap/core/error.hpp"
+#include "armcap/core/number_text.hpp"
 #include "armcap/core/text_distance.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/json_values.hpp"
+#include "armcap/io/mjcf_file.hpp"
 #include "armcap/io/urdf_file.hpp"
 #include "armcap/model/supply_voltage.hpp"
 #include "armcap/model/supply_wiring.hpp"
@@ -138,8 +140,8 @@ JointOrigin joint_origin(const JsonNode& node, const std::optional<JsonNode>& ax
 }
 
 JointDescription joint(const JsonNode& node, CatalogSource& catalogs, Warnings* warnings) {
-  node.expect_object(
-      {"name", "type", "dh", "origin", "axis", "limits", "link", "friction", "actuator"});
+  node.expect_object({"name", "type", "dh", "origin", "axis", "limits", "link", "friction",
+                      "armature", "actuator"});
   JointDescription j;
   j.name = node.at("name").name();
   if (j.name.empty()) node.at("name").fail("must not be empty");
@@ -161,6 +163,9 @@ JointDescription joint(const JsonNode& node, CatalogSource& catalogs, Warnings* 
   j.limits = joint_limits(node.find("limits"), j.type, continuous, j.effort_limit);
   if (const auto l = node.find("link")) j.link = detail::rigid_body(*l, warnings);
   if (const auto f = node.find("friction")) j.friction = friction(*f, j.type);
+  if (const auto a = node.find("armature"))
+    j.armature = detail::non_negative(
+        *a, j.type == JointType::Revolute ? Dimension::Inertia : Dimension::Mass);
   if (const auto a = node.find("actuator")) set_actuator(j, *a, catalogs);
   return j;
 }
@@ -235,12 +240,19 @@ Robot with_supply_checked(Robot robot, const std::string& path, const CatalogSou
   return robot;
 }
 
-// What an overlay adds to the URDF's chain: the chain itself, held joints, actuators by joint
-// name, a tool point and where payloads go (both in the tip's frame), gravity, a supply.
-// `keys` are the fields the overlay's kind allows; `urdf` the file it overlays, `text` its text.
-Robot overlaid_urdf(const JsonNode& root, std::initializer_list<std::string_view> keys,
-                    const std::string& urdf, const std::string& text, const std::string& path,
-                    CatalogSource& catalogs, const UrdfChain& given, Warnings* warnings) {
+// A URDF's or an MJCF's chain, from the file's path and text (urdf_description,
+// mjcf_description).
+using TreeReader = RobotDescription (*)(const std::string&, const std::string&, const UrdfChain&,
+                                        std::vector<std::string>*);
+
+// What an overlay adds to the tree file's chain: the chain itself, held joints, actuators by
+// joint name, a tool point and where payloads go (both in the tip's frame), gravity, a supply.
+// `keys` are the fields the overlay's kind allows; `tree` the file it overlays, `text` its text,
+// `read` its format's reader.
+Robot overlaid_tree(const JsonNode& root, std::initializer_list<std::string_view> keys,
+                    const std::string& tree, const std::string& text, TreeReader read,
+                    const std::string& path, CatalogSource& catalogs, const UrdfChain& given,
+                    Warnings* warnings) {
   root.expect_object(keys);
   UrdfChain chain = given;
   if (const auto t = root.find("tip"); t && chain.tip.empty()) chain.tip = t->string();
@@ -250,7 +262,7 @@ Robot overlaid_urdf(const JsonNode& root, std::initializer_list<std::string_view
     for (const auto& item : f->json().items())
       chain.frozen[item.key()] = f->at(item.key()).quantity({Dimension::Angle, Dimension::Length});
   }
-  RobotDescription d = urdf_description(urdf, text, chain, warnings);
+  RobotDescription d = read(tree, text, chain, warnings);
   if (const auto n = root.find("name")) d.name = n->name();
   if (const auto s = root.find("source")) d.source = s->string() + " (" + d.source + ")";
   if (const auto g = root.find("gravity")) d.gravity = g->vector3(Dimension::LinearAcceleration);
@@ -272,6 +284,22 @@ Robot overlaid_urdf(const JsonNode& root, std::initializer_list<std::string_view
         node.fail("no joint " + quoted_value(name) + " on the chain" + did_you_mean(name, names));
       }
       set_actuator(*joint, node, catalogs);
+      // A servo with BAM's gearbox friction is the joint's friction: what the file gave for it
+      // (an MJCF's frictionloss and damping, a URDF's <dynamics>) would count it twice.
+      if (joint->actuator->friction &&
+          (joint->friction.viscous != 0.0 || joint->friction.coulomb != 0.0)) {
+        const bool revolute = joint->type == JointType::Revolute;
+        std::string given;
+        if (joint->friction.viscous != 0.0)
+          given =
+              fixed(joint->friction.viscous, 4) + (revolute ? " N·m·s/rad" : " N·s/m") + " viscous";
+        if (joint->friction.coulomb != 0.0)
+          given += (given.empty() ? "" : ", ") + fixed(joint->friction.coulomb, 4) +
+                   (revolute ? " N·m" : " N") + " Coulomb";
+        d.notes.push_back("joint " + name + ": the file's friction (" + given + ") gives way to " +
+                          joint->actuator->name + "'s gearbox friction (BAM)");
+        joint->friction = {};
+      }
     }
   }
   if (const auto m = root.find("link_masses_include_actuators"))
@@ -283,33 +311,39 @@ Robot overlaid_urdf(const JsonNode& root, std::initializer_list<std::string_view
   return with_supply_checked(built(std::move(d), path), path, catalogs);
 }
 
-// An overlay robot file names a URDF and adds what the vendor's file lacks.
-Robot load_overlay(const JsonNode& root, const std::string& path, CatalogSource& catalogs,
-                   const UrdfChain& given, Warnings* warnings) {
-  const JsonNode urdf_node = root.at("urdf");
-  const std::string named = urdf_node.string();
-  if (named.empty()) urdf_node.fail("must name the URDF file, got \"\"");
-  const std::string urdf = detail::sibling_path(path, named);
-  // The URDF's own errors name the URDF and its line; one that is not there at all is this
+// An overlay robot file names a URDF or an MJCF file (`key`) and adds what the vendor's file
+// lacks.
+Robot load_overlay(const JsonNode& root, const std::string& key, const std::string& path,
+                   CatalogSource& catalogs, const UrdfChain& given, Warnings* warnings) {
+  if (key == "urdf" && root.has("mjcf"))
+    root.at("mjcf").fail("an overlay names a URDF or an MJCF file, not both");
+  const JsonNode file_node = root.at(key);
+  const std::string named = file_node.string();
+  const bool mjcf = key == "mjcf";
+  if (named.empty())
+    file_node.fail(std::string("must name the ") + (mjcf ? "MJCF" : "URDF") + " file, got \"\"");
+  const std::string tree = detail::sibling_path(path, named);
+  // The tree file's own errors name it and its line; one that is not there at all is this
   // file's error.
   try {
-    detail::require_regular_file(urdf);
+    detail::require_regular_file(tree);
   } catch (const InputError&) {
-    urdf_node.fail("names " + quoted_value(urdf) + ", which " +
-                   (detail::path_exists(urdf) ? "is not a regular file" : "does not exist"));
+    file_node.fail("names " + quoted_value(tree) + ", which " +
+                   (detail::path_exists(tree) ? "is not a regular file" : "does not exist"));
   }
-  return overlaid_urdf(root,
-                       {"schema", "name", "source", "urdf", "tip", "base", "frozen", "actuators",
+  return overlaid_tree(root,
+                       {"schema", "name", "source", key, "tip", "base", "frozen", "actuators",
                         "tool", "payload_frame", "gravity", "supply", "ambient_temperature",
                         "link_masses_include_actuators", "claims"},
-                       urdf, detail::read_input_file(urdf, "XML"), path, catalogs, given, warnings);
+                       tree, detail::read_input_file(tree, "XML"),
+                       mjcf ? TreeReader{&mjcf_description} : TreeReader{&urdf_description}, path,
+                       catalogs, given, warnings);
 }
 
 // A URDF, read once, that may carry its own overlay in an <armcap> element (as `convert --to
 // urdf` writes it): errors in it name the file and the element.
-Robot load_urdf(const std::string& path, const ActuatorCatalog* catalog, Warnings* warnings,
-                const UrdfChain& chain) {
-  const std::string text = detail::read_input_file(path, "XML");
+Robot load_urdf(const std::string& path, const std::string& text, const ActuatorCatalog* catalog,
+                Warnings* warnings, const UrdfChain& chain) {
   const std::optional<std::string> own = urdf_armcap_element(path, text);
   if (!own) return built(urdf_description(path, text, chain, warnings), path);
   const std::string label = path + " <armcap>";
@@ -317,28 +351,39 @@ Robot load_urdf(const std::string& path, const ActuatorCatalog* catalog, Warning
   const JsonNode root(doc, label);
   detail::expect_schema(root, kRobotSchema);
   CatalogSource catalogs(path, catalog);
-  return overlaid_urdf(
+  return overlaid_tree(
       root,
       {"schema", "name", "source", "tip", "base", "frozen", "actuators", "tool", "payload_frame",
        "gravity", "supply", "ambient_temperature", "link_masses_include_actuators", "claims"},
-      path, text, path, catalogs, chain, warnings);
+      path, text, &urdf_description, path, catalogs, chain, warnings);
+}
+
+// An .xml file: MJCF by its <mujoco> root, else a URDF (whose reader names what is wrong).
+Robot load_xml(const std::string& path, const ActuatorCatalog* catalog, Warnings* warnings,
+               const UrdfChain& chain) {
+  const std::string text = detail::read_input_file(path, "XML");
+  if (is_mjcf_text(text)) return built(mjcf_description(path, text, chain, warnings), path);
+  return load_urdf(path, text, catalog, warnings, chain);
 }
 
 }  // namespace
 
 Robot load_robot(const std::string& path, const ActuatorCatalog* catalog, Warnings* warnings,
                  const UrdfChain& chain) {
-  if (is_urdf_path(path)) return load_urdf(path, catalog, warnings, chain);
+  if (is_urdf_path(path))
+    return load_urdf(path, detail::read_input_file(path, "XML"), catalog, warnings, chain);
+  if (is_xml_path(path)) return load_xml(path, catalog, warnings, chain);
   const nlohmann::json doc = detail::read_json_file(path);
   const JsonNode root(doc, path);
   CatalogSource catalogs(path, catalog);
-  if (root.json().is_object() && root.has("urdf")) {
-    detail::expect_schema(root, kRobotSchema);
-    return load_overlay(root, path, catalogs, chain, warnings);
-  }
+  for (const char* key : {"urdf", "mjcf"})
+    if (root.json().is_object() && root.has(key)) {
+      detail::expect_schema(root, kRobotSchema);
+      return load_overlay(root, key, path, catalogs, chain, warnings);
+    }
   if (!chain.tip.empty() || !chain.base.empty())
     throw ArgumentError(chain.tip.empty() ? "base" : "tip",
-                        "chooses a chain of a URDF robot; " + path + " is a robot file");
+                        "chooses a chain of a URDF or MJCF robot; " + path + " is a robot file");
   detail::expect_schema(root, kRobotSchema);
   root.expect_object({"schema", "name", "source", "convention", "gravity", "base", "joints", "tool",
                       "payload_frame", "supply", "ambient_temperature",
@@ -464,6 +509,7 @@ nlohmann::json robot_to_json(const Robot& robot) {
                     {"xz", I(0, 2)},
                     {"yz", I(1, 2)}}}};
     js["friction"] = {{"viscous", j.friction.viscous}, {"coulomb", j.friction.coulomb}};
+    if (j.armature > 0.0) js["armature"] = j.armature;
     if (j.actuator)
       js["actuator"] =
           j.actuator_inline ? actuator_to_json(*j.actuator) : nlohmann::json(j.actuator->name);

@@ -13,13 +13,6 @@ namespace armcap {
 
 namespace {
 
-// An XML comment may not hold "--".
-std::string comment_text(std::string text) {
-  for (auto at = text.find("--"); at != std::string::npos; at = text.find("--", at))
-    text.replace(at, 2, "- -");
-  return detail::xml_escape(text);
-}
-
 // A number as written: -0 as 0.
 double shown(double v) {
   return v == 0.0 ? 0.0 : v;
@@ -31,9 +24,9 @@ class UrdfWriter {
 
   std::string write(const Robot& robot) {
     const RobotDescription& d = robot.description();
-    out_ << "<?xml version=\"1.0\"?>\n<!-- " << comment_text(d.name)
+    out_ << "<?xml version=\"1.0\"?>\n<!-- " << detail::xml_comment_text(d.name)
          << ", written by armcap from its robot description.";
-    if (!d.source.empty()) out_ << "\n     Source: " << comment_text(d.source);
+    if (!d.source.empty()) out_ << "\n     Source: " << detail::xml_comment_text(d.source);
     out_ << " -->\n<robot name=\"" << detail::xml_escape(d.name) << "\">\n";
     out_ << "  <link name=\"base_link\"/>\n";
     std::string parent = "base_link";

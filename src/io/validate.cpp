@@ -9,6 +9,7 @@
 #include "armcap/core/error.hpp"
 #include "armcap/core/text_distance.hpp"
 #include "armcap/io/catalog_file.hpp"
+#include "armcap/io/mjcf_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/sweep_file.hpp"
 #include "armcap/io/task_file.hpp"
@@ -22,7 +23,7 @@ namespace armcap {
 namespace {
 
 FileKind detect_kind(const std::string& path) {
-  if (is_urdf_path(path)) return FileKind::Robot;
+  if (is_urdf_path(path) || is_xml_path(path)) return FileKind::Robot;
   const nlohmann::json doc = detail::read_json_file(path);
   if (doc.is_array()) return FileKind::Catalog;
   const detail::JsonNode root(doc, path);

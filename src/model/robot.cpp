@@ -152,9 +152,26 @@ Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy) {
       .toRotationMatrix();
 }
 
+// Near pitch ±90° roll and yaw are each ill-conditioned (their sines and cosines scale with
+// cos(pitch)), and taking both from R's entries would put an error of ε/cos(pitch) into the
+// rotation they rebuild: 4e-11 for a URDF joint turned 90° about y to six digits. Roll is
+// instead what is left once yaw and pitch are taken out, so that it makes up for yaw's error and
+// rpy_to_rotation gives R back to rounding at any pitch.
 Eigen::Vector3d rotation_to_rpy(const Eigen::Matrix3d& R) {
-  return {std::atan2(R(2, 1), R(2, 2)), std::atan2(-R(2, 0), std::hypot(R(2, 1), R(2, 2))),
-          std::atan2(R(1, 0), R(0, 0))};
+  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  const Eigen::Matrix3d roll_only =
+      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix()
+          .transpose() *
+      R;
+  return {std::atan2(roll_only(2, 1), roll_only(1, 1)), pitch, yaw};
+}
+
+double joint_armature(const Actuator* actuator, double file_armature) {
+  const double servo = actuator ? actuator->output_inertia() : 0.0;
+  return servo > 0.0 ? servo : file_armature;
 }
 
 Robot::Robot(RobotDescription description) : description_(std::move(description)) {
@@ -187,6 +204,8 @@ Robot::Robot(RobotDescription description) : description_(std::move(description)
     check(std::isfinite(j.link.mass) && j.link.mass >= 0.0, at + "/link/mass",
           "must be a non-negative mass");
     check(all_finite(j.link.com) && all_finite(j.link.inertia), at + "/link", "must be finite");
+    check(std::isfinite(j.armature) && j.armature >= 0.0, at + "/armature",
+          "must be a non-negative inertia");
     placements_.push_back(j.origin ? origin_placement(*j.origin)
                                    : dh_placement(j, description_.convention));
   }

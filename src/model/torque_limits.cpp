@@ -39,7 +39,7 @@ TorqueLimits::TorqueLimits(const Robot& robot, const Task& task)
       source = "task";
     } else if (!actuator && joint.effort_limit) {
       constant = *joint.effort_limit;
-      source = "effort limit";
+      source = joint.effort_source;
     } else if (checked && !actuator) {
       throw InputError(task.file, "/torque_limits",
                        who + " has no actuator and no effort limit in robot \"" + robot.name() +

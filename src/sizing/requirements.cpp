@@ -28,9 +28,11 @@ TaskRequirements task_requirements(const DynamicsModel& model, const TrajectoryS
   out.joint_hold = rnea(model, data, samples.q.col(count - 1), rest, rest, payload);
   out.hold = motor_torques(model, rest, rest, out.joint_hold);
   out.armature.resize(n);
+  out.file_armature.resize(n);
   for (int j = 0; j < n; ++j) {
-    const auto& a = model.robot().joint(j).actuator;
-    out.armature(j) = a ? a->output_inertia() : 0.0;
+    const JointDescription& joint = model.robot().joint(j);
+    out.file_armature(j) = joint.armature;
+    out.armature(j) = joint_armature(joint.actuator ? &*joint.actuator : nullptr, joint.armature);
   }
   for (int j = 0; j < n; ++j) {
     JointRequirement r;
@@ -50,7 +52,8 @@ ServoTorques servo_torques(const Actuator& a, int joint, const TrajectorySamples
   ServoTorques out;
   const Eigen::Index count = samples.t.size();
   out.torque.resize(count);
-  const double own = requirements.armature(joint), armature = a.output_inertia();
+  const double own = requirements.armature(joint),
+               armature = joint_armature(&a, requirements.file_armature(joint));
   for (Eigen::Index k = 0; k < count; ++k) {
     const double qd = samples.qd(joint, k), qdd = samples.qdd(joint, k);
     const double tau = requirements.joint_torque(joint, k) + (armature - own) * qdd;

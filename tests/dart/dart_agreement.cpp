@@ -21,31 +21,20 @@
 #include <regex>
 #include <sstream>
 
+#include "../engine_agreement.hpp"
 #include "armcap/armcap.hpp"
 
 namespace {
 
-constexpr double kTolerance = 1e-9;
-constexpr int kStates = 500;
+using armcap::engine_check::file_text;
+using armcap::engine_check::kStates;
+using armcap::engine_check::kTolerance;
+using armcap::engine_check::relative;
+using armcap::engine_check::without_geometry;
 
 struct Worst {
   double torque = 0.0, mass_matrix = 0.0, pose = 0.0;
 };
-
-double relative(double a, double b) {
-  return std::abs(a - b) / std::max(1.0, std::abs(b));
-}
-
-// The file's text without its <visual> and <collision> elements: DART loads the meshes they
-// name and refuses the file when they are absent (vendors' package:// paths), while the
-// kinematics and inertias, all that is compared, are untouched.
-std::string without_geometry(const std::string& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  static const std::regex geometry(R"(<(visual|collision)[\s>][\s\S]*?</\1>)");
-  return std::regex_replace(text.str(), geometry, "");
-}
 
 }  // namespace
 
@@ -71,7 +60,7 @@ int main(int argc, char** argv) {
                                              nothing);
     dart::utils::DartLoader loader(options);
     const dart::dynamics::SkeletonPtr skeleton = loader.parseSkeletonString(
-        without_geometry(file), std::filesystem::absolute(file).string());
+        without_geometry(file_text(file)), std::filesystem::absolute(file).string());
     if (!skeleton) {
       std::cerr << "DART could not read " << file << '\n';
       return 2;

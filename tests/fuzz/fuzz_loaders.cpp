@@ -1,10 +1,12 @@
 // libFuzzer target over the file loaders: robot files (armcap JSON, overlays, URDF: its XML
-// checks, every number, the nesting), task files, actuator catalogs, sweep files, the design
-// lines armcap pareto reads and the heat-test logs armcap thermal --fit reads. Any input must end
-// in a loaded object or an InputError; a crash, a leak, a sanitizer report or any other exception
-// is a finding.
+// checks, every number, the nesting; MJCF: its includes, the edits before MuJoCo compiles it,
+// MuJoCo's compiler itself and the compiled tree), task files, actuator catalogs, sweep files, the
+// design lines armcap pareto reads and the heat-test logs armcap thermal --fit reads. Any input
+// must end in a loaded object or an InputError; a crash, a leak, a sanitizer report or any other
+// exception is a finding.
 //
-// Input starting with '<' (after blanks) is written as a .urdf file, anything else as .json
+// Input starting with '<' (after blanks) is written as a .xml file (MJCF by a <mujoco> root, else
+// URDF), anything else as .json
 // (then read as a robot, a task, a catalog, a sweep, design lines and a log): the loaders read
 // files, as the program does.
 
@@ -43,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   const auto first = text.find_first_not_of(" \t\r\n");
   const bool xml = first != std::string::npos && text[first] == '<';
-  const std::string path = scratch(xml ? ".urdf" : ".json");
+  const std::string path = scratch(xml ? ".xml" : ".json");
   std::ofstream(path, std::ios::binary) << text;
   if (xml) {
     expect_loaded_or_refused([&] { armcap::load_robot(path); });

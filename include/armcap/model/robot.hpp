@@ -91,11 +91,22 @@ struct JointDescription {
   /// The joint's torque (force) limit when neither an actuator nor the task gives one: a URDF
   /// `<limit effort>`.
   std::optional<double> effort_limit;
+  /// Where effort_limit comes from, as reports name it: a URDF's "effort limit", an MJCF
+  /// actuator's "mjcf forcerange" or "mjcf ctrlrange".
+  std::string effort_source = "effort limit";
+  /// kg·m² (kg for a prismatic joint): the inertia the file's joint itself adds at the output
+  /// (an MJCF joint's `armature`), used where the actuator gives none (joint_armature below).
+  double armature = 0.0;
   RigidBody link;  // the link this joint moves, in this joint's link frame
   Friction friction;
   std::optional<Actuator> actuator;  // resolved from the catalog or given inline
   bool actuator_inline = false;      // true when the robot file held the object itself
 };
+
+/// The inertia a joint's servo adds at its output (kg·m²): the actuator's output_inertia when it
+/// gives one, else `file_armature`, the joint's own (JointDescription::armature). `actuator` is
+/// the joint's, a candidate's, or nullptr.
+double joint_armature(const Actuator* actuator, double file_armature);
 
 /// A frame's pose: translation, then rotation.
 struct PoseDescription {

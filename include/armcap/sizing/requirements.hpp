@@ -26,9 +26,10 @@ struct TaskRequirements {
   JointVector hold;      // holding the last pose during the cycle's rest
   CycleWeights weights;  // of the samples and the rest, for every mean over the cycle
   /// The joint torques before the gearbox (the robot's own servos' armature included, which
-  /// `armature` gives per joint), for judging other servos on the same motion.
+  /// `armature` gives per joint), for judging other servos on the same motion;
+  /// `file_armature`, the joints' own (JointDescription::armature), stays where a servo gives none.
   Eigen::MatrixXd joint_torque;
-  JointVector joint_hold, armature;
+  JointVector joint_hold, armature, file_armature;
 };
 
 /// The torques servo `a` would give at `joint` along the same motion (joints x samples of one

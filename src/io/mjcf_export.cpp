@@ -1,0 +1,162 @@
+// Writing a robot as MJCF.
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "armcap/io/mjcf_file.hpp"
+#include "armcap/model/origin_form.hpp"
+#include "core/xml_text.hpp"
+
+namespace armcap {
+
+namespace {
+
+// MuJoCo refuses a moving body whose mass or any principal moment is below 1e-15 (mjMINVAL):
+// a massless link or a point mass is written with this much instead, far below what a torque
+// or a pose of the arm shows.
+constexpr double kLeastMass = 1e-12;    // kg
+constexpr double kLeastMoment = 1e-12;  // kg·m²
+
+double written(double v) {
+  return v == 0.0 ? 0.0 : v;  // -0 as 0
+}
+
+class MjcfWriter {
+ public:
+  MjcfWriter() { out_.precision(17); }
+
+  std::string write(const Robot& robot) {
+    const RobotDescription& d = robot.description();
+    out_ << "<!-- " << detail::xml_comment_text(d.name)
+         << ", written by armcap from its robot description.";
+    if (!d.source.empty()) out_ << "\n     Source: " << detail::xml_comment_text(d.source);
+    out_ << "\n     Read it back with tip \"tool\", the site at the tool point. -->\n"
+         << "<mujoco model=\"" << detail::xml_escape(d.name) << "\">\n"
+         << "  <compiler angle=\"radian\" autolimits=\"true\""
+         << (std::any_of(d.joints.begin(), d.joints.end(),
+                         [](const JointDescription& j) {
+                           return breaks_triangle_inequality(principal_moments(j.link.inertia));
+                         })
+                 ? " balanceinertia=\"true\""
+                 : "")
+         << "/>\n"
+         << "  <option gravity=\"" << vector(d.gravity) << "\"/>\n  <worldbody>\n";
+    std::string indent = "    ";
+    for (int i = 0; i < robot.dof(); ++i) {
+      body(robot.joint(i), i + 1, indent);
+      indent += "  ";
+    }
+    const Eigen::Isometry3d tool = robot.tool();
+    out_ << indent << "<site name=\"tool\"" << placed(tool) << "/>\n";
+    for (int i = robot.dof(); i > 0; --i) {
+      indent.resize(indent.size() - 2);
+      out_ << indent << "</body>\n";
+    }
+    out_ << "  </worldbody>\n";
+    actuators(robot);
+    out_ << "</mujoco>\n";
+    return out_.str();
+  }
+
+ private:
+  std::string vector(const Eigen::Vector3d& v) {
+    std::ostringstream s;
+    s.precision(17);
+    s << written(v.x()) << ' ' << written(v.y()) << ' ' << written(v.z());
+    return s.str();
+  }
+
+  // pos and quat attributes of a transform (quat left out where there is no rotation).
+  std::string placed(const Eigen::Isometry3d& t) {
+    std::string out = " pos=\"" + vector(t.translation()) + "\"";
+    if (!t.linear().isIdentity(0.0)) {
+      const Eigen::Quaterniond q(t.linear());
+      std::ostringstream s;
+      s.precision(17);
+      s << written(q.w()) << ' ' << written(q.x()) << ' ' << written(q.y()) << ' '
+        << written(q.z());
+      out += " quat=\"" + s.str() + "\"";
+    }
+    return out;
+  }
+
+  // The link's inertia by its principal axes, computed here so that MuJoCo takes the moments as
+  // they are rather than diagonalizing them itself.
+  void inertial(const RigidBody& b, const std::string& indent) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(b.inertia);
+    Eigen::Matrix3d axes = eigen.eigenvectors();
+    if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
+    Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+    frame.linear() = axes;
+    frame.translation() = b.com;
+    Eigen::Vector3d moments = eigen.eigenvalues();
+    const bool floored = b.mass < kLeastMass || moments.minCoeff() < kLeastMoment;
+    if (breaks_triangle_inequality(principal_moments(b.inertia)))
+      out_ << indent
+           << "<!-- These moments break the triangle inequality (no rigid body has "
+              "them); MuJoCo refuses them unless it balances them (balanceinertia), "
+              "so here its dynamics differ from armcap's. -->\n";
+    for (int k = 0; k < 3; ++k) moments(k) = std::max(moments(k), kLeastMoment);
+    if (floored)
+      out_ << indent << "<!-- MuJoCo needs mass and moments above 1e-15: " << kLeastMass
+           << " stands for less -->\n";
+    out_ << indent << "<inertial" << placed(frame) << " mass=\"" << std::max(b.mass, kLeastMass)
+         << "\" diaginertia=\"" << vector(moments) << "\"/>\n";
+  }
+
+  void body(const JointDescription& j, int number, const std::string& indent) {
+    const Eigen::Isometry3d origin = pose_transform({j.origin->xyz, j.origin->rpy});
+    out_ << indent << "<body name=\"link" << number << "\"" << placed(origin) << ">\n";
+    const std::string inner = indent + "  ";
+    inertial(j.link, inner);
+    const Actuator* a = j.actuator ? &*j.actuator : nullptr;
+    const double armature = joint_armature(a, j.armature);
+    if (armature > 0.0)
+      out_ << inner << "<!-- armature: "
+           << (a && a->output_inertia() > 0.0
+                   ? detail::xml_comment_text(a->name) + "'s output inertia"
+                   : std::string("the joint's own"))
+           << " -->\n";
+    out_ << inner << "<joint name=\"" << detail::xml_escape(j.name) << "\" type=\""
+         << (j.type == JointType::Prismatic ? "slide" : "hinge") << "\" axis=\""
+         << vector(j.origin->axis) << "\"";
+    if (j.limits.continuous)
+      out_ << " limited=\"false\"";
+    else
+      out_ << " range=\"" << j.limits.lower << ' ' << j.limits.upper << "\"";
+    out_ << " armature=\"" << armature << "\" damping=\"" << j.friction.viscous
+         << "\" frictionloss=\"" << j.friction.coulomb << "\"/>\n";
+  }
+
+  // A motor per joint with a servo or an effort limit: its control is the joint torque, bounded
+  // by the stall torque (or the limit).
+  void actuators(const Robot& robot) {
+    std::ostringstream motors;
+    motors.precision(17);
+    for (int i = 0; i < robot.dof(); ++i) {
+      const JointDescription& j = robot.joint(i);
+      if (!j.actuator && !j.effort_limit) continue;
+      const double limit = j.actuator ? j.actuator->stall_torque : *j.effort_limit;
+      const std::string source =
+          j.actuator ? j.actuator->name + "'s stall torque (its catalog entry)" : j.effort_source;
+      motors << "    <!-- " << detail::xml_comment_text(j.name) << ": "
+             << detail::xml_comment_text(source) << " -->\n"
+             << "    <motor name=\"" << detail::xml_escape(j.name) << "\" joint=\""
+             << detail::xml_escape(j.name) << "\" gear=\"1\" forcerange=\"" << -limit << ' '
+             << limit << "\" ctrlrange=\"" << -limit << ' ' << limit << "\"/>\n";
+    }
+    if (!motors.str().empty()) out_ << "  <actuator>\n" << motors.str() << "  </actuator>\n";
+  }
+
+  std::ostringstream out_;
+};
+
+}  // namespace
+
+std::string robot_to_mjcf(const Robot& robot) {
+  return MjcfWriter().write(origin_form(robot));
+}
+
+}  // namespace armcap

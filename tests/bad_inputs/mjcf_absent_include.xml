@@ -1,0 +1,3 @@
+<mujoco model="an include that is not there">
+  <include file="parts/arm_body.xml"/>
+</mujoco>

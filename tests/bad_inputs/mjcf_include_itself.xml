@@ -1,0 +1,3 @@
+<mujoco model="an include of itself">
+  <include file="mjcf_include_itself.xml"/>
+</mujoco>
