@@ -160,12 +160,11 @@ Eigen::Matrix3d rpy_to_rotation(const Eigen::Vector3d& rpy) {
 Eigen::Vector3d rotation_to_rpy(const Eigen::Matrix3d& R) {
   const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
   const double yaw = std::atan2(R(1, 0), R(0, 0));
-  const Eigen::Matrix3d roll_only =
-      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
-          .toRotationMatrix()
-          .transpose() *
-      R;
+  const Eigen::Matrix3d roll_only = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                     Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+                                        .toRotationMatrix()
+                                        .transpose() *
+                                    R;
   return {std::atan2(roll_only(2, 1), roll_only(1, 1)), pitch, yaw};
 }
 
