@@ -257,3 +257,25 @@ TEST_CASE("included files are MuJoCo's: their defaults apply, and an error insid
                     "MuJoCo does not compile it: XML Error: Schema violation: unrecognized "
                     "attribute: 'dampnig'");
 }
+
+TEST_CASE("a joint's spring is a warning with its stiffness; nothing is written beside the file") {
+  ScratchDir dir;
+  const std::string file = dir.write("sprung.xml", R"(<mujoco model="sprung">
+  <worldbody>
+    <body name="a">
+      <joint name="j" axis="0 0 1" range="-1 1" stiffness="2"/>
+      <inertial pos="0.1 0 0" mass="1" diaginertia="0.01 0.01 0.01"/>
+    </body>
+  </worldbody>
+</mujoco>)");
+  Warnings warnings;
+  load_robot(file, nullptr, &warnings);
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].find("joint j: stiffness 2.0000 N·m/rad is a spring armcap does not model") !=
+        std::string::npos);
+  // MuJoCo's own log (MUJOCO_LOG.TXT) and armcap's edited text stay in memory.
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path("")))
+    ++entries;
+  CHECK(entries == 1);
+}

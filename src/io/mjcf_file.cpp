@@ -31,7 +31,7 @@ namespace {
 class MujocoHandlers {
  public:
   MujocoHandlers() : error_(mju_user_error), warning_(mju_user_warning) {
-    kept_ = &warnings_;
+    kept_ = &kept;
     mju_user_error = [](const char* message) {
       throw InputError("", "", std::string("MuJoCo: ") + message);
     };
@@ -47,7 +47,7 @@ class MujocoHandlers {
   MujocoHandlers(const MujocoHandlers&) = delete;
   MujocoHandlers& operator=(const MujocoHandlers&) = delete;
 
-  std::vector<std::string> warnings_;
+  std::vector<std::string> kept;  // the warnings, in order
 
  private:
   static inline std::vector<std::string>* kept_ = nullptr;
@@ -108,8 +108,8 @@ CompiledModel compiled(const std::string& path, const detail::MjcfSources& sourc
     throw InputError(path, "", e.message());
   }
   if (warnings) {
-    if (m && error[0]) handlers.warnings_.push_back(error);  // a model with a warning
-    for (const std::string& w : handlers.warnings_)
+    if (m && error[0]) handlers.kept.push_back(error);  // a model with a warning
+    for (const std::string& w : handlers.kept)
       warnings->push_back(path + ": MuJoCo: " + one_line(w));
   }
   if (!m) {
@@ -119,6 +119,13 @@ CompiledModel compiled(const std::string& path, const detail::MjcfSources& sourc
     throw InputError(path, "", "MuJoCo does not compile it: " + why);
   }
   return CompiledModel(m);
+}
+
+template <class Names>
+std::string comma_list(const Names& names) {
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
 }
 
 std::string name_of(const mjModel& m, mjtObj type, int id, const char* unnamed) {
@@ -501,9 +508,7 @@ std::string unread_note(const detail::MjcfSources& s) {
     parts.push_back(count_text(s.height_field_files, "height field", "height fields"));
   if (s.skins) parts.push_back(count_text(s.skins, "skin", "skins"));
   if (parts.empty()) return "";
-  std::string list;
-  for (const std::string& p : parts) list += (list.empty() ? "" : ", ") + p;
-  return "not read: " + list +
+  return "not read: " + comma_list(parts) +
          " (shapes and pictures; the bodies' inertias are the file's own or its primitive geoms')";
 }
 
@@ -525,14 +530,11 @@ RobotDescription mjcf_description(const std::string& path, const std::string& te
   if (sources.mesh_files > 0) {
     const std::vector<std::string> from_meshes =
         bodies_inertia_from_meshes(m, *compiled(path, sources, 0.02, nullptr));
-    if (!from_meshes.empty()) {
-      std::string list;
-      for (const std::string& b : from_meshes) list += (list.empty() ? "" : ", ") + b;
+    if (!from_meshes.empty())
       throw InputError(path, "body " + from_meshes.front(),
-                       "MuJoCo would compute the inertia of " + list +
+                       "MuJoCo would compute the inertia of " + comma_list(from_meshes) +
                            " from mesh files, which armcap does not read; give each an "
                            "<inertial> (mass, pos and diaginertia or fullinertia)");
-    }
   }
   const MujocoTree tree(path, m);
   if (tree.is_inner_link(chain.base))
@@ -561,6 +563,7 @@ RobotDescription mjcf_description(const std::string& path, const std::string& te
     if (m.jnt_stiffness[id] > 0.0 && warnings)
       warnings->push_back(path + ": joint " + j.name + ": stiffness " +
                           fixed(m.jnt_stiffness[id], 4) +
+                          (j.type == JointType::Revolute ? " N·m/rad" : " N/m") +
                           " is a spring armcap does not model; ignored");
   }
   check_couplings(path, m, chain_ids);
@@ -571,11 +574,9 @@ RobotDescription mjcf_description(const std::string& path, const std::string& te
   if (const std::string note = unread_note(sources); !note.empty()) d.notes.push_back(note);
   if (sources.autolimits)
     d.notes.push_back("a joint's range limits it (autolimits, MuJoCo's default since 2.3)");
-  if (!sources.dropped.empty()) {
-    std::string list;
-    for (const std::string& a : sources.dropped) list += (list.empty() ? "" : ", ") + a;
-    d.notes.push_back("ignored, newer than MuJoCo 2.2 and not read by armcap: " + list);
-  }
+  if (!sources.dropped.empty())
+    d.notes.push_back("ignored, newer than MuJoCo 2.2 and not read by armcap: " +
+                      comma_list(sources.dropped));
   return d;
 }
 
