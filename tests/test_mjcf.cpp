@@ -206,19 +206,35 @@ TEST_CASE("an overlay gives the MJCF arm its servos, which replace the file's se
   }
 }
 
-TEST_CASE("robots written as MJCF and read back have the same dynamics and tool pose") {
-  for (const char* name : {"sainsmart_s5", "ipn_anthropomorphic_4dof", "so101_12v"}) {
-    CAPTURE(name);
+TEST_CASE("robots written as MJCF and read back are the same robots, servos included") {
+  // Every bundled arm but the PUMA 560, whose published link 1 MuJoCo only takes balanced.
+  for (const char* name : {"sainsmart_s5", "ipn_anthropomorphic_4dof", "open_manipulator_x",
+                           "so101", "so101_12v", "so_arm100", "sts3215_bench"}) {
+    const std::string arm = name;
+    CAPTURE(arm);
     ScratchDir dir;
     const Robot original = load_robot(test::source_path("robots/" + std::string(name) + ".json"));
-    const Robot mjcf = load_robot(dir.write("arm.xml", robot_to_mjcf(original)), nullptr, nullptr,
-                                  {"tool", "", {}});
-    // The servos' armature and friction come back through the joints (the envelopes stay with
-    // the robot file), so the torques with every term agree.
-    armcap::test::check_same_arm(original, mjcf);
+    const std::string mjcf = robot_to_mjcf(original);
+    const Robot reread = load_robot(dir.write("arm.xml", mjcf));
+    armcap::test::check_same_arm(original, reread);
+    for (int i = 0; i < original.dof(); ++i) {
+      const JointDescription& j = original.joint(i);
+      REQUIRE(reread.joint(i).actuator.has_value() == j.actuator.has_value());
+      if (!j.actuator) continue;
+      CHECK(reread.joint(i).actuator->name == j.actuator->name);
+      CHECK(reread.joint(i).actuator->friction.has_value() == j.actuator->friction.has_value());
+    }
+    CHECK(reread.description().claims.size() == original.description().claims.size());
+    // MuJoCo reads the same arm without the overlay: the servos as motors bounded by their
+    // stall torques, and the tool at the site "tool".
+    const std::string bare = mjcf.substr(0, mjcf.find("<!-- armcap overlay")) +
+                             mjcf.substr(mjcf.find("-->", mjcf.find("<!-- armcap overlay")) + 3);
+    const Robot motors =
+        load_robot(dir.write("bare.xml", bare), nullptr, nullptr, {"tool", "", {}});
+    armcap::test::check_same_arm(original, motors);
     for (int i = 0; i < original.dof(); ++i)
       if (original.joint(i).actuator)
-        CHECK(*mjcf.joint(i).effort_limit == original.joint(i).actuator->stall_torque);
+        CHECK(*motors.joint(i).effort_limit == original.joint(i).actuator->stall_torque);
   }
 }
 

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "armcap/io/mjcf_file.hpp"
+#include "armcap/io/robot_file.hpp"
 #include "armcap/model/origin_form.hpp"
 #include "core/xml_text.hpp"
 
@@ -16,8 +19,8 @@ namespace {
 // MuJoCo refuses a moving body whose mass or any principal moment is below 1e-15 (mjMINVAL):
 // a massless link or a point mass is written with this much instead, far below what a torque
 // or a pose of the arm shows.
-constexpr double kLeastMass = 1e-12;    // kg
-constexpr double kLeastMoment = 1e-12;  // kg·m²
+constexpr double kLeastMass = 1e-14;    // kg
+constexpr double kLeastMoment = 1e-14;  // kg·m²
 
 double written(double v) {
   return v == 0.0 ? 0.0 : v;  // -0 as 0
@@ -32,7 +35,7 @@ class MjcfWriter {
     out_ << "<!-- " << detail::xml_comment_text(d.name)
          << ", written by armcap from its robot description.";
     if (!d.source.empty()) out_ << "\n     Source: " << detail::xml_comment_text(d.source);
-    out_ << "\n     Read it back with tip \"tool\", the site at the tool point. -->\n"
+    out_ << " -->\n"
          << "<mujoco model=\"" << detail::xml_escape(d.name) << "\">\n"
          << "  <compiler angle=\"radian\" autolimits=\"true\""
          << (std::any_of(d.joints.begin(), d.joints.end(),
@@ -42,7 +45,9 @@ class MjcfWriter {
                  ? " balanceinertia=\"true\""
                  : "")
          << "/>\n"
-         << "  <option gravity=\"" << vector(d.gravity) << "\"/>\n  <worldbody>\n";
+         << "  <option gravity=\"" << vector(d.gravity) << "\"/>\n";
+    overlay(robot);
+    out_ << "  <worldbody>\n";
     std::string indent = "    ";
     for (int i = 0; i < robot.dof(); ++i) {
       body(robot.joint(i), i + 1, indent);
@@ -61,6 +66,23 @@ class MjcfWriter {
   }
 
  private:
+  // What MJCF has no place for (the servos in full, the supply, the tip it was written for),
+  // as the overlay armcap reads back from the file (mjcf_armcap_overlay); MuJoCo skips a
+  // comment. A comment may not hold "--", which JSON has only inside strings, where \u002d is
+  // the same character.
+  void overlay(const Robot& robot) {
+    nlohmann::json json = urdf_overlay_json(robot);
+    json["tip"] = "tool";
+    std::string text = json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+    for (auto at = text.find("--"); at != std::string::npos; at = text.find("--", at))
+      text.replace(at + 1, 1, "\\u002d");
+    std::string indented;
+    for (const char c : text) indented += c == '\n' ? std::string("\n    ") : std::string(1, c);
+    out_ << "  <!-- " << kMjcfOverlayMark
+         << ": the actuators, supply and tip of the robot it was written from.\n    " << indented
+         << "\n  -->\n";
+  }
+
   std::string vector(const Eigen::Vector3d& v) {
     std::ostringstream s;
     s.precision(17);

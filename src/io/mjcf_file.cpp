@@ -518,6 +518,20 @@ bool is_mjcf_text(const std::string& text) {
   return detail::has_mujoco_root(text);
 }
 
+std::optional<std::string> mjcf_armcap_overlay(const std::string& text) {
+  for (std::size_t at = text.find("<!--"); at != std::string::npos; at = text.find("<!--", at)) {
+    const std::size_t end = text.find("-->", at + 4);
+    if (end == std::string::npos) return std::nullopt;
+    const std::size_t words = text.find_first_not_of(" \t\r\n", at + 4);
+    if (words < end && text.compare(words, std::strlen(kMjcfOverlayMark), kMjcfOverlayMark) == 0) {
+      const std::size_t json = text.find('{', words);
+      return json < end ? text.substr(json, end - json) : std::string();
+    }
+    at = end + 3;
+  }
+  return std::nullopt;
+}
+
 bool is_xml_path(const std::string& path) {
   return std::filesystem::path(path).extension() == ".xml";
 }

@@ -340,14 +340,13 @@ Robot load_overlay(const JsonNode& root, const std::string& key, const std::stri
                        catalogs, given, warnings);
 }
 
-// A URDF, read once, that may carry its own overlay in an <armcap> element (as `convert --to
-// urdf` writes it): errors in it name the file and the element.
-Robot load_urdf(const std::string& path, const std::string& text, const ActuatorCatalog* catalog,
-                Warnings* warnings, const UrdfChain& chain) {
-  const std::optional<std::string> own = urdf_armcap_element(path, text);
-  if (!own) return built(urdf_description(path, text, chain, warnings), path);
-  const std::string label = path + " <armcap>";
-  const nlohmann::json doc = detail::parse_json_text(*own, label);
+// A tree file's own overlay, `json`, as `convert --to urdf` and `--to mjcf` write it (an <armcap>
+// element, a comment): errors in it name the file and `where`.
+Robot own_overlay(const std::string& path, const std::string& text, const std::string& json,
+                  const std::string& where, TreeReader read, const ActuatorCatalog* catalog,
+                  Warnings* warnings, const UrdfChain& chain) {
+  const std::string label = path + " " + where;
+  const nlohmann::json doc = detail::parse_json_text(json, label);
   const JsonNode root(doc, label);
   detail::expect_schema(root, kRobotSchema);
   CatalogSource catalogs(path, catalog);
@@ -355,15 +354,27 @@ Robot load_urdf(const std::string& path, const std::string& text, const Actuator
       root,
       {"schema", "name", "source", "tip", "base", "frozen", "actuators", "tool", "payload_frame",
        "gravity", "supply", "ambient_temperature", "link_masses_include_actuators", "claims"},
-      path, text, &urdf_description, path, catalogs, chain, warnings);
+      path, text, read, path, catalogs, chain, warnings);
 }
 
-// An .xml file: MJCF by its <mujoco> root, else a URDF (whose reader names what is wrong).
+// A URDF, read once, that may carry its own overlay in an <armcap> element.
+Robot load_urdf(const std::string& path, const std::string& text, const ActuatorCatalog* catalog,
+                Warnings* warnings, const UrdfChain& chain) {
+  const std::optional<std::string> own = urdf_armcap_element(path, text);
+  if (!own) return built(urdf_description(path, text, chain, warnings), path);
+  return own_overlay(path, text, *own, "<armcap>", &urdf_description, catalog, warnings, chain);
+}
+
+// An .xml file: MJCF by its <mujoco> root (with its own overlay in a comment, when armcap wrote
+// it), else a URDF (whose reader names what is wrong).
 Robot load_xml(const std::string& path, const ActuatorCatalog* catalog, Warnings* warnings,
                const UrdfChain& chain) {
   const std::string text = detail::read_input_file(path, "XML");
-  if (is_mjcf_text(text)) return built(mjcf_description(path, text, chain, warnings), path);
-  return load_urdf(path, text, catalog, warnings, chain);
+  if (!is_mjcf_text(text)) return load_urdf(path, text, catalog, warnings, chain);
+  const std::optional<std::string> own = mjcf_armcap_overlay(text);
+  if (!own) return built(mjcf_description(path, text, chain, warnings), path);
+  return own_overlay(path, text, *own, std::string("<!-- ") + kMjcfOverlayMark + " -->",
+                     &mjcf_description, catalog, warnings, chain);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 // rules as a URDF's (urdf_file.hpp). Mesh, texture, height-field and skin files are never
 // opened: armcap needs bodies, joints and inertias only.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,14 +38,22 @@ bool is_xml_path(const std::string& path);
 RobotDescription mjcf_description(const std::string& path, const std::string& text,
                                   const UrdfChain& chain, std::vector<std::string>* warnings);
 
+/// The words that open the comment holding armcap's overlay in an MJCF file robot_to_mjcf wrote.
+inline constexpr const char* kMjcfOverlayMark = "armcap overlay";
+
+/// The JSON of an MJCF file's armcap overlay: the text from the first "{" of the first comment
+/// that opens with kMjcfOverlayMark to the comment's end, as robot_to_mjcf writes it (README,
+/// "MJCF robots"); std::nullopt when the file has none.
+std::optional<std::string> mjcf_armcap_overlay(const std::string& text);
+
 /// The robot as an MJCF document MuJoCo compiles and simulates: a body per joint (link1..linkN)
 /// with its inertial by principal axes, hinge and slide joints by axis with their ranges,
 /// `armature` (the servo's output inertia, else the joint's own), `damping` and `frictionloss`
 /// from the joint friction, a site "tool" at the tool point, gravity, and for each joint with a
 /// servo or an effort limit a motor actuator (gear 1) whose force and control ranges are the
-/// stall torque (else the effort limit), each value's source in a comment. Read back with tip
-/// "tool", it is the same arm (fk, rigid-body dynamics, armature, friction, effort limits); the
-/// servos' envelopes and the supply stay with the robot file.
+/// stall torque (else the effort limit), each value's source in a comment, and a comment with the
+/// overlay MJCF has no place for (urdf_overlay_json, tip "tool"): armcap reads the file back as
+/// the same robot, servos and supply included; MuJoCo reads the same arm without them.
 std::string robot_to_mjcf(const Robot& robot);
 
 }  // namespace armcap
