@@ -196,11 +196,15 @@ if(ARMCAP_BUILD_BENCH)
            COMMAND armcap-mujoco-check ${ARMCAP_MJCF_DIR}/so_arm100.xml Moving_Jaw)
   add_test(NAME "mujoco agrees: awkward MJCF arm"
            COMMAND armcap-mujoco-check ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/awkward_arm.xml pinch)
+  # URDF files as MuJoCo's own URDF reader takes them.
   add_test(NAME "mujoco agrees: SO-101 URDF"
            COMMAND armcap-mujoco-check ${CMAKE_CURRENT_SOURCE_DIR}/robots/urdf/so101_new_calib.urdf
                    gripper_frame_link)
+  add_test(NAME "mujoco agrees: OpenManipulator-X URDF"
+           COMMAND armcap-mujoco-check
+                   ${CMAKE_CURRENT_SOURCE_DIR}/robots/urdf/open_manipulator_x.urdf end_effector_link)
   # Robot files through `armcap convert --to mjcf`, which MuJoCo then reads.
-  foreach(robot sainsmart_s5 ipn_anthropomorphic_4dof so101_12v)
+  foreach(robot sainsmart_s5 ipn_anthropomorphic_4dof puma560 so101_12v open_manipulator_x)
     add_test(NAME "mujoco agrees: ${robot} as MJCF"
              COMMAND sh -c "$<TARGET_FILE:armcap_cli> convert ${CMAKE_CURRENT_SOURCE_DIR}/robots/${robot}.json --to mjcf --out ${robot}.xml && $<TARGET_FILE:armcap-mujoco-check> ${robot}.xml tool"
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
