@@ -295,3 +295,47 @@ TEST_CASE("a joint's spring is a warning with its stiffness; nothing is written 
     ++entries;
   CHECK(entries == 1);
 }
+
+TEST_CASE("what would make MuJoCo's model large for nothing is refused or dropped") {
+  ScratchDir dir;
+  const std::string arm = R"(<body name="a">
+      <joint name="j" axis="0 0 1" range="-1 1"/>
+      <inertial pos="0.1 0 0" mass="1" diaginertia="0.01 0.01 0.01"/>
+    </body>)";
+  // More elements than an arm has, by far.
+  std::string many = "<mujoco model=\"many\"><worldbody>" + arm;
+  for (int i = 0; i < 50000; ++i) many += "<site/>";
+  many += "</worldbody></mujoco>";
+  check_input_error([&] { mjcf_robot(dir, many); }, "", "more than 50000 elements");
+  check_input_error(
+      [&] {
+        mjcf_robot(dir, "<mujoco><worldbody>" + arm +
+                            "<composite type=\"grid\" count=\"1000 1000 1\" spacing=\"0.01\">"
+                            "<geom size=\"0.001\"/></composite></worldbody></mujoco>");
+      },
+      "line 4, column 12, <composite>", "armcap reads no composite objects");
+  // A texture of any size becomes a 2×2 one, and <size>'s buffers size themselves: the file
+  // loads at once.
+  const Robot r =
+      mjcf_robot(dir,
+                 "<mujoco><size nstack=\"2000000000\" nuser_body=\"100000000\"/><asset><texture "
+                 "name=\"t\" type=\"2d\" builtin=\"checker\" width=\"100000\" height=\"100000\"/>"
+                 "</asset><worldbody>" +
+                     arm + "</worldbody></mujoco>");
+  CHECK(r.dof() == 1);
+}
+
+TEST_CASE("two included files of one name are refused: MuJoCo's file system keeps names only") {
+  ScratchDir dir;
+  std::filesystem::create_directories(dir.path("a"));
+  std::filesystem::create_directories(dir.path("b"));
+  dir.write("a/part.xml", "<mujoco/>");
+  dir.write("b/part.xml", "<mujoco/>");
+  check_input_error(
+      [&] {
+        mjcf_robot(dir,
+                   "<mujoco>\n<include file=\"a/part.xml\"/>\n<include file=\"b/part.xml\"/>\n"
+                   "</mujoco>");
+      },
+      "line 3, column 1, <include>", "a file of the same name, which MuJoCo cannot tell apart");
+}
