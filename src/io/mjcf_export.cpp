@@ -11,6 +11,7 @@
 #include "armcap/io/robot_file.hpp"
 #include "armcap/model/origin_form.hpp"
 #include "core/xml_text.hpp"
+#include "io/embedded_json.hpp"
 
 namespace armcap {
 
@@ -73,14 +74,9 @@ class MjcfWriter {
   void overlay(const Robot& robot) {
     nlohmann::json json = urdf_overlay_json(robot);
     json["tip"] = "tool";
-    std::string text = json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
-    for (auto at = text.find("--"); at != std::string::npos; at = text.find("--", at))
-      text.replace(at + 1, 1, "\\u002d");
-    std::string indented;
-    for (const char c : text) indented += c == '\n' ? std::string("\n    ") : std::string(1, c);
     out_ << "  <!-- " << kMjcfOverlayMark
-         << ": the actuators, supply and tip of the robot it was written from.\n    " << indented
-         << "\n  -->\n";
+         << ": the actuators, supply and tip of the robot it was written from.\n    "
+         << detail::embedded_json(json, "--", "\\u002d", "    ") << "\n  -->\n";
   }
 
   std::string vector(const Eigen::Vector3d& v) {

@@ -8,6 +8,7 @@
 #include "armcap/io/urdf_file.hpp"
 #include "armcap/model/origin_form.hpp"
 #include "core/xml_text.hpp"
+#include "io/embedded_json.hpp"
 
 namespace armcap {
 
@@ -51,15 +52,10 @@ class UrdfWriter {
   // CDATA, so that the JSON keeps its spacing; a '>' can only be inside a JSON string, where
   // \u003e is the same character and "]]>" cannot end the section early.
   void armcap_element(const Robot& robot) {
-    std::string json =
-        urdf_overlay_json(robot).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
-    for (auto at = json.find('>'); at != std::string::npos; at = json.find('>', at))
-      json.replace(at, 1, "\\u003e");
-    std::string indented;
-    for (const char c : json) indented += c == '\n' ? std::string("\n    ") : std::string(1, c);
     out_ << "  <!-- For armcap: the actuators, gravity and tip of the robot it was written from."
             " -->\n  <armcap><![CDATA[\n    "
-         << indented << "\n  ]]></armcap>\n";
+         << detail::embedded_json(urdf_overlay_json(robot), ">", "\\u003e", "    ")
+         << "\n  ]]></armcap>\n";
   }
 
   void origin(const PoseDescription& p) {
