@@ -50,7 +50,7 @@ void add_convert_command(CLI::App& app, const GlobalOptions&, Action& run) {
       "whose forcerange is its stall torque; each value's source in a comment, and what MJCF\n"
       "has no place for (the servos in full, the supply, the tip) in an armcap overlay comment.\n"
       "MuJoCo compiles and simulates it; armcap reads it back as the same robot.\n"
-      "--to json writes an armcap robot file, SI units: a URDF robot (or overlay) in the\n"
+      "--to json writes an armcap robot file, SI units: a URDF or MJCF robot (or overlay) in the\n"
       "origin-and-axis form, with its actuators, held joints folded in.\n\n"
       "Examples:\n"
       "  armcap convert robots/sainsmart_s5.json --to urdf --out s5.urdf\n"
