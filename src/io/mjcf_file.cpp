@@ -158,13 +158,6 @@ Eigen::Isometry3d translation(const Eigen::Vector3d& v) {
   return t;
 }
 
-// What the compiled model says about each chain joint that urdfdom's form has no place for.
-struct JointExtras {
-  double armature = 0.0, stiffness = 0.0;
-  std::optional<double> effort;
-  std::string effort_source;
-};
-
 // The compiled model as urdfdom's tree: a link per body (and one per joint before a body's last
 // when a body has several), a joint per MuJoCo joint, a fixed joint where a body has none, and
 // a massless link per named site so that a site can be the tip.
@@ -270,12 +263,12 @@ class MujocoTree {
         u->type = type == mjJNT_SLIDE ? urdf::Joint::PRISMATIC
                   : limited           ? urdf::Joint::REVOLUTE
                                       : urdf::Joint::CONTINUOUS;
+        // A slide without a range gets no limits, which the chain builder refuses.
         if (limited || type == mjJNT_HINGE) {
           u->limits = std::make_shared<urdf::JointLimits>();
           u->limits->lower = m_.jnt_range[2 * j];
           u->limits->upper = m_.jnt_range[2 * j + 1];
         }
-        if (type == mjJNT_SLIDE && !limited) u->limits.reset();
         const int dof = m_.jnt_dofadr[j];
         u->dynamics = std::make_shared<urdf::JointDynamics>();
         u->dynamics->damping = m_.dof_damping[dof];
