@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <string_view>
 
@@ -42,14 +43,16 @@ bool is_name_character(char c) {
 }
 
 // The start tags of a well-formed document, in order (comments, CDATA, processing instructions,
-// the document type and end tags skipped).
-std::vector<StartTag> start_tags(const std::string& text) {
+// the document type and end tags skipped), the first `most` of them.
+std::vector<StartTag> start_tags(const std::string& text,
+                                 std::size_t most = std::numeric_limits<std::size_t>::max()) {
   std::vector<StartTag> tags;
   const auto skip_past = [&](std::size_t from, std::string_view end) {
     const std::size_t at = text.find(end, from);
     return at == std::string::npos ? text.size() : at + end.size();
   };
-  for (std::size_t i = text.find('<'); i < text.size(); i = text.find('<', i)) {
+  for (std::size_t i = text.find('<'); i < text.size() && tags.size() < most;
+       i = text.find('<', i)) {
     if (text.compare(i, 4, "<!--") == 0) {
       i = skip_past(i + 4, "-->");
     } else if (text.compare(i, 9, "<![CDATA[") == 0) {
@@ -153,7 +156,9 @@ class SourceReader {
   }
 
   void read(const std::string& path, const std::string& vfs_name, const std::string& text) {
-    check_document(path, text);
+    // Well-formed XML with a <mujoco> root, by the same checks as a URDF's.
+    TiXmlDocument doc;
+    parse_xml_document(path, text, "an MJCF file", "mujoco", doc);
     const std::size_t slot = out_.files.size();
     out_.files.push_back({path, vfs_name, ""});
     std::vector<Edit> edits;
@@ -248,21 +253,6 @@ class SourceReader {
   MjcfSources take() { return std::move(out_); }
 
  private:
-  // Well-formed XML with a <mujoco> root, by the same checks as a URDF's; TinyXML gives the line
-  // of a syntax error.
-  static void check_document(const std::string& path, const std::string& text) {
-    check_xml_structure(path, text);
-    TiXmlDocument doc;
-    doc.Parse(text.c_str());
-    if (doc.Error() && doc.ErrorRow() == 0)
-      throw InputError(path, "", "not an MJCF file: it holds no XML element");
-    if (doc.Error())
-      throw InputError(path, "line " + std::to_string(doc.ErrorRow()),
-                       std::string("not valid XML: ") + doc.ErrorDesc());
-    if (!has_mujoco_root(text))
-      throw InputError(path, "", "not an MJCF file: its root element is not <mujoco>");
-  }
-
   void include(const std::string& from, const std::string& where, const StartTag& tag) {
     const TagAttribute* file = tag.find("file");
     if (!file || file->value.empty())
@@ -294,8 +284,8 @@ class SourceReader {
 }  // namespace
 
 bool has_mujoco_root(const std::string& text) {
-  const std::vector<StartTag> tags = start_tags(text);
-  return !tags.empty() && tags.front().name == "mujoco";
+  const std::vector<StartTag> root = start_tags(text, 1);
+  return !root.empty() && root.front().name == "mujoco";
 }
 
 MjcfSources mjcf_sources(const std::string& path, const std::string& text) {

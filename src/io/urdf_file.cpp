@@ -45,17 +45,9 @@ class CapturedLog : public console_bridge::OutputHandler {
 // reads (visuals, collisions, materials, simulator extensions): a broken mesh scale or color
 // then does not refuse an arm whose kinematics and inertias are sound.
 std::string checked_xml(const std::string& path, const std::string& text) {
-  detail::check_xml_structure(path, text);
   TiXmlDocument doc;
-  doc.Parse(text.c_str());
-  if (doc.Error() && doc.ErrorRow() == 0)  // TinyXML found no element at all
-    throw InputError(path, "", "not a URDF file: it holds no XML element");
-  if (doc.Error())
-    throw InputError(path, "line " + std::to_string(doc.ErrorRow()),
-                     std::string("not valid XML: ") + doc.ErrorDesc());
+  detail::parse_xml_document(path, text, "a URDF file", "robot", doc);
   const TiXmlElement* root = doc.RootElement();
-  if (!root || std::string(root->Value()) != "robot")
-    throw InputError(path, "", "not a URDF file: its root element is not <robot>");
   if (root->Attribute("xmlns:xacro") || text.find("<xacro:") != std::string::npos)
     throw InputError(path, "",
                      "is a xacro file; expand it first: xacro FILE.urdf.xacro > FILE.urdf");

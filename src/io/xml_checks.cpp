@@ -1,5 +1,7 @@
 #include "io/xml_checks.hpp"
 
+#include <tinyxml.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
@@ -168,6 +170,20 @@ class XmlScanner {
 
 void check_xml_structure(const std::string& path, const std::string& text) {
   XmlScanner(path, text).scan();
+}
+
+void parse_xml_document(const std::string& path, const std::string& text, const char* file_kind,
+                        const char* root, TiXmlDocument& doc) {
+  check_xml_structure(path, text);
+  doc.Parse(text.c_str());
+  if (doc.Error() && doc.ErrorRow() == 0)  // TinyXML found no element at all
+    throw InputError(path, "", std::string("not ") + file_kind + ": it holds no XML element");
+  if (doc.Error())
+    throw InputError(path, "line " + std::to_string(doc.ErrorRow()),
+                     std::string("not valid XML: ") + doc.ErrorDesc());
+  if (!doc.RootElement() || std::string(doc.RootElement()->Value()) != root)
+    throw InputError(path, "",
+                     std::string("not ") + file_kind + ": its root element is not <" + root + ">");
 }
 
 }  // namespace armcap::detail
