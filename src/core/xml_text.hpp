@@ -11,6 +11,11 @@ namespace armcap::detail {
 /// does not allow) as U+FFFD.
 std::string xml_escape(std::string_view text);
 
+/// A number as the XML files armcap writes show it: -0 as 0.
+inline double unsigned_zero(double v) {
+  return v == 0.0 ? 0.0 : v;
+}
+
 /// Text for inside an XML comment, which may not hold "--": escaped, each "--" as "- -".
 std::string xml_comment_text(std::string_view text);
 

@@ -23,10 +23,6 @@ namespace {
 constexpr double kLeastMass = 1e-14;    // kg
 constexpr double kLeastMoment = 1e-14;  // kg·m²
 
-double written(double v) {
-  return v == 0.0 ? 0.0 : v;  // -0 as 0
-}
-
 class MjcfWriter {
  public:
   MjcfWriter() { out_.precision(17); }
@@ -82,7 +78,8 @@ class MjcfWriter {
   std::string vector(const Eigen::Vector3d& v) {
     std::ostringstream s;
     s.precision(17);
-    s << written(v.x()) << ' ' << written(v.y()) << ' ' << written(v.z());
+    s << detail::unsigned_zero(v.x()) << ' ' << detail::unsigned_zero(v.y()) << ' '
+      << detail::unsigned_zero(v.z());
     return s.str();
   }
 
@@ -93,8 +90,8 @@ class MjcfWriter {
       const Eigen::Quaterniond q(t.linear());
       std::ostringstream s;
       s.precision(17);
-      s << written(q.w()) << ' ' << written(q.x()) << ' ' << written(q.y()) << ' '
-        << written(q.z());
+      s << detail::unsigned_zero(q.w()) << ' ' << detail::unsigned_zero(q.x()) << ' '
+        << detail::unsigned_zero(q.y()) << ' ' << detail::unsigned_zero(q.z());
       out += " quat=\"" + s.str() + "\"";
     }
     return out;

@@ -14,11 +14,6 @@ namespace armcap {
 
 namespace {
 
-// A number as written: -0 as 0.
-double shown(double v) {
-  return v == 0.0 ? 0.0 : v;
-}
-
 class UrdfWriter {
  public:
   UrdfWriter() { out_.precision(17); }
@@ -59,9 +54,10 @@ class UrdfWriter {
   }
 
   void origin(const PoseDescription& p) {
-    out_ << "    <origin xyz=\"" << shown(p.xyz.x()) << ' ' << shown(p.xyz.y()) << ' '
-         << shown(p.xyz.z()) << "\" rpy=\"" << shown(p.rpy.x()) << ' ' << shown(p.rpy.y()) << ' '
-         << shown(p.rpy.z()) << "\"/>\n";
+    out_ << "    <origin xyz=\"" << detail::unsigned_zero(p.xyz.x()) << ' '
+         << detail::unsigned_zero(p.xyz.y()) << ' ' << detail::unsigned_zero(p.xyz.z())
+         << "\" rpy=\"" << detail::unsigned_zero(p.rpy.x()) << ' '
+         << detail::unsigned_zero(p.rpy.y()) << ' ' << detail::unsigned_zero(p.rpy.z()) << "\"/>\n";
   }
 
   void joint(const JointDescription& j, const std::string& parent, const std::string& child) {
