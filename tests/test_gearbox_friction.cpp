@@ -4,6 +4,7 @@
 // commit 1b5a1ce, copied to tests/data/bam/mx64).
 
 #include <cmath>
+#include <random>
 
 #include "armcap/capacity/payload_exact.hpp"
 #include "armcap/capacity/payload_problem.hpp"
@@ -164,6 +165,113 @@ TEST_CASE(
       vqdd << qdd;
       CHECK(armcap_motor_torque(bam, 0.7, qd, qdd) == rnea(today, data, vq, vqd, vqdd)(0));
     }
+}
+
+TEST_CASE("BAM's balance on random motions: its first root, and the first payload at a limit") {
+  // Joint torques from 0.01 to 100 N·m (the MX-64's squares dominate past ~30 N·m), moving both
+  // ways, starting from rest and at rest. Every answer is checked against BAM's budget itself:
+  // the balance holds at it, and nothing before it on the way balances.
+  for (int model = 1; model <= 6; ++model) {
+    CAPTURE(model);
+    const GearboxFriction f = *mx64(model).friction;
+    std::mt19937_64 rng(static_cast<std::uint64_t>(model));
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int i = 0; i < 3000; ++i) {
+      CAPTURE(i);
+      const double scale = std::pow(10.0, 2.0 * u(rng));
+      const double qd = i % 7 == 0 ? 0.0 : 5.0 * u(rng), qdd = i % 11 == 0 ? 0.0 : 20.0 * u(rng);
+      const double armature = 0.0123 * qdd * (i % 3 == 0 ? 5.0 : 1.0);
+      const GearboxMotion motion = gearbox_motion(f, armature, qd, qdd);
+      const double c = motion.stribeck, viscous = f.friction_viscous * qd;
+      const double tj = scale * u(rng), te = armature - tj;
+      const MotorTorque m = motor_torque(f, motion, tj);
+      REQUIRE(std::isfinite(m.torque));
+      double s = qd != 0.0 ? std::copysign(1.0, qd) : qdd != 0.0 ? std::copysign(1.0, qdd) : 0.0;
+      if (s == 0.0) {
+        if (m.torque == 0.0) {
+          CHECK(std::abs(tj) <= f.budget(0.0, te, c));
+          continue;
+        }
+        s = -std::copysign(1.0, tj);
+      }
+      // Seen from s = +1: r(x) = x − A − F(s·x, τe) from x = A = s·(τj + d·q̇) up.
+      const double A = s * (tj + viscous), X = s * m.torque;
+      const auto r = [&](double x) { return x - A - f.budget(s * x, te, c); };
+      CHECK(std::abs(r(X)) <= 1e-12 * (1.0 + std::abs(X)));
+      bool below = true;
+      for (int k = 0; k < 200; ++k) below = below && r(A + (X - A) * k / 200.0) < 0.0;
+      CHECK(below);
+      // The same answer from a hint solved at a nearby torque.
+      const MotorTorque near = motor_torque(f, motion, tj * (1.0 + 0.01 * u(rng)));
+      CHECK(std::abs(motor_torque(f, motion, tj, &near).torque - m.torque) <=
+            1e-12 * (1.0 + std::abs(m.torque)));
+
+      // The payload at a limit above the unloaded torque, for a load t0 + kg·t1.
+      const double t0 = tj, t1 = scale * u(rng);
+      const double limit = std::abs(m.torque) * (1.0 + 3.0 * std::abs(u(rng))) + 1e-3;
+      const double kg = payload_at_motor_limit(f, motion, t0, t1, limit);
+      CHECK(payload_at_motor_limit_lower_bound(f, motion, t0, t1, limit) <= kg);
+      if (!std::isfinite(kg)) continue;
+      const auto over = [&](double at) {
+        return std::abs(motor_torque(f, motion, t0 + at * t1).torque) >= limit * (1.0 - 1e-12);
+      };
+      CHECK(over(kg + 1e-12 * (1.0 + kg)));
+      bool before = true;
+      for (int k = 0; k < 200; ++k) before = before && !over(kg * k / 200.0);
+      CHECK(before);
+    }
+  }
+}
+
+TEST_CASE("a servo with BAM's friction is the joint's friction: the file's gives way to it") {
+  // BAM identifies the whole servo on its bench, so a joint friction the file gives beside it
+  // would count the gearbox twice: the motor torque is the one without it, loading says so, and
+  // a candidate servo in sizing is judged the same way, whichever of the two gives BAM's.
+  const Actuator bam = mx64(3);
+  Actuator ideal;
+  ideal.name = "ideal";
+  ideal.stall_torque = 6.0;
+  ideal.no_load_speed = 6.6;
+  const Friction file{0.3, 0.2};
+  const auto on = [&](const Actuator& servo, const Friction& friction) {
+    RobotDescription d = planar_arm(1, &kLength, &kLength, &kMass, &kInertia);
+    d.joints[0].actuator = servo;
+    d.joints[0].actuator_inline = true;
+    d.joints[0].friction = friction;
+    return Robot(d);
+  };
+  const Robot both = on(bam, file), bam_only = on(bam, {});
+  for (const double qd : {-1.5, 0.0, 0.4})
+    for (const double qdd : {-3.0, 0.0, 2.0})
+      CHECK(armcap_motor_torque(both, 0.4, qd, qdd) == armcap_motor_torque(bam_only, 0.4, qd, qdd));
+
+  ScratchDir dir;
+  const Robot loaded = load_robot(dir.write_json("both.json", robot_to_json(both)));
+  REQUIRE(loaded.description().notes.size() == 1);
+  CHECK(loaded.description().notes[0] ==
+        "joint j1: the file's friction (0.3000 N·m·s/rad viscous, 0.2000 N·m Coulomb) gives "
+        "way to MX-64's gearbox friction (BAM)");
+
+  Task task;
+  task.trajectory.waypoints = {{-0.5}, {1.0}};
+  task.trajectory.durations = {0.8};
+  task.trajectory.samples_per_segment = 200;
+  const TrajectorySamples samples = sample_trajectory(task.trajectory, &both);
+  const auto judged = [&](const Robot& robot, const Actuator& candidate) {
+    return servo_torques(candidate, 0, samples,
+                         task_requirements(DynamicsModel(robot), samples, nullptr));
+  };
+  const auto own = [&](const Robot& robot) -> Eigen::VectorXd {
+    return task_requirements(DynamicsModel(robot), samples, nullptr).torque.row(0).transpose();
+  };
+  const Robot ideal_with_file = on(ideal, file);
+  // From an ideal servo with the file's friction to BAM's, and back.
+  const Eigen::VectorXd to_bam = judged(ideal_with_file, bam).torque, at_bam = own(bam_only);
+  const Eigen::VectorXd to_ideal = judged(both, ideal).torque, at_ideal = own(ideal_with_file);
+  for (Eigen::Index k = 0; k < samples.t.size(); ++k) {
+    CHECK(std::abs(to_bam(k) - at_bam(k)) <= 1e-12 * (1.0 + std::abs(at_bam(k))));
+    CHECK(std::abs(to_ideal(k) - at_ideal(k)) <= 1e-12 * (1.0 + std::abs(at_ideal(k))));
+  }
 }
 
 namespace {

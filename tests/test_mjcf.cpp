@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -199,11 +200,20 @@ TEST_CASE("an overlay gives the MJCF arm its servos, which replace the file's se
     REQUIRE(r.joint(i).actuator);
     CHECK(r.joint(i).actuator->name == "STS3215-C001");
     // BAM's identified armature in place of Menagerie's 0.1, BAM's friction in place of its
-    // frictionloss.
+    // frictionloss (kept in the description, not applied).
     CHECK(joint_armature(&*r.joint(i).actuator, r.joint(i).armature) ==
           doctest::Approx(0.02840336348682085).epsilon(1e-15));
-    CHECK(r.joint(i).friction.coulomb == 0.0);
+    CHECK(r.joint(i).friction.coulomb == 0.1);
+    const Friction applied = joint_friction(&*r.joint(i).actuator, r.joint(i).friction);
+    CHECK(applied.coulomb == 0.0);
+    CHECK(applied.viscous == 0.0);
   }
+  const auto& notes = r.description().notes;
+  CHECK(std::count_if(notes.begin(), notes.end(), [](const std::string& n) {
+          return n.find(
+                     "the file's friction (0.1000 N·m Coulomb) gives way to STS3215-C001's "
+                     "gearbox friction (BAM)") != std::string::npos;
+        }) == 5);
 }
 
 TEST_CASE("robots written as MJCF and read back are the same robots, servos included") {

@@ -42,45 +42,82 @@ std::string cannot_hold(const TorqueLimits& limits, int j, double t, double spee
 }
 
 // The mean square over the cycle of joint j's servo torque with payload m + Δ, each sample's
-// torque taken on its tangent at m: a·Δ² + 2b·Δ + c (c the mean square at m itself).
+// torque taken on its second-order expansion at m, τ + σ·Δ + κ·Δ²/2 (σ, κ the torque's first
+// and second derivatives in m): c + 2b·Δ + a·Δ² + d·Δ³ + e·Δ⁴, c the mean square at m itself.
+// On a budget piece the expansion is the torque itself (BAM's squares make it a parabola in m),
+// except for an m6 sample whose balance is a quadratic in τm (the load driving the motor).
 struct MeanSquare {
-  double a = 0.0, b = 0.0, c = 0.0;
+  double a = 0.0, b = 0.0, c = 0.0, d = 0.0, e = 0.0;
+  double at(double x) const { return c + x * (2.0 * b + x * (a + x * (d + x * e))); }
+  double rate(double x) const { return 2.0 * b + x * (2.0 * a + x * (3.0 * d + x * 4.0 * e)); }
 };
+// `solved` holds every sample's servo torque at the last payload tried (and then the hold's):
+// each is the hint for the same sample's balance at m, and is replaced by its answer.
 MeanSquare gearbox_mean_square(const PayloadTorques& torques, const TrajectorySamples& samples,
-                               const CycleWeights& w, int j, double m) {
+                               const CycleWeights& w, int j, double m,
+                               std::vector<MotorTorque>& solved) {
   MeanSquare ms;
   const auto add = [&](double weight, const MotorTorque& t, double t1) {
-    const double slope = t.slope * t1;  // dτm/dm
-    ms.a += weight * slope * slope;
+    const double slope = t.slope * t1, bend = t.curvature * t1 * t1;  // dτm/dm, d²τm/dm²
+    ms.a += weight * (slope * slope + t.torque * bend);
     ms.b += weight * t.torque * slope;
     ms.c += weight * t.torque * t.torque;
+    ms.d += weight * slope * bend;
+    ms.e += weight * 0.25 * bend * bend;
   };
-  for (Eigen::Index k = 0; k < samples.t.size(); ++k)
-    add(w.samples(k), torques.servo_torque(j, k, m), torques.tau1(j, k));
-  if (w.rest > 0.0) add(w.rest, torques.servo_hold(j, m), torques.hold1(j));
+  const Eigen::Index count = samples.t.size();
+  for (Eigen::Index k = 0; k < count; ++k) {
+    MotorTorque& t = solved[static_cast<std::size_t>(k)];
+    t = torques.servo_torque(j, k, m, &t);
+    add(w.samples(k), t, torques.tau1(j, k));
+  }
+  if (w.rest > 0.0) {
+    MotorTorque& t = solved.back();
+    t = torques.servo_hold(j, m, &t);
+    add(w.rest, t, torques.hold1(j));
+  }
   return ms;
 }
 
+// The step Δ to where the expanded mean square first reaches R2: Newton's method on the quartic
+// from the root of its quadratic part; inf where that part has none.
+double step_to_rating(const MeanSquare& ms, double R2) {
+  const double disc = ms.b * ms.b - ms.a * (ms.c - R2);
+  if (!(ms.a > 0.0 && disc >= 0.0)) return std::numeric_limits<double>::infinity();
+  double x = (-ms.b + std::sqrt(disc)) / ms.a;
+  for (int i = 0; i < 50; ++i) {
+    const double rate = ms.rate(x);
+    if (!(rate > 0.0)) break;
+    const double dx = (ms.at(x) - R2) / rate;
+    x -= dx;
+    if (std::abs(dx) <= 1e-16 * std::abs(x)) break;
+  }
+  return x;
+}
+
 // The first payload at which joint j's mean square servo torque reaches R2, given its mean
-// square `at0` at zero payload, below R2. Gauss-Newton: every sample's servo torque is affine in
-// m on its budget piece (m1-m5; m6 adds a square), so the tangents' mean square is the true one
-// until a sample changes piece, and its larger root is the next m: exact once no sample does.
-// A step that leaves the bracket of payloads known below and above R2 is replaced by bisection.
+// square `at` at zero payload, below R2. Newton's method on the cycle: every sample's servo
+// torque is a polynomial of degree at most two in m on its budget piece (affine for m1-m5), so
+// the expansions' mean square is the true one until a sample changes piece (or is one of m6's
+// load-driven ones), and its first crossing is the next m: exact once no sample does. A step
+// that leaves the bracket of payloads known below and above R2 is replaced by bisection.
 double gearbox_continuous_bound(const PayloadTorques& torques, const TrajectorySamples& samples,
-                                const CycleWeights& w, int j, double R2, MeanSquare at) {
+                                const CycleWeights& w, int j, double R2, MeanSquare at,
+                                std::vector<MotorTorque>& solved) {
   constexpr double kHeaviest = 1e7;  // kg: beyond it, no limit
   constexpr double kInf = std::numeric_limits<double>::infinity();
   double lo = 0.0, hi = kInf, m = 0.0;
   for (int step = 0; step < 200; ++step) {
     (at.c <= R2 ? lo : hi) = m;
-    const double disc = at.b * at.b - at.a * (at.c - R2);
-    double next = at.a > 0.0 && disc >= 0.0 ? m + (-at.b + std::sqrt(disc)) / at.a : kInf;
+    double next = m + step_to_rating(at, R2);
     if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 2.0 * lo + 1e-6;
     if (next > kHeaviest) return kInf;
-    if (std::abs(next - m) <= 1e-15 * next || (std::isfinite(hi) && hi - lo <= 1e-15 * hi))
+    // Newton's error after a step is of the order of the step squared: below 1e-9 of the
+    // payload, the step lands within rounding of the crossing.
+    if (std::abs(next - m) <= 1e-9 * next || (std::isfinite(hi) && hi - lo <= 1e-15 * hi))
       return next;
     m = next;
-    at = gearbox_mean_square(torques, samples, w, j, m);
+    at = gearbox_mean_square(torques, samples, w, j, m, solved);
   }
   return m;
 }
@@ -118,30 +155,43 @@ void payload_torques(const DynamicsModel& model, DynamicsData& data,
   out.hold1 = detail::payload_torque(model, data, body);
   const detail::DynamicsConstants& k = detail::constants(model);
   out.gearbox = k.gearbox;
-  out.motions.assign(static_cast<std::size_t>(n), {});
+  out.motions.resize(static_cast<std::size_t>(n));
+  out.unloaded.resize(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {
     const auto& f = k.gearbox[static_cast<std::size_t>(j)];
-    if (!f) continue;
     auto& motion = out.motions[static_cast<std::size_t>(j)];
+    auto& unloaded = out.unloaded[static_cast<std::size_t>(j)];
+    motion.clear();
+    unloaded.clear();
+    if (!f) continue;
     motion.resize(static_cast<std::size_t>(count));
-    for (Eigen::Index i = 0; i < count; ++i)
-      motion[static_cast<std::size_t>(i)] = gearbox_motion(
-          *f, k.body(j).reflected_inertia * samples.qdd(j, i), samples.qd(j, i), samples.qdd(j, i));
+    unloaded.resize(static_cast<std::size_t>(count) + 1);
+    for (Eigen::Index i = 0; i < count; ++i) {
+      const auto at = static_cast<std::size_t>(i);
+      motion[at] = gearbox_motion(*f, k.body(j).reflected_inertia * samples.qdd(j, i),
+                                  samples.qd(j, i), samples.qdd(j, i));
+      unloaded[at] = motor_torque(*f, motion[at], out.tau0(j, i));
+    }
+    unloaded.back() = motor_torque(*f, gearbox_motion(*f, 0.0, 0.0, 0.0), out.hold0(j));
   }
 }
 
-MotorTorque PayloadTorques::servo_torque(int j, Eigen::Index k, double m) const {
+MotorTorque PayloadTorques::servo_torque(int j, Eigen::Index k, double m,
+                                         const MotorTorque* near) const {
   const double tau = tau0(j, k) + m * tau1(j, k);
   const auto& f = gearbox[static_cast<std::size_t>(j)];
-  if (!f) return {tau, 0.0, 1.0};
-  return motor_torque(*f, motions[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)], tau);
+  if (!f) return {tau, 0.0, 1.0, 0.0, 0.0, {}};
+  if (m == 0.0) return unloaded[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)];
+  return motor_torque(*f, motions[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)], tau,
+                      near);
 }
 
-MotorTorque PayloadTorques::servo_hold(int j, double m) const {
+MotorTorque PayloadTorques::servo_hold(int j, double m, const MotorTorque* near) const {
   const double tau = hold0(j) + m * hold1(j);
   const auto& f = gearbox[static_cast<std::size_t>(j)];
-  if (!f) return {tau, 0.0, 1.0};
-  return motor_torque(*f, gearbox_motion(*f, 0.0, 0.0, 0.0), tau);
+  if (!f) return {tau, 0.0, 1.0, 0.0, 0.0, {}};
+  if (m == 0.0) return unloaded[static_cast<std::size_t>(j)].back();
+  return motor_torque(*f, gearbox_motion(*f, 0.0, 0.0, 0.0), tau, near);
 }
 
 PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySamples& samples,
@@ -160,12 +210,17 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
         throw NoAnswerError(
             cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(unloaded), L));
       if (!payload_felt(t1, L)) continue;
-      const double bound =
-          gearbox ? payload_at_motor_limit(
-                        *gearbox,
-                        torques.motions[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)],
-                        t0, t1, L)
-                  : payload_bound(t0, t1, L);
+      double bound = 0.0;
+      if (gearbox) {
+        // The balance is solved only where its answer could be below the best so far.
+        const auto& motion =
+            torques.motions[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)];
+        if (!(payload_at_motor_limit_lower_bound(*gearbox, motion, t0, t1, L) < best.payload_kg))
+          continue;
+        bound = payload_at_motor_limit(*gearbox, motion, t0, t1, L);
+      } else {
+        bound = payload_bound(t0, t1, L);
+      }
       if (bound < best.payload_kg)
         best = {bound, j, static_cast<std::size_t>(k), samples.t(k), false, "", false};
     }
@@ -210,7 +265,11 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
     const double R = limits.rms(j), R2 = R * R;
     const auto& gearbox = torques.gearbox[static_cast<std::size_t>(j)];
     MeanSquare unloaded;
-    if (gearbox) c = (unloaded = gearbox_mean_square(torques, samples, w, j, 0.0)).c;
+    std::vector<MotorTorque> solved;
+    if (gearbox) {
+      solved = torques.unloaded[static_cast<std::size_t>(j)];
+      c = (unloaded = gearbox_mean_square(torques, samples, w, j, 0.0, solved)).c;
+    }
     if (c > R2) {
       std::ostringstream why;
       why.precision(6);
@@ -222,7 +281,7 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
     }
     if (!payload_felt(std::sqrt(a), R)) continue;  // the RMS of τ₁ per kg
     double bound = (-b + std::sqrt(b * b - a * (c - R2))) / a;
-    if (gearbox) bound = gearbox_continuous_bound(torques, samples, w, j, R2, unloaded);
+    if (gearbox) bound = gearbox_continuous_bound(torques, samples, w, j, R2, unloaded, solved);
     if (bound < best.payload_kg) best = {bound, j, 0, 0.0, true, "", false};
   }
   if (!rated) best.reason = kUnratedReason;

@@ -1,10 +1,12 @@
-// BAM's balance solved piece by piece. Along a line x ↦ (τm(x), τe(x)) through the torque
-// plane the residual r(x) = τm − A − s·F(τm, τe), A = τj + d·q̇, is a polynomial of degree at
-// most two between the budget's switches (budget_switches), so its first sign change is a root
-// of one of a handful of polynomials. The motor torque is the first zero of r along τm
-// (r increases with τm wherever the budget grows more slowly than the torque, as BAM's fitted
-// shares, at most 0.5, make it); the payload at a motor limit is the first zero along m with τm
-// held at the limit.
+// BAM's balance solved piece by piece. With the joint torque τj = a − τe (a the armature's
+// torque), BAM's balance reads τm + τe − s·F(τm, τe) = a + d·q̇: symmetric in the two torques but
+// for the budget's parameters. Both questions asked of it hold one torque and move the other: the
+// motor torque moves τm with τe held, the payload at a motor limit moves τe (through τj) with τm
+// held at the limit. Along such a line the residual is a polynomial of degree at most two between
+// the budget's switches (budget_switches), so its first zero is a root of one of a handful of
+// polynomials. It is found two ways: Newton's method on the pieces with a proof that nothing
+// crosses earlier (proved_crossing, nearly always), else by walking the pieces in order
+// (walked_crossing).
 
 #include "armcap/dynamics/gearbox_balance.hpp"
 
@@ -32,16 +34,19 @@ struct Quadratic {
   double at(double x) const { return c0 + x * (c1 + x * c2); }
 };
 
-// r on the budget piece that holds at x_rep, times `sense`.
-Quadratic residual_piece(const GearboxFriction& f, const BalanceLine& l, double x_rep,
-                         double sense) {
-  const LocalBudget b = budget_piece(f, l.c, l.tm0 + l.tm1 * x_rep, l.te0 + l.te1 * x_rep);
+// r on budget piece b, times `sense`.
+Quadratic residual_on(const LocalBudget& b, const BalanceLine& l, double sense) {
   Quadratic r;
   r.c0 = l.tm0 - l.a0 - l.s * b.at(l.tm0, l.te0);
   r.c1 = l.tm1 - l.a1 -
          l.s * (b.km * l.tm1 + b.ke * l.te1 + 2.0 * (b.qm * l.tm0 * l.tm1 + b.qe * l.te0 * l.te1));
   r.c2 = -l.s * (b.qm * l.tm1 * l.tm1 + b.qe * l.te1 * l.te1);
   return {sense * r.c0, sense * r.c1, sense * r.c2};
+}
+
+// The budget's piece at the line's point x.
+LocalBudget piece_at(const GearboxFriction& f, const BalanceLine& l, double x) {
+  return budget_piece(f, l.c, l.tm0 + l.tm1 * x, l.te0 + l.te1 * x);
 }
 
 // The smallest y > 0 where p(l + y) = 0, p(l) < 0; inf when none.
@@ -58,32 +63,20 @@ double first_root_after(const Quadratic& p, double l) {
   return best;
 }
 
-// The smallest x ≥ x0 with sense·r(x) ≥ 0 along the line; inf when none. The piece holding
-// `guess` is tried first: where r rises through zero once (BAM's fitted budgets), r < 0 at the
-// piece's start and a zero inside it is the first one. Otherwise the pieces are walked from x0.
-double first_crossing(const GearboxFriction& f, const BalanceLine& l, double x0, double sense,
-                      double guess) {
+// The smallest x ≥ x0 with sense·r(x) ≥ 0 along the line, the pieces walked from x0 in order:
+// on each, r is a polynomial whose first root after the piece's start is found in closed form.
+// Inf when there is none.
+double walked_crossing(const GearboxFriction& f, const BalanceLine& l, double x0, double sense) {
   const BudgetSwitches switches = budget_switches(f);
   std::array<double, 6> at{};
   int n = 0;
-  double before = x0, after = kInf;  // the switches around the guess
   for (int i = 0; i < switches.count; ++i) {
     const BudgetSwitch& w = switches.lines[static_cast<std::size_t>(i)];
     const double u0 = w.motor * l.tm0 + w.external * l.te0;
     const double u1 = w.motor * l.tm1 + w.external * l.te1;
     if (u1 == 0.0) continue;
     const double x = -u0 / u1;
-    if (!(x > x0)) continue;
-    at[static_cast<std::size_t>(n++)] = x;
-    if (x <= guess) before = std::max(before, x);
-    if (x > guess) after = std::min(after, x);
-  }
-  if (guess >= x0 && guess < kInf) {
-    const Quadratic p = residual_piece(f, l, guess, sense);
-    if (p.at(before) < 0.0) {
-      const double y = first_root_after(p, before);
-      if (before + y <= after) return before + y;
-    }
+    if (x > x0) at[static_cast<std::size_t>(n++)] = x;
   }
   std::sort(at.begin(), at.begin() + n);
   double lo = x0;
@@ -91,13 +84,88 @@ double first_crossing(const GearboxFriction& f, const BalanceLine& l, double x0,
     const double hi = i < n ? at[static_cast<std::size_t>(i)] : kInf;
     if (hi <= lo) continue;
     const double rep = i < n ? 0.5 * (lo + hi) : lo + 1.0 + std::abs(lo);
-    const Quadratic p = residual_piece(f, l, rep, sense);
+    const Quadratic p = residual_on(piece_at(f, l, rep), l, sense);
     if (p.at(lo) >= 0.0) return lo;
     const double y = first_root_after(p, lo);
     if (lo + y <= hi) return lo + y;
     lo = hi;
   }
   return kInf;
+}
+
+// One torque u moving (τm, or τe), the other h held, both seen from the side where u increases
+// and, for the motor torque, s = +1 (the budget is even in (τm, τe)): the first u ≥ u0 where
+// ρ(u) = u − B − sp·F(u, h) reaches zero.
+struct HeldLine {
+  bool motor_moves = true;
+  double h = 0.0, B = 0.0, sp = 1.0, c = 0.0;
+};
+
+LocalBudget piece_along(const GearboxFriction& f, const HeldLine& l, double u) {
+  return l.motor_moves ? budget_piece(f, l.c, u, l.h) : budget_piece(f, l.c, l.h, u);
+}
+
+// ρ on budget piece b, as a polynomial in u.
+Quadratic residual_along(const LocalBudget& b, const HeldLine& l) {
+  const double ku = l.motor_moves ? b.km : b.ke, kh = l.motor_moves ? b.ke : b.km;
+  const double qu = l.motor_moves ? b.qm : b.qe, qh = l.motor_moves ? b.qe : b.qm;
+  return {-(l.B + l.sp * (b.k0 + kh * l.h + qh * l.h * l.h)), 1.0 - l.sp * ku, -l.sp * qu};
+}
+
+// The first crossing by Newton's method on the pieces from piece b (the root of a piece, then of
+// the piece holding that root, until a root lies on its own piece), and the proof that it is the
+// first. Along the line BAM's budget is convex but at one point, u = −h, where m6's squares
+// switch from one torque's to the other's and it jumps (the absolute values are convex; each
+// square is a constant or a parabola reaching zero flat). So ρ is concave (sp = +1) or convex
+// (sp = −1) on either side of that point. Convex and below zero at u0, its first zero is the
+// root; concave, a root where ρ rises is the first. Across the jump both sides must be below
+// zero there, and a concave left side still rising. `below_at_u0`: ρ(u0) < 0 is known. NaN where
+// the proof fails.
+double proved_crossing(const GearboxFriction& f, const HeldLine& l, double u0, LocalBudget b,
+                       bool below_at_u0, LocalBudget& piece) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const bool concave = l.sp > 0.0;
+  if (!below_at_u0 && !(residual_along(piece_along(f, l, u0), l).at(u0) < 0.0)) return kNaN;
+  for (int step = 0; step < 4; ++step) {
+    const Quadratic p = residual_along(b, l);
+    if (!(p.at(u0) < 0.0)) {
+      // A concave piece's extension lies above ρ: start again from u0's own piece.
+      const LocalBudget at_u0 = piece_along(f, l, u0);
+      if (at_u0 == b) return kNaN;
+      b = at_u0;
+      continue;
+    }
+    const double y = u0 + first_root_after(p, u0);
+    if (!(y < kInf)) return kNaN;
+    const LocalBudget at_y = piece_along(f, l, y);
+    if (!(at_y == b)) {
+      b = at_y;
+      continue;
+    }
+    if (concave && !(p.c1 + 2.0 * p.c2 * y > 0.0)) return kNaN;
+    const double jump = -l.h;
+    if (f.quadratic() && l.h != 0.0 && jump > u0 && jump < y) {
+      // Either side of the jump: the budget's linear part there, and the smaller torque's
+      // square, u's before and h's after where |u| grows through |h| (h < 0), else the reverse.
+      LocalBudget linear = piece_along(f, l, jump);
+      linear.qm = linear.qe = 0.0;
+      const double u_quad =
+          l.motor_moves ? f.load_friction_motor_quad : f.load_friction_external_quad;
+      const double h_quad =
+          l.motor_moves ? f.load_friction_external_quad : f.load_friction_motor_quad;
+      const bool growing = l.h < 0.0;
+      const Quadratic base = residual_along(linear, l);
+      const double squared = l.c * l.h * l.h;
+      const double before = base.at(jump) - l.sp * squared * (growing ? u_quad : h_quad);
+      const double after = base.at(jump) - l.sp * squared * (growing ? h_quad : u_quad);
+      const double rise_before = base.c1 - (growing ? 2.0 * l.sp * l.c * u_quad * jump : 0.0);
+      if (!(before < 0.0 && after < 0.0)) return kNaN;
+      if (concave && !(rise_before >= 0.0)) return kNaN;
+    }
+    piece = b;
+    return y;
+  }
+  return kNaN;
 }
 
 double sign_of(double v) {
@@ -111,8 +179,8 @@ GearboxMotion gearbox_motion(const GearboxFriction& f, double armature_torque, d
   return {speed, acceleration, armature_torque, f.stribeck_coefficient(speed)};
 }
 
-MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion,
-                         double joint_torque) {
+MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion, double joint_torque,
+                         const MotorTorque* near) {
   const double speed = motion.speed, c = motion.stribeck;
   const double te = motion.armature_torque - joint_torque;
   double s = sign_of(speed != 0.0 ? speed : motion.acceleration);
@@ -120,7 +188,8 @@ MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion,
     // At rest: friction alone holds what its budget covers with the motor off; beyond that the
     // motor gives the rest, and the friction pushes with it (the balance of a load about to
     // backdrive the servo: s opposite to the joint torque).
-    if (std::abs(joint_torque) <= f.budget(0.0, te, c)) return {0.0, -joint_torque, 0.0};
+    if (std::abs(joint_torque) <= f.budget(0.0, te, c))
+      return {0.0, -joint_torque, 0.0, 0.0, 0.0, {}};
     s = -sign_of(joint_torque);
   }
   const double a = joint_torque + f.friction_viscous * speed;
@@ -131,39 +200,112 @@ MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion,
     m.friction = m.torque - joint_torque;
     return m;
   }
-  // Solved for s = +1: the budget is even in (τm, τe), so s = −1 is the mirror image. r ≤ −F < 0
-  // at τm = A, so the zero lies above it.
-  BalanceLine line;
-  line.tm1 = 1.0;
-  line.te0 = s * te;
-  line.a0 = s * a;
-  line.c = c;
-  // The first guess: A plus the budget there, which the load's shares raise a little more.
-  m.torque = s * first_crossing(f, line, s * a, 1.0, s * a + f.budget(s * a, s * te, c));
+  // Seen from s = +1, x = s·τm ≥ A = s·(τj + d·q̇) with e = s·τe held: ρ(x) = x − A − F(x, e),
+  // ρ(A) = −F ≤ −k0. Newton's method starts on the piece `near` was solved on, or on A's.
+  const double A = s * a, e = s * te;
+  const HeldLine held{true, e, A, 1.0, c};
+  const bool near_fits = near && near->sign == s && std::isfinite(near->torque);
+  const LocalBudget first = near_fits ? near->piece : budget_piece(f, c, A, e);
+  double x = proved_crossing(f, held, A, first, first.k0 > 0.0, m.piece);
+  if (std::isnan(x)) {
+    BalanceLine line;
+    line.tm1 = 1.0;
+    line.te0 = e;
+    line.a0 = A;
+    line.c = c;
+    x = walked_crossing(f, line, A, 1.0);
+    if (std::isfinite(x)) m.piece = budget_piece(f, c, x, e);
+  }
+  m.torque = s * x;
   m.friction = m.torque - joint_torque;
+  m.sign = s;
   if (!std::isfinite(m.torque)) return m;
-  const LocalBudget b = budget_piece(f, c, m.torque, te);
-  m.slope = (1.0 - s * (b.ke + 2.0 * b.qe * te)) / (1.0 - s * (b.km + 2.0 * b.qm * m.torque));
+  // On the piece, by implicit differentiation of x = A + F(x, e) with dA/dτj = s, de/dτj = −s.
+  const LocalBudget& b = m.piece;
+  const double rise = 1.0 - (b.km + 2.0 * b.qm * x);
+  m.slope = (1.0 - (b.ke + 2.0 * b.qe * e)) / rise;
+  m.curvature = s * 2.0 * (b.qm * m.slope * m.slope + b.qe) / rise;
   return m;
 }
 
 double payload_at_motor_limit(const GearboxFriction& f, const GearboxMotion& motion, double t0,
                               double t1, double limit) {
   const double moving = sign_of(motion.speed != 0.0 ? motion.speed : motion.acceleration);
-  BalanceLine line;
-  line.te0 = motion.armature_torque - t0;
-  line.te1 = -t1;
-  line.a0 = t0 + f.friction_viscous * motion.speed;
-  line.a1 = t1;
-  line.c = motion.stribeck;
   // τm rises with the joint torque, so only the limit on the side the payload pushes it to can
-  // be reached: +limit where r(+limit) falls to zero, −limit where r(−limit) rises to it. At rest
-  // the load is about to backdrive the servo: s opposite to τm. The first guess: the payload at
-  // the limit without friction.
+  // be reached: +limit where t1 > 0, −limit where t1 < 0. At rest the load is about to backdrive
+  // the servo: s opposite to τm.
   const double side = t1 > 0.0 ? 1.0 : -1.0;
-  line.tm0 = side * limit;
-  line.s = moving != 0.0 ? moving : -side;
-  return first_crossing(f, line, 0.0, -side, std::max(0.0, (side * limit - t0) / t1));
+  const double s = moving != 0.0 ? moving : -side;
+  const double a = motion.armature_torque, viscous = f.friction_viscous * motion.speed;
+  // τe = a − t0 − m·t1 moves against the side; seen from σ = −side, u = σ·τe increases with m by
+  // |t1|, h = σ·side·limit = −limit, and τm = side·limit is reached where
+  // u − σ·(a + d·q̇ − side·limit) − σ·s·F(u, h) rises to zero.
+  const double sigma = -side, u0 = sigma * (a - t0);
+  const HeldLine held{false, -limit, sigma * (a + viscous - side * limit), sigma * s,
+                      motion.stribeck};
+  // Newton's method starts at the payload at the limit without friction.
+  const double guess = std::max(0.0, (side * limit - t0) / t1);
+  LocalBudget piece;
+  const double u =
+      proved_crossing(f, held, u0, piece_along(f, held, u0 + guess * std::abs(t1)), false, piece);
+  double kg = (u - u0) / std::abs(t1);
+  if (std::isnan(u)) {
+    BalanceLine line;
+    line.te0 = a - t0;
+    line.te1 = -t1;
+    line.a0 = t0 + viscous;
+    line.a1 = t1;
+    line.c = motion.stribeck;
+    line.tm0 = side * limit;
+    line.s = s;
+    kg = walked_crossing(f, line, 0.0, -side);
+  }
+  if (!f.quadratic() || !std::isfinite(kg)) return kg;
+  // Where m6's budget jumps up (|τm| = |τe|) between the motor line's start and the limit, the
+  // balance can hold at the limit while its first root, the motor torque, is still below it:
+  // the motor torque then jumps past the limit at a larger payload, found by bisection on the
+  // motor torque itself.
+  const double tj = t0 + kg * t1, jump = -s * (a - tj), start = s * (tj + viscous);
+  if (!(jump > std::min(start, s * side * limit) && jump < std::max(start, s * side * limit)))
+    return kg;
+  const auto reaches = [&](double at, double share) {
+    return std::abs(motor_torque(f, motion, t0 + at * t1).torque) >= share * limit;
+  };
+  if (reaches(kg, 1.0 - 1e-9)) return kg;
+  double lo = kg, step = 1e-9 * (1.0 + kg);
+  while (!reaches(lo + step, 1.0)) {
+    lo += step;
+    step *= 2.0;
+    if (lo > 1e7) return kInf;  // kg: beyond it, no limit
+  }
+  double hi = lo + step;
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i)
+    (reaches(0.5 * (lo + hi), 1.0) ? hi : lo) = 0.5 * (lo + hi);
+  return hi;
+}
+
+double payload_at_motor_limit_lower_bound(const GearboxFriction& f, const GearboxMotion& motion,
+                                          double t0, double t1, double limit) {
+  // Where |τm| reaches the limit, τj = side·limit − d·q̇ − s·F with F the budget there (or
+  // between its two sides, where it jumps), so m = (limit − side·(t0 + d·q̇) − side·s·F) / |t1|:
+  // least with F = 0 where the friction helps (side·s < 0), else with F at its largest. F grows
+  // with |τe| = |a − τj| ≤ |a| + limit + |d·q̇| + F, which bounds it.
+  const double moving = sign_of(motion.speed != 0.0 ? motion.speed : motion.acceleration);
+  const double side = t1 > 0.0 ? 1.0 : -1.0;
+  const double s = moving != 0.0 ? moving : -side;
+  const double viscous = f.friction_viscous * motion.speed;
+  double friction = 0.0;
+  if (side * s > 0.0) {
+    const BudgetBound b = budget_bound(f, motion.stribeck, limit);
+    if (!(b.per_external < 1.0)) return -kInf;
+    friction = (b.fixed +
+                b.per_external * (std::abs(motion.armature_torque) + limit + std::abs(viscous))) /
+               (1.0 - b.per_external);
+  }
+  // A little below the bound itself, where it is tight (m1, m2: F is a constant), so that
+  // rounding never skips the sample that sets the minimum.
+  const double bound = (limit - side * (t0 + viscous) - friction) / std::abs(t1);
+  return bound - 1e-9 * std::abs(bound);
 }
 
 JointVector motor_torques(const DynamicsModel& model, const JointVector& qd, const JointVector& qdd,

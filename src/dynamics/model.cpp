@@ -62,9 +62,11 @@ DynamicsConstants derive_constants(const Robot& robot) {
     b.com = p.after * j.link.com;
     b.inertia = p.after.linear() * j.link.inertia * p.after.linear().transpose();
     b.at_origin = OriginInertia::of_body(b.mass, b.com, b.inertia);
-    b.viscous = j.friction.viscous;
-    b.coulomb = j.friction.coulomb;
-    b.reflected_inertia = joint_armature(j.actuator ? &*j.actuator : nullptr, j.armature);
+    const Actuator* servo = j.actuator ? &*j.actuator : nullptr;
+    const Friction friction = joint_friction(servo, j.friction);
+    b.viscous = friction.viscous;
+    b.coulomb = friction.coulomb;
+    b.reflected_inertia = joint_armature(servo, j.armature);
     k.has_friction = k.has_friction || b.viscous != 0.0 || b.coulomb != 0.0;
     k.has_rotor_inertia = k.has_rotor_inertia || b.reflected_inertia != 0.0;
     k.gearbox.push_back(j.actuator ? j.actuator->friction : std::nullopt);

@@ -141,8 +141,10 @@ class MjcfWriter {
       out_ << " limited=\"false\"";
     else
       out_ << " range=\"" << j.limits.lower << ' ' << j.limits.upper << "\"";
-    out_ << " armature=\"" << armature << "\" damping=\"" << j.friction.viscous
-         << "\" frictionloss=\"" << j.friction.coulomb << "\"/>\n";
+    // The friction the dynamics applies: none beside a servo with BAM's (joint_friction).
+    const Friction friction = joint_friction(a, j.friction);
+    out_ << " armature=\"" << armature << "\" damping=\"" << friction.viscous
+         << "\" frictionloss=\"" << friction.coulomb << "\"/>\n";
   }
 
   // A motor per joint with a servo or an effort limit: its control is the joint torque, bounded

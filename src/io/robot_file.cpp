@@ -217,6 +217,21 @@ nlohmann::json actuator_to_json(const Actuator& a) {
 }
 
 Robot built(RobotDescription d, const std::string& path) {
+  // Where a servo with BAM's gearbox friction replaces what the file gave for the joint (an
+  // MJCF's frictionloss and damping, a URDF's <dynamics>, a JSON joint's friction), say so.
+  for (const JointDescription& j : d.joints) {
+    const Friction used = joint_friction(j.actuator ? &*j.actuator : nullptr, j.friction);
+    if (used.viscous == j.friction.viscous && used.coulomb == j.friction.coulomb) continue;
+    const bool revolute = j.type == JointType::Revolute;
+    std::string given;
+    if (j.friction.viscous != 0.0)
+      given = fixed(j.friction.viscous, 4) + (revolute ? " N·m·s/rad" : " N·s/m") + " viscous";
+    if (j.friction.coulomb != 0.0)
+      given += (given.empty() ? "" : ", ") + fixed(j.friction.coulomb, 4) +
+               (revolute ? " N·m" : " N") + " Coulomb";
+    d.notes.push_back("joint " + j.name + ": the file's friction (" + given + ") gives way to " +
+                      j.actuator->name + "'s gearbox friction (BAM)");
+  }
   try {
     return Robot(std::move(d));
   } catch (const InputError& e) {  // invariants the loader did not already check
@@ -284,22 +299,6 @@ Robot overlaid_tree(const JsonNode& root, std::initializer_list<std::string_view
         node.fail("no joint " + quoted_value(name) + " on the chain" + did_you_mean(name, names));
       }
       set_actuator(*joint, node, catalogs);
-      // A servo with BAM's gearbox friction is the joint's friction: what the file gave for it
-      // (an MJCF's frictionloss and damping, a URDF's <dynamics>) would count it twice.
-      if (joint->actuator->friction &&
-          (joint->friction.viscous != 0.0 || joint->friction.coulomb != 0.0)) {
-        const bool revolute = joint->type == JointType::Revolute;
-        std::string given;
-        if (joint->friction.viscous != 0.0)
-          given =
-              fixed(joint->friction.viscous, 4) + (revolute ? " N·m·s/rad" : " N·s/m") + " viscous";
-        if (joint->friction.coulomb != 0.0)
-          given += (given.empty() ? "" : ", ") + fixed(joint->friction.coulomb, 4) +
-                   (revolute ? " N·m" : " N") + " Coulomb";
-        d.notes.push_back("joint " + name + ": the file's friction (" + given + ") gives way to " +
-                          joint->actuator->name + "'s gearbox friction (BAM)");
-        joint->friction = {};
-      }
     }
   }
   if (const auto m = root.find("link_masses_include_actuators"))

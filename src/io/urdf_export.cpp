@@ -79,9 +79,12 @@ class UrdfWriter {
     if (!j.limits.continuous)
       out_ << " lower=\"" << j.limits.lower << "\" upper=\"" << j.limits.upper << "\"";
     out_ << " effort=\"" << effort << "\" velocity=\"" << velocity << "\"/>\n";
-    if (j.friction.viscous != 0.0 || j.friction.coulomb != 0.0)
-      out_ << "    <dynamics damping=\"" << j.friction.viscous << "\" friction=\""
-           << j.friction.coulomb << "\"/>\n";
+    // The friction the dynamics applies: none beside a servo with BAM's (joint_friction), so
+    // that the file read without armcap's overlay is the same arm.
+    const Friction friction = joint_friction(j.actuator ? &*j.actuator : nullptr, j.friction);
+    if (friction.viscous != 0.0 || friction.coulomb != 0.0)
+      out_ << "    <dynamics damping=\"" << friction.viscous << "\" friction=\"" << friction.coulomb
+           << "\"/>\n";
     out_ << "  </joint>\n";
   }
 

@@ -173,6 +173,10 @@ double joint_armature(const Actuator* actuator, double file_armature) {
   return servo > 0.0 ? servo : file_armature;
 }
 
+Friction joint_friction(const Actuator* actuator, const Friction& file_friction) {
+  return actuator && actuator->friction ? Friction{} : file_friction;
+}
+
 Robot::Robot(RobotDescription description) : description_(std::move(description)) {
   const auto& joints = description_.joints;
   check(!joints.empty() && joints.size() <= static_cast<std::size_t>(kMaxJoints), "/joints",

@@ -31,8 +31,11 @@ TaskRequirements task_requirements(const DynamicsModel& model, const TrajectoryS
   out.file_armature.resize(n);
   for (int j = 0; j < n; ++j) {
     const JointDescription& joint = model.robot().joint(j);
+    const Actuator* servo = joint.actuator ? &*joint.actuator : nullptr;
     out.file_armature(j) = joint.armature;
-    out.armature(j) = joint_armature(joint.actuator ? &*joint.actuator : nullptr, joint.armature);
+    out.armature(j) = joint_armature(servo, joint.armature);
+    out.file_friction.push_back(joint.friction);
+    out.friction.push_back(joint_friction(servo, joint.friction));
   }
   for (int j = 0; j < n; ++j) {
     JointRequirement r;
@@ -54,9 +57,15 @@ ServoTorques servo_torques(const Actuator& a, int joint, const TrajectorySamples
   out.torque.resize(count);
   const double own = requirements.armature(joint),
                armature = joint_armature(&a, requirements.file_armature(joint));
+  const std::size_t at = static_cast<std::size_t>(joint);
+  const Friction& own_friction = requirements.friction[at];
+  const Friction friction = joint_friction(&a, requirements.file_friction[at]);
+  const double viscous = friction.viscous - own_friction.viscous,
+               coulomb = friction.coulomb - own_friction.coulomb;
   for (Eigen::Index k = 0; k < count; ++k) {
     const double qd = samples.qd(joint, k), qdd = samples.qdd(joint, k);
-    const double tau = requirements.joint_torque(joint, k) + (armature - own) * qdd;
+    const double tau = requirements.joint_torque(joint, k) + (armature - own) * qdd + viscous * qd +
+                       coulomb * ((qd > 0.0) - (qd < 0.0));
     out.torque(k) =
         a.friction
             ? motor_torque(*a.friction, gearbox_motion(*a.friction, armature * qdd, qd, qdd), tau)

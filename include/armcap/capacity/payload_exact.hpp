@@ -67,11 +67,15 @@ struct PayloadTorques {
   JointVector hold0, hold1;
   std::vector<std::optional<GearboxFriction>> gearbox;
   std::vector<std::vector<GearboxMotion>> motions;
+  /// The servo torques with no payload, at every sample and then holding (gearbox joints only).
+  std::vector<std::vector<MotorTorque>> unloaded;
 
-  /// The servo's torque at sample k with payload m: the joint torque, or BAM's balance on it.
-  MotorTorque servo_torque(int j, Eigen::Index k, double m) const;
+  /// The servo's torque at sample k with payload m: the joint torque, or BAM's balance on it
+  /// (`near`: its answer at a nearby payload, motor_torque's hint).
+  MotorTorque servo_torque(int j, Eigen::Index k, double m,
+                           const MotorTorque* near = nullptr) const;
   /// The same holding the last pose.
-  MotorTorque servo_hold(int j, double m) const;
+  MotorTorque servo_hold(int j, double m, const MotorTorque* near = nullptr) const;
 };
 /// One inverse dynamics pass and one backward pass of the unit payload per sample.
 void payload_torques(const DynamicsModel& model, DynamicsData& data,

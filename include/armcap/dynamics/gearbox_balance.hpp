@@ -19,9 +19,14 @@
 namespace armcap {
 
 struct MotorTorque {
-  double torque = 0.0;    // τm, N·m; ±inf where the gears lock (friction grows faster than τm)
-  double friction = 0.0;  // τm − τj: what the gearbox takes (or, holding, gives), N·m
-  double slope = 1.0;     // dτm/dτj at the same speed, acceleration and armature torque
+  double torque = 0.0;     // τm, N·m; ±inf where the gears lock (friction grows faster than τm)
+  double friction = 0.0;   // τm − τj: what the gearbox takes (or, holding, gives), N·m
+  double slope = 1.0;      // dτm/dτj at the same speed, acceleration and armature torque
+  double curvature = 0.0;  // d²τm/dτj², 1/(N·m): m6's squares bend τm on a piece
+  // Where a load-dependent balance was solved: the sign s, and the budget's piece there seen
+  // from s = +1 (the budget is even). A solve of the same motion near it starts there.
+  double sign = 0.0;
+  LocalBudget piece;
 };
 
 /// What the balance needs of a joint's motion at one instant, worked out once per instant.
@@ -34,14 +39,22 @@ GearboxMotion gearbox_motion(const GearboxFriction& f, double armature_torque, d
                              double acceleration);
 
 /// The motor torque for joint torque `joint_torque` (which includes the armature torque).
-MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion,
-                         double joint_torque);
+/// `near`: the answer for the same motion at a nearby joint torque, whose piece is tried first
+/// (the answer is the same, found faster when the piece still holds).
+MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion, double joint_torque,
+                         const MotorTorque* near = nullptr);
 
 /// The smallest payload m ≥ 0 at which |τm| reaches `limit` when the joint torque is t0 + m·t1
 /// in the same motion: the balance solved for m with τm = ±limit. Infinite when no payload
 /// reaches it. The caller has checked that m = 0 is within the limit.
 double payload_at_motor_limit(const GearboxFriction& f, const GearboxMotion& motion, double t0,
                               double t1, double limit);
+
+/// A payload below which |τm| cannot reach `limit` in the same motion (payload_at_motor_limit is
+/// at least this), from budget_bound: cheap, so that samples which cannot set a minimum are
+/// skipped. −inf where the budget may grow as fast as the external torque.
+double payload_at_motor_limit_lower_bound(const GearboxFriction& f, const GearboxMotion& motion,
+                                          double t0, double t1, double limit);
 
 /// The motor torques of every joint: joint_torque where the joint's servo gives no gearbox
 /// friction (the robot file's Coulomb-viscous friction is then in joint_torque already).

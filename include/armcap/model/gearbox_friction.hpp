@@ -6,6 +6,7 @@
 // directional, quadratic); every parameter BAM's m6 lacks is zero here.
 
 #include <array>
+#include <cmath>
 #include <string>
 
 namespace armcap {
@@ -46,10 +47,39 @@ struct LocalBudget {
   double at(double tm, double te) const {
     return k0 + km * tm + ke * te + qm * tm * tm + qe * te * te;
   }
+  bool operator==(const LocalBudget& o) const {
+    return k0 == o.k0 && km == o.km && ke == o.ke && qm == o.qm && qe == o.qe;
+  }
 };
-/// The piece of `f`'s budget (Stribeck coefficient c) that holds at (τm, τe).
-LocalBudget budget_piece(const GearboxFriction& f, double stribeck, double motor_torque,
-                         double external_torque);
+/// The piece of `f`'s budget (Stribeck coefficient c) that holds at (τm, τe). Here, not in a
+/// source file, because the balance solvers call it several times per sample.
+[[gnu::always_inline]] inline LocalBudget budget_piece(const GearboxFriction& f, double c,
+                                                       double tm, double te) {
+  LocalBudget b;
+  b.k0 = f.friction_base + c * f.friction_stribeck;
+  // w·|external·τe − motor·τm|, on the side (tm, te) is on.
+  const auto add_absolute = [&](double w, double external, double motor) {
+    const double side = external * te - motor * tm >= 0.0 ? w : -w;
+    b.ke += side * external;
+    b.km -= side * motor;
+  };
+  if (!f.load_dependent()) return b;
+  if (!f.directional()) {
+    // BAM: (load_friction_base + c·load_friction_stribeck)·|τe − τm|
+    add_absolute(f.load_friction_base + c * f.load_friction_stribeck, 1.0, 1.0);
+    return b;
+  }
+  add_absolute(1.0, f.load_friction_external, f.load_friction_motor);
+  add_absolute(c, f.load_friction_external_stribeck, f.load_friction_motor_stribeck);
+  if (f.quadratic()) {
+    // Only when the torques oppose (np.sign differs, zero counting as its own sign): the
+    // external torque squared while the motor's is the larger, the motor's while the load's is.
+    const bool oppose = (tm > 0.0) - (tm < 0.0) != (te > 0.0) - (te < 0.0);
+    if (oppose && std::abs(te) < std::abs(tm)) b.qe = c * f.load_friction_external_quad;
+    if (oppose && std::abs(te) > std::abs(tm)) b.qm = c * f.load_friction_motor_quad;
+  }
+  return b;
+}
 
 /// The lines motor·τm + external·τe = 0 across which the budget changes piece: at most six
 /// (the absolute values' arguments, and m6's switches τe = 0, τm = 0, τe = ±τm).
@@ -61,5 +91,11 @@ struct BudgetSwitches {
   int count = 0;
 };
 BudgetSwitches budget_switches(const GearboxFriction& f);
+
+/// A bound on the budget with |τm| = motor_torque, whatever τe: F ≤ fixed + per_external·|τe|.
+struct BudgetBound {
+  double fixed = 0.0, per_external = 0.0;
+};
+BudgetBound budget_bound(const GearboxFriction& f, double stribeck, double motor_torque);
 
 }  // namespace armcap

@@ -107,6 +107,11 @@ struct JointDescription {
 /// gives one, else `file_armature`, the joint's own (JointDescription::armature). `actuator` is
 /// the joint's, a candidate's, or nullptr.
 double joint_armature(const Actuator* actuator, double file_armature);
+/// The Coulomb and viscous friction the dynamics applies at a joint: the file's
+/// (JointDescription::friction), except where the servo (`actuator`: the joint's, a candidate's,
+/// or nullptr) gives BAM's gearbox friction. BAM identifies the whole servo on its bench, so its
+/// friction is then the joint's, and the file's would count it twice.
+Friction joint_friction(const Actuator* actuator, const Friction& file_friction);
 
 /// A frame's pose: translation, then rotation.
 struct PoseDescription {

@@ -25,16 +25,18 @@ struct TaskRequirements {
   Eigen::MatrixXd torque;
   JointVector hold;      // holding the last pose during the cycle's rest
   CycleWeights weights;  // of the samples and the rest, for every mean over the cycle
-  /// The joint torques before the gearbox (the robot's own servos' armature included, which
-  /// `armature` gives per joint), for judging other servos on the same motion;
-  /// `file_armature`, the joints' own (JointDescription::armature), stays where a servo gives none.
+  /// The joint torques before the gearbox (the robot's own servos' armature and the friction
+  /// joint_friction applies included, which `armature` and `friction` give per joint), for
+  /// judging other servos on the same motion; `file_armature` and `file_friction`, the joints'
+  /// own (JointDescription), stay where a servo gives none.
   Eigen::MatrixXd joint_torque;
   JointVector joint_hold, armature, file_armature;
+  std::vector<Friction> friction, file_friction;
 };
 
 /// The torques servo `a` would give at `joint` along the same motion (joints x samples of one
-/// row) and holding: the joint torques with a's armature in place of the robot's own servo's,
-/// through a's gearbox friction where it gives BAM's.
+/// row) and holding: the joint torques with a's armature and joint friction (joint_friction) in
+/// place of the robot's own servo's, through a's gearbox friction where it gives BAM's.
 struct ServoTorques {
   Eigen::VectorXd torque;
   double hold = 0.0;
