@@ -222,6 +222,32 @@ TEST_CASE("a vertical pendulum on a servo with friction agrees with a brute-forc
   CHECK(r.duration > fine * 0.98);
 }
 
+TEST_CASE("a servo with BAM's m1 in place of the joint's friction times as BAM's friction alone") {
+  // BAM's m1 is a Coulomb and a viscous term, so the timing holds it exactly; a joint friction
+  // the robot gives beside it is the same servo's, not counted twice (joint_friction).
+  GearboxFriction m1;
+  m1.model = 1;
+  m1.friction_base = 0.05;
+  m1.friction_viscous = 0.04;
+  Actuator servo;
+  servo.name = "servo";
+  servo.stall_torque = 3.0;
+  servo.no_load_speed = 8.0;
+  servo.friction = m1;
+  RobotDescription bam_only = one_link(true);
+  bam_only.joints[0].actuator = servo;
+  RobotDescription both = bam_only;
+  both.joints[0].friction = {0.3, 0.2};
+  RobotDescription coulomb = one_link(true);
+  coulomb.joints[0].actuator = servo;
+  coulomb.joints[0].actuator->friction.reset();
+  coulomb.joints[0].friction = {m1.friction_viscous, m1.friction_base};
+  const Task task = quintic_task(-0.2, 0.4);
+  const double alone = timing_of(Robot(bam_only), task).duration;
+  CHECK(timing_of(Robot(both), task).duration == alone);
+  CHECK(timing_of(Robot(coulomb), task).duration == doctest::Approx(alone).epsilon(1e-12));
+}
+
 namespace {
 
 struct BundledTask {

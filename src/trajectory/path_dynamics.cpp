@@ -71,11 +71,13 @@ void piece_dynamics(const DynamicsModel& model, const Payload* payload, PathPiec
     piece.b.col(k) = rnea(model, data, q, dq, ddq, payload, inertial);
     piece.c.col(k) = gravity_torque(model, data, q, payload);
     for (int j = 0; j < n; ++j) {
-      const Friction& friction = robot.joint(j).friction;
+      const auto& a = robot.joint(j).actuator;
+      const Friction friction = joint_friction(a ? &*a : nullptr, robot.joint(j).friction);
       double coulomb = friction.coulomb, viscous = friction.viscous;
-      // A servo's gearbox friction adds its base budget and its viscous term: all of BAM's m1,
-      // the part of the other models that depends on neither the load nor the speed.
-      if (const auto& a = robot.joint(j).actuator; a && a->friction) {
+      // A servo's gearbox friction (in place of the joint's own) adds its base budget and its
+      // viscous term: all of BAM's m1, the part of the other models that depends on neither the
+      // load nor the speed.
+      if (a && a->friction) {
         coulomb += a->friction->friction_base;
         viscous += a->friction->friction_viscous;
       }
