@@ -278,6 +278,43 @@ double largest_utilization(const Robot& moving, const Task& task, const TimeOpti
 
 }  // namespace
 
+TEST_CASE(
+    "on a servo with BAM's load-dependent friction the timing keeps the motor torque within") {
+  // The MX-64's m6 (Rhoban/bam, params/mx64/m6.json, commit 1b5a1ce, in tests/data/bam): its
+  // budget grows with the torques, which the timing's linear limits cannot hold exactly; the
+  // motion it finds still keeps BAM's motor torque within the torque-speed envelope everywhere.
+  const nlohmann::json p =
+      nlohmann::json::parse(test::read_file(source_path("tests/data/bam/mx64/m6.json")));
+  GearboxFriction m6;
+  m6.model = 6;
+  const auto v = [&](const char* k) { return p[k].get<double>(); };
+  m6.friction_base = v("friction_base");
+  m6.friction_stribeck = v("friction_stribeck");
+  m6.load_friction_motor = v("load_friction_motor");
+  m6.load_friction_external = v("load_friction_external");
+  m6.load_friction_motor_stribeck = v("load_friction_motor_stribeck");
+  m6.load_friction_external_stribeck = v("load_friction_external_stribeck");
+  m6.load_friction_motor_quad = v("load_friction_motor_quad");
+  m6.load_friction_external_quad = v("load_friction_external_quad");
+  m6.dtheta_stribeck = v("dtheta_stribeck");
+  m6.alpha = v("alpha");
+  m6.friction_viscous = v("friction_viscous");
+  RobotDescription d = one_link(true);
+  Actuator servo;
+  servo.name = "MX-64";
+  servo.stall_torque = 3.0;
+  servo.no_load_speed = 8.0;
+  servo.friction = m6;
+  servo.armature = v("armature");
+  d.joints[0].actuator = servo;
+  const Robot robot(d);
+  const Task task = quintic_task(-0.2, 0.4);
+  const TimeOptimalTiming r = timing_of(robot, task);
+  CHECK(r.max.utilization <= 1.0 + 1e-6);
+  CHECK(largest_utilization(robot, task, r, nullptr) <= 1.0 + 1e-6);
+  CHECK(r.max.utilization >= 1.0 - 1e-3);  // and the limit is reached
+}
+
 TEST_CASE("on the bundled arms: faster than uniform, the same path, limits active, all within") {
   for (const BundledTask& b :
        {BundledTask{"sainsmart_s5.json", "sainsmart_pick_place.json"},

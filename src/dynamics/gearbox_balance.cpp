@@ -309,15 +309,19 @@ double payload_at_motor_limit_lower_bound(const GearboxFriction& f, const Gearbo
 }
 
 JointVector motor_torques(const DynamicsModel& model, const JointVector& qd, const JointVector& qdd,
-                          const JointVector& joint_torque) {
+                          const JointVector& joint_torque, JointVector* slope) {
   const detail::DynamicsConstants& k = detail::constants(model);
+  if (slope) *slope = JointVector::Ones(joint_torque.size());
   if (!k.has_gearbox_friction) return joint_torque;
   JointVector tau = joint_torque;
   for (int j = 0; j < k.dof(); ++j) {
     const auto& f = k.gearbox[static_cast<std::size_t>(j)];
     if (!f) continue;
     const double armature = k.body(j).reflected_inertia * qdd(j);
-    tau(j) = motor_torque(*f, gearbox_motion(*f, armature, qd(j), qdd(j)), joint_torque(j)).torque;
+    const MotorTorque m =
+        motor_torque(*f, gearbox_motion(*f, armature, qd(j), qdd(j)), joint_torque(j));
+    tau(j) = m.torque;
+    if (slope) (*slope)(j) = m.slope;
   }
   return tau;
 }

@@ -39,6 +39,10 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// every stage program bounded where no limit bounds x (a joint without torque or velocity
 /// limits), far above any speed a limit allows.
 constexpr double kMaxSpeedUp = 1e3;
+/// Timings of a piece at most, with the limits held on BAM's motor torque at the one before, and
+/// the change in it (a share of the joint's limit at rest) at which they have settled.
+constexpr int kBudgetRounds = 30;
+constexpr double kBudgetSettled = 1e-9;
 /// The utilization at which a limit counts as active.
 constexpr double kActive = 0.99;
 
@@ -428,6 +432,71 @@ double still_time(const detail::PathPiece& piece, Eigen::Index first, Eigen::Ind
   return time;
 }
 
+// Whether a servo's gearbox friction has terms beyond the base budget and the viscous one that
+// the linear limits hold (path_dynamics): BAM's m2-m6, a Stribeck term or a load-dependent one.
+bool has_budget_beyond_base(const Robot& robot) {
+  for (int j = 0; j < robot.dof(); ++j)
+    if (const auto& a = robot.joint(j).actuator; a && a->friction && a->friction->model >= 2)
+      return true;
+  return false;
+}
+
+// The limits on BAM's motor torque near the timing's own states. At every grid point the motor
+// torque is taken on a line in the joint torque τ, τm ≈ σ·τ + β, through its values at the
+// point's two states (the accelerations of the intervals before and after it; its tangent where
+// they are one), and the linear limits' coefficients of τ (`joint`, path_dynamics') become
+// those of τm (midpoints: the mean of their ends, as their dynamics are). Returns the largest
+// difference between the motor torque and what the coefficients gave for it before, as a share
+// of the joint's limit at rest.
+struct JointTorqueTerms {
+  Eigen::MatrixXd a, b, c, f;
+};
+double hold_motor_torque(const DynamicsModel& model, const Payload* payload, const Problem& pb,
+                         const PieceTiming& timing, const JointTorqueTerms& joint,
+                         detail::PathPiece& piece) {
+  const int n = pb.joints;
+  const Eigen::Index N = piece.path.t.size() - 1;
+  DynamicsData data;
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i <= N; ++i) {
+    const Eigen::Index k = 2 * i;
+    const double y = timing.y(k), x = y * y;
+    const JointVector v = piece.dq.col(k) * y;
+    // The two states: the acceleration after the point, and before it.
+    const double u_after = timing.profile.u(std::min(i, N - 1)),
+                 u_before = timing.profile.u(std::max<Eigen::Index>(i - 1, 0));
+    JointVector motor[2], slope;
+    double u[2] = {u_after, u_before};
+    for (int side = 0; side < 2; ++side) {
+      const JointVector acc = piece.dq.col(k) * u[side] + piece.ddq.col(k) * x;
+      motor[side] =
+          motor_torques(model, v, acc, rnea(model, data, piece.path.q.col(i), v, acc, payload),
+                        side == 0 ? &slope : nullptr);
+    }
+    for (int j = 0; j < n; ++j) {
+      if (pb.envelopes[static_cast<std::size_t>(j)].lines.empty()) continue;
+      double tau[2];
+      for (int side = 0; side < 2; ++side) {
+        const double before =
+            piece.a(j, k) * u[side] + piece.b(j, k) * x + piece.c(j, k) + piece.f(j, k) * y;
+        largest = std::max(largest, std::abs(motor[side](j) - before) / pb.limits.peak(j, 0.0));
+        tau[side] = joint.a(j, k) * u[side] + joint.b(j, k) * x + joint.c(j, k) + joint.f(j, k) * y;
+      }
+      const double sigma = std::abs(tau[0] - tau[1]) > 1e-12 * (1.0 + std::abs(tau[0]))
+                               ? (motor[0](j) - motor[1](j)) / (tau[0] - tau[1])
+                               : slope(j);
+      piece.a(j, k) = sigma * joint.a(j, k);
+      piece.b(j, k) = sigma * joint.b(j, k);
+      piece.f(j, k) = sigma * joint.f(j, k);
+      piece.c(j, k) = sigma * joint.c(j, k) + (motor[0](j) - sigma * tau[0]);
+    }
+  }
+  for (Eigen::Index k = 1; k < 2 * N; k += 2)
+    for (Eigen::MatrixXd* m : {&piece.a, &piece.b, &piece.c, &piece.f})
+      m->col(k) = 0.5 * (m->col(k - 1) + m->col(k + 1));
+  return largest;
+}
+
 }  // namespace
 
 TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const TrajectorySpec& spec,
@@ -436,7 +505,7 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
   const Robot& robot = model.robot();
   // Without a torque limit the timing needs the path alone: no inverse dynamics anywhere.
   const bool dynamics = limits.any_checked();
-  const std::vector<detail::PathPiece> pieces =
+  std::vector<detail::PathPiece> pieces =
       detail::path_pieces(model, spec, payload, options.grid_points, dynamics);
   const JointBounds bounds(robot, limits, detail::kinematic_limits(robot, spec));
   std::vector<Problem> problems;
@@ -472,17 +541,33 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
   int moving = 0, active = 0;
   double offset = 0.0;
   for (std::size_t piece_index = 0; piece_index < pieces.size(); ++piece_index) {
-    const detail::PathPiece& piece = pieces[piece_index];
+    detail::PathPiece& piece = pieces[piece_index];
     Problem& pb = problems[piece_index];
     const Eigen::Index N = piece.path.t.size() - 1;  // grid intervals
+    // The joint torque's M q' (the limits' coefficients may become the motor torque's below).
+    const Eigen::MatrixXd joint_a = piece.a;
     PieceTiming timing;
     if (!piece.hold) {
       // ṗ of the uniform scaling at the collocation points (p' interpolated at midpoints).
-      Eigen::VectorXd y_start(pb.points);
-      for (Eigen::Index k = 0; k < pb.points; ++k)
-        y_start(k) = y_uniform * std::max(0.5 * (piece.dp(k / 2) + piece.dp((k + 1) / 2)), 1e-6);
+      const auto uniform = [&](double y_scale) {
+        Eigen::VectorXd y(pb.points);
+        for (Eigen::Index k = 0; k < pb.points; ++k)
+          y(k) = y_scale * std::max(0.5 * (piece.dp(k / 2) + piece.dp((k + 1) / 2)), 1e-6);
+        return y;
+      };
+      const Eigen::VectorXd y_start = uniform(y_uniform);
       const double cap = std::pow(kMaxSpeedUp * y_start.maxCoeff(), 2);
       timing = fastest_piece(pb, y_start, cap, options);
+      // BAM's budget beyond its base terms: the limits held on the motor torque's tangent at the
+      // timing found, and the piece timed again from a uniform scaling that keeps them, until
+      // they settle: a fixed point at which the limits hold on the motor torque itself.
+      const JointTorqueTerms joint{piece.a, piece.b, piece.c, piece.f};
+      for (int round = 0; dynamics && has_budget_beyond_base(robot) && round < kBudgetRounds;
+           ++round) {
+        if (hold_motor_torque(model, payload, pb, timing, joint, piece) <= kBudgetSettled) break;
+        timing =
+            fastest_piece(pb, uniform(std::min(y_uniform, best_uniform_speed(pb))), cap, options);
+      }
       out.iterations = std::max(out.iterations, timing.iterations);
       out.envelope_gap = std::max(out.envelope_gap, timing.gap);
     }
@@ -510,7 +595,7 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
         const double du = timing.profile.u(i - 1) - u;
         const JointVector acc_before = acc + piece.dq.col(k) * du;
         const ActiveLimit before = worst_limit(
-            pb, dynamics ? motor_torques(model, v, acc_before, tau + piece.a.col(k) * du) : tau, v,
+            pb, dynamics ? motor_torques(model, v, acc_before, tau + joint_a.col(k) * du) : tau, v,
             acc_before);
         if (before.utilization > worst.utilization) worst = before;
       }

@@ -58,7 +58,8 @@ double payload_at_motor_limit_lower_bound(const GearboxFriction& f, const Gearbo
 
 /// The motor torques of every joint: joint_torque where the joint's servo gives no gearbox
 /// friction (the robot file's Coulomb-viscous friction is then in joint_torque already).
+/// `slope`, when given: each joint's dτm/dτj (1 where there is no gearbox friction).
 JointVector motor_torques(const DynamicsModel& model, const JointVector& qd, const JointVector& qdd,
-                          const JointVector& joint_torque);
+                          const JointVector& joint_torque, JointVector* slope = nullptr);
 
 }  // namespace armcap
