@@ -22,32 +22,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// τm, τe and A as affine functions of the line's parameter x; s and c are the balance's sign and
-// Stribeck coefficient.
-struct BalanceLine {
-  double tm0 = 0.0, tm1 = 0.0, te0 = 0.0, te1 = 0.0, a0 = 0.0, a1 = 0.0;
-  double s = 1.0, c = 0.0;
-};
-
 struct Quadratic {
   double c0 = 0.0, c1 = 0.0, c2 = 0.0;
   double at(double x) const { return c0 + x * (c1 + x * c2); }
 };
-
-// r on budget piece b, times `sense`.
-Quadratic residual_on(const LocalBudget& b, const BalanceLine& l, double sense) {
-  Quadratic r;
-  r.c0 = l.tm0 - l.a0 - l.s * b.at(l.tm0, l.te0);
-  r.c1 = l.tm1 - l.a1 -
-         l.s * (b.km * l.tm1 + b.ke * l.te1 + 2.0 * (b.qm * l.tm0 * l.tm1 + b.qe * l.te0 * l.te1));
-  r.c2 = -l.s * (b.qm * l.tm1 * l.tm1 + b.qe * l.te1 * l.te1);
-  return {sense * r.c0, sense * r.c1, sense * r.c2};
-}
-
-// The budget's piece at the line's point x.
-LocalBudget piece_at(const GearboxFriction& f, const BalanceLine& l, double x) {
-  return budget_piece(f, l.c, l.tm0 + l.tm1 * x, l.te0 + l.te1 * x);
-}
 
 // The smallest y > 0 where p(l + y) = 0, p(l) < 0; inf when none.
 double first_root_after(const Quadratic& p, double l) {
@@ -61,36 +39,6 @@ double first_root_after(const Quadratic& p, double l) {
   for (const double y : {q / d2, q != 0.0 ? d0 / q : kInf})
     if (y > 0.0 && y < best) best = y;
   return best;
-}
-
-// The smallest x ≥ x0 with sense·r(x) ≥ 0 along the line, the pieces walked from x0 in order:
-// on each, r is a polynomial whose first root after the piece's start is found in closed form.
-// Inf when there is none.
-double walked_crossing(const GearboxFriction& f, const BalanceLine& l, double x0, double sense) {
-  const BudgetSwitches switches = budget_switches(f);
-  std::array<double, 6> at{};
-  int n = 0;
-  for (int i = 0; i < switches.count; ++i) {
-    const BudgetSwitch& w = switches.lines[static_cast<std::size_t>(i)];
-    const double u0 = w.motor * l.tm0 + w.external * l.te0;
-    const double u1 = w.motor * l.tm1 + w.external * l.te1;
-    if (u1 == 0.0) continue;
-    const double x = -u0 / u1;
-    if (x > x0) at[static_cast<std::size_t>(n++)] = x;
-  }
-  std::sort(at.begin(), at.begin() + n);
-  double lo = x0;
-  for (int i = 0; i <= n; ++i) {
-    const double hi = i < n ? at[static_cast<std::size_t>(i)] : kInf;
-    if (hi <= lo) continue;
-    const double rep = i < n ? 0.5 * (lo + hi) : lo + 1.0 + std::abs(lo);
-    const Quadratic p = residual_on(piece_at(f, l, rep), l, sense);
-    if (p.at(lo) >= 0.0) return lo;
-    const double y = first_root_after(p, lo);
-    if (lo + y <= hi) return lo + y;
-    lo = hi;
-  }
-  return kInf;
 }
 
 // One torque u moving (τm, or τe), the other h held, both seen from the side where u increases
@@ -110,6 +58,37 @@ Quadratic residual_along(const LocalBudget& b, const HeldLine& l) {
   const double ku = l.motor_moves ? b.km : b.ke, kh = l.motor_moves ? b.ke : b.km;
   const double qu = l.motor_moves ? b.qm : b.qe, qh = l.motor_moves ? b.qe : b.qm;
   return {-(l.B + l.sp * (b.k0 + kh * l.h + qh * l.h * l.h)), 1.0 - l.sp * ku, -l.sp * qu};
+}
+
+// The first u ≥ u0 where ρ reaches zero, the pieces walked from u0 in order: on each, ρ is a
+// polynomial whose first root after the piece's start is found in closed form. Inf when there is
+// none.
+double walked_crossing(const GearboxFriction& f, const HeldLine& l, double u0) {
+  // The switches motor·τm + external·τe = 0, where u crosses them.
+  const BudgetSwitches switches = budget_switches(f);
+  std::array<double, 6> at{};
+  int n = 0;
+  for (int i = 0; i < switches.count; ++i) {
+    const BudgetSwitch& w = switches.lines[static_cast<std::size_t>(i)];
+    const double on_u = l.motor_moves ? w.motor : w.external,
+                 on_h = l.motor_moves ? w.external : w.motor;
+    if (on_u == 0.0) continue;
+    const double u = -on_h * l.h / on_u;
+    if (u > u0) at[static_cast<std::size_t>(n++)] = u;
+  }
+  std::sort(at.begin(), at.begin() + n);
+  double lo = u0;
+  for (int i = 0; i <= n; ++i) {
+    const double hi = i < n ? at[static_cast<std::size_t>(i)] : kInf;
+    if (hi <= lo) continue;
+    const double rep = i < n ? 0.5 * (lo + hi) : lo + 1.0 + std::abs(lo);
+    const Quadratic p = residual_along(piece_along(f, l, rep), l);
+    if (p.at(lo) >= 0.0) return lo;
+    const double y = first_root_after(p, lo);
+    if (lo + y <= hi) return lo + y;
+    lo = hi;
+  }
+  return kInf;
 }
 
 // The first crossing by Newton's method on the pieces from piece b (the root of a piece, then of
@@ -208,12 +187,7 @@ MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion, 
   const LocalBudget first = near_fits ? near->piece : budget_piece(f, c, A, e);
   double x = proved_crossing(f, held, A, first, first.k0 > 0.0, m.piece);
   if (std::isnan(x)) {
-    BalanceLine line;
-    line.tm1 = 1.0;
-    line.te0 = e;
-    line.a0 = A;
-    line.c = c;
-    x = walked_crossing(f, line, A, 1.0);
+    x = walked_crossing(f, held, A);
     if (std::isfinite(x)) m.piece = budget_piece(f, c, x, e);
   }
   m.torque = s * x;
@@ -249,17 +223,7 @@ double payload_at_motor_limit(const GearboxFriction& f, const GearboxMotion& mot
   const double u =
       proved_crossing(f, held, u0, piece_along(f, held, u0 + guess * std::abs(t1)), false, piece);
   double kg = (u - u0) / std::abs(t1);
-  if (std::isnan(u)) {
-    BalanceLine line;
-    line.te0 = a - t0;
-    line.te1 = -t1;
-    line.a0 = t0 + viscous;
-    line.a1 = t1;
-    line.c = motion.stribeck;
-    line.tm0 = side * limit;
-    line.s = s;
-    kg = walked_crossing(f, line, 0.0, -side);
-  }
+  if (std::isnan(u)) kg = (walked_crossing(f, held, u0) - u0) / std::abs(t1);
   if (!f.quadratic() || !std::isfinite(kg)) return kg;
   // Where m6's budget jumps up (|τm| = |τe|) between the motor line's start and the limit, the
   // balance can hold at the limit while its first root, the motor torque, is still below it:

@@ -53,8 +53,7 @@ struct LocalBudget {
 };
 /// The piece of `f`'s budget (Stribeck coefficient c) that holds at (τm, τe). Here, not in a
 /// source file, because the balance solvers call it several times per sample.
-[[gnu::always_inline]] inline LocalBudget budget_piece(const GearboxFriction& f, double c,
-                                                       double tm, double te) {
+inline LocalBudget budget_piece(const GearboxFriction& f, double c, double tm, double te) {
   LocalBudget b;
   b.k0 = f.friction_base + c * f.friction_stribeck;
   // w·|external·τe − motor·τm|, on the side (tm, te) is on.
