@@ -151,6 +151,22 @@ double sign_of(double v) {
   return (v > 0.0) - (v < 0.0);
 }
 
+// The balance's sign s: that of q̇, of q̈ when the joint starts from rest, 0 at rest.
+double moving_sign(const GearboxMotion& motion) {
+  return sign_of(motion.speed != 0.0 ? motion.speed : motion.acceleration);
+}
+
+// The motor torque at a limit, for a payload pushing the joint torque by t1 per kg: τm rises
+// with the joint torque, so only the limit on that side can be reached (+limit where t1 > 0,
+// −limit where t1 < 0), and at rest the load is about to backdrive the servo (s opposite to τm).
+struct AtLimit {
+  double side = 1.0, s = 1.0;
+};
+AtLimit at_limit(const GearboxMotion& motion, double t1) {
+  const double side = t1 > 0.0 ? 1.0 : -1.0, moving = moving_sign(motion);
+  return {side, moving != 0.0 ? moving : -side};
+}
+
 }  // namespace
 
 GearboxMotion gearbox_motion(const GearboxFriction& f, double armature_torque, double speed,
@@ -162,7 +178,7 @@ MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion, 
                          const MotorTorque* near) {
   const double speed = motion.speed, c = motion.stribeck;
   const double te = motion.armature_torque - joint_torque;
-  double s = sign_of(speed != 0.0 ? speed : motion.acceleration);
+  double s = moving_sign(motion);
   if (s == 0.0) {
     // At rest: friction alone holds what its budget covers with the motor off; beyond that the
     // motor gives the rest, and the friction pushes with it (the balance of a load about to
@@ -204,12 +220,7 @@ MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion, 
 
 double payload_at_motor_limit(const GearboxFriction& f, const GearboxMotion& motion, double t0,
                               double t1, double limit) {
-  const double moving = sign_of(motion.speed != 0.0 ? motion.speed : motion.acceleration);
-  // τm rises with the joint torque, so only the limit on the side the payload pushes it to can
-  // be reached: +limit where t1 > 0, −limit where t1 < 0. At rest the load is about to backdrive
-  // the servo: s opposite to τm.
-  const double side = t1 > 0.0 ? 1.0 : -1.0;
-  const double s = moving != 0.0 ? moving : -side;
+  const auto [side, s] = at_limit(motion, t1);
   const double a = motion.armature_torque, viscous = f.friction_viscous * motion.speed;
   // τe = a − t0 − m·t1 moves against the side; seen from σ = −side, u = σ·τe increases with m by
   // |t1|, h = σ·side·limit = −limit, and τm = side·limit is reached where
@@ -254,9 +265,7 @@ double payload_at_motor_limit_lower_bound(const GearboxFriction& f, const Gearbo
   // between its two sides, where it jumps), so m = (limit − side·(t0 + d·q̇) − side·s·F) / |t1|:
   // least with F = 0 where the friction helps (side·s < 0), else with F at its largest. F grows
   // with |τe| = |a − τj| ≤ |a| + limit + |d·q̇| + F, which bounds it.
-  const double moving = sign_of(motion.speed != 0.0 ? motion.speed : motion.acceleration);
-  const double side = t1 > 0.0 ? 1.0 : -1.0;
-  const double s = moving != 0.0 ? moving : -side;
+  const auto [side, s] = at_limit(motion, t1);
   const double viscous = f.friction_viscous * motion.speed;
   double friction = 0.0;
   if (side * s > 0.0) {
