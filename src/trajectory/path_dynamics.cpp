@@ -89,7 +89,8 @@ void piece_dynamics(const DynamicsModel& model, const Payload* payload, PathPiec
   }
 }
 
-// The midpoints' path (and dynamics, when computed): the mean of their interval's ends.
+}  // namespace
+
 void midpoints(PathPiece& piece) {
   const Eigen::Index C = 2 * piece.path.t.size() - 1;
   for (Eigen::Index k = 1; k < C; k += 2) {
@@ -98,8 +99,6 @@ void midpoints(PathPiece& piece) {
     piece.p(k) = 0.5 * (piece.p(k - 1) + piece.p(k + 1));
   }
 }
-
-}  // namespace
 
 std::vector<PathPiece> path_pieces(const DynamicsModel& model, const TrajectorySpec& spec,
                                    const Payload* payload, int grid_points, bool dynamics) {

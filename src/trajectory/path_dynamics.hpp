@@ -39,6 +39,9 @@ struct PathPiece {
                                // viscous friction · q' (q' = dq/dp)
 };
 
+/// The midpoints' path (and dynamics, when computed): the mean of their interval's ends.
+void midpoints(PathPiece& piece);
+
 /// The pieces of `spec`'s path, on about `grid_points` grid points over the whole path (the same
 /// number in every segment; 0: kDefaultGridPoints, or 20 a segment on a path of more than 49
 /// segments within kMaxGridPoints, 3 at the least), with their dynamics with `payload`. Throws

@@ -445,7 +445,7 @@ bool has_budget_beyond_base(const Robot& robot) {
 // torque is taken on a line in the joint torque τ, τm ≈ σ·τ + β, through its values at the
 // point's two states (the accelerations of the intervals before and after it; its tangent where
 // they are one), and the linear limits' coefficients of τ (`joint`, path_dynamics') become
-// those of τm (midpoints: the mean of their ends, as their dynamics are). Returns the largest
+// those of τm (midpoints: the mean of their ends, detail::midpoints). Returns the largest
 // difference between the motor torque and what the coefficients gave for it before, as a share
 // of the joint's limit at rest.
 struct JointTorqueTerms {
@@ -491,9 +491,7 @@ double hold_motor_torque(const DynamicsModel& model, const Payload* payload, con
       piece.c(j, k) = sigma * joint.c(j, k) + (motor[0](j) - sigma * tau[0]);
     }
   }
-  for (Eigen::Index k = 1; k < 2 * N; k += 2)
-    for (Eigen::MatrixXd* m : {&piece.a, &piece.b, &piece.c, &piece.f})
-      m->col(k) = 0.5 * (m->col(k - 1) + m->col(k + 1));
+  detail::midpoints(piece);
   return largest;
 }
 
@@ -540,12 +538,15 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
   const JointVector zero = JointVector::Zero(n);
   int moving = 0, active = 0;
   double offset = 0.0;
+  const bool beyond_base = dynamics && has_budget_beyond_base(robot);
   for (std::size_t piece_index = 0; piece_index < pieces.size(); ++piece_index) {
     detail::PathPiece& piece = pieces[piece_index];
     Problem& pb = problems[piece_index];
     const Eigen::Index N = piece.path.t.size() - 1;  // grid intervals
-    // The joint torque's M q' (the limits' coefficients may become the motor torque's below).
-    const Eigen::MatrixXd joint_a = piece.a;
+    // The joint torque's coefficients, kept where the limits' become the motor torque's.
+    JointTorqueTerms joint;
+    if (beyond_base && !piece.hold) joint = {piece.a, piece.b, piece.c, piece.f};
+    const Eigen::MatrixXd& joint_a = beyond_base && !piece.hold ? joint.a : piece.a;
     PieceTiming timing;
     if (!piece.hold) {
       // ṗ of the uniform scaling at the collocation points (p' interpolated at midpoints).
@@ -561,9 +562,7 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
       // BAM's budget beyond its base terms: the limits held on the motor torque's tangent at the
       // timing found, and the piece timed again from a uniform scaling that keeps them, until
       // they settle: a fixed point at which the limits hold on the motor torque itself.
-      const JointTorqueTerms joint{piece.a, piece.b, piece.c, piece.f};
-      for (int round = 0; dynamics && has_budget_beyond_base(robot) && round < kBudgetRounds;
-           ++round) {
+      for (int round = 0; beyond_base && round < kBudgetRounds; ++round) {
         if (hold_motor_torque(model, payload, pb, timing, joint, piece) <= kBudgetSettled) break;
         timing =
             fastest_piece(pb, uniform(std::min(y_uniform, best_uniform_speed(pb))), cap, options);
