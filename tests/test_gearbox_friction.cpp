@@ -176,6 +176,7 @@ TEST_CASE("BAM's balance on random motions: its first root, and the first payloa
     const GearboxFriction f = *mx64(model).friction;
     std::mt19937_64 rng(static_cast<std::uint64_t>(model));
     std::uniform_real_distribution<double> u(-1.0, 1.0);
+    MotorTorque before;
     for (int i = 0; i < 3000; ++i) {
       CAPTURE(i);
       const double scale = std::pow(10.0, 2.0 * u(rng));
@@ -201,10 +202,14 @@ TEST_CASE("BAM's balance on random motions: its first root, and the first payloa
       bool below = true;
       for (int k = 0; k < 200; ++k) below = below && r(A + (X - A) * k / 200.0) < 0.0;
       CHECK(below);
-      // The same answer from a hint solved at a nearby torque.
+      // The same answer from a hint solved at a nearby torque, and from one solved for the
+      // case before (another motion: its sides, at this motion's Stribeck coefficient).
       const MotorTorque near = motor_torque(f, motion, tj * (1.0 + 0.01 * u(rng)));
       CHECK(std::abs(motor_torque(f, motion, tj, &near).torque - m.torque) <=
             1e-12 * (1.0 + std::abs(m.torque)));
+      CHECK(std::abs(motor_torque(f, motion, tj, &before).torque - m.torque) <=
+            1e-12 * (1.0 + std::abs(m.torque)));
+      before = m;
 
       // The payload at a limit above the unloaded torque, for a load t0 + kg·t1.
       const double t0 = tj, t1 = scale * u(rng);

@@ -170,7 +170,9 @@ void payload_torques(const DynamicsModel& model, DynamicsData& data,
       const auto at = static_cast<std::size_t>(i);
       motion[at] = gearbox_motion(*f, k.body(j).reflected_inertia * samples.qdd(j, i),
                                   samples.qd(j, i), samples.qdd(j, i));
-      unloaded[at] = motor_torque(*f, motion[at], out.tau0(j, i));
+      // Each instant starts on the sides of the one before.
+      unloaded[at] =
+          motor_torque(*f, motion[at], out.tau0(j, i), i > 0 ? &unloaded[at - 1] : nullptr);
     }
     unloaded.back() = motor_torque(*f, gearbox_motion(*f, 0.0, 0.0, 0.0), out.hold0(j));
   }

@@ -49,8 +49,12 @@ struct HeldLine {
   double h = 0.0, B = 0.0, sp = 1.0, c = 0.0;
 };
 
+BudgetSides sides_along(const GearboxFriction& f, const HeldLine& l, double u) {
+  return l.motor_moves ? budget_sides(f, u, l.h) : budget_sides(f, l.h, u);
+}
+
 LocalBudget piece_along(const GearboxFriction& f, const HeldLine& l, double u) {
-  return l.motor_moves ? budget_piece(f, l.c, u, l.h) : budget_piece(f, l.c, l.h, u);
+  return budget_piece(f, l.c, sides_along(f, l, u));
 }
 
 // ρ on budget piece b, as a polynomial in u.
@@ -91,60 +95,85 @@ double walked_crossing(const GearboxFriction& f, const HeldLine& l, double u0) {
   return kInf;
 }
 
-// The first crossing by Newton's method on the pieces from piece b (the root of a piece, then of
-// the piece holding that root, until a root lies on its own piece), and the proof that it is the
-// first. Along the line BAM's budget is convex but at one point, u = −h, where m6's squares
-// switch from one torque's to the other's and it jumps (the absolute values are convex; each
-// square is a constant or a parabola reaching zero flat). So ρ is concave (sp = +1) or convex
-// (sp = −1) on either side of that point. Convex and below zero at u0, its first zero is the
-// root; concave, a root where ρ rises is the first. Across the jump both sides must be below
-// zero there, and a concave left side still rising. `below_at_u0`: ρ(u0) < 0 is known. NaN where
-// the proof fails.
-double proved_crossing(const GearboxFriction& f, const HeldLine& l, double u0, LocalBudget b,
-                       bool below_at_u0, LocalBudget& piece) {
+// Whether a root y of the residual past u0 (rising there, where ρ is concave) is the first:
+// along the line BAM's budget is convex but at one point, u = −h, where m6's squares switch from
+// one torque's to the other's and it jumps (the absolute values are convex; each square is a
+// constant or a parabola reaching zero flat). So ρ is concave (sp = +1) or convex (sp = −1) on
+// either side of that point. Where it lies between u0 and y, both sides must be below zero
+// there, and a concave left side still rising.
+bool first_across_jump(const GearboxFriction& f, const HeldLine& l, double u0, double y) {
+  const double jump = -l.h;
+  if (!(f.quadratic() && l.h != 0.0 && jump > u0 && jump < y)) return true;
+  // Either side of the jump: the budget's linear part there, and the smaller torque's square,
+  // u's before and h's after where |u| grows through |h| (h < 0), else the reverse.
+  LocalBudget linear = piece_along(f, l, jump);
+  linear.qm = linear.qe = 0.0;
+  const double u_quad = l.motor_moves ? f.load_friction_motor_quad : f.load_friction_external_quad;
+  const double h_quad = l.motor_moves ? f.load_friction_external_quad : f.load_friction_motor_quad;
+  const bool growing = l.h < 0.0;
+  const Quadratic base = residual_along(linear, l);
+  const double squared = l.c * l.h * l.h;
+  const double before = base.at(jump) - l.sp * squared * (growing ? u_quad : h_quad);
+  const double after = base.at(jump) - l.sp * squared * (growing ? h_quad : u_quad);
+  const double rise_before = base.c1 - (growing ? 2.0 * l.sp * l.c * u_quad * jump : 0.0);
+  return before < 0.0 && after < 0.0 && !(l.sp > 0.0 && !(rise_before >= 0.0));
+}
+
+// The first crossing by Newton's method on the pieces from the sides `at` (the root of a piece,
+// then of the piece holding that root, until a root lies on its own piece), and the proof that it
+// is the first. Convex and below zero at u0, ρ's first zero is the root; concave, a root where ρ
+// rises is the first; across m6's jump, first_across_jump. `below_at_u0`: ρ(u0) < 0 is known.
+// NaN where the proof fails.
+double proved_crossing(const GearboxFriction& f, const HeldLine& l, double u0, BudgetSides at,
+                       bool below_at_u0, BudgetSides& sides) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   const bool concave = l.sp > 0.0;
   if (!below_at_u0 && !(residual_along(piece_along(f, l, u0), l).at(u0) < 0.0)) return kNaN;
   for (int step = 0; step < 4; ++step) {
-    const Quadratic p = residual_along(b, l);
+    const Quadratic p = residual_along(budget_piece(f, l.c, at), l);
     if (!(p.at(u0) < 0.0)) {
       // A concave piece's extension lies above ρ: start again from u0's own piece.
-      const LocalBudget at_u0 = piece_along(f, l, u0);
-      if (at_u0 == b) return kNaN;
-      b = at_u0;
+      const BudgetSides at_u0 = sides_along(f, l, u0);
+      if (at_u0 == at) return kNaN;
+      at = at_u0;
       continue;
     }
     const double y = u0 + first_root_after(p, u0);
     if (!(y < kInf)) return kNaN;
-    const LocalBudget at_y = piece_along(f, l, y);
-    if (!(at_y == b)) {
-      b = at_y;
+    const BudgetSides at_y = sides_along(f, l, y);
+    if (!(at_y == at)) {
+      at = at_y;
       continue;
     }
     if (concave && !(p.c1 + 2.0 * p.c2 * y > 0.0)) return kNaN;
-    const double jump = -l.h;
-    if (f.quadratic() && l.h != 0.0 && jump > u0 && jump < y) {
-      // Either side of the jump: the budget's linear part there, and the smaller torque's
-      // square, u's before and h's after where |u| grows through |h| (h < 0), else the reverse.
-      LocalBudget linear = piece_along(f, l, jump);
-      linear.qm = linear.qe = 0.0;
-      const double u_quad =
-          l.motor_moves ? f.load_friction_motor_quad : f.load_friction_external_quad;
-      const double h_quad =
-          l.motor_moves ? f.load_friction_external_quad : f.load_friction_motor_quad;
-      const bool growing = l.h < 0.0;
-      const Quadratic base = residual_along(linear, l);
-      const double squared = l.c * l.h * l.h;
-      const double before = base.at(jump) - l.sp * squared * (growing ? u_quad : h_quad);
-      const double after = base.at(jump) - l.sp * squared * (growing ? h_quad : u_quad);
-      const double rise_before = base.c1 - (growing ? 2.0 * l.sp * l.c * u_quad * jump : 0.0);
-      if (!(before < 0.0 && after < 0.0)) return kNaN;
-      if (concave && !(rise_before >= 0.0)) return kNaN;
-    }
-    piece = b;
+    if (!first_across_jump(f, l, u0, y)) return kNaN;
+    sides = at;
     return y;
   }
   return kNaN;
+}
+
+// proved_crossing's first step for the motor torque, in closed form: the root of the balance on
+// the sides `at` (its smaller root where m6's τm² is in it), where it lies on those sides and the
+// proof holds; NaN otherwise (`b`: the piece on those sides). A solve started near its answer
+// nearly always ends here, and without the general step's polynomial algebra it costs a fraction
+// of it.
+double motor_root_on(const GearboxFriction& f, const HeldLine& l, const BudgetSides& at,
+                     LocalBudget& b) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  b = budget_piece(f, l.c, at);
+  const double r = 1.0 - b.km, e = l.h, A = l.B;
+  // x·r − qm·x² = C: the residual ρ = −F < 0 at A (k0 > 0), rising at x (r − 2·qm·x > 0).
+  const double C = A + b.k0 + b.ke * e + b.qe * e * e;
+  if (!(b.k0 > 0.0 && r > 0.0)) return kNaN;
+  double x = C / r;
+  if (b.qm != 0.0) {
+    const double disc = r * r - 4.0 * b.qm * C;
+    if (!(disc > 0.0)) return kNaN;
+    x = 2.0 * C / (r + std::sqrt(disc));
+  }
+  if (!(x > A) || !(sides_along(f, l, x) == at) || !first_across_jump(f, l, A, x)) return kNaN;
+  return x;
 }
 
 double sign_of(double v) {
@@ -196,22 +225,30 @@ MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion, 
     return m;
   }
   // Seen from s = +1, x = s·τm ≥ A = s·(τj + d·q̇) with e = s·τe held: ρ(x) = x − A − F(x, e),
-  // ρ(A) = −F ≤ −k0. Newton's method starts on the piece `near` was solved on, or on A's.
+  // ρ(A) = −F ≤ −k0. Newton's method starts on the sides `near` was solved on (its first step in
+  // closed form), or on A's.
   const double A = s * a, e = s * te;
   const HeldLine held{true, e, A, 1.0, c};
   const bool near_fits = near && near->sign == s && std::isfinite(near->torque);
-  const LocalBudget first = near_fits ? near->piece : budget_piece(f, c, A, e);
-  double x = proved_crossing(f, held, A, first, first.k0 > 0.0, m.piece);
-  if (std::isnan(x)) {
-    x = walked_crossing(f, held, A);
-    if (std::isfinite(x)) m.piece = budget_piece(f, c, x, e);
+  LocalBudget b;
+  double x = near_fits ? motor_root_on(f, held, near->sides, b) : kInf;
+  if (std::isfinite(x)) {
+    m.sides = near->sides;
+  } else {
+    const BudgetSides first = near_fits ? near->sides : budget_sides(f, A, e);
+    x = proved_crossing(f, held, A, first, f.friction_base + c * f.friction_stribeck > 0.0,
+                        m.sides);
+    if (std::isnan(x)) {
+      x = walked_crossing(f, held, A);
+      if (std::isfinite(x)) m.sides = budget_sides(f, x, e);
+    }
+    b = budget_piece(f, c, m.sides);
   }
   m.torque = s * x;
   m.friction = m.torque - joint_torque;
   m.sign = s;
   if (!std::isfinite(m.torque)) return m;
   // On the piece, by implicit differentiation of x = A + F(x, e) with dA/dτj = s, de/dτj = −s.
-  const LocalBudget& b = m.piece;
   const double rise = 1.0 - (b.km + 2.0 * b.qm * x);
   m.slope = (1.0 - (b.ke + 2.0 * b.qe * e)) / rise;
   m.curvature = s * 2.0 * (b.qm * m.slope * m.slope + b.qe) / rise;
@@ -230,9 +267,9 @@ double payload_at_motor_limit(const GearboxFriction& f, const GearboxMotion& mot
                       motion.stribeck};
   // Newton's method starts at the payload at the limit without friction.
   const double guess = std::max(0.0, (side * limit - t0) / t1);
-  LocalBudget piece;
+  BudgetSides sides;
   const double u =
-      proved_crossing(f, held, u0, piece_along(f, held, u0 + guess * std::abs(t1)), false, piece);
+      proved_crossing(f, held, u0, sides_along(f, held, u0 + guess * std::abs(t1)), false, sides);
   double kg = (u - u0) / std::abs(t1);
   if (std::isnan(u)) kg = (walked_crossing(f, held, u0) - u0) / std::abs(t1);
   if (!f.quadratic() || !std::isfinite(kg)) return kg;

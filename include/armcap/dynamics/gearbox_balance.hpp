@@ -23,10 +23,11 @@ struct MotorTorque {
   double friction = 0.0;   // τm − τj: what the gearbox takes (or, holding, gives), N·m
   double slope = 1.0;      // dτm/dτj at the same speed, acceleration and armature torque
   double curvature = 0.0;  // d²τm/dτj², 1/(N·m): m6's squares bend τm on a piece
-  // Where a load-dependent balance was solved: the sign s, and the budget's piece there seen
-  // from s = +1 (the budget is even). A solve of the same motion near it starts there.
+  // Where a load-dependent balance was solved: the sign s, and the budget's sides there seen
+  // from s = +1 (the budget is even). A solve near it (the same motion at a nearby joint torque,
+  // or the next instant of a motion) starts there.
   double sign = 0.0;
-  LocalBudget piece;
+  BudgetSides sides;
 };
 
 /// What the balance needs of a joint's motion at one instant, worked out once per instant.
@@ -39,8 +40,8 @@ GearboxMotion gearbox_motion(const GearboxFriction& f, double armature_torque, d
                              double acceleration);
 
 /// The motor torque for joint torque `joint_torque` (which includes the armature torque).
-/// `near`: the answer for the same motion at a nearby joint torque, whose piece is tried first
-/// (the answer is the same, found faster when the piece still holds).
+/// `near`: an answer nearby (the same motion at a nearby joint torque, or the instant before),
+/// whose sides are tried first (the answer is the same, found faster when they still hold).
 MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion, double joint_torque,
                          const MotorTorque* near = nullptr);
 

@@ -51,33 +51,62 @@ struct LocalBudget {
     return k0 == o.k0 && km == o.km && ke == o.ke && qm == o.qm && qe == o.qe;
   }
 };
-/// The piece of `f`'s budget (Stribeck coefficient c) that holds at (τm, τe). Here, not in a
-/// source file, because the balance solvers call it several times per sample.
-inline LocalBudget budget_piece(const GearboxFriction& f, double c, double tm, double te) {
+/// Which piece of the budget holds, whatever the Stribeck coefficient: the side of each absolute
+/// value's argument (BAM's |external·τe − motor·τm|, and its Stribeck twin), and which of m6's
+/// squares is on. A solve near another starts on the other's sides, at its own coefficient.
+struct BudgetSides {
+  bool first = true, second = true;  // each argument ≥ 0
+  int square = 0;                    // m6: 0 none, 1 the external torque's, 2 the motor's
+  bool operator==(const BudgetSides& o) const {
+    return first == o.first && second == o.second && square == o.square;
+  }
+};
+/// The sides at (τm, τe). Here, not in a source file, because the balance solvers call it several
+/// times per sample.
+inline BudgetSides budget_sides(const GearboxFriction& f, double tm, double te) {
+  BudgetSides sides;
+  if (!f.load_dependent()) return sides;
+  if (!f.directional()) {
+    sides.first = te - tm >= 0.0;
+    return sides;
+  }
+  sides.first = f.load_friction_external * te - f.load_friction_motor * tm >= 0.0;
+  sides.second =
+      f.load_friction_external_stribeck * te - f.load_friction_motor_stribeck * tm >= 0.0;
+  if (f.quadratic()) {
+    // Only when the torques oppose (np.sign differs, zero counting as its own sign): the
+    // external torque squared while the motor's is the larger, the motor's while the load's is.
+    const bool oppose = (tm > 0.0) - (tm < 0.0) != (te > 0.0) - (te < 0.0);
+    if (oppose && std::abs(te) < std::abs(tm)) sides.square = 1;
+    if (oppose && std::abs(te) > std::abs(tm)) sides.square = 2;
+  }
+  return sides;
+}
+/// The piece of `f`'s budget (Stribeck coefficient c) on those sides.
+inline LocalBudget budget_piece(const GearboxFriction& f, double c, const BudgetSides& sides) {
   LocalBudget b;
   b.k0 = f.friction_base + c * f.friction_stribeck;
-  // w·|external·τe − motor·τm|, on the side (tm, te) is on.
-  const auto add_absolute = [&](double w, double external, double motor) {
-    const double side = external * te - motor * tm >= 0.0 ? w : -w;
+  // w·|external·τe − motor·τm| on the given side.
+  const auto add_absolute = [&](bool positive, double w, double external, double motor) {
+    const double side = positive ? w : -w;
     b.ke += side * external;
     b.km -= side * motor;
   };
   if (!f.load_dependent()) return b;
   if (!f.directional()) {
     // BAM: (load_friction_base + c·load_friction_stribeck)·|τe − τm|
-    add_absolute(f.load_friction_base + c * f.load_friction_stribeck, 1.0, 1.0);
+    add_absolute(sides.first, f.load_friction_base + c * f.load_friction_stribeck, 1.0, 1.0);
     return b;
   }
-  add_absolute(1.0, f.load_friction_external, f.load_friction_motor);
-  add_absolute(c, f.load_friction_external_stribeck, f.load_friction_motor_stribeck);
-  if (f.quadratic()) {
-    // Only when the torques oppose (np.sign differs, zero counting as its own sign): the
-    // external torque squared while the motor's is the larger, the motor's while the load's is.
-    const bool oppose = (tm > 0.0) - (tm < 0.0) != (te > 0.0) - (te < 0.0);
-    if (oppose && std::abs(te) < std::abs(tm)) b.qe = c * f.load_friction_external_quad;
-    if (oppose && std::abs(te) > std::abs(tm)) b.qm = c * f.load_friction_motor_quad;
-  }
+  add_absolute(sides.first, 1.0, f.load_friction_external, f.load_friction_motor);
+  add_absolute(sides.second, c, f.load_friction_external_stribeck, f.load_friction_motor_stribeck);
+  if (sides.square == 1) b.qe = c * f.load_friction_external_quad;
+  if (sides.square == 2) b.qm = c * f.load_friction_motor_quad;
   return b;
+}
+/// The piece that holds at (τm, τe).
+inline LocalBudget budget_piece(const GearboxFriction& f, double c, double tm, double te) {
+  return budget_piece(f, c, budget_sides(f, tm, te));
 }
 
 /// The lines motor·τm + external·τe = 0 across which the budget changes piece: at most six
