@@ -1,7 +1,6 @@
 // The exact payload limit from the affine decomposition τ = τ₀ + m·τ₁, and the direct check
 // every other method judges a payload by.
 
-#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <sstream>
@@ -197,49 +196,10 @@ MotorTorque PayloadTorques::servo_hold(int j, double m, const MotorTorque* near)
   return motor_torque(*f, gearbox_motion(*f, 0.0, 0.0, 0.0), tau, near);
 }
 
-namespace {
-
-// A sample whose servo has gearbox friction, waiting with the cheap bound below its payload at
-// the limit for its balance to be solved.
-struct PeakCandidate {
-  double lower;
-  int joint;
-  Eigen::Index sample;
-};
-
-// Best first: the candidate with the least bound is solved first, which nearly always sets the
-// minimum, and then only those whose bound is below the least payload found. Of equal payloads
-// the first joint's first sample is kept, as the samples solved in order keep it.
-void solve_peak_candidates(const PayloadTorques& torques, const TrajectorySamples& samples,
-                           const TorqueLimits& limits, const std::vector<PeakCandidate>& candidates,
-                           PayloadLimit& best) {
-  const auto solve = [&](const PeakCandidate& c) {
-    const int j = c.joint;
-    const Eigen::Index k = c.sample;
-    const auto sample = static_cast<std::size_t>(k);
-    const double bound = payload_at_motor_limit(
-        *torques.gearbox[static_cast<std::size_t>(j)],
-        torques.motions[static_cast<std::size_t>(j)][sample], torques.tau0(j, k),
-        torques.tau1(j, k), limits.peak(j, samples.qd(j, k)));
-    if (bound < best.payload_kg ||
-        (bound == best.payload_kg && (j < best.joint || (j == best.joint && sample < best.sample))))
-      best = {bound, j, sample, samples.t(k), false, "", false};
-  };
-  const auto first = std::min_element(
-      candidates.begin(), candidates.end(),
-      [](const PeakCandidate& a, const PeakCandidate& b) { return a.lower < b.lower; });
-  if (first != candidates.end() && first->lower < best.payload_kg) solve(*first);
-  for (auto c = candidates.begin(); c != candidates.end(); ++c)
-    if (c != first && c->lower < best.payload_kg) solve(*c);
-}
-
-}  // namespace
-
 PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySamples& samples,
                               const TorqueLimits& limits) {
   PayloadLimit best;
   best.reason = kUnfeltReason;
-  std::vector<PeakCandidate> candidates;
   const Eigen::Index count = samples.t.size();
   for (int j = 0; j < limits.dof(); ++j) {
     if (!limits.checked(j)) continue;
@@ -252,19 +212,21 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
         throw NoAnswerError(
             cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(unloaded), L));
       if (!payload_felt(t1, L)) continue;
+      double bound = 0.0;
       if (gearbox) {
+        // The balance is solved only where its answer could be below the best so far.
         const auto& motion =
             torques.motions[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)];
-        candidates.push_back(
-            {payload_at_motor_limit_lower_bound(*gearbox, motion, t0, t1, L), j, k});
-        continue;
+        if (!(payload_at_motor_limit_lower_bound(*gearbox, motion, t0, t1, L) < best.payload_kg))
+          continue;
+        bound = payload_at_motor_limit(*gearbox, motion, t0, t1, L);
+      } else {
+        bound = payload_bound(t0, t1, L);
       }
-      const double bound = payload_bound(t0, t1, L);
       if (bound < best.payload_kg)
         best = {bound, j, static_cast<std::size_t>(k), samples.t(k), false, "", false};
     }
   }
-  solve_peak_candidates(torques, samples, limits, candidates, best);
   return best;
 }
 
