@@ -116,7 +116,7 @@ bool first_across_jump(const GearboxFriction& f, const HeldLine& l, double u0, d
   const double before = base.at(jump) - l.sp * squared * (growing ? u_quad : h_quad);
   const double after = base.at(jump) - l.sp * squared * (growing ? h_quad : u_quad);
   const double rise_before = base.c1 - (growing ? 2.0 * l.sp * l.c * u_quad * jump : 0.0);
-  return before < 0.0 && after < 0.0 && !(l.sp > 0.0 && !(rise_before >= 0.0));
+  return before < 0.0 && after < 0.0 && (!(l.sp > 0.0) || rise_before >= 0.0);
 }
 
 // The first crossing by Newton's method on the pieces from the sides `at` (the root of a piece,

@@ -47,9 +47,6 @@ struct LocalBudget {
   double at(double tm, double te) const {
     return k0 + km * tm + ke * te + qm * tm * tm + qe * te * te;
   }
-  bool operator==(const LocalBudget& o) const {
-    return k0 == o.k0 && km == o.km && ke == o.ke && qm == o.qm && qe == o.qe;
-  }
 };
 /// Which piece of the budget holds, whatever the Stribeck coefficient: the side of each absolute
 /// value's argument (BAM's |external·τe − motor·τm|, and its Stribeck twin), and which of m6's
