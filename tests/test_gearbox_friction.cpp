@@ -10,6 +10,7 @@
 #include "armcap/capacity/payload_problem.hpp"
 #include "armcap/dynamics/gearbox_balance.hpp"
 #include "armcap/dynamics/rnea.hpp"
+#include "armcap/dynamics/simulate.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/task_file.hpp"
@@ -226,6 +227,69 @@ TEST_CASE("BAM's balance on random motions: its first root, and the first payloa
       CHECK(before);
     }
   }
+}
+
+TEST_CASE(
+    "simulate: BAM's m1 without armature is the file's Coulomb and viscous friction, to the bit") {
+  // The pendulum released at 0.7 rad under a small motor torque, swinging through rest, the
+  // integrator's smoothed sign (tanh) in both.
+  const nlohmann::json p = bam_file(1);
+  const double fb = p["friction_base"].get<double>(), d = p["friction_viscous"].get<double>();
+  Actuator servo;
+  servo.name = "ideal";
+  servo.stall_torque = 6.0;
+  servo.no_load_speed = 6.6;
+  GearboxFriction f;
+  f.model = 1;
+  f.friction_base = fb;
+  f.friction_viscous = d;
+  Actuator with_bam = servo;
+  with_bam.friction = f;
+  RobotDescription coulomb = planar_arm(1, &kLength, &kLength, &kMass, &kInertia);
+  coulomb.joints[0].actuator = servo;
+  coulomb.joints[0].friction = {d, fb};
+  SimulationOptions o;
+  o.duration = 2.0;
+  o.output_interval = 0.1;
+  JointVector q0(1), tau(1);
+  q0 << 0.7;
+  tau << 0.05;
+  const auto run = [&](const Robot& robot) {
+    return simulate(DynamicsModel(robot), q0, JointVector::Zero(1), constant_torque(tau), o);
+  };
+  const SimulationResult today = run(Robot(coulomb)), bam = run(pendulum(with_bam));
+  REQUIRE(today.t.size() == bam.t.size());
+  for (std::size_t k = 0; k < today.t.size(); ++k) {
+    CHECK(bam.q[k](0) == today.q[k](0));
+    CHECK(bam.qd[k](0) == today.qd[k](0));
+  }
+  CHECK(today.qd.back()(0) != 0.0);  // it moved
+}
+
+TEST_CASE("simulate: a joint on BAM's m6 with no load settles where its budget meets the motor") {
+  // A horizontal link (no gravity) under a constant motor torque T from rest: at the steady
+  // speed v the joint torque is zero and BAM's balance, worked by hand with τe = 0, gives
+  // T = (d·v + F0(v)) / (1 − share_m(v)); the first speed from rest where it does, by bisection.
+  const nlohmann::json p = bam_file(6);
+  RobotDescription d = planar_arm(1, &kLength, &kLength, &kMass, &kInertia);
+  d.gravity = Eigen::Vector3d::Zero();
+  d.joints[0].actuator = mx64(6);
+  const double T = 0.5;
+  const auto needs = [&](double v) { return worked_by_hand(p, 0.0, 0.0, v, 1.0); };
+  REQUIRE(needs(0.0) < T);
+  double lo = 0.0, hi = 0.0;
+  while (needs(hi) < T) lo = hi, hi += 0.01;
+  for (int i = 0; i < 100; ++i) (needs(0.5 * (lo + hi)) < T ? lo : hi) = 0.5 * (lo + hi);
+  const double v = 0.5 * (lo + hi);
+  REQUIRE(v > 1.0);  // well past the Stribeck speed's stick-slip
+  SimulationOptions o;
+  o.duration = 40.0;
+  o.output_interval = 40.0;
+  JointVector tau(1);
+  tau << T;
+  const SimulationResult r = simulate(DynamicsModel(Robot(d)), JointVector::Zero(1),
+                                      JointVector::Zero(1), constant_torque(tau), o);
+  CHECK(r.qd.back()(0) == doctest::Approx(v).epsilon(1e-8));
 }
 
 TEST_CASE("a servo with BAM's friction is the joint's friction: the file's gives way to it") {

@@ -127,8 +127,10 @@ void add_simulate_command(CLI::App& app, const GlobalOptions& global, Action& ru
                 "End the run when a joint reaches a position limit");
   cmd->add_option("--out", o->out, "Write every sample to a CSV file")->type_name("F.csv");
   cmd->footer(
-      "Coulomb friction is smoothed as Tc·tanh(q̇ / 1e-3 rad/s) so the integrator sees a continuous "
-      "force.\n\n"
+      "--torque is each servo's motor torque. Coulomb friction is smoothed as Tc·tanh(q̇ / 1e-3 "
+      "rad/s) so the integrator sees a continuous force; a servo with BAM's gearbox friction "
+      "applies d·q̇ + F(τm, τe, q̇)·tanh(q̇ / 1e-3 rad/s), τe the arm's gravity, Coriolis and "
+      "centrifugal torque on its shaft.\n\n"
       "Example (seed 000: τ0 = [0.1, 0.3, 0.1, 0.2] N·m from rest for 5 s):\n"
       "  armcap simulate robots/ipn_anthropomorphic_4dof.json --torque 0.1,0.3,0.1,0.2 --duration "
       "5 --dt 1");

@@ -104,6 +104,12 @@ inline const DynamicsBuffers& buffers(const DynamicsData& data) {
 /// frame) for q.
 void joint_kinematics(const DynamicsConstants& model, DynamicsBuffers& data, const JointVector& q);
 
+/// The direction a friction opposes at joint speed v: sign(v), or tanh(v / ε) where the terms
+/// smooth it for an integrator.
+inline double friction_direction(double v, const DynamicsTerms& terms) {
+  return terms.smooth_coulomb ? std::tanh(v / terms.coulomb_epsilon) : (v > 0) - (v < 0);
+}
+
 /// Checks vector lengths and finiteness; throws InputError naming the bad argument.
 void check_state(const DynamicsConstants& model, const JointVector& q, const JointVector& qd,
                  const JointVector& qdd);

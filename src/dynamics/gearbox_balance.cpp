@@ -318,6 +318,24 @@ double payload_at_motor_limit_lower_bound(const GearboxFriction& f, const Gearbo
   return bound - 1e-9 * std::abs(bound);
 }
 
+JointVector gearbox_friction_torques(const DynamicsModel& model, const JointVector& qd,
+                                     const JointVector& motor_torque, const JointVector& bias,
+                                     const DynamicsTerms& terms) {
+  const detail::DynamicsConstants& k = detail::constants(model);
+  JointVector friction = JointVector::Zero(k.dof());
+  if (!k.has_gearbox_friction) return friction;
+  for (int j = 0; j < k.dof(); ++j) {
+    const auto& f = k.gearbox[static_cast<std::size_t>(j)];
+    if (!f) continue;
+    const double v = qd(j);
+    // As rnea's Coulomb-viscous friction, viscous then budget, so that BAM's m1 is it to the bit.
+    friction(j) =
+        f->friction_viscous * v + f->budget(motor_torque(j), -bias(j), f->stribeck_coefficient(v)) *
+                                      detail::friction_direction(v, terms);
+  }
+  return friction;
+}
+
 JointVector motor_torques(const DynamicsModel& model, const JointVector& qd, const JointVector& qdd,
                           const JointVector& joint_torque, JointVector* slope) {
   const detail::DynamicsConstants& k = detail::constants(model);

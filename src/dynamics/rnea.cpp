@@ -8,6 +8,7 @@
 
 #include "armcap/core/error.hpp"
 #include "armcap/dynamics/crba.hpp"
+#include "armcap/dynamics/gearbox_balance.hpp"
 #include "dynamics/detail.hpp"
 #include "dynamics/joint_transform.hpp"
 
@@ -195,9 +196,7 @@ JointVector friction_torque(const DynamicsModel& model, const JointVector& qd,
   for (int i = 0; i < k.dof(); ++i) {
     const detail::Body& b = k.body(i);
     const double v = qd(i);
-    const double direction =
-        terms.smooth_coulomb ? std::tanh(v / terms.coulomb_epsilon) : (v > 0) - (v < 0);
-    tau(i) = b.viscous * v + b.coulomb * direction;
+    tau(i) = b.viscous * v + b.coulomb * detail::friction_direction(v, terms);
   }
   return tau;
 }
@@ -212,7 +211,8 @@ JointVector forward_dynamics(const DynamicsModel& model, DynamicsData& data, con
   if (!tau.allFinite()) throw ArgumentError("torque", "values must be finite");
   JointMatrix M(n, n);
   crba(model, data, q, M, payload, terms);
-  const JointVector bias = rnea(model, data, q, qd, JointVector::Zero(n), payload, terms);
+  JointVector bias = rnea(model, data, q, qd, JointVector::Zero(n), payload, terms);
+  if (terms.friction) bias += gearbox_friction_torques(model, qd, tau, bias, terms);
   const Eigen::LLT<JointMatrix> llt(M);
   if (llt.info() != Eigen::Success || M.diagonal().minCoeff() <= 0.0)
     throw InputError(

@@ -57,6 +57,16 @@ double payload_at_motor_limit(const GearboxFriction& f, const GearboxMotion& mot
 double payload_at_motor_limit_lower_bound(const GearboxFriction& f, const GearboxMotion& motion,
                                           double t0, double t1, double limit);
 
+/// The gearbox friction a servo with BAM's applies in a simulation, d·q̇ + F(τm, τe, q̇)·sign(q̇)
+/// (tanh(q̇ / ε) where the terms smooth it), with τm the motor torque and τe = −bias, the torque
+/// the arm and payload put on the shaft at the state (gravity, Coriolis and centrifugal): the
+/// test bench's bias torque of BAM's own simulator, not the links' inertia, which would make the
+/// friction depend on the acceleration it decides. 0 for the other joints, whose friction is the
+/// robot file's (in `bias` already).
+JointVector gearbox_friction_torques(const DynamicsModel& model, const JointVector& qd,
+                                     const JointVector& motor_torque, const JointVector& bias,
+                                     const DynamicsTerms& terms);
+
 /// The motor torques of every joint: joint_torque where the joint's servo gives no gearbox
 /// friction (the robot file's Coulomb-viscous friction is then in joint_torque already).
 /// `slope`, when given: each joint's dτm/dτj (1 where there is no gearbox friction).

@@ -25,7 +25,8 @@ JointVector friction_torque(const DynamicsModel& model, const JointVector& qd,
 /// rotor_inertia adds.
 JointVector rotor_inertia_torque(const DynamicsModel& model, const JointVector& qdd);
 
-/// Forward dynamics q̈ = M⁻¹ (τ − C q̇ − g − friction) with a Cholesky (LLT) solve (Corke: accel).
+/// Forward dynamics q̈ = M⁻¹ (τ − C q̇ − g − friction) with a Cholesky (LLT) solve (Corke: accel),
+/// τ the motor torques: a servo's gearbox friction (BAM's) is gearbox_friction_torques'.
 /// Throws InputError when M is not positive definite (a massless chain).
 JointVector forward_dynamics(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
                              const JointVector& qd, const JointVector& tau,
