@@ -94,6 +94,30 @@ double worked_by_hand(const nlohmann::json& p, double tj, double E, double qd, d
   return (-b + std::sqrt(b * b - 4.0 * a * -rhs)) / (2.0 * a);  // the root near rhs / b
 }
 
+// The pendulum on an ideal servo without armature, once with BAM's m1 from its file and once
+// with the same Coulomb and viscous friction as the robot file's.
+struct M1Pendulums {
+  Robot bam, file_friction;
+};
+M1Pendulums m1_pendulums() {
+  const nlohmann::json p = bam_file(1);
+  const double fb = p["friction_base"].get<double>(), d = p["friction_viscous"].get<double>();
+  Actuator servo;
+  servo.name = "ideal";
+  servo.stall_torque = 6.0;
+  servo.no_load_speed = 6.6;
+  GearboxFriction f;
+  f.model = 1;
+  f.friction_base = fb;
+  f.friction_viscous = d;
+  Actuator with_bam = servo;
+  with_bam.friction = f;
+  RobotDescription coulomb = planar_arm(1, &kLength, &kLength, &kMass, &kInertia);
+  coulomb.joints[0].actuator = servo;
+  coulomb.joints[0].friction = {d, fb};
+  return {pendulum(with_bam), Robot(coulomb)};
+}
+
 void check_close(double got, double expected) {
   CHECK(std::abs(got - expected) <= 1e-12 * std::max(1.0, std::abs(expected)));
 }
@@ -140,23 +164,9 @@ TEST_CASE("BAM's balance on its pendulum bench: every model, lifting, lowering a
 
 TEST_CASE(
     "BAM's m1 without armature is the robot file's Coulomb and viscous friction, to the bit") {
-  const nlohmann::json p = bam_file(1);
-  const double fb = p["friction_base"].get<double>(), d = p["friction_viscous"].get<double>();
-  Actuator servo;
-  servo.name = "ideal";
-  servo.stall_torque = 6.0;
-  servo.no_load_speed = 6.6;
-  GearboxFriction f;
-  f.model = 1;
-  f.friction_base = fb;
-  f.friction_viscous = d;
-  Actuator with_bam = servo;
-  with_bam.friction = f;
-  RobotDescription coulomb = planar_arm(1, &kLength, &kLength, &kMass, &kInertia);
-  coulomb.joints[0].actuator = servo;
-  coulomb.joints[0].friction = {d, fb};
-  const DynamicsModel today((Robot(coulomb)));
-  const Robot bam = pendulum(with_bam);
+  const M1Pendulums pendulums = m1_pendulums();
+  const DynamicsModel today(pendulums.file_friction);
+  const Robot& bam = pendulums.bam;
   DynamicsData data;
   for (const double qd : {-3.0, -0.2, 0.1, 1.7})
     for (const double qdd : {-2.0, 0.0, 4.0}) {
@@ -233,21 +243,7 @@ TEST_CASE(
     "simulate: BAM's m1 without armature is the file's Coulomb and viscous friction, to the bit") {
   // The pendulum released at 0.7 rad under a small motor torque, swinging through rest, the
   // integrator's smoothed sign (tanh) in both.
-  const nlohmann::json p = bam_file(1);
-  const double fb = p["friction_base"].get<double>(), d = p["friction_viscous"].get<double>();
-  Actuator servo;
-  servo.name = "ideal";
-  servo.stall_torque = 6.0;
-  servo.no_load_speed = 6.6;
-  GearboxFriction f;
-  f.model = 1;
-  f.friction_base = fb;
-  f.friction_viscous = d;
-  Actuator with_bam = servo;
-  with_bam.friction = f;
-  RobotDescription coulomb = planar_arm(1, &kLength, &kLength, &kMass, &kInertia);
-  coulomb.joints[0].actuator = servo;
-  coulomb.joints[0].friction = {d, fb};
+  const M1Pendulums pendulums = m1_pendulums();
   SimulationOptions o;
   o.duration = 2.0;
   o.output_interval = 0.1;
@@ -257,7 +253,7 @@ TEST_CASE(
   const auto run = [&](const Robot& robot) {
     return simulate(DynamicsModel(robot), q0, JointVector::Zero(1), constant_torque(tau), o);
   };
-  const SimulationResult today = run(Robot(coulomb)), bam = run(pendulum(with_bam));
+  const SimulationResult today = run(pendulums.file_friction), bam = run(pendulums.bam);
   REQUIRE(today.t.size() == bam.t.size());
   for (std::size_t k = 0; k < today.t.size(); ++k) {
     CHECK(bam.q[k](0) == today.q[k](0));
