@@ -220,7 +220,7 @@ MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion, 
   MotorTorque m;
   if (!f.load_dependent()) {
     // m1, m2: the budget depends on neither torque, and the balance is explicit.
-    m.torque = joint_torque + (f.friction_viscous * speed + s * f.budget(0.0, 0.0, c));
+    m.torque = joint_torque + (f.friction_viscous * speed + s * f.fixed_budget(c));
     m.friction = m.torque - joint_torque;
     return m;
   }
@@ -236,8 +236,7 @@ MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion, 
     m.sides = near->sides;
   } else {
     const BudgetSides first = near_fits ? near->sides : budget_sides(f, A, e);
-    x = proved_crossing(f, held, A, first, f.friction_base + c * f.friction_stribeck > 0.0,
-                        m.sides);
+    x = proved_crossing(f, held, A, first, f.fixed_budget(c) > 0.0, m.sides);
     if (std::isnan(x)) {
       x = walked_crossing(f, held, A);
       if (std::isfinite(x)) m.sides = budget_sides(f, x, e);

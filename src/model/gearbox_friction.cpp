@@ -44,7 +44,7 @@ BudgetSwitches budget_switches(const GearboxFriction& f) {
 BudgetBound budget_bound(const GearboxFriction& f, double c, double motor_torque) {
   const double M = std::abs(motor_torque);
   BudgetBound b;
-  b.fixed = f.friction_base + c * f.friction_stribeck;
+  b.fixed = f.fixed_budget(c);
   if (!f.load_dependent()) return b;
   if (!f.directional()) {
     // w·|τe − τm| ≤ w·|τe| + w·|τm|

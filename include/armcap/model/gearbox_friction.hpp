@@ -38,6 +38,11 @@ struct GearboxFriction {
   /// BAM's friction budget (compute_frictions' `frictionloss`, N·m) with motor torque τm,
   /// external torque τe and Stribeck coefficient c.
   double budget(double motor_torque, double external_torque, double stribeck) const;
+  /// The budget's part that depends on neither torque, on every piece: friction_base, and
+  /// friction_stribeck weighted by the Stribeck coefficient.
+  double fixed_budget(double stribeck) const {
+    return friction_base + stribeck * friction_stribeck;
+  }
 };
 
 /// The budget on the part of the (τm, τe) plane where every absolute value and every switch of
@@ -82,7 +87,7 @@ inline BudgetSides budget_sides(const GearboxFriction& f, double tm, double te) 
 /// The piece of `f`'s budget (Stribeck coefficient c) on those sides.
 inline LocalBudget budget_piece(const GearboxFriction& f, double c, const BudgetSides& sides) {
   LocalBudget b;
-  b.k0 = f.friction_base + c * f.friction_stribeck;
+  b.k0 = f.fixed_budget(c);
   // w·|external·τe − motor·τm| on the given side.
   const auto add_absolute = [&](bool positive, double w, double external, double motor) {
     const double side = positive ? w : -w;
