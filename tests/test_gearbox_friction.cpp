@@ -227,6 +227,11 @@ TEST_CASE("BAM's balance on random motions: its first root, and the first payloa
       const double limit = std::abs(m.torque) * (1.0 + 3.0 * std::abs(u(rng))) + 1e-3;
       const double kg = payload_at_motor_limit(f, motion, t0, t1, limit);
       CHECK(payload_at_motor_limit_lower_bound(f, motion, t0, t1, limit) <= kg);
+      // Whatever the payload, the motor torque stays under its bound.
+      const MotorTorqueBound most = motor_torque_bound(f, motion, t0, t1);
+      for (const double at : {0.0, 0.3, 1.0, 3.0, 30.0})
+        CHECK(std::abs(motor_torque(f, motion, t0 + at * t1).torque) <=
+              most.at(at) * (1.0 + 1e-12));
       if (!std::isfinite(kg)) continue;
       const auto over = [&](double at) {
         return std::abs(motor_torque(f, motion, t0 + at * t1).torque) >= limit * (1.0 - 1e-12);

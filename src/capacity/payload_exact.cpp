@@ -1,6 +1,7 @@
 // The exact payload limit from the affine decomposition τ = τ₀ + m·τ₁, and the direct check
 // every other method judges a payload by.
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <sstream>
@@ -51,8 +52,10 @@ struct MeanSquare {
   double at(double x) const { return c + x * (2.0 * b + x * (a + x * (d + x * e))); }
   double rate(double x) const { return 2.0 * b + x * (2.0 * a + x * (3.0 * d + x * 4.0 * e)); }
 };
-// `solved` holds every sample's servo torque at the last payload tried (and then the hold's):
-// each is the hint for the same sample's balance at m, and is replaced by its answer.
+// `solved` holds every sample's servo torque at the last payload tried (and then the hold's),
+// each replaced by its answer at m. A sample's balance starts on the sides of the one before it
+// at m (a step in m moves many samples across a side, a step in time few); the first, and the
+// hold, on their own at the last payload.
 MeanSquare gearbox_mean_square(const PayloadTorques& torques, const TrajectorySamples& samples,
                                const CycleWeights& w, int j, double m,
                                std::vector<MotorTorque>& solved) {
@@ -68,7 +71,7 @@ MeanSquare gearbox_mean_square(const PayloadTorques& torques, const TrajectorySa
   const Eigen::Index count = samples.t.size();
   for (Eigen::Index k = 0; k < count; ++k) {
     MotorTorque& t = solved[static_cast<std::size_t>(k)];
-    t = torques.servo_torque(j, k, m, &t);
+    t = torques.servo_torque(j, k, m, k > 0 ? &solved[static_cast<std::size_t>(k) - 1] : &t);
     add(w.samples(k), t, torques.tau1(j, k));
   }
   if (w.rest > 0.0) {
@@ -120,6 +123,66 @@ double gearbox_continuous_bound(const PayloadTorques& torques, const TrajectoryS
     at = gearbox_mean_square(torques, samples, w, j, m, solved);
   }
   return m;
+}
+
+// A gearbox joint's continuous rating, its mean square servo torque unloaded (squared rating R2)
+// and Newton's first step from it, while it waits for its passes.
+struct GearboxRating {
+  int joint = 0;
+  double R2 = 0.0;
+  MeanSquare unloaded;
+  double first_step = 0.0;
+};
+
+// A bound on joint j's mean square servo torque over the cycle with payload m: every sample's
+// motor_torque_bound, squared.
+double mean_square_bound(const PayloadTorques& torques, const CycleWeights& w, int j, double m) {
+  if (!std::isfinite(m)) return m;
+  const GearboxFriction& f = *torques.gearbox[static_cast<std::size_t>(j)];
+  const auto& motions = torques.motions[static_cast<std::size_t>(j)];
+  double sum = 0.0;
+  for (Eigen::Index k = 0; k < w.samples.size(); ++k) {
+    const double u = motor_torque_bound(f, motions[static_cast<std::size_t>(k)], torques.tau0(j, k),
+                                        torques.tau1(j, k))
+                         .at(m);
+    sum += w.samples(k) * u * u;
+  }
+  if (w.rest > 0.0) {
+    const double u =
+        motor_torque_bound(f, gearbox_motion(f, 0.0, 0.0, 0.0), torques.hold0(j), torques.hold1(j))
+            .at(m);
+    sum += w.rest * u * u;
+  }
+  return sum;
+}
+
+// Gearbox joint j's peak-limit lower bounds (payload_at_motor_limit_lower_bound) at every sample
+// into row j of `lower` (inf where the payload is not felt), having checked that the arm holds
+// unloaded; returns the payload at the least of them, the balance solved there.
+double gearbox_lower_bounds(const PayloadTorques& torques, const TrajectorySamples& samples,
+                            const TorqueLimits& limits, int j, Eigen::MatrixXd& lower) {
+  const Eigen::Index count = samples.t.size();
+  if (lower.size() == 0)
+    lower.setConstant(limits.dof(), count, std::numeric_limits<double>::infinity());
+  const GearboxFriction& f = *torques.gearbox[static_cast<std::size_t>(j)];
+  const auto& motions = torques.motions[static_cast<std::size_t>(j)];
+  const auto& unloaded_torques = torques.unloaded[static_cast<std::size_t>(j)];
+  Eigen::Index least = -1;
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const double L = limits.peak(j, samples.qd(j, k));
+    const double unloaded = unloaded_torques[static_cast<std::size_t>(k)].torque;
+    if (std::abs(unloaded) > L)
+      throw NoAnswerError(
+          cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(unloaded), L));
+    const double t1 = torques.tau1(j, k);
+    if (!payload_felt(t1, L)) continue;
+    lower(j, k) = payload_at_motor_limit_lower_bound(f, motions[static_cast<std::size_t>(k)],
+                                                     torques.tau0(j, k), t1, L);
+    if (least < 0 || lower(j, k) < lower(j, least)) least = k;
+  }
+  if (least < 0) return std::numeric_limits<double>::infinity();
+  return payload_at_motor_limit(f, motions[static_cast<std::size_t>(least)], torques.tau0(j, least),
+                                torques.tau1(j, least), limits.peak(j, samples.qd(j, least)));
 }
 
 }  // namespace
@@ -201,30 +264,43 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
   PayloadLimit best;
   best.reason = kUnfeltReason;
   const Eigen::Index count = samples.t.size();
+  // The least bound, the first sample's among equals in joint order, whatever the order the
+  // bounds are found in.
+  const auto take = [&](double bound, int j, Eigen::Index k) {
+    if (bound < best.payload_kg || (bound == best.payload_kg && j < best.joint))
+      best = {bound, j, static_cast<std::size_t>(k), samples.t(k), false, "", false};
+  };
+  // A gearbox joint's balance is solved only where its answer could be below the best so far:
+  // every sample's cheap lower bound first (gearbox_lower_bounds), then the scan, with the
+  // payload at each joint's least bound as a cap (the scan alone picks the answer and its
+  // sample, as without the cap: the sample that sets the minimum has its bound below it).
+  Eigen::MatrixXd lower;
+  double cap = std::numeric_limits<double>::infinity();
   for (int j = 0; j < limits.dof(); ++j) {
     if (!limits.checked(j)) continue;
-    const auto& gearbox = torques.gearbox[static_cast<std::size_t>(j)];
+    if (torques.gearbox[static_cast<std::size_t>(j)]) {
+      cap = std::min(cap, gearbox_lower_bounds(torques, samples, limits, j, lower));
+      continue;
+    }
     for (Eigen::Index k = 0; k < count; ++k) {
       const double L = limits.peak(j, samples.qd(j, k));
       const double t0 = torques.tau0(j, k), t1 = torques.tau1(j, k);
-      const double unloaded = gearbox ? torques.servo_torque(j, k, 0.0).torque : t0;
-      if (std::abs(unloaded) > L)
+      if (std::abs(t0) > L)
         throw NoAnswerError(
-            cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(unloaded), L));
+            cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(t0), L));
       if (!payload_felt(t1, L)) continue;
-      double bound = 0.0;
-      if (gearbox) {
-        // The balance is solved only where its answer could be below the best so far.
-        const auto& motion =
-            torques.motions[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)];
-        if (!(payload_at_motor_limit_lower_bound(*gearbox, motion, t0, t1, L) < best.payload_kg))
-          continue;
-        bound = payload_at_motor_limit(*gearbox, motion, t0, t1, L);
-      } else {
-        bound = payload_bound(t0, t1, L);
-      }
-      if (bound < best.payload_kg)
-        best = {bound, j, static_cast<std::size_t>(k), samples.t(k), false, "", false};
+      take(payload_bound(t0, t1, L), j, k);
+    }
+  }
+  for (int j = 0; j < limits.dof(); ++j) {
+    const auto& gearbox = torques.gearbox[static_cast<std::size_t>(j)];
+    if (!limits.checked(j) || !gearbox) continue;
+    for (Eigen::Index k = 0; k < count; ++k) {
+      if (!(lower(j, k) < std::min(best.payload_kg, cap))) continue;
+      take(payload_at_motor_limit(
+               *gearbox, torques.motions[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)],
+               torques.tau0(j, k), torques.tau1(j, k), limits.peak(j, samples.qd(j, k))),
+           j, k);
     }
   }
   return best;
@@ -236,6 +312,14 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
   best.rms = true;
   best.reason = kUnfeltReason;
   bool rated = false;
+  // The least bound, the first joint's among equals (as in joint order, whatever the order the
+  // bounds are found in).
+  const auto take = [&](double bound, int j, bool thermal) {
+    if (bound < best.payload_kg || (bound == best.payload_kg && j < best.joint))
+      best = {bound, j, 0, 0.0, true, "", false, thermal};
+  };
+  // Gearbox joints' Newton passes wait until every other joint is known (GearboxRating).
+  std::vector<GearboxRating> gearbox_joints;
   // mean over the cycle of (t0 + m t1)² = a m² + 2 b m + c ≤ R²: the larger root.
   const CycleWeights w = cycle_weights(samples);
   for (int j = 0; j < limits.dof(); ++j) {
@@ -254,7 +338,7 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
           throw NoAnswerError("the arm cannot hold even zero payload: " + why.str());
         return {std::numeric_limits<double>::quiet_NaN(), j, 0, 0.0, true, why.str(), false, true};
       }
-      if (bound < best.payload_kg) best = {bound, j, 0, 0.0, true, "", false, true};
+      take(bound, j, true);
       continue;
     }
     if (!limits.checked(j) || !limits.has_rating(j)) continue;
@@ -265,11 +349,10 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
     const double a = w.mean((t1 * t1).matrix(), h1 * h1), b = w.mean((t0 * t1).matrix(), h0 * h1);
     double c = w.mean((t0 * t0).matrix(), h0 * h0);
     const double R = limits.rms(j), R2 = R * R;
-    const auto& gearbox = torques.gearbox[static_cast<std::size_t>(j)];
+    const bool gearbox = torques.gearbox[static_cast<std::size_t>(j)].has_value();
     MeanSquare unloaded;
-    std::vector<MotorTorque> solved;
     if (gearbox) {
-      solved = torques.unloaded[static_cast<std::size_t>(j)];
+      std::vector<MotorTorque> solved = torques.unloaded[static_cast<std::size_t>(j)];
       c = (unloaded = gearbox_mean_square(torques, samples, w, j, 0.0, solved)).c;
     }
     if (c > R2) {
@@ -282,9 +365,22 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
       return {std::numeric_limits<double>::quiet_NaN(), j, 0, 0.0, true, why.str(), false};
     }
     if (!payload_felt(std::sqrt(a), R)) continue;  // the RMS of τ₁ per kg
-    double bound = (-b + std::sqrt(b * b - a * (c - R2))) / a;
-    if (gearbox) bound = gearbox_continuous_bound(torques, samples, w, j, R2, unloaded, solved);
-    if (bound < best.payload_kg) best = {bound, j, 0, 0.0, true, "", false};
+    if (gearbox)
+      gearbox_joints.push_back({j, R2, unloaded, step_to_rating(unloaded, R2)});
+    else
+      take((-b + std::sqrt(b * b - a * (c - R2))) / a, j, false);
+  }
+  // Each gearbox joint's passes run only where its limit could be below the best so far: the
+  // likeliest lowest first (Newton's first step), each skipped where the bound on its servo
+  // torques keeps its mean square below the rating up to the best.
+  std::sort(
+      gearbox_joints.begin(), gearbox_joints.end(),
+      [](const GearboxRating& x, const GearboxRating& y) { return x.first_step < y.first_step; });
+  for (const GearboxRating& g : gearbox_joints) {
+    if (mean_square_bound(torques, w, g.joint, best.payload_kg) < g.R2) continue;
+    std::vector<MotorTorque> solved = torques.unloaded[static_cast<std::size_t>(g.joint)];
+    take(gearbox_continuous_bound(torques, samples, w, g.joint, g.R2, g.unloaded, solved), g.joint,
+         false);
   }
   if (!rated) best.reason = kUnratedReason;
   return best;

@@ -104,18 +104,27 @@ double walked_crossing(const GearboxFriction& f, const HeldLine& l, double u0) {
 bool first_across_jump(const GearboxFriction& f, const HeldLine& l, double u0, double y) {
   const double jump = -l.h;
   if (!(f.quadratic() && l.h != 0.0 && jump > u0 && jump < y)) return true;
-  // Either side of the jump: the budget's linear part there, and the smaller torque's square,
-  // u's before and h's after where |u| grows through |h| (h < 0), else the reverse.
-  LocalBudget linear = piece_along(f, l, jump);
-  linear.qm = linear.qe = 0.0;
+  // At the jump |τm| = |τe| = |h| with the torques opposed, so BAM's absolute values there are
+  // the magnitudes of −(external + motor)·τm and its Stribeck twin, whatever the sides, and u's
+  // coefficient in each is its derivative on the side its argument takes.
+  const double tm = l.motor_moves ? jump : l.h;
+  const double first = -(f.load_friction_external + f.load_friction_motor) * tm;
+  const double second = -(f.load_friction_external_stribeck + f.load_friction_motor_stribeck) * tm;
+  const double side1 = first >= 0.0 ? 1.0 : -1.0, side2 = second >= 0.0 ? 1.0 : -1.0;
+  const double ku =
+      l.motor_moves
+          ? -(side1 * f.load_friction_motor + l.c * side2 * f.load_friction_motor_stribeck)
+          : side1 * f.load_friction_external + l.c * side2 * f.load_friction_external_stribeck;
+  const double linear = f.fixed_budget(l.c) + side1 * first + l.c * side2 * second;
+  // Either side of the jump the smaller torque's square: u's before and h's after where |u|
+  // grows through |h| (h < 0), else the reverse.
   const double u_quad = l.motor_moves ? f.load_friction_motor_quad : f.load_friction_external_quad;
   const double h_quad = l.motor_moves ? f.load_friction_external_quad : f.load_friction_motor_quad;
   const bool growing = l.h < 0.0;
-  const Quadratic base = residual_along(linear, l);
-  const double squared = l.c * l.h * l.h;
-  const double before = base.at(jump) - l.sp * squared * (growing ? u_quad : h_quad);
-  const double after = base.at(jump) - l.sp * squared * (growing ? h_quad : u_quad);
-  const double rise_before = base.c1 - (growing ? 2.0 * l.sp * l.c * u_quad * jump : 0.0);
+  const double base = jump - l.B - l.sp * linear, squared = l.c * l.h * l.h;
+  const double before = base - l.sp * squared * (growing ? u_quad : h_quad);
+  const double after = base - l.sp * squared * (growing ? h_quad : u_quad);
+  const double rise_before = 1.0 - l.sp * ku - (growing ? 2.0 * l.sp * l.c * u_quad * jump : 0.0);
   return before < 0.0 && after < 0.0 && (!(l.sp > 0.0) || rise_before >= 0.0);
 }
 
@@ -305,9 +314,11 @@ double payload_at_motor_limit_lower_bound(const GearboxFriction& f, const Gearbo
   const double viscous = f.friction_viscous * motion.speed;
   double friction = 0.0;
   if (side * s > 0.0) {
-    const BudgetBound b = budget_bound(f, motion.stribeck, limit);
+    const BudgetBound b = budget_bound(f, motion.stribeck);
     if (!(b.per_external < 1.0)) return -kInf;
-    friction = (b.fixed +
+    // min(τm², τe²) ≤ limit²
+    const double at_limit = b.fixed + limit * (b.per_motor + b.square * limit);
+    friction = (at_limit +
                 b.per_external * (std::abs(motion.armature_torque) + limit + std::abs(viscous))) /
                (1.0 - b.per_external);
   }
@@ -315,6 +326,22 @@ double payload_at_motor_limit_lower_bound(const GearboxFriction& f, const Gearbo
   // rounding never skips the sample that sets the minimum.
   const double bound = (limit - side * (t0 + viscous) - friction) / std::abs(t1);
   return bound - 1e-9 * std::abs(bound);
+}
+
+MotorTorqueBound motor_torque_bound(const GearboxFriction& f, const GearboxMotion& motion,
+                                    double t0, double t1) {
+  // x = s·τm is the first x ≥ A = s·(τj + d·q̇) where ρ(x) = x − A − F(x, e) reaches zero (at
+  // rest, with s the sign of a load about to backdrive the servo; or τm = 0). With
+  // F ≤ fixed + per_motor·|x| + G, G = per_external·|τe| + square·τe² (budget_bound, the square's
+  // minimum taken at τe), ρ(x*) ≥ 0 at x* = (|A| + fixed + G) / (1 − per_motor) ≥ |A|, so
+  // −|A| ≤ A ≤ x ≤ x*: |τm| ≤ x*, where |A| ≤ |t0 + d·q̇| + m·|t1| and |τe| ≤ |a − t0| + m·|t1|.
+  const BudgetBound b = budget_bound(f, motion.stribeck);
+  if (!(b.per_motor < 1.0)) return {kInf, 0.0, 0.0};
+  const double k = 1.0 / (1.0 - b.per_motor), T = std::abs(t1);
+  const double A0 = std::abs(t0 + f.friction_viscous * motion.speed);
+  const double E0 = std::abs(motion.armature_torque - t0);
+  return {k * (A0 + b.fixed + E0 * (b.per_external + b.square * E0)),
+          k * T * (1.0 + b.per_external + 2.0 * b.square * E0), k * b.square * T * T};
 }
 
 JointVector gearbox_friction_torques(const DynamicsModel& model, const JointVector& qd,

@@ -41,23 +41,20 @@ BudgetSwitches budget_switches(const GearboxFriction& f) {
   return s;
 }
 
-BudgetBound budget_bound(const GearboxFriction& f, double c, double motor_torque) {
-  const double M = std::abs(motor_torque);
+BudgetBound budget_bound(const GearboxFriction& f, double c) {
   BudgetBound b;
   b.fixed = f.fixed_budget(c);
   if (!f.load_dependent()) return b;
   if (!f.directional()) {
     // w·|τe − τm| ≤ w·|τe| + w·|τm|
-    const double w = f.load_friction_base + c * f.load_friction_stribeck;
-    b.fixed += w * M;
-    b.per_external = w;
+    b.per_motor = b.per_external = f.load_friction_base + c * f.load_friction_stribeck;
     return b;
   }
-  b.fixed += (f.load_friction_motor + c * f.load_friction_motor_stribeck) * M;
+  b.per_motor = f.load_friction_motor + c * f.load_friction_motor_stribeck;
   b.per_external = f.load_friction_external + c * f.load_friction_external_stribeck;
   // A square only where the torques oppose: τe² while |τe| < |τm|, else τm².
   if (f.quadratic())
-    b.fixed += c * std::max(f.load_friction_motor_quad, f.load_friction_external_quad) * M * M;
+    b.square = c * std::max(f.load_friction_motor_quad, f.load_friction_external_quad);
   return b;
 }
 

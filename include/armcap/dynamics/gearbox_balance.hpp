@@ -57,6 +57,16 @@ double payload_at_motor_limit(const GearboxFriction& f, const GearboxMotion& mot
 double payload_at_motor_limit_lower_bound(const GearboxFriction& f, const GearboxMotion& motion,
                                           double t0, double t1, double limit);
 
+/// A bound on |τm| at every payload m ≥ 0 when the joint torque is t0 + m·t1 in the same motion:
+/// |τm| ≤ u0 + u1·m + u2·m², from budget_bound. u0 = inf where the budget may grow as fast as the
+/// motor torque.
+struct MotorTorqueBound {
+  double u0 = 0.0, u1 = 0.0, u2 = 0.0;
+  double at(double m) const { return u0 + m * (u1 + m * u2); }
+};
+MotorTorqueBound motor_torque_bound(const GearboxFriction& f, const GearboxMotion& motion,
+                                    double t0, double t1);
+
 /// The gearbox friction a servo with BAM's applies in a simulation, d·q̇ + F(τm, τe, q̇)·sign(q̇)
 /// (tanh(q̇ / ε) where the terms smooth it), with τm the motor torque and τe = −bias, the torque
 /// the arm and payload put on the shaft at the state (gravity, Coriolis and centrifugal): the

@@ -122,10 +122,11 @@ struct BudgetSwitches {
 };
 BudgetSwitches budget_switches(const GearboxFriction& f);
 
-/// A bound on the budget with |τm| = motor_torque, whatever τe: F ≤ fixed + per_external·|τe|.
+/// A bound on the budget at Stribeck coefficient c, whatever the torques:
+/// F ≤ fixed + per_motor·|τm| + per_external·|τe| + square·min(τm², τe²).
 struct BudgetBound {
-  double fixed = 0.0, per_external = 0.0;
+  double fixed = 0.0, per_motor = 0.0, per_external = 0.0, square = 0.0;
 };
-BudgetBound budget_bound(const GearboxFriction& f, double stribeck, double motor_torque);
+BudgetBound budget_bound(const GearboxFriction& f, double stribeck);
 
 }  // namespace armcap
