@@ -51,33 +51,43 @@ struct MeanSquare {
   double a = 0.0, b = 0.0, c = 0.0, d = 0.0, e = 0.0;
   double at(double x) const { return c + x * (2.0 * b + x * (a + x * (d + x * e))); }
   double rate(double x) const { return 2.0 * b + x * (2.0 * a + x * (3.0 * d + x * 4.0 * e)); }
+  /// One sample's servo torque t (weight `weight` in the cycle, payload torque t1 per kg).
+  void add(double weight, const MotorTorque& t, double t1) {
+    const double slope = t.slope * t1, bend = t.curvature * t1 * t1;  // dτm/dm, d²τm/dm²
+    a += weight * (slope * slope + t.torque * bend);
+    b += weight * t.torque * slope;
+    c += weight * t.torque * t.torque;
+    d += weight * slope * bend;
+    e += weight * 0.25 * bend * bend;
+  }
 };
-// `solved` holds every sample's servo torque at the last payload tried (and then the hold's),
-// each replaced by its answer at m. A sample's balance starts on the sides of the one before it
-// at m (a step in m moves many samples across a side, a step in time few); the first, and the
-// hold, on their own at the last payload.
+// The expansion at zero payload, of the servo torques unloaded (PayloadTorques::unloaded).
+MeanSquare unloaded_mean_square(const PayloadTorques& torques, const CycleWeights& w, int j) {
+  MeanSquare ms;
+  const auto& at = torques.unloaded[static_cast<std::size_t>(j)];
+  for (Eigen::Index k = 0; k < w.samples.size(); ++k)
+    ms.add(w.samples(k), at[static_cast<std::size_t>(k)], torques.tau1(j, k));
+  if (w.rest > 0.0) ms.add(w.rest, at.back(), torques.hold1(j));
+  return ms;
+}
+// The expansion at payload m > 0. `solved` holds every sample's servo torque at the last payload
+// tried (and then the hold's), each replaced by its answer at m. A sample's balance starts on the
+// sides of the one before it at m (a step in m moves many samples across a side, a step in time
+// few); the first, and the hold, on their own at the last payload.
 MeanSquare gearbox_mean_square(const PayloadTorques& torques, const TrajectorySamples& samples,
                                const CycleWeights& w, int j, double m,
                                std::vector<MotorTorque>& solved) {
   MeanSquare ms;
-  const auto add = [&](double weight, const MotorTorque& t, double t1) {
-    const double slope = t.slope * t1, bend = t.curvature * t1 * t1;  // dτm/dm, d²τm/dm²
-    ms.a += weight * (slope * slope + t.torque * bend);
-    ms.b += weight * t.torque * slope;
-    ms.c += weight * t.torque * t.torque;
-    ms.d += weight * slope * bend;
-    ms.e += weight * 0.25 * bend * bend;
-  };
   const Eigen::Index count = samples.t.size();
   for (Eigen::Index k = 0; k < count; ++k) {
     MotorTorque& t = solved[static_cast<std::size_t>(k)];
     t = torques.servo_torque(j, k, m, k > 0 ? &solved[static_cast<std::size_t>(k) - 1] : &t);
-    add(w.samples(k), t, torques.tau1(j, k));
+    ms.add(w.samples(k), t, torques.tau1(j, k));
   }
   if (w.rest > 0.0) {
     MotorTorque& t = solved.back();
     t = torques.servo_hold(j, m, &t);
-    add(w.rest, t, torques.hold1(j));
+    ms.add(w.rest, t, torques.hold1(j));
   }
   return ms;
 }
@@ -351,10 +361,7 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
     const double R = limits.rms(j), R2 = R * R;
     const bool gearbox = torques.gearbox[static_cast<std::size_t>(j)].has_value();
     MeanSquare unloaded;
-    if (gearbox) {
-      std::vector<MotorTorque> solved = torques.unloaded[static_cast<std::size_t>(j)];
-      c = (unloaded = gearbox_mean_square(torques, samples, w, j, 0.0, solved)).c;
-    }
+    if (gearbox) c = (unloaded = unloaded_mean_square(torques, w, j)).c;
     if (c > R2) {
       std::ostringstream why;
       why.precision(6);

@@ -95,15 +95,14 @@ double walked_crossing(const GearboxFriction& f, const HeldLine& l, double u0) {
   return kInf;
 }
 
-// Whether a root y of the residual past u0 (rising there, where ρ is concave) is the first:
-// along the line BAM's budget is convex but at one point, u = −h, where m6's squares switch from
+// Along the line BAM's budget is convex but at one point, u = −h, where m6's squares switch from
 // one torque's to the other's and it jumps (the absolute values are convex; each square is a
 // constant or a parabola reaching zero flat). So ρ is concave (sp = +1) or convex (sp = −1) on
-// either side of that point. Where it lies between u0 and y, both sides must be below zero
-// there, and a concave left side still rising.
-bool first_across_jump(const GearboxFriction& f, const HeldLine& l, double u0, double y) {
+// either side of that point. Where it lies between u0 and a root y (rising there, where ρ is
+// concave), y is the first root if both sides are below zero there, and a concave left side
+// still rising.
+[[gnu::noinline]] bool first_across_this_jump(const GearboxFriction& f, const HeldLine& l) {
   const double jump = -l.h;
-  if (!(f.quadratic() && l.h != 0.0 && jump > u0 && jump < y)) return true;
   // At the jump |τm| = |τe| = |h| with the torques opposed, so BAM's absolute values there are
   // the magnitudes of −(external + motor)·τm and its Stribeck twin, whatever the sides, and u's
   // coefficient in each is its derivative on the side its argument takes.
@@ -126,6 +125,14 @@ bool first_across_jump(const GearboxFriction& f, const HeldLine& l, double u0, d
   const double after = base - l.sp * squared * (growing ? h_quad : u_quad);
   const double rise_before = 1.0 - l.sp * ku - (growing ? 2.0 * l.sp * l.c * u_quad * jump : 0.0);
   return before < 0.0 && after < 0.0 && (!(l.sp > 0.0) || rise_before >= 0.0);
+}
+
+// Whether a root y of the residual past u0 (rising there, where ρ is concave) is the first: only
+// m6's jump can hide one before it (first_across_this_jump, out of line so that the path with no
+// jump between stays short).
+bool first_across_jump(const GearboxFriction& f, const HeldLine& l, double u0, double y) {
+  const double jump = -l.h;
+  return !(f.quadratic() && l.h != 0.0 && jump > u0 && jump < y) || first_across_this_jump(f, l);
 }
 
 // The first crossing by Newton's method on the pieces from the sides `at` (the root of a piece,
@@ -185,6 +192,21 @@ double motor_root_on(const GearboxFriction& f, const HeldLine& l, const BudgetSi
   return x;
 }
 
+// The motor line's first crossing where no closed-form step from a hint holds: Newton's method
+// from the hint's sides (or A's), else the walk. Out of line: the path with a good hint stays
+// short.
+[[gnu::noinline]] double motor_crossing(const GearboxFriction& f, const HeldLine& l,
+                                        const BudgetSides* hint, BudgetSides& sides) {
+  const double A = l.B, e = l.h;
+  const BudgetSides first = hint ? *hint : budget_sides(f, A, e);
+  double x = proved_crossing(f, l, A, first, f.fixed_budget(l.c) > 0.0, sides);
+  if (std::isnan(x)) {
+    x = walked_crossing(f, l, A);
+    if (std::isfinite(x)) sides = budget_sides(f, x, e);
+  }
+  return x;
+}
+
 double sign_of(double v) {
   return (v > 0.0) - (v < 0.0);
 }
@@ -240,18 +262,15 @@ MotorTorque motor_torque(const GearboxFriction& f, const GearboxMotion& motion, 
   const HeldLine held{true, e, A, 1.0, c};
   const bool near_fits = near && near->sign == s && std::isfinite(near->torque);
   LocalBudget b;
+  BudgetSides sides;  // not m's own: m then stays out of memory where the hint's sides hold
   double x = near_fits ? motor_root_on(f, held, near->sides, b) : kInf;
   if (std::isfinite(x)) {
-    m.sides = near->sides;
+    sides = near->sides;
   } else {
-    const BudgetSides first = near_fits ? near->sides : budget_sides(f, A, e);
-    x = proved_crossing(f, held, A, first, f.fixed_budget(c) > 0.0, m.sides);
-    if (std::isnan(x)) {
-      x = walked_crossing(f, held, A);
-      if (std::isfinite(x)) m.sides = budget_sides(f, x, e);
-    }
-    b = budget_piece(f, c, m.sides);
+    x = motor_crossing(f, held, near_fits ? &near->sides : nullptr, sides);
+    b = budget_piece(f, c, sides);
   }
+  m.sides = sides;
   m.torque = s * x;
   m.friction = m.torque - joint_torque;
   m.sign = s;

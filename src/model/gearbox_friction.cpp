@@ -4,7 +4,6 @@
 
 #include "armcap/model/gearbox_friction.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace armcap {
@@ -39,23 +38,6 @@ BudgetSwitches budget_switches(const GearboxFriction& f) {
     add(-1.0, 1.0);
   }
   return s;
-}
-
-BudgetBound budget_bound(const GearboxFriction& f, double c) {
-  BudgetBound b;
-  b.fixed = f.fixed_budget(c);
-  if (!f.load_dependent()) return b;
-  if (!f.directional()) {
-    // w·|τe − τm| ≤ w·|τe| + w·|τm|
-    b.per_motor = b.per_external = f.load_friction_base + c * f.load_friction_stribeck;
-    return b;
-  }
-  b.per_motor = f.load_friction_motor + c * f.load_friction_motor_stribeck;
-  b.per_external = f.load_friction_external + c * f.load_friction_external_stribeck;
-  // A square only where the torques oppose: τe² while |τe| < |τm|, else τm².
-  if (f.quadratic())
-    b.square = c * std::max(f.load_friction_motor_quad, f.load_friction_external_quad);
-  return b;
 }
 
 }  // namespace armcap

@@ -5,6 +5,7 @@
 // each, plus a viscous term. Six models, m1 (Coulomb) to m6 (Stribeck, load-dependent,
 // directional, quadratic); every parameter BAM's m6 lacks is zero here.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -127,6 +128,22 @@ BudgetSwitches budget_switches(const GearboxFriction& f);
 struct BudgetBound {
   double fixed = 0.0, per_motor = 0.0, per_external = 0.0, square = 0.0;
 };
-BudgetBound budget_bound(const GearboxFriction& f, double stribeck);
+/// Here, not in a source file, as budget_sides: the payload limits bound every sample with it.
+inline BudgetBound budget_bound(const GearboxFriction& f, double c) {
+  BudgetBound b;
+  b.fixed = f.fixed_budget(c);
+  if (!f.load_dependent()) return b;
+  if (!f.directional()) {
+    // w·|τe − τm| ≤ w·|τe| + w·|τm|
+    b.per_motor = b.per_external = f.load_friction_base + c * f.load_friction_stribeck;
+    return b;
+  }
+  b.per_motor = f.load_friction_motor + c * f.load_friction_motor_stribeck;
+  b.per_external = f.load_friction_external + c * f.load_friction_external_stribeck;
+  // A square only where the torques oppose: τe² while |τe| < |τm|, else τm².
+  if (f.quadratic())
+    b.square = c * std::max(f.load_friction_motor_quad, f.load_friction_external_quad);
+  return b;
+}
 
 }  // namespace armcap
