@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <new>
 #include <sstream>
 
 #include "armcap/capacity/payload_exact.hpp"
@@ -241,11 +242,15 @@ void payload_torques(const DynamicsModel& model, DynamicsData& data,
     unloaded.resize(static_cast<std::size_t>(count) + 1);
     for (Eigen::Index i = 0; i < count; ++i) {
       const auto at = static_cast<std::size_t>(i);
-      motion[at] = gearbox_motion(*f, k.body(j).reflected_inertia * samples.qdd(j, i),
-                                  samples.qd(j, i), samples.qdd(j, i));
-      // Each instant starts on the sides of the one before.
-      unloaded[at] =
-          motor_torque(*f, motion[at], out.tau0(j, i), i > 0 ? &unloaded[at - 1] : nullptr);
+      // Both built in place, not assigned: an assignment copies the answer through the stack,
+      // where the copy's 16-byte loads of the callee's 8-byte stores wait for them to reach memory
+      // (7-8 % of the exact payload's time with BAM's friction). Each instant starts on the sides
+      // of the one before.
+      ::new (&motion[at])
+          GearboxMotion(gearbox_motion(*f, k.body(j).reflected_inertia * samples.qdd(j, i),
+                                       samples.qd(j, i), samples.qdd(j, i)));
+      ::new (&unloaded[at]) MotorTorque(
+          motor_torque(*f, motion[at], out.tau0(j, i), i > 0 ? &unloaded[at - 1] : nullptr));
     }
     unloaded.back() = motor_torque(*f, gearbox_motion(*f, 0.0, 0.0, 0.0), out.hold0(j));
   }
