@@ -260,7 +260,7 @@ MotorTorque PayloadTorques::servo_torque(int j, Eigen::Index k, double m,
                                          const MotorTorque* near) const {
   const double tau = tau0(j, k) + m * tau1(j, k);
   const auto& f = gearbox[static_cast<std::size_t>(j)];
-  if (!f) return {tau, 0.0, 1.0, 0.0, 0.0, {}};
+  if (!f) return MotorTorque::ideal(tau);
   if (m == 0.0) return unloaded[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)];
   return motor_torque(*f, motions[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)], tau,
                       near);
@@ -269,7 +269,7 @@ MotorTorque PayloadTorques::servo_torque(int j, Eigen::Index k, double m,
 MotorTorque PayloadTorques::servo_hold(int j, double m, const MotorTorque* near) const {
   const double tau = hold0(j) + m * hold1(j);
   const auto& f = gearbox[static_cast<std::size_t>(j)];
-  if (!f) return {tau, 0.0, 1.0, 0.0, 0.0, {}};
+  if (!f) return MotorTorque::ideal(tau);
   if (m == 0.0) return unloaded[static_cast<std::size_t>(j)].back();
   return motor_torque(*f, gearbox_motion(*f, 0.0, 0.0, 0.0), tau, near);
 }

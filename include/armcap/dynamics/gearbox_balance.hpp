@@ -28,6 +28,13 @@ struct MotorTorque {
   // or the next instant of a motion) starts there.
   double sign = 0.0;
   BudgetSides sides;
+
+  /// A servo without gearbox friction: τm = τj.
+  static MotorTorque ideal(double joint_torque) {
+    MotorTorque m;
+    m.torque = joint_torque;
+    return m;
+  }
 };
 
 /// What the balance needs of a joint's motion at one instant, worked out once per instant.
