@@ -62,10 +62,24 @@ struct MeanSquare {
     e += weight * 0.25 * bend * bend;
   }
 };
-// The expansion at zero payload, of the servo torques unloaded (PayloadTorques::unloaded).
-MeanSquare unloaded_mean_square(const PayloadTorques& torques, const CycleWeights& w, int j) {
+// Joint j's servo torques with no payload, at every sample and then holding, each instant's
+// balance started on the sides of the one before.
+std::vector<MotorTorque> unloaded_servo_torques(const PayloadTorques& torques, int j) {
+  const Eigen::Index count = torques.tau0.cols();
+  std::vector<MotorTorque> at(static_cast<std::size_t>(count) + 1);
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    // Built in place, not assigned: an assignment copies the answer through the stack, where
+    // the copy's 16-byte loads of the callee's 8-byte stores wait for them to reach memory.
+    ::new (&at[i]) MotorTorque(torques.servo_torque(j, k, 0.0, k > 0 ? &at[i - 1] : nullptr));
+  }
+  at.back() = torques.servo_hold(j, 0.0);
+  return at;
+}
+// The expansion at zero payload, of the servo torques unloaded `at` (unloaded_servo_torques).
+MeanSquare unloaded_mean_square(const PayloadTorques& torques, const CycleWeights& w, int j,
+                                const std::vector<MotorTorque>& at) {
   MeanSquare ms;
-  const auto& at = torques.unloaded[static_cast<std::size_t>(j)];
   for (Eigen::Index k = 0; k < w.samples.size(); ++k)
     ms.add(w.samples(k), at[static_cast<std::size_t>(k)], torques.tau1(j, k));
   if (w.rest > 0.0) ms.add(w.rest, at.back(), torques.hold1(j));
@@ -136,13 +150,11 @@ double gearbox_continuous_bound(const PayloadTorques& torques, const TrajectoryS
   return m;
 }
 
-// A gearbox joint's continuous rating, its mean square servo torque unloaded (squared rating R2)
-// and Newton's first step from it, while it waits for its passes.
+// A gearbox joint's squared continuous rating and its limit without the friction, while it waits
+// for its passes.
 struct GearboxRating {
   int joint = 0;
-  double R2 = 0.0;
-  MeanSquare unloaded;
-  double first_step = 0.0;
+  double R2 = 0.0, frictionless = 0.0;
 };
 
 // A bound on joint j's mean square servo torque over the cycle with payload m: every sample's
@@ -177,18 +189,20 @@ double gearbox_lower_bounds(const PayloadTorques& torques, const TrajectorySampl
     lower.setConstant(limits.dof(), count, std::numeric_limits<double>::infinity());
   const GearboxFriction& f = *torques.gearbox[static_cast<std::size_t>(j)];
   const auto& motions = torques.motions[static_cast<std::size_t>(j)];
-  const auto& unloaded_torques = torques.unloaded[static_cast<std::size_t>(j)];
   Eigen::Index least = -1;
   for (Eigen::Index k = 0; k < count; ++k) {
     const double L = limits.peak(j, samples.qd(j, k));
-    const double unloaded = unloaded_torques[static_cast<std::size_t>(k)].torque;
-    if (std::abs(unloaded) > L)
-      throw NoAnswerError(
-          cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(unloaded), L));
+    const GearboxMotion& motion = motions[static_cast<std::size_t>(k)];
+    const double t0 = torques.tau0(j, k);
+    // The balance unloaded is solved only where the bound on it does not settle the check.
+    if (!(motor_torque_bound(f, motion, t0, 0.0).u0 <= L)) {
+      const double unloaded = std::abs(motor_torque(f, motion, t0).torque);
+      if (unloaded > L)
+        throw NoAnswerError(cannot_hold(limits, j, samples.t(k), samples.qd(j, k), unloaded, L));
+    }
     const double t1 = torques.tau1(j, k);
     if (!payload_felt(t1, L)) continue;
-    lower(j, k) = payload_at_motor_limit_lower_bound(f, motions[static_cast<std::size_t>(k)],
-                                                     torques.tau0(j, k), t1, L);
+    lower(j, k) = payload_at_motor_limit_lower_bound(f, motion, t0, t1, L);
     if (least < 0 || lower(j, k) < lower(j, least)) least = k;
   }
   if (least < 0) return std::numeric_limits<double>::infinity();
@@ -230,29 +244,17 @@ void payload_torques(const DynamicsModel& model, DynamicsData& data,
   const detail::DynamicsConstants& k = detail::constants(model);
   out.gearbox = k.gearbox;
   out.motions.resize(static_cast<std::size_t>(n));
-  out.unloaded.resize(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {
     const auto& f = k.gearbox[static_cast<std::size_t>(j)];
     auto& motion = out.motions[static_cast<std::size_t>(j)];
-    auto& unloaded = out.unloaded[static_cast<std::size_t>(j)];
     motion.clear();
-    unloaded.clear();
     if (!f) continue;
     motion.resize(static_cast<std::size_t>(count));
-    unloaded.resize(static_cast<std::size_t>(count) + 1);
-    for (Eigen::Index i = 0; i < count; ++i) {
-      const auto at = static_cast<std::size_t>(i);
-      // Both built in place, not assigned: an assignment copies the answer through the stack,
-      // where the copy's 16-byte loads of the callee's 8-byte stores wait for them to reach memory
-      // (7-8 % of the exact payload's time with BAM's friction). Each instant starts on the sides
-      // of the one before.
-      ::new (&motion[at])
+    for (Eigen::Index i = 0; i < count; ++i)
+      // Built in place, not assigned (as in unloaded_servo_torques).
+      ::new (&motion[static_cast<std::size_t>(i)])
           GearboxMotion(gearbox_motion(*f, k.body(j).reflected_inertia * samples.qdd(j, i),
                                        samples.qd(j, i), samples.qdd(j, i)));
-      ::new (&unloaded[at]) MotorTorque(
-          motor_torque(*f, motion[at], out.tau0(j, i), i > 0 ? &unloaded[at - 1] : nullptr));
-    }
-    unloaded.back() = motor_torque(*f, gearbox_motion(*f, 0.0, 0.0, 0.0), out.hold0(j));
   }
 }
 
@@ -261,7 +263,6 @@ MotorTorque PayloadTorques::servo_torque(int j, Eigen::Index k, double m,
   const double tau = tau0(j, k) + m * tau1(j, k);
   const auto& f = gearbox[static_cast<std::size_t>(j)];
   if (!f) return MotorTorque::ideal(tau);
-  if (m == 0.0) return unloaded[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)];
   return motor_torque(*f, motions[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)], tau,
                       near);
 }
@@ -270,7 +271,6 @@ MotorTorque PayloadTorques::servo_hold(int j, double m, const MotorTorque* near)
   const double tau = hold0(j) + m * hold1(j);
   const auto& f = gearbox[static_cast<std::size_t>(j)];
   if (!f) return MotorTorque::ideal(tau);
-  if (m == 0.0) return unloaded[static_cast<std::size_t>(j)].back();
   return motor_torque(*f, gearbox_motion(*f, 0.0, 0.0, 0.0), tau, near);
 }
 
@@ -365,8 +365,14 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
     double c = w.mean((t0 * t0).matrix(), h0 * h0);
     const double R = limits.rms(j), R2 = R * R;
     const bool gearbox = torques.gearbox[static_cast<std::size_t>(j)].has_value();
-    MeanSquare unloaded;
-    if (gearbox) c = (unloaded = unloaded_mean_square(torques, w, j)).c;
+    // Without the friction, the larger root (NaN where the arm is past its rating unloaded).
+    const double frictionless = (-b + std::sqrt(b * b - a * (c - R2))) / a;
+    if (gearbox) {
+      // The unloaded balances are solved only where the bound on their mean square does not
+      // keep it under the rating.
+      c = mean_square_bound(torques, w, j, 0.0);
+      if (c > R2) c = unloaded_mean_square(torques, w, j, unloaded_servo_torques(torques, j)).c;
+    }
     if (c > R2) {
       std::ostringstream why;
       why.precision(6);
@@ -378,20 +384,22 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
     }
     if (!payload_felt(std::sqrt(a), R)) continue;  // the RMS of τ₁ per kg
     if (gearbox)
-      gearbox_joints.push_back({j, R2, unloaded, step_to_rating(unloaded, R2)});
+      gearbox_joints.push_back({j, R2, std::isnan(frictionless) ? 0.0 : frictionless});
     else
-      take((-b + std::sqrt(b * b - a * (c - R2))) / a, j, false);
+      take(frictionless, j, false);
   }
   // Each gearbox joint's passes run only where its limit could be below the best so far: the
-  // likeliest lowest first (Newton's first step), each skipped where the bound on its servo
+  // likeliest lowest first (as without the friction), each skipped where the bound on its servo
   // torques keeps its mean square below the rating up to the best.
-  std::sort(
-      gearbox_joints.begin(), gearbox_joints.end(),
-      [](const GearboxRating& x, const GearboxRating& y) { return x.first_step < y.first_step; });
+  std::sort(gearbox_joints.begin(), gearbox_joints.end(),
+            [](const GearboxRating& x, const GearboxRating& y) {
+              return x.frictionless < y.frictionless;
+            });
   for (const GearboxRating& g : gearbox_joints) {
     if (mean_square_bound(torques, w, g.joint, best.payload_kg) < g.R2) continue;
-    std::vector<MotorTorque> solved = torques.unloaded[static_cast<std::size_t>(g.joint)];
-    take(gearbox_continuous_bound(torques, samples, w, g.joint, g.R2, g.unloaded, solved), g.joint,
+    std::vector<MotorTorque> solved = unloaded_servo_torques(torques, g.joint);
+    const MeanSquare unloaded = unloaded_mean_square(torques, w, g.joint, solved);
+    take(gearbox_continuous_bound(torques, samples, w, g.joint, g.R2, unloaded, solved), g.joint,
          false);
   }
   if (!rated) best.reason = kUnratedReason;
@@ -421,9 +429,11 @@ PayloadLimit exact_overload_limit(const PayloadTorques& torques, const Trajector
       return gearbox ? payload_at_motor_limit(*gearbox, *motion, t0, t1, protection->threshold)
                      : payload_bound(t0, t1, protection->threshold);
     };
+    MotorTorque unloaded;  // each instant's balance started on the sides of the one before
     for (std::size_t k = 0; k < count; ++k) {
       const auto i = static_cast<Eigen::Index>(k);
-      over[k] = passes(torques.tau0(j, i), torques.tau1(j, i), torques.servo_torque(j, i, 0.0),
+      unloaded = torques.servo_torque(j, i, 0.0, k > 0 ? &unloaded : nullptr);
+      over[k] = passes(torques.tau0(j, i), torques.tau1(j, i), unloaded,
                        gearbox ? &torques.motions[static_cast<std::size_t>(j)][k] : nullptr);
     }
     if (rest) {

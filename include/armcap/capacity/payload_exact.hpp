@@ -67,8 +67,6 @@ struct PayloadTorques {
   JointVector hold0, hold1;
   std::vector<std::optional<GearboxFriction>> gearbox;
   std::vector<std::vector<GearboxMotion>> motions;
-  /// The servo torques with no payload, at every sample and then holding (gearbox joints only).
-  std::vector<std::vector<MotorTorque>> unloaded;
 
   /// The servo's torque at sample k with payload m: the joint torque, or BAM's balance on it
   /// (`near`: its answer at a nearby payload, motor_torque's hint).
