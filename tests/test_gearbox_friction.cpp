@@ -396,6 +396,52 @@ TEST_CASE("the exact payload with BAM's friction equals a bisection on full eval
   }
 }
 
+TEST_CASE(
+    "with BAM's friction, an arm past a limit unloaded is told what a full evaluation needs") {
+  // The limits' bounds on the balance settle most samples' check that the arm holds unloaded;
+  // where they cannot, the balance itself says by how much. The shoulder pan (joint 1, the first
+  // checked) with every limit divided by 10^6.
+  Task task = load_task(source_path("robots/tasks/so101_pick_place.json"));
+  const Robot robot = so101_with_friction(6);
+  // The number after `marker` in the error.
+  const auto after = [](const std::string& why, const std::string& marker) {
+    const auto at = why.find(marker);
+    REQUIRE(at != std::string::npos);
+    return std::stod(why.substr(at + marker.size()));
+  };
+  SUBCASE("peak") {
+    task.peak_factor = 1e6;
+    const PayloadProblem p(robot, task);
+    const TaskRequirements r = task_requirements(p.model, p.samples, nullptr);
+    Eigen::Index first = 0;
+    while (std::abs(r.torque(0, first)) <= p.limits.peak(0, p.samples.qd(0, first))) ++first;
+    try {
+      exact_payload_limits(p.torques, p.samples, p.limits);
+      FAIL("no error");
+    } catch (const NoAnswerError& e) {
+      CAPTURE(e.what());
+      CHECK(std::string(e.what()).find("joint 1 (shoulder_pan)") != std::string::npos);
+      CHECK(std::abs(after(e.what(), " needs ") - std::abs(r.torque(0, first))) <=
+            1e-5 * std::abs(r.torque(0, first)));
+    }
+  }
+  SUBCASE("continuous") {
+    task.continuous_factor = 1e6;
+    task.check_rms = true;
+    const PayloadProblem p(robot, task);
+    const TaskRequirements r = task_requirements(p.model, p.samples, nullptr);
+    try {
+      exact_payload_limits(p.torques, p.samples, p.limits);
+      FAIL("no error");
+    } catch (const NoAnswerError& e) {
+      CAPTURE(e.what());
+      CHECK(std::string(e.what()).find("joint 1 (shoulder_pan)") != std::string::npos);
+      CHECK(std::abs(after(e.what(), " needs an RMS of ") - r.joints[0].rms_torque) <=
+            1e-5 * r.joints[0].rms_torque);
+    }
+  }
+}
+
 TEST_CASE("BAM's kt and R give the servo's current where the catalog has no stall current") {
   // The MX-64 entry above gives no stall current: its electrical model is BAM's motor, the
   // current kt⁻¹·|τ| (no no-load current given) and the stall current V / R.
