@@ -403,8 +403,16 @@ TEST_CASE(
   // checked) with every limit divided by 10^6.
   Task task = load_task(source_path("robots/tasks/so101_pick_place.json"));
   const Robot robot = so101_with_friction(6);
-  // The number after `marker` in the error.
-  const auto after = [](const std::string& why, const std::string& marker) {
+  // The number after `marker` in the exact method's error, which must name the shoulder pan.
+  const auto stated = [](const PayloadProblem& p, const std::string& marker) {
+    std::string why;
+    try {
+      exact_payload_limits(p.torques, p.samples, p.limits);
+    } catch (const NoAnswerError& e) {
+      why = e.what();
+    }
+    CAPTURE(why);
+    CHECK(why.find("joint 1 (shoulder_pan)") != std::string::npos);
     const auto at = why.find(marker);
     REQUIRE(at != std::string::npos);
     return std::stod(why.substr(at + marker.size()));
@@ -415,30 +423,15 @@ TEST_CASE(
     const TaskRequirements r = task_requirements(p.model, p.samples, nullptr);
     Eigen::Index first = 0;
     while (std::abs(r.torque(0, first)) <= p.limits.peak(0, p.samples.qd(0, first))) ++first;
-    try {
-      exact_payload_limits(p.torques, p.samples, p.limits);
-      FAIL("no error");
-    } catch (const NoAnswerError& e) {
-      CAPTURE(e.what());
-      CHECK(std::string(e.what()).find("joint 1 (shoulder_pan)") != std::string::npos);
-      CHECK(std::abs(after(e.what(), " needs ") - std::abs(r.torque(0, first))) <=
-            1e-5 * std::abs(r.torque(0, first)));
-    }
+    const double need = std::abs(r.torque(0, first));
+    CHECK(std::abs(stated(p, " needs ") - need) <= 1e-5 * need);
   }
   SUBCASE("continuous") {
     task.continuous_factor = 1e6;
     task.check_rms = true;
     const PayloadProblem p(robot, task);
-    const TaskRequirements r = task_requirements(p.model, p.samples, nullptr);
-    try {
-      exact_payload_limits(p.torques, p.samples, p.limits);
-      FAIL("no error");
-    } catch (const NoAnswerError& e) {
-      CAPTURE(e.what());
-      CHECK(std::string(e.what()).find("joint 1 (shoulder_pan)") != std::string::npos);
-      CHECK(std::abs(after(e.what(), " needs an RMS of ") - r.joints[0].rms_torque) <=
-            1e-5 * r.joints[0].rms_torque);
-    }
+    const double rms = task_requirements(p.model, p.samples, nullptr).joints[0].rms_torque;
+    CHECK(std::abs(stated(p, " needs an RMS of ") - rms) <= 1e-5 * rms);
   }
 }
 
