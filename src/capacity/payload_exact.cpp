@@ -157,8 +157,8 @@ struct GearboxRating {
   double R2 = 0.0, frictionless = 0.0;
 };
 
-// A bound on joint j's mean square servo torque over the cycle with payload m: every sample's
-// motor_torque_bound, squared.
+// A bound on joint j's mean square servo torque over the cycle at every payload up to m: every
+// sample's motor_torque_bound (which only grows with the payload), squared.
 double mean_square_bound(const PayloadTorques& torques, const CycleWeights& w, int j, double m) {
   if (!std::isfinite(m)) return m;
   const GearboxFriction& f = *torques.gearbox[static_cast<std::size_t>(j)];
