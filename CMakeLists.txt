@@ -196,6 +196,15 @@ if(ARMCAP_BUILD_BENCH)
            COMMAND armcap-mujoco-check ${ARMCAP_MJCF_DIR}/so_arm100.xml Moving_Jaw)
   add_test(NAME "mujoco agrees: awkward MJCF arm"
            COMMAND armcap-mujoco-check ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/awkward_arm.xml pinch)
+  # Menagerie's arms as published (their mesh assets nameless, named after their files, and
+  # MuJoCo 3's attributes), tests/data/menagerie/README.md.
+  set(ARMCAP_MENAGERIE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/menagerie)
+  add_test(NAME "mujoco agrees: Franka Panda (Menagerie)" COMMAND armcap-mujoco-check
+           ${ARMCAP_MENAGERIE_DIR}/franka_emika_panda/panda_nohand.xml link7)
+  add_test(NAME "mujoco agrees: Kinova Gen3 (Menagerie)" COMMAND armcap-mujoco-check
+           ${ARMCAP_MENAGERIE_DIR}/kinova_gen3/gen3.xml bracelet_link)
+  add_test(NAME "mujoco agrees: Koch low-cost arm (Menagerie)" COMMAND armcap-mujoco-check
+           ${ARMCAP_MENAGERIE_DIR}/low_cost_robot_arm/low_cost_robot_arm.xml gripper_moving_finger)
   # URDF files as MuJoCo's own URDF reader takes them.
   add_test(NAME "mujoco agrees: SO-101 URDF"
            COMMAND armcap-mujoco-check ${CMAKE_CURRENT_SOURCE_DIR}/robots/urdf/so101_new_calib.urdf

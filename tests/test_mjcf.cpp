@@ -193,6 +193,28 @@ TEST_CASE("Menagerie's SO-ARM100 loads without its meshes, and validate says wha
                     .epsilon(1e-14));
 }
 
+TEST_CASE("meshes without names, named after their files by MuJoCo, load however many there are") {
+  // Menagerie's usual style (<mesh file="link1.obj"/>): each nameless mesh loses its file and
+  // gains vertices and a name at one offset, which must not overlap however the edits are sorted
+  // (from 8 meshes on, 16 edits, std::sort stopped keeping them apart).
+  ScratchDir dir;
+  for (const int meshes : {1, 7, 8, 9, 40, 300}) {
+    CAPTURE(meshes);
+    std::string text = "<mujoco model=\"meshes\"><asset>\n";
+    for (int i = 0; i < meshes; ++i) text += "<mesh file=\"part" + std::to_string(i) + ".stl\"/>\n";
+    text +=
+        "</asset><worldbody><body name=\"b\"><joint name=\"j\" axis=\"0 0 1\"/>"
+        "<inertial pos=\"0.1 0 0\" mass=\"2\" diaginertia=\"0.01 0.01 0.01\"/>";
+    // Every mesh is used by name, as a geom that gives no mass (the body's inertial is given).
+    for (int i = 0; i < meshes; ++i)
+      text += "<geom type=\"mesh\" mesh=\"part" + std::to_string(i) + "\" mass=\"0\"/>";
+    text += "</body></worldbody></mujoco>";
+    const Robot r = mjcf_robot(dir, text);
+    REQUIRE(r.dof() == 1);
+    CHECK(r.joint(0).link.mass == 2.0);
+  }
+}
+
 TEST_CASE("an overlay gives the MJCF arm its servos, which replace the file's servo model") {
   const Robot r = load_robot(test::source_path("robots/so_arm100.json"));
   REQUIRE(r.dof() == 5);

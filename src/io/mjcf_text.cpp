@@ -109,15 +109,21 @@ std::string line_breaks(const std::string& text, std::size_t begin, std::size_t 
       '\n');
 }
 
+// Applied from the back, so that each edit's offsets still hold. Where a removal and an insertion
+// start at one offset (an element's first attribute removed, attributes added after its name),
+// the removal goes first, or it would remove what was just inserted: the order of equal starts
+// must not be left to std::sort, which keeps it only for short lists.
 std::string applied(std::string text, std::vector<Edit> edits) {
-  std::sort(edits.begin(), edits.end(),
-            [](const Edit& a, const Edit& b) { return a.begin > b.begin; });
+  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) {
+    return a.begin != b.begin ? a.begin > b.begin : a.end > b.end;
+  });
   for (const Edit& e : edits) text.replace(e.begin, e.end - e.begin, e.replacement);
   return text;
 }
 
 // Attributes of MuJoCo releases after 2.2 that Menagerie's files use and armcap does not read
-// (a position servo's damping ratio, a control range taken from the joint's, the integrator).
+// (a position servo's damping ratio and velocity gain, a control range taken from the joint's,
+// the integrator, a camera's resolution).
 struct NewerAttribute {
   std::string_view elements;  // space-separated element names
   std::string_view attribute;
@@ -126,10 +132,16 @@ struct NewerAttribute {
 constexpr std::string_view kActuatorElements =
     " general motor position velocity intvelocity damper cylinder muscle adhesion ";
 constexpr NewerAttribute kNewerAttributes[] = {
-    {kActuatorElements, "dampratio", ""},       {kActuatorElements, "inheritrange", ""},
-    {kActuatorElements, "actearly", ""},        {" joint ", "actuatorfrcrange", ""},
-    {" joint ", "actuatorfrclimited", ""},      {" joint ", "actuatorgravcomp", ""},
+    {kActuatorElements, "dampratio", ""},
+    {kActuatorElements, "inheritrange", ""},
+    {kActuatorElements, "actearly", ""},
+    {" joint ", "actuatorfrcrange", ""},
+    {" joint ", "actuatorfrclimited", ""},
+    {" joint ", "actuatorgravcomp", ""},
     {" option ", "integrator", "implicitfast"},
+    // A position servo's velocity gain (MuJoCo 3.0) and a camera's sensor size (3.1).
+    {" position ", "kv", ""},
+    {" camera ", "resolution", ""},
 };
 
 bool is_newer(const StartTag& tag, const TagAttribute& a) {

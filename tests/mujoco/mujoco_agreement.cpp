@@ -13,9 +13,10 @@
 // MuJoCo reads the file as it is, except for what it cannot read without armcap's help, done
 // here by text: the mesh assets and the geoms that use them are removed (the bodies that move
 // must then have <inertial>s, which the compared files do), and the attributes of MuJoCo
-// releases after 2.2 that armcap also ignores (a position servo's dampratio, inheritrange) are
-// dropped, with autolimits on as those releases have it. A URDF loses its <visual> and
-// <collision> elements and gets MuJoCo's compiler extension keeping fixed links as bodies.
+// releases after 2.2 that armcap also ignores (a position servo's dampratio, kv and inheritrange,
+// a camera's resolution, the implicitfast integrator) are dropped, with autolimits on as those
+// releases have it. A URDF loses its <visual> and <collision> elements and gets MuJoCo's
+// compiler extension keeping fixed links as bodies.
 
 #include <mujoco/mujoco.h>
 
@@ -47,7 +48,9 @@ std::string for_mujoco(const std::string& file) {
   }
   text = std::regex_replace(text, std::regex(R"(<mesh\s[^>]*file=[^>]*/>)"), "");
   text = std::regex_replace(text, std::regex(R"(<geom\s[^>]*mesh=[^>]*/>)"), "");
-  text = std::regex_replace(text, std::regex(R"(\s(dampratio|inheritrange)="[^"]*")"), "");
+  text = std::regex_replace(text, std::regex(R"(\s(dampratio|inheritrange|kv|resolution)="[^"]*")"),
+                            "");
+  text = std::regex_replace(text, std::regex(R"(\sintegrator="implicitfast")"), "");
   if (text.find("autolimits") == std::string::npos)
     text = std::regex_replace(text, std::regex(R"((<mujoco[^>]*>))"),
                               "$1<compiler autolimits=\"true\"/>");
