@@ -7,8 +7,9 @@
 
 namespace armcap::test {
 
-CommandResult run_cli(const std::string& arguments, const std::string& shell_setup) {
+CommandResult run_cli(const std::string& arguments, const std::string& shell_setup, int seconds) {
   const std::string command = (shell_setup.empty() ? "" : shell_setup + "; ") +
+                              (seconds > 0 ? "timeout " + std::to_string(seconds) + " " : "") +
                               std::string(ARMCAP_CLI_PATH) + " " + arguments + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);

@@ -71,7 +71,9 @@ struct CommandResult {
 };
 
 /// Runs the armcap program with `arguments` (a shell-quoted string), after `shell_setup` (shell
-/// commands such as a ulimit) when given.
-CommandResult run_cli(const std::string& arguments, const std::string& shell_setup = "");
+/// commands such as a ulimit) when given, and stopped after `seconds` when given (exit 124, as
+/// timeout(1) says).
+CommandResult run_cli(const std::string& arguments, const std::string& shell_setup = "",
+                      int seconds = 0);
 
 }  // namespace armcap::test

@@ -2,8 +2,14 @@
 // over one of the command's own inputs, and a report folder whole or not at all.
 
 #include <doctest/doctest.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/un.h>
+#include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -107,6 +113,116 @@ TEST_CASE("no writer follows a link or opens a file at a temporary-looking name"
               .exit_code == 0);
   CHECK(read_file(kept) == "KEEP\n");
   CHECK(entries(out) == std::set<std::string>{"t.csv", "t.csv.partial"});
+}
+
+TEST_CASE(
+    "an output over a device, a FIFO or the standard output is written through, never replaced") {
+  Workplace w;
+  const std::string node = w.dir.path("node");
+  // Every writer of a file (report writes a folder, tried below).
+  const std::vector<std::string> writers = {
+      "trajectory " + w.task + " --robot " + w.robot + " --out " + node,
+      "workspace " + w.robot + " --samples 4 --out " + node + ".svg",
+      "simulate " + w.robot + " --torque 0,0,0,0 --duration 0.1 --out " + node,
+      "timing " + w.robot + " " + w.task + " --grid 60 --out " + node,
+      "sweep " + w.sweep + " --out " + node,
+      "convert " + w.robot + " --to urdf --out " + node,
+      "thermal " + kRobots + "/so101_12v.json " + kRobots +
+          "/tasks/so101_12v_lift_hold_lower.json --out " + node,
+  };
+  const auto kind = [](const std::string& path) {
+    struct stat st {};
+    REQUIRE(::lstat(path.c_str(), &st) == 0);
+    return st.st_mode & S_IFMT;
+  };
+  // A FIFO with a reader gets every byte; the FIFO stays a FIFO.
+  for (const std::string& command : writers) {
+    CAPTURE(command);
+    const std::string fifo = command.find(".svg") != std::string::npos ? node + ".svg" : node;
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    const std::string captured = w.dir.path("captured");
+    const CommandResult r = run_cli(command + "; status=$?; wait; exit $status",
+                                    "cat " + fifo + " > " + captured + " & true");
+    CHECK_MESSAGE(r.exit_code == 0, r.output);
+    CHECK(kind(fifo) == S_IFIFO);
+    CHECK(fs::file_size(captured) > 100);
+    fs::remove(fifo);
+    fs::remove(captured);
+  }
+  // A FIFO nobody reads: refused at once (a hang would be stopped by timeout, exit 124).
+  REQUIRE(::mkfifo(node.c_str(), 0600) == 0);
+  for (const std::string& command : writers) {
+    if (command.find(".svg") != std::string::npos) continue;
+    CAPTURE(command);
+    const CommandResult r = run_cli(command, "", 20);
+    CHECK(r.exit_code == 2);
+    CHECK_MESSAGE(r.output.find("is a FIFO (named pipe) with no reader") != std::string::npos,
+                  r.output);
+    CHECK(kind(node) == S_IFIFO);
+  }
+  fs::remove(node);
+  // The standard output, through /dev/stdout, wherever it goes (here a pipe to the test).
+  const CommandResult piped =
+      run_cli("trajectory " + w.task + " --robot " + w.robot + " --json --out /dev/stdout");
+  CHECK(piped.exit_code == 0);
+  CHECK(piped.output.find("t_s,q1,q2,q3,q4") != std::string::npos);
+  CHECK(kind("/dev/stdout") == S_IFLNK);
+  // A socket another process listens on cannot be opened as a file: refused, left in place.
+  const int listener = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  REQUIRE(listener >= 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  std::strncpy(address.sun_path, node.c_str(), sizeof address.sun_path - 1);
+  if (node.size() < sizeof address.sun_path &&
+      ::bind(listener, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0) {
+    const CommandResult r = run_cli(writers.front());
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("is a socket") != std::string::npos);
+    CHECK(kind(node) == S_IFSOCK);
+    fs::remove(node);
+  }
+  ::close(listener);
+  // Device nodes of the test's own (as root: a copy of /dev/null, and of the first loop device).
+  if (::mknod(node.c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0) {
+    for (const std::string& command : writers) {
+      CAPTURE(command);
+      const std::string device = command.find(".svg") != std::string::npos ? node + ".svg" : node;
+      if (device != node) REQUIRE(::mknod(device.c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0);
+      const CommandResult r = run_cli(command);
+      CHECK_MESSAGE(r.exit_code == 0, r.output);
+      CHECK(kind(device) == S_IFCHR);
+      if (device != node) fs::remove(device);
+    }
+    // A report is a folder: a device where it goes is refused and stays.
+    const CommandResult report = run_cli("report " + w.robot + " " + w.task + " --out " + node);
+    CHECK(report.exit_code == 2);
+    CHECK(kind(node) == S_IFCHR);
+    fs::remove(node);
+    REQUIRE(::mknod(node.c_str(), S_IFBLK | 0600, makedev(7, 0)) == 0);
+    const CommandResult block = run_cli(writers.front());
+    CHECK(block.exit_code == 2);
+    CHECK(block.output.find("is a block device") != std::string::npos);
+    CHECK(kind(node) == S_IFBLK);
+    fs::remove(node);
+  } else {
+    MESSAGE("mknod is not allowed here (not root): the device nodes are not tried");
+  }
+  // Two outputs at one path: refused before either is written.
+  const std::string thermal =
+      "thermal " + kRobots + "/so101_12v.json " + kRobots + "/tasks/so101_12v_lift_hold_lower.json";
+  for (const std::string& second : {node, w.dir.path(".") + "/node"}) {
+    const CommandResult twice = run_cli(thermal + " --out " + node + " --svg " + second);
+    CHECK(twice.exit_code == 2);
+    CHECK(twice.output.find("is given for two outputs of this command") != std::string::npos);
+    CHECK(!fs::exists(node));
+  }
+  // An empty name is a mistake, not the standard output.
+  for (const std::string option : {"--out", "--svg"}) {
+    const CommandResult r = run_cli("thermal " + kRobots + "/so101_12v.json " + kRobots +
+                                    "/tasks/so101_12v_lift_hold_lower.json " + option + " ''");
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find(option + std::string(": an empty file name")) != std::string::npos);
+  }
 }
 
 TEST_CASE("an output that names one of the command's inputs is refused, the input unchanged") {

@@ -64,6 +64,19 @@ int report_failure(const armcap::cli::GlobalOptions& global, const std::string& 
   return code;
 }
 
+// An output named by an empty string (--out '', a variable left unset) is a mistake, never a
+// request for the standard output, which is what no --out at all gives.
+void reject_empty_file_names(const CLI::App& app) {
+  for (const CLI::App* command : app.get_subcommands())
+    for (const std::string flag : {"--out", "--svg"}) {
+      const CLI::Option* o = command->get_option_no_throw(flag);
+      if (o == nullptr) continue;
+      for (const std::string& value : o->results())
+        if (value.empty())
+          throw armcap::ArgumentError(flag.substr(2), "an empty file name; give the file's path");
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -119,6 +132,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    reject_empty_file_names(app);
     return run();
   } catch (const ArgumentError& e) {
     return report_failure(global, "error: " + option_for(app, e.argument()) + ": " + e.message(),

@@ -5,9 +5,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <random>
+#include <sstream>
 
 #include "armcap/core/error.hpp"
 #include "io/input_file.hpp"
@@ -68,15 +71,103 @@ std::string system_message(int error) {
   return std::strerror(error);
 }
 
+bool same_file(const struct stat& a, const struct stat& b) {
+  return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+}
+
+// The descriptor of this process's standard output or error that `target` (the path's file, links
+// followed) is, or -1: `--out /dev/stdout` writes where the output goes, be it a pipe, a socket,
+// a terminal or a file the shell opened.
+int standard_stream_of(const struct stat& target) {
+  for (const int fd : {STDOUT_FILENO, STDERR_FILENO}) {
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && same_file(st, target)) return fd;
+  }
+  return -1;
+}
+
+// Opens a character device, FIFO or socket to be written through, in place. A FIFO is opened
+// without waiting: with no reader that fails at once (ENXIO) instead of blocking forever.
+int open_in_place(const std::string& path, const struct stat& target, bool link) {
+  const int standard = standard_stream_of(target);
+  // Through a link only (/dev/stdout, /proc/self/fd/1): a regular file named as itself is
+  // replaced as any other, even where it is also where the standard output goes.
+  if (standard >= 0 && (link || !S_ISREG(target.st_mode)))
+    return ::fcntl(standard, F_DUPFD_CLOEXEC, 0);
+  if (S_ISSOCK(target.st_mode))
+    throw InputError(path, "",
+                     "is a socket, which cannot be opened as a file; connect it to the standard "
+                     "output and give --out /dev/stdout");
+  const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0 && errno == ENXIO && S_ISFIFO(target.st_mode))
+    throw InputError(path, "",
+                     "is a FIFO (named pipe) with no reader; start its reader first (nothing was "
+                     "written)");
+  if (fd < 0) throw InputError(path, "", "cannot write to it: " + system_message(errno));
+  // Written to with blocking writes from here: a full pipe waits for its reader.
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  return fd;
+}
+
+// Writes every byte to `fd`. SIGPIPE is held back while it does (a reader that went away is an
+// error to report, EPIPE, not a signal that ends the program) and a SIGPIPE this write raised is
+// taken back before the mask is restored.
+bool write_all(int fd, const std::string& bytes) {
+  sigset_t pipe_signal, before;
+  sigemptyset(&pipe_signal);
+  sigaddset(&pipe_signal, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipe_signal, &before);
+  sigset_t pending;
+  sigpending(&pending);
+  const bool was_pending = sigismember(&pending, SIGPIPE) == 1;
+  bool ok = true;
+  for (std::size_t done = 0; done < bytes.size();) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ok = false;
+      break;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (!ok && !was_pending) {
+    const timespec now{0, 0};
+    sigtimedwait(&pipe_signal, nullptr, &now);
+  }
+  pthread_sigmask(SIG_SETMASK, &before, nullptr);
+  return ok;
+}
+
 }  // namespace
 
 OutputFile::OutputFile(std::string path) : path_(std::move(path)), stream_(nullptr) {
+  if (path_.empty()) throw InputError("", "", "an output file needs a name (got an empty one)");
   std::error_code ec;
   if (std::filesystem::is_directory(path_, ec))
     throw InputError(path_, "", "is a directory; give the output a file name");
   if (detail::is_input_file(path_))
     throw InputError(path_, "",
                      "is one of this command's input files; write the output to another file");
+  // What the path is once links are followed decides how it is written: nothing or a regular
+  // file is replaced whole (below); a character device (/dev/null), a FIFO or this process's
+  // standard output is written through in place, never replaced, once everything is ready.
+  struct stat target {
+  }, entry{};
+  if (::stat(path_.c_str(), &target) == 0) {
+    if (S_ISBLK(target.st_mode))
+      throw InputError(path_, "",
+                       "is a block device; armcap writes files, character devices (/dev/null), "
+                       "FIFOs and its standard output (/dev/stdout)");
+    const bool link = ::lstat(path_.c_str(), &entry) == 0 && S_ISLNK(entry.st_mode);
+    if (!S_ISREG(target.st_mode) || (link && standard_stream_of(target) >= 0)) {
+      fd_ = open_in_place(path_, target, link);
+      if (fd_ < 0) throw InputError(path_, "", "cannot write to it: " + system_message(errno));
+      in_place_ = true;
+      buffer_ = std::make_unique<std::stringbuf>(std::ios::out);
+      stream_.rdbuf(buffer_.get());
+      return;
+    }
+  }
   // A name taken by someone else is skipped, never opened: a few tries find a free one.
   for (int attempt = 0; attempt < 16 && fd_ < 0; ++attempt) {
     temporary_ = temporary_name(path_);
@@ -101,12 +192,16 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)), stream_(nullp
 OutputFile::~OutputFile() {
   if (fd_ >= 0) ::close(fd_);
   // Ours, created exclusively above (once renamed into place, the name is free again).
-  if (!committed_) ::unlink(temporary_.c_str());
+  if (!committed_ && !in_place_) ::unlink(temporary_.c_str());
 }
 
 void OutputFile::finish() {
   stream_.flush();
   const bool written = static_cast<bool>(stream_);
+  if (in_place_) {
+    if (!written) throw InputError(path_, "", "writing failed; nothing was written");
+    return;
+  }
   const bool closed = ::close(fd_) == 0;
   fd_ = -1;
   if (!written || !closed)
@@ -115,12 +210,48 @@ void OutputFile::finish() {
                      "was written");
 }
 
+void OutputFile::write_in_place() {
+  const std::string bytes = static_cast<std::stringbuf&>(*buffer_).str();
+  const bool written = write_all(fd_, bytes);
+  const int error = errno;
+  ::close(fd_);
+  fd_ = -1;
+  committed_ = true;
+  if (!written)
+    throw InputError(path_, "",
+                     "writing failed: " + (error == EPIPE ? std::string("its reader went away")
+                                                          : system_message(error)));
+}
+
 void OutputFile::commit() {
   commit_all({this});
 }
 
 void commit_all(const std::vector<OutputFile*>& files) {
+  // Two outputs at one path (thermal --out X --svg X) would leave only the last: refused before
+  // either is written.
+  // A file replaced is named by its folder (links followed) and its own name (a link there is
+  // replaced, not followed); a file written in place by where its links lead.
+  const auto where = [](const OutputFile* f) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path p = fs::absolute(f->path(), ec).lexically_normal();
+    const fs::path resolved = f->in_place_
+                                  ? fs::weakly_canonical(p, ec)
+                                  : fs::weakly_canonical(p.parent_path(), ec) / p.filename();
+    return ec ? p : resolved;
+  };
+  for (std::size_t i = 0; i < files.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (where(files[i]) == where(files[j]))
+        throw InputError(files[i]->path(), "",
+                         "is given for two outputs of this command; give each its own file "
+                         "(nothing was written)");
   for (OutputFile* f : files) f->finish();
+  // What is written in place goes first: a device or a reader that fails then leaves every file
+  // as it was.
+  for (OutputFile* f : files)
+    if (f->in_place_) f->write_in_place();
   // An existing target is kept under a hard link (which never follows a link either) until every
   // rename has succeeded; each step that fails undoes the ones before it.
   struct Replaced {
@@ -137,6 +268,7 @@ void commit_all(const std::vector<OutputFile*>& files) {
     }
   };
   for (OutputFile* f : files) {
+    if (f->in_place_) continue;
     Replaced r{f, ""};
     struct stat st {};
     if (::lstat(f->path_.c_str(), &st) == 0) {

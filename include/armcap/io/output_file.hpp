@@ -17,8 +17,12 @@ namespace armcap {
 /// created exclusively, never following a link (O_CREAT | O_EXCL | O_NOFOLLOW): a file or link
 /// already at some name is never opened, truncated or removed. After the rename the path must
 /// be the very file written. A path naming a file this process has read as input (a robot,
-/// task, catalog, URDF, sweep or design file) is refused. Errors are InputErrors naming the
-/// output file.
+/// task, catalog, URDF, sweep or design file) is refused. What the path is once links are
+/// followed decides: nothing or a regular file is replaced as above (a link at the path is
+/// replaced, not followed); a character device (`/dev/null`), a FIFO or this process's standard
+/// output (`/dev/stdout`) is written through in place at commit(), never replaced (a FIFO with
+/// no reader is refused at once, not waited for); a directory, a block device or another
+/// process's socket is refused. Errors are InputErrors naming the output file.
 class OutputFile {
  public:
   /// Creates the temporary; refuses a path that is an existing directory or an input file.
@@ -36,9 +40,11 @@ class OutputFile {
  private:
   friend void commit_all(const std::vector<OutputFile*>& files);
   void finish();
+  void write_in_place();
 
   std::string path_, temporary_;
   int fd_ = -1;
+  bool in_place_ = false;  // a device, FIFO or standard output: held in memory, then written
   unsigned long long inode_ = 0, device_ = 0;
   std::unique_ptr<std::streambuf> buffer_;
   std::ostream stream_;
