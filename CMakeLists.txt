@@ -158,6 +158,15 @@ if(ARMCAP_BUILD_BENCH)
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
 if(ARMCAP_BUILD_BENCH)
+  # Random arms through every format and back for a time budget (scripts/test gives it a
+  # minute); the doctest suite runs the same generator on fixed seeds.
+  add_executable(armcap-round-trip tests/round_trip/round_trip_main.cpp)
+  set_target_properties(armcap-round-trip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_link_libraries(armcap-round-trip PRIVATE armcap)
+  target_compile_definitions(armcap-round-trip PRIVATE ARMCAP_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/robots")
+  target_compile_options(armcap-round-trip PRIVATE ${ARMCAP_WARNINGS})
+endif()
+if(ARMCAP_BUILD_BENCH)
   # A second engine for URDF robots: DART reads the same files by its own parser. Built with
   # the Release programs when DART is installed (Debian libdart-dev, libdart-utils-urdf-dev).
   find_package(DART 6.10 QUIET COMPONENTS utils-urdf)
@@ -213,11 +222,17 @@ if(ARMCAP_BUILD_BENCH)
            COMMAND armcap-mujoco-check
                    ${CMAKE_CURRENT_SOURCE_DIR}/robots/urdf/open_manipulator_x.urdf end_effector_link)
   # Robot files through `armcap convert --to mjcf`, which MuJoCo then reads.
-  foreach(robot sainsmart_s5 ipn_anthropomorphic_4dof puma560 so101_12v open_manipulator_x)
+  foreach(robot sainsmart_s5 ipn_anthropomorphic_4dof so101_12v open_manipulator_x)
     add_test(NAME "mujoco agrees: ${robot} as MJCF"
              COMMAND sh -c "$<TARGET_FILE:armcap_cli> convert ${CMAKE_CURRENT_SOURCE_DIR}/robots/${robot}.json --to mjcf --out ${robot}.xml && $<TARGET_FILE:armcap-mujoco-check> ${robot}.xml tool"
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   endforeach()
+  # The Puma 560's published link 1 breaks the triangle inequality: MuJoCo simulates it balanced,
+  # and the file's overlay keeps the published moments for armcap. Without the overlay both read
+  # MuJoCo's compile, which must agree.
+  add_test(NAME "mujoco agrees: puma560 as MJCF, its overlay left out"
+           COMMAND sh -c "$<TARGET_FILE:armcap_cli> convert ${CMAKE_CURRENT_SOURCE_DIR}/robots/puma560.json --to mjcf | sed '/armcap overlay/,/-->/d' > puma560.xml && $<TARGET_FILE:armcap-mujoco-check> puma560.xml tool"
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
 if(ARMCAP_BUILD_TESTS)
   find_package(doctest REQUIRED)

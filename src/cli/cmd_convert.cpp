@@ -19,9 +19,11 @@ struct ConvertOptions {
 
 int run_convert(const ConvertOptions& o) {
   const Robot robot = o.robot.load();
+  std::vector<std::string> notes;
   const std::string text = o.to == "urdf"   ? robot_to_urdf(robot)
-                           : o.to == "mjcf" ? robot_to_mjcf(robot)
+                           : o.to == "mjcf" ? robot_to_mjcf(robot, &notes)
                                             : json_text(robot_to_json(robot), 2) + "\n";
+  for (const std::string& note : notes) std::cerr << "note: " << note << "\n";
   if (o.out.empty())
     std::cout << text;
   else

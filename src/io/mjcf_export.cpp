@@ -25,7 +25,7 @@ constexpr double kLeastMoment = 1e-14;  // kg·m²
 
 class MjcfWriter {
  public:
-  MjcfWriter() { out_.precision(17); }
+  explicit MjcfWriter(std::vector<std::string>* notes) : notes_(notes) { out_.precision(17); }
 
   std::string write(const Robot& robot) {
     const RobotDescription& d = robot.description();
@@ -70,6 +70,18 @@ class MjcfWriter {
   void overlay(const Robot& robot) {
     nlohmann::json json = urdf_overlay_json(robot);
     json["tip"] = "tool";
+    // Moments MuJoCo balances: armcap reads the link's own back.
+    for (const JointDescription& j : robot.description().joints)
+      if (breaks_triangle_inequality(principal_moments(j.link.inertia))) {
+        const Eigen::Matrix3d& I = j.link.inertia;
+        json["inertia"][j.name] = {{"xx", I(0, 0)}, {"yy", I(1, 1)}, {"zz", I(2, 2)},
+                                   {"xy", I(0, 1)}, {"xz", I(0, 2)}, {"yz", I(1, 2)}};
+        if (notes_)
+          notes_->push_back("joint " + j.name + "'s link has principal moments " +
+                            moments_text(principal_moments(I)) +
+                            " that break the triangle inequality: MuJoCo simulates them balanced "
+                            "(balanceinertia), armcap reads the link's own from the overlay");
+      }
     out_ << "  <!-- " << kMjcfOverlayMark
          << ": the actuators, supply and tip of the robot it was written from.\n    "
          << detail::embedded_json(json, "--", "\\u002d", "    ") << "\n  -->\n";
@@ -168,12 +180,13 @@ class MjcfWriter {
   }
 
   std::ostringstream out_;
+  std::vector<std::string>* notes_;
 };
 
 }  // namespace
 
-std::string robot_to_mjcf(const Robot& robot) {
-  return MjcfWriter().write(origin_form(robot));
+std::string robot_to_mjcf(const Robot& robot, std::vector<std::string>* notes) {
+  return MjcfWriter(notes).write(origin_form(robot));
 }
 
 }  // namespace armcap

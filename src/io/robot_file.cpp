@@ -286,8 +286,11 @@ Robot overlaid_tree(const JsonNode& root, std::initializer_list<std::string_view
     d.tool = transform_pose(tip * pose_transform(detail::pose(*t)));
   if (const auto p = root.find("payload_frame"))
     d.payload_frame = transform_pose(tip * pose_transform(detail::pose(*p)));
-  if (const auto a = root.find("actuators")) {
-    if (!a->json().is_object()) a->fail("must be an object of joint name: actuator");
+  // An object of joint name: value, each naming a joint of the chain.
+  const auto per_joint = [&](const char* key, const char* what, const auto& apply) {
+    const auto a = root.find(key);
+    if (!a) return;
+    if (!a->json().is_object()) a->fail(std::string("must be an object of joint name: ") + what);
     for (const auto& item : a->json().items()) {
       const std::string& name = item.key();
       const JsonNode node = a->at(name);
@@ -298,9 +301,21 @@ Robot overlaid_tree(const JsonNode& root, std::initializer_list<std::string_view
         for (const auto& j : d.joints) names.push_back(j.name);
         node.fail("no joint " + quoted_value(name) + " on the chain" + did_you_mean(name, names));
       }
-      set_actuator(*joint, node, catalogs);
+      apply(*joint, node);
     }
-  }
+  };
+  per_joint("actuators", "actuator",
+            [&](JointDescription& j, const JsonNode& node) { set_actuator(j, node, catalogs); });
+  // A link's inertia about its center of mass in its joint's frame, in place of the file's
+  // (what an MJCF written by armcap keeps where MuJoCo would balance the moments).
+  per_joint("inertia", "inertia", [&](JointDescription& j, const JsonNode& node) {
+    j.link.inertia = detail::inertia_tensor(node, warnings);
+  });
+  // The joint's own armature, which URDF has no element for (an MJCF joint's `armature`).
+  per_joint("armature", "armature", [](JointDescription& j, const JsonNode& node) {
+    j.armature = detail::non_negative(
+        node, j.type == JointType::Revolute ? Dimension::Inertia : Dimension::Mass);
+  });
   if (const auto m = root.find("link_masses_include_actuators"))
     d.link_masses_include_actuators = m->boolean();
   if (const auto s = root.find("supply")) d.supply = detail::supply(*s);
@@ -332,8 +347,8 @@ Robot load_overlay(const JsonNode& root, const std::string& key, const std::stri
   }
   return overlaid_tree(root,
                        {"schema", "name", "source", key, "tip", "base", "frozen", "actuators",
-                        "tool", "payload_frame", "gravity", "supply", "ambient_temperature",
-                        "link_masses_include_actuators", "claims"},
+                        "armature", "inertia", "tool", "payload_frame", "gravity", "supply",
+                        "ambient_temperature", "link_masses_include_actuators", "claims"},
                        tree, detail::read_input_file(tree, "XML"),
                        mjcf ? TreeReader{&mjcf_description} : TreeReader{&urdf_description}, path,
                        catalogs, given, warnings);
@@ -349,11 +364,11 @@ Robot own_overlay(const std::string& path, const std::string& text, const std::s
   const JsonNode root(doc, label);
   detail::expect_schema(root, kRobotSchema);
   CatalogSource catalogs(path, catalog);
-  return overlaid_tree(
-      root,
-      {"schema", "name", "source", "tip", "base", "frozen", "actuators", "tool", "payload_frame",
-       "gravity", "supply", "ambient_temperature", "link_masses_include_actuators", "claims"},
-      path, text, read, path, catalogs, chain, warnings);
+  return overlaid_tree(root,
+                       {"schema", "name", "source", "tip", "base", "frozen", "actuators",
+                        "armature", "inertia", "tool", "payload_frame", "gravity", "supply",
+                        "ambient_temperature", "link_masses_include_actuators", "claims"},
+                       path, text, read, path, catalogs, chain, warnings);
 }
 
 // A URDF, read once, that may carry its own overlay in an <armcap> element.
@@ -472,6 +487,10 @@ nlohmann::json urdf_overlay_json(const Robot& robot) {
   for (const auto& j : d.joints)
     if (j.actuator) actuators[j.name] = actuator_to_json(*j.actuator);
   if (!actuators.empty()) out["actuators"] = actuators;
+  nlohmann::json armature = nlohmann::json::object();
+  for (const auto& j : d.joints)
+    if (j.armature > 0.0) armature[j.name] = j.armature;
+  if (!armature.empty()) out["armature"] = armature;
   return out;
 }
 

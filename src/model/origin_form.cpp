@@ -7,8 +7,17 @@ namespace armcap {
 Robot origin_form(const Robot& robot) {
   RobotDescription d = robot.description();
   if (std::all_of(d.joints.begin(), d.joints.end(),
-                  [](const JointDescription& j) { return j.origin.has_value(); }))
-    return robot;
+                  [](const JointDescription& j) { return j.origin.has_value(); })) {
+    // URDF and MJCF chains start at the world: the base goes into the first joint's origin.
+    if (d.joints.empty() || is_identity(d.base)) return robot;
+    JointOrigin& first = *d.joints.front().origin;
+    const PoseDescription moved =
+        transform_pose(pose_transform(d.base) * pose_transform({first.xyz, first.rpy}));
+    first.xyz = moved.xyz;
+    first.rpy = moved.rpy;
+    d.base = PoseDescription{};
+    return Robot(std::move(d));
+  }
   // Joint i's own frame is link_{i-1} · before_i · motion_i(q): its origin in joint i-1's frame
   // is after_{i-1} · before_i (placement 0's `before` holds the base), and the joint offset is
   // the first part of the motion.

@@ -53,7 +53,10 @@ std::optional<std::string> mjcf_armcap_overlay(const std::string& text);
 /// servo or an effort limit a motor actuator (gear 1) whose force and control ranges are the
 /// stall torque (else the effort limit), each value's source in a comment, and a comment with the
 /// overlay MJCF has no place for (urdf_overlay_json, tip "tool"): armcap reads the file back as
-/// the same robot, servos and supply included; MuJoCo reads the same arm without them.
-std::string robot_to_mjcf(const Robot& robot);
+/// the same robot, servos and supply included; MuJoCo reads the same arm without them. A link
+/// whose principal moments break the triangle inequality (Corke's Puma 560), which MuJoCo takes
+/// only balanced, keeps its own inertia in the overlay (`inertia`), and `notes`, when given,
+/// says what MuJoCo then simulates differently.
+std::string robot_to_mjcf(const Robot& robot, std::vector<std::string>* notes = nullptr);
 
 }  // namespace armcap

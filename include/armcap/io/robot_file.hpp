@@ -31,8 +31,8 @@ nlohmann::json robot_to_json(const Robot& robot);
 
 /// What a URDF of `robot` (in origin form, as robot_to_urdf writes it) cannot hold, as the
 /// overlay its `<armcap>` element carries: tip tool_link, gravity, where payloads go (in
-/// tool_link's frame), the supply, and every actuator in full, so that the file reads back
-/// without a catalog.
+/// tool_link's frame), the supply, every actuator in full and each joint's own armature, so that
+/// the file reads back as the same arm without a catalog.
 nlohmann::json urdf_overlay_json(const Robot& robot);
 
 }  // namespace armcap

@@ -5,8 +5,9 @@
 
 namespace armcap {
 
-/// The robot with every joint given by origin and axis: what URDF can express. A robot whose
-/// joints all have that form already is returned unchanged. Otherwise the link frames become the
+/// The robot with every joint given by origin and axis, and no base: what URDF can express. A
+/// robot whose joints all have that form already is returned with its base moved into the first
+/// joint's origin (unchanged where it has none). Otherwise the link frames become the
 /// joints' own frames (a DH link frame sits at the next joint, where URDF cannot put it), with
 /// each link's center of mass and inertia, the tool point and the payload frame moved into
 /// them, the joint offsets into the origins and the base into the first joint's origin; torques,
