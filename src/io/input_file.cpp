@@ -30,6 +30,18 @@ std::string line_column(const std::string& text, std::size_t byte) {
          std::to_string(column);
 }
 
+std::string LineCursor::at(std::size_t byte) {
+  byte = std::max(std::min(byte, text_.size()), byte_);
+  for (; byte_ < byte; ++byte_) {
+    const char c = text_[byte_];
+    if (c == '\n')
+      ++line_, column_ = 1;
+    else if ((static_cast<unsigned char>(c) & 0xC0) != 0x80)  // a character's first byte
+      ++column_;
+  }
+  return "line " + std::to_string(line_) + ", column " + std::to_string(column_);
+}
+
 void require_regular_file(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);

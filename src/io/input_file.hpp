@@ -19,6 +19,20 @@ bool path_exists(const std::string& path);
 /// characters (UTF-8), as editors count them.
 std::string line_column(const std::string& text, std::size_t byte);
 
+/// line_column for offsets of one text taken in increasing order, each in time proportional to
+/// the bytes since the one before (line_column itself counts from the text's start): the places
+/// of every element of a large file in linear time.
+class LineCursor {
+ public:
+  explicit LineCursor(const std::string& text) : text_(text) {}
+  /// "line L, column C" of `byte`, at or after the offset asked before.
+  std::string at(std::size_t byte);
+
+ private:
+  const std::string& text_;
+  std::size_t byte_ = 0, line_ = 1, column_ = 1;
+};
+
 /// Throws InputError naming the file when it does not exist or is not a regular file (checked
 /// before opening: a FIFO would block the open, a device or a directory has no end).
 void require_regular_file(const std::string& path);

@@ -180,8 +180,9 @@ class SourceReader {
       throw InputError(path, "",
                        "more than " + std::to_string(kMaxMjcfElements) +
                            " elements (with its includes); an arm has a few hundred");
+    LineCursor lines(text);
     for (const StartTag& tag : tags) {
-      const std::string where = line_column(text, tag.begin) + ", <" + tag.name + ">";
+      const std::string where = lines.at(tag.begin) + ", <" + tag.name + ">";
       const auto drop = [&](const TagAttribute& a) {
         edits.push_back({a.begin, a.end, line_breaks(text, a.begin, a.end)});
       };
