@@ -371,3 +371,42 @@ TEST_CASE("two included files of one name are refused: MuJoCo's file system keep
       },
       "line 3, column 1, <include>", "a file of the same name, which MuJoCo cannot tell apart");
 }
+
+TEST_CASE("MJCF numbers are held to the ranges JSON and URDF numbers are, where the user wrote them") {
+  ScratchDir dir;
+  // One body and its joint; `body`, `inertial` and `joint` are their attributes.
+  const auto arm = [&](const std::string& body, const std::string& inertial,
+                       const std::string& joint, const std::string& compiler = "") {
+    return mjcf_robot(dir, "<mujoco model=\"m\">" + compiler +
+                               "<worldbody>\n<body name=\"b\" " + body + ">\n<inertial " +
+                               inertial + "/>\n<joint " + joint +
+                               "/>\n</body></worldbody></mujoco>");
+  };
+  const std::string inertial = "pos=\"0.1 0 0\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"";
+  const std::string joint = "name=\"j\" axis=\"0 0 1\"";
+  CHECK(arm("", inertial, joint).dof() == 1);
+  const std::string body_place = "line 2, column 1, <body name=\"b\">";
+  const std::string joint_place = "line 4, column 1, <joint name=\"j\">";
+  check_input_error(
+      [&] { arm("", "pos=\"0.1 0 0\" mass=\"1e5\" diaginertia=\"0.01 0.01 0.01\"", joint); },
+      body_place + ", mass", "100000 kg is outside the accepted range of a mass: up to 10000 kg");
+  check_input_error(
+      [&] { arm("", "pos=\"0.1 0 0\" mass=\"1e308\" diaginertia=\"0.01 0.01 0.01\"", joint); },
+      body_place + ", mass", "1e+308 kg is outside the accepted range");
+  check_input_error([&] { arm("pos=\"0 0 1e308\"", inertial, joint); }, body_place + ", pos",
+                    "1e+308 m is outside the accepted range of a length");
+  check_input_error([&] { arm("", inertial, joint + " damping=\"-1\""); },
+                    joint_place + ", damping", "must be non-negative, got -1");
+  check_input_error([&] { arm("", inertial, joint + " damping=\"nan\""); },
+                    joint_place + ", damping", "must be a finite number, got nan");
+  check_input_error([&] { arm("", inertial, joint + " frictionloss=\"1e9\""); },
+                    joint_place + ", frictionloss", "outside the accepted range of a torque");
+  check_input_error([&] { arm("", inertial, joint + " armature=\"-0.1\""); },
+                    joint_place + ", armature", "must be non-negative");
+  // The compiler's bound on masses reaches every body the file leaves lighter.
+  check_input_error([&] { arm("", inertial, joint, "<compiler boundmass=\"1e308\"/>"); },
+                    body_place + ", mass", "outside the accepted range of a mass");
+  // A tab in a name: the element is found by the name MuJoCo compiled.
+  check_input_error([&] { arm("", inertial, "name=\"a&#9;b\" axis=\"0 0 1\""); },
+                    "<joint name=\"a\\x09b\">, name", "without control characters");
+}

@@ -310,7 +310,7 @@ TEST_CASE("DH robots written as URDF and read back have the same dynamics and to
   }
 }
 
-TEST_CASE("a name with control characters, tabs and line ends is written as well-formed XML") {
+TEST_CASE("a name with control characters, tabs and line ends is written as well-formed XML, then refused") {
   ScratchDir dir;
   RobotDescription d = load_robot(test::source_path("robots/sainsmart_s5.json")).description();
   d.name = "arm\x01 \"q\" <a>\tb\nc --x-";
@@ -319,10 +319,17 @@ TEST_CASE("a name with control characters, tabs and line ends is written as well
   CHECK(urdf.find('\x01') == std::string::npos);
   CHECK(urdf.find("name=\"arm\xEF\xBF\xBD &quot;q&quot; &lt;a&gt;&#9;b&#10;c --x-\"") !=
         std::string::npos);
-  // Read back (the XML checks of the loader included): the name with its tab and line end.
-  const Robot back =
-      load_robot(dir.write("arm.urdf", urdf), nullptr, nullptr, {"tool_link", "", {}});
-  CHECK(back.name() == "arm\xEF\xBF\xBD \"q\" <a>\tb\nc --x-");
+  // Read back, the XML is well formed (it passes the loader's XML checks), and the name is
+  // refused for what it is: a tab and a line end break every line that quotes it.
+  check_input_error(
+      [&] { load_robot(dir.write("arm.urdf", urdf), nullptr, nullptr, {"tool_link", "", {}}); },
+      "line 4: robot: <robot name>",
+      "must be a name without control characters (tabs, line breaks), got \"arm\xEF\xBF\xBD "
+      "\"q\" <a>\\x09b\\x0Ac --x-\"");
+  d.name = "arm \"q\" <a> --x-";
+  const Robot back = load_robot(dir.write("arm.urdf", robot_to_urdf(Robot(d))), nullptr, nullptr,
+                                {"tool_link", "", {}});
+  CHECK(back.name() == d.name);
 }
 
 TEST_CASE("lint: each suspicious description named, with its numbers") {

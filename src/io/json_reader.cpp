@@ -223,7 +223,12 @@ std::string JsonNode::string() const {
   return value_->get<std::string>();
 }
 
-std::string name_length_problem(std::string_view name) {
+std::string name_problem(std::string_view name) {
+  // A tab or a line break in a name would break the line of every table and message quoting it.
+  for (const char c : name)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F)
+      return "must be a name without control characters (tabs, line breaks), got " +
+             quoted_value(name);
   const auto characters =
       static_cast<std::size_t>(std::count_if(name.begin(), name.end(), [](char c) {
         return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
@@ -235,7 +240,7 @@ std::string name_length_problem(std::string_view name) {
 
 std::string JsonNode::name() const {
   std::string text = string();
-  if (const std::string problem = name_length_problem(text); !problem.empty()) fail(problem);
+  if (const std::string problem = name_problem(text); !problem.empty()) fail(problem);
   return text;
 }
 

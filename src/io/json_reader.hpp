@@ -30,8 +30,9 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& path)
 /// The longest name taken, in characters (UTF-8).
 inline constexpr std::size_t kMaxNameLength = 200;
 
-/// Why `name` is not a name armcap takes (more than kMaxNameLength characters), or "".
-std::string name_length_problem(std::string_view name);
+/// Why `name` is not a name armcap takes (more than kMaxNameLength characters, or a control
+/// character: a tab, a line break), or "".
+std::string name_problem(std::string_view name);
 
 class JsonNode {
  public:

@@ -17,6 +17,7 @@
 
 #include "armcap/core/error.hpp"
 #include "armcap/core/number_text.hpp"
+#include "io/mjcf_numbers.hpp"
 #include "io/mjcf_text.hpp"
 #include "io/tree_chain.hpp"
 
@@ -534,6 +535,7 @@ RobotDescription mjcf_description(const std::string& path, const std::string& te
   const detail::MjcfSources sources = detail::mjcf_sources(path, text);
   const CompiledModel model = compiled(path, sources, 0.01, warnings);
   const mjModel& m = *model;
+  detail::check_mjcf_numbers(path, sources, m);
   if (sources.mesh_files > 0) {
     const std::vector<std::string> from_meshes =
         bodies_inertia_from_meshes(m, *compiled(path, sources, 0.02, nullptr));

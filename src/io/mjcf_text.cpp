@@ -183,6 +183,10 @@ class SourceReader {
     LineCursor lines(text);
     for (const StartTag& tag : tags) {
       const std::string where = lines.at(tag.begin) + ", <" + tag.name + ">";
+      if (const TagAttribute* name = tag.find("name"))
+        out_.places.emplace(tag.name + " " + name->value,
+                            MjcfPlace{path, where.substr(0, where.size() - 1) +
+                                                " name=" + quoted_value(name->value) + ">"});
       const auto drop = [&](const TagAttribute& a) {
         edits.push_back({a.begin, a.end, line_breaks(text, a.begin, a.end)});
       };

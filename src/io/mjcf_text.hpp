@@ -6,6 +6,7 @@
 // Every edit keeps the text's line breaks, so MuJoCo's messages name the lines of the user's own
 // file.
 
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -23,8 +24,16 @@ struct MjcfSource {
   std::string text;      // edited; kMeshEdgeToken where a mesh's size goes
 };
 
+/// Where an element of the source files is: its file, and "line L, column C, <kind name="N">".
+struct MjcfPlace {
+  std::string file, where;
+};
+
 struct MjcfSources {
   std::vector<MjcfSource> files;  // the model file first, then its includes
+  /// Every named element's place, by "kind name" ("body link1", "joint shoulder"), so that a
+  /// value MuJoCo compiled is reported where the user wrote it (mjcf_numbers.hpp).
+  std::map<std::string, MjcfPlace> places;
   int mesh_files = 0, texture_files = 0, height_field_files = 0, skins = 0;
   /// "element attribute" for each newer attribute taken out, e.g. "position dampratio".
   std::set<std::string> dropped;

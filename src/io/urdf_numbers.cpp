@@ -11,12 +11,11 @@
 #include "armcap/core/error.hpp"
 #include "armcap/core/units.hpp"
 #include "io/json_reader.hpp"
+#include "io/value_checks.hpp"
 
 namespace armcap::detail {
 
 namespace {
-
-enum class Sign { Any, NonNegative };
 
 class UrdfNumbers {
  public:
@@ -87,8 +86,7 @@ class UrdfNumbers {
     owner_ = what;
     if (!n) return;  // urdfdom names what is required and missing
     if (*n == '\0') fail(e, "name", std::string("a ") + what + " needs a name, got \"\"");
-    if (const std::string problem = name_length_problem(n); !problem.empty())
-      fail(e, "name", problem);
+    if (const std::string problem = name_problem(n); !problem.empty()) fail(e, "name", problem);
   }
 
   // One plain decimal number (a leading + allowed), as urdfdom's own reader would take it, but
@@ -110,13 +108,9 @@ class UrdfNumbers {
 
   void in_range(const TiXmlElement& e, const char* attribute, double v, Dimension d,
                 Sign sign) const {
-    if (sign == Sign::NonNegative && v < 0.0)
-      fail(e, attribute, "must be non-negative, got " + quoted_value(e.Attribute(attribute)));
-    try {
-      check_quantity_range(v, d);
-    } catch (const std::invalid_argument& range) {
-      fail(e, attribute, range.what());
-    }
+    if (const std::string problem = value_problem(v, d, sign, quoted_value(e.Attribute(attribute)));
+        !problem.empty())
+      fail(e, attribute, problem);
   }
 
   void scalar(const TiXmlElement& e, const char* attribute, Dimension d, Sign sign) const {
