@@ -372,14 +372,14 @@ TEST_CASE("two included files of one name are refused: MuJoCo's file system keep
       "line 3, column 1, <include>", "a file of the same name, which MuJoCo cannot tell apart");
 }
 
-TEST_CASE("MJCF numbers are held to the ranges JSON and URDF numbers are, where the user wrote them") {
+TEST_CASE(
+    "MJCF numbers are held to the ranges JSON and URDF numbers are, where the user wrote them") {
   ScratchDir dir;
   // One body and its joint; `body`, `inertial` and `joint` are their attributes.
   const auto arm = [&](const std::string& body, const std::string& inertial,
                        const std::string& joint, const std::string& compiler = "") {
-    return mjcf_robot(dir, "<mujoco model=\"m\">" + compiler +
-                               "<worldbody>\n<body name=\"b\" " + body + ">\n<inertial " +
-                               inertial + "/>\n<joint " + joint +
+    return mjcf_robot(dir, "<mujoco model=\"m\">" + compiler + "<worldbody>\n<body name=\"b\" " +
+                               body + ">\n<inertial " + inertial + "/>\n<joint " + joint +
                                "/>\n</body></worldbody></mujoco>");
   };
   const std::string inertial = "pos=\"0.1 0 0\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"";

@@ -310,7 +310,9 @@ TEST_CASE("DH robots written as URDF and read back have the same dynamics and to
   }
 }
 
-TEST_CASE("a name with control characters, tabs and line ends is written as well-formed XML, then refused") {
+TEST_CASE(
+    "a name with control characters, tabs and line ends is written as well-formed XML, then "
+    "refused") {
   ScratchDir dir;
   RobotDescription d = load_robot(test::source_path("robots/sainsmart_s5.json")).description();
   d.name = "arm\x01 \"q\" <a>\tb\nc --x-";
@@ -322,7 +324,9 @@ TEST_CASE("a name with control characters, tabs and line ends is written as well
   // Read back, the XML is well formed (it passes the loader's XML checks), and the name is
   // refused for what it is: a tab and a line end break every line that quotes it.
   check_input_error(
-      [&] { load_robot(dir.write("arm.urdf", urdf), nullptr, nullptr, {"tool_link", "", {}}); },
+      [&] {
+        load_robot(dir.write("arm.urdf", urdf), nullptr, nullptr, {"tool_link", "", {}});
+      },
       "line 4: robot: <robot name>",
       "must be a name without control characters (tabs, line breaks), got \"arm\xEF\xBF\xBD "
       "\"q\" <a>\\x09b\\x0Ac --x-\"");
