@@ -89,3 +89,25 @@ TEST_CASE("the fit recovers a network from a rounded, noisy log within its state
     CHECK(fit.rms_residual == doctest::Approx(0.42).epsilon(0.15));
   }
 }
+
+TEST_CASE("a long log is fitted on stretches of its rows, and still recovers the network") {
+  // The same test logged 25 times a second: 120,001 rows, fitted on 20,000 stretches of six
+  // rows each (the current's step at 40 min inside one of them).
+  ScratchDir dir;
+  const Truth truth;
+  const std::string path = dir.write("log.csv", log_csv(truth, 0.04, 0.3, 4));
+  const ThermalFit fit = fit_thermal_network(read_thermal_log(path), motor());
+  CHECK(fit.rows == 120001);
+  CHECK(fit.fitted_rows == kThermalFitRows + 1);
+  const ThermalNetwork& n = fit.network;
+  const ThermalNetwork& u = fit.uncertainty;
+  MESSAGE(n.r_winding_housing, " ± ", u.r_winding_housing, ", ", n.r_housing_ambient, " ± ",
+          u.r_housing_ambient, ", ", n.tau_winding, " ± ", u.tau_winding, ", ", n.tau_housing,
+          " ± ", u.tau_housing, ", ambient ", fit.ambient, " ± ", fit.ambient_uncertainty);
+  CHECK(std::abs(n.r_winding_housing - truth.r_wh) <= u.r_winding_housing);
+  CHECK(std::abs(n.r_housing_ambient - truth.r_ha) <= u.r_housing_ambient);
+  CHECK(std::abs(n.tau_winding - truth.tau_w) <= u.tau_winding);
+  CHECK(std::abs(n.tau_housing - truth.tau_h) <= u.tau_housing);
+  CHECK(std::abs(fit.ambient - truth.ambient) <= fit.ambient_uncertainty);
+  CHECK(fit.rms_residual == doctest::Approx(0.42).epsilon(0.15));
+}

@@ -121,7 +121,11 @@ int run_fit(const ThermalCommandOptions& o, const GlobalOptions& g) {
   const ThermalNetwork& n = fit.network;
   const ThermalNetwork& u = fit.uncertainty;
   std::cout << "thermal network of " << a->name << " fitted to " << o.fit << " (" << fit.rows
-            << " rows, the heat I²·R at R = " << fixed(motor.resistance, 3) << " ohm); residual "
+            << " rows"
+            << (fit.fitted_rows < fit.rows
+                    ? " in " + std::to_string(fit.fitted_rows - 1) + " stretches of their mean heat"
+                    : std::string())
+            << ", the heat I²·R at R = " << fixed(motor.resistance, 3) << " ohm); residual "
             << fixed(fit.rms_residual, 3) << " °C RMS; ± " << fixed(kThermalFitSigmas, 0)
             << " standard errors\n\n";
   Table table({"parameter", "value", "uncertainty"});

@@ -65,9 +65,12 @@ ThermalLog read_thermal_log(const std::string& path) {
             "torque (N·m)");
       continue;
     }
-    if (f.size() < columns)
+    // One field more than the header is a number written with a decimal comma ("1,44"), which
+    // would read as 1 and shift every field after it.
+    if (f.size() != columns)
       throw fail("has " + std::to_string(f.size()) + " fields, the header " +
-                 std::to_string(columns));
+                 std::to_string(columns) +
+                 (f.size() > columns ? " (a decimal comma? write numbers with a point)" : ""));
     if (log.t.size() == kMaxThermalLogRows)
       throw fail("is past the most rows a log may have, " + std::to_string(kMaxThermalLogRows));
     const auto number = [&](std::size_t column, const char* name) {

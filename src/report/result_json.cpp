@@ -337,7 +337,8 @@ json thermal_fit_json(const ThermalFit& fit) {
           {"ambient_C", fit.ambient},
           {"ambient_uncertainty_C", fit.ambient_uncertainty},
           {"rms_residual_C", fit.rms_residual},
-          {"rows", fit.rows}};
+          {"rows", fit.rows},
+          {"fitted_rows", fit.fitted_rows}};
 }
 
 json timing_summary_json(const TimeOptimalTiming& r, const Robot& robot) {

@@ -29,31 +29,54 @@ ThermalNetwork network_of(const Parameters& p) {
   return n;
 }
 
+// The copper loss at each row: I²·R, the current the servo logs or the one its torque takes.
+std::vector<double> copper_losses(const ThermalLog& log, const ElectricalModel& motor) {
+  std::vector<double> copper;
+  copper.reserve(log.t.size());
+  for (const double v : log.load) {
+    const double i = log.logged_torque ? motor.motor_current(v) : std::abs(v);
+    copper.push_back(i * i * motor.resistance);
+  }
+  return copper;
+}
+
+// The log as the fit sees it: `stretches` consecutive stretches of its rows (every row its own
+// where the log has no more), each driven by its mean copper loss over time (the rows' trapezoid)
+// and compared with the temperature logged at its last row. Row by row, a stretch is one
+// interval between two rows, its loss the mean of theirs.
 class LogModel {
  public:
-  LogModel(const ThermalLog& log, const ElectricalModel& motor) : log_(log) {
-    // The copper loss at each row: I²·R, the current the servo logs or the one its torque takes.
-    copper_.reserve(log.t.size());
-    for (const double v : log.load) {
-      const double i = log.logged_torque ? motor.motor_current(v) : std::abs(v);
-      copper_.push_back(i * i * motor.resistance);
+  LogModel(const ThermalLog& log, const std::vector<double>& copper, std::size_t stretches) {
+    const std::size_t rows = log.t.size();
+    stretches = std::clamp<std::size_t>(stretches, 1, rows - 1);
+    t_.push_back(log.t[0]);
+    temperature_.push_back(log.temperature[0]);
+    heat_.push_back(0.0);
+    double energy = 0.0;
+    for (std::size_t k = 1, done = 1; k < rows; ++k) {
+      energy += 0.5 * (copper[k - 1] + copper[k]) * (log.t[k] - log.t[k - 1]);
+      // The last row of stretch `done` of `stretches`, spread evenly over the rows.
+      if (k != (done * (rows - 1)) / stretches) continue;
+      heat_.push_back(energy / (log.t[k] - t_.back()));
+      t_.push_back(log.t[k]);
+      temperature_.push_back(log.temperature[k]);
+      energy = 0.0;
+      ++done;
     }
   }
 
-  const std::vector<double>& copper() const { return copper_; }
-
-  /// Logged minus modelled temperature at every row.
+  /// Logged minus modelled temperature at every stretch's end (and at the first row).
   Eigen::VectorXd residuals(const Parameters& p) const {
     const ThermalNetwork n = network_of(p);
-    const std::size_t rows = log_.t.size();
-    Eigen::VectorXd r(static_cast<Eigen::Index>(rows));
+    const std::size_t ends = t_.size();
+    Eigen::VectorXd r(static_cast<Eigen::Index>(ends));
     Eigen::Vector2d rise = Eigen::Vector2d::Zero();
-    r(0) = log_.temperature[0] - p(4);
-    for (std::size_t k = 1; k < rows; ++k) {
-      const HeatInterval heat{0.0, 0.5 * (copper_[k - 1] + copper_[k]), 0.0};
-      const AffineStep step = thermal_step(n, p(4), heat, log_.t[k] - log_.t[k - 1]);
+    r(0) = temperature_[0] - p(4);
+    for (std::size_t k = 1; k < ends; ++k) {
+      const HeatInterval heat{0.0, heat_[k], 0.0};
+      const AffineStep step = thermal_step(n, p(4), heat, t_[k] - t_[k - 1]);
       rise = step.phi * rise + step.gamma;
-      r(static_cast<Eigen::Index>(k)) = log_.temperature[k] - (p(4) + rise(0));
+      r(static_cast<Eigen::Index>(k)) = temperature_[k] - (p(4) + rise(0));
     }
     return r;
   }
@@ -70,8 +93,7 @@ class LogModel {
   }
 
  private:
-  const ThermalLog& log_;
-  std::vector<double> copper_;
+  std::vector<double> t_, temperature_, heat_;  // heat_[k]: W over stretch k (from k − 1)
 };
 
 struct Solution {
@@ -117,8 +139,11 @@ Solution levenberg_marquardt(const LogModel& model, Parameters p) {
 }  // namespace
 
 ThermalFit fit_thermal_network(const ThermalLog& log, const ElectricalModel& motor) {
-  const LogModel model(log, motor);
-  const std::vector<double>& copper = model.copper();
+  const std::vector<double> copper = copper_losses(log, motor);
+  // The starts are tried on a coarse view of a long log, the best of them finished on the finer
+  // one: each pass over the rows costs the same whatever the log's length, so the fit is linear
+  // in rows (10⁶ rows within 2 s), and a log of kFitRows rows or fewer is fitted row by row.
+  const LogModel coarse(log, copper, kThermalFitCoarseRows), model(log, copper, kThermalFitRows);
   // A start from the log itself: the rise to its hottest row over the mean heat before it gives
   // the total resistance (low where the log stops short of the steady state), the log's length
   // the housing's time constant.
@@ -139,9 +164,10 @@ ThermalFit fit_thermal_network(const ThermalLog& log, const ElectricalModel& mot
       Parameters p;
       p << std::log(share * total), std::log((1.0 - share) * total), std::log(ratio * span / 4.0),
           std::log(span / 4.0), log.temperature.front();
-      const Solution s = levenberg_marquardt(model, p);
+      const Solution s = levenberg_marquardt(coarse, p);
       if (s.ssr < best.ssr) best = s;
     }
+  if (log.t.size() - 1 > kThermalFitCoarseRows) best = levenberg_marquardt(model, best.p);
   const Eigen::Index n = best.r.size();
   const Eigen::MatrixXd j = model.jacobian(best.p, best.r);
   const double variance = best.ssr / static_cast<double>(n - kParameters);
@@ -164,7 +190,8 @@ ThermalFit fit_thermal_network(const ThermalLog& log, const ElectricalModel& mot
   fit.ambient = best.p(4);
   fit.ambient_uncertainty = spread(4, 1.0);
   fit.rms_residual = std::sqrt(best.ssr / static_cast<double>(n));
-  fit.rows = static_cast<std::size_t>(n);
+  fit.rows = log.t.size();
+  fit.fitted_rows = static_cast<std::size_t>(n);
   return fit;
 }
 

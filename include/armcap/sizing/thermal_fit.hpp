@@ -5,7 +5,7 @@
 // temperature at the first row, against the logged temperature, taken as the winding's (the
 // one the servo's protection watches). Levenberg-Marquardt on the logarithms of the four
 // parameters and on the ambient temperature, from a few starting splits of the time constants;
-// the uncertainty from the Jacobian at the solution.
+// the uncertainty from the Jacobian at the solution. Linear in the log's rows.
 
 #include "armcap/io/thermal_log.hpp"
 #include "armcap/model/electrical.hpp"
@@ -18,8 +18,18 @@ struct ThermalFit {
   ThermalNetwork uncertainty;  // of each, in its unit: kThermalFitSigmas standard errors
   double ambient = 0.0, ambient_uncertainty = 0.0;  // °C
   double rms_residual = 0.0;                        // °C, logged − fitted
-  std::size_t rows = 0;
+  std::size_t rows = 0;                             // the log's
+  std::size_t fitted_rows = 0;  // compared with the model: every row, or kThermalFitRows + 1
 };
+
+/// A log of more rows than this (a week at 1 Hz, an hour at 5 Hz) is fitted on this many
+/// stretches of consecutive rows, each driven by its rows' mean copper loss and compared at its
+/// last row: exact where the current holds still within a stretch, and close where it changes
+/// slowly against the winding's time constant.
+inline constexpr std::size_t kThermalFitRows = 20'000;
+/// The starting guesses are tried on this many stretches; the best is then finished on
+/// kThermalFitRows.
+inline constexpr std::size_t kThermalFitCoarseRows = 2'000;
 
 /// The uncertainty is this many standard errors: a parameter's true value lies within it with
 /// 99.7 % probability when the residuals are as the fit takes them (their correlation from row
