@@ -3,6 +3,9 @@
 // have closed forms; and --fit on a generated log (tests/data/thermal).
 
 #include <cmath>
+#include <filesystem>
+
+#include "armcap/core/number_text.hpp"
 
 #include "support.hpp"
 
@@ -162,4 +165,46 @@ TEST_CASE("payload and size: the continuous limit from the heat where the servo 
   CHECK(joint["given_actuator"] == "STS3215-C018");
   const double rise = hold_heat(1.0) * kTotal / (1.0 - kAlpha * hold_heat(1.0) * kTotal);
   CHECK(joint["given_rms_utilization"].get<double>() == doctest::Approx(rise / 45.0).epsilon(1e-9));
+}
+
+TEST_CASE("thermal: a runaway past its limit is said so, never an unbounded temperature") {
+  test::ScratchDir dir;
+  // The bench's servo shedding its heat through 60 K/W instead of 1.64 K/W: the hold's copper
+  // loss, 9.22 W at 25 °C rising 0.39 %/K, gains k = 0.036 W/K against the network's 1/60.65 K/W
+  // (k·R = 2.2 ≥ 1), so nothing bounds the winding; with its limit at 300 °C it passes it.
+  nlohmann::json catalog = nlohmann::json::parse(
+      test::read_file(source_path("robots/actuators.json")), nullptr, true, true);
+  for (auto& a : catalog["actuators"])
+    if (a["name"] == "STS3215-C018") {
+      a["thermal"]["r_housing_ambient"] = "60 K/W";
+      a["thermal"]["limit"] = "300 degC";
+    }
+  std::filesystem::copy(source_path("robots/bam"), dir.path("bam"),
+                        std::filesystem::copy_options::recursive);
+  const std::string hot = dir.write_json("actuators.json", catalog);
+  const std::string args = source_path("robots/sts3215_bench.json") + " " +
+                           source_path("robots/tasks/sts3215_hold_1kg.json") + " --catalog " + hot +
+                           " --duration \"100 h\" --out " + dir.path("trace.csv");
+  const auto r = run_cli("--json thermal " + args);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.output)["joints"][0];
+  CHECK(j["runaway"] == true);
+  CHECK(j["temperature_peak_C"].is_null());
+  CHECK(j["end_winding_C"].is_null());
+  const double when = j["time_to_limit_s"];
+  CHECK(when > 0.0);
+  CHECK(j["temperature_peak_reason"] ==
+        "runs away: passes 300.0 °C " + armcap::fixed(when, 1) + " s from cold");
+  // The trace stops at the limit: no cycle after it has a temperature.
+  const std::string trace = test::read_file(dir.path("trace.csv"));
+  CHECK(trace.find("e+") == std::string::npos);
+  CHECK(trace.substr(trace.rfind('\n', trace.size() - 2) + 1).find(",,,") != std::string::npos);
+  // Values no servo has are refused where they are read.
+  for (auto& a : catalog["actuators"])
+    if (a["name"] == "STS3215-C018") a["thermal"]["r_housing_ambient"] = "1e-300 K/W";
+  dir.write_json("actuators.json", catalog);
+  const auto absurd = run_cli("thermal " + args);
+  CHECK(absurd.exit_code == 2);
+  CHECK(absurd.output.find("thermal/r_housing_ambient: a servo's thermal resistance is 0.001 to "
+                           "1000 K/W, got \"1e-300 K/W\"") != std::string::npos);
 }

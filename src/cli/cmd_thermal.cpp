@@ -76,7 +76,9 @@ void print_thermal(std::ostream& out, const Robot& robot, const ThermalResult& r
       continue;
     }
     if (t.network->estimated) estimated.push_back(t.actuator);
-    table.add_row({joint, t.actuator, fixed(t.heat_mean, 3) + " W", degrees(t.peak),
+    const std::string runaway = runaway_reason(t);
+    table.add_row({joint, t.actuator, fixed(t.heat_mean, 3) + " W",
+                   runaway.empty() ? degrees(t.peak) : runaway,
                    t.steady_state_peak ? degrees(*t.steady_state_peak) : "runaway",
                    degrees(t.network->limit), t.time_to_limit ? span(*t.time_to_limit) : "never"});
   }

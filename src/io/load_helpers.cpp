@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "armcap/core/number_text.hpp"
 #include "armcap/core/text_distance.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "io/bam_friction.hpp"
@@ -146,10 +147,23 @@ ThermalNetwork thermal_network(const JsonNode& node) {
   node.expect_object({"r_winding_housing", "r_housing_ambient", "tau_winding", "tau_housing",
                       "limit", "source", "estimated"});
   ThermalNetwork t;
-  t.r_winding_housing = positive(node.at("r_winding_housing"), Dimension::ThermalResistance);
-  t.r_housing_ambient = positive(node.at("r_housing_ambient"), Dimension::ThermalResistance);
-  t.tau_winding = positive(node.at("tau_winding"), Dimension::Time);
-  t.tau_housing = positive(node.at("tau_housing"), Dimension::Time);
+  // What a servo's network can be: resistances of a thousandth to a thousand kelvin per watt (a
+  // servo sheds from 1 mW to 1 kW per kelvin), time constants of 10 ms to 10⁶ s; outside them
+  // the temperatures become infinite or meaningless, not large.
+  const auto within = [](const JsonNode& n, Dimension d, double least, double most,
+                         const char* what) {
+    const double v = positive(n, d);
+    if (v < least || v > most)
+      n.fail(std::string("a servo's ") + what + " is " + fixed(least, least < 1 ? 3 : 0) + " to " +
+             fixed(most, 0) + " " + std::string(si_unit(d)) + ", got " + n.shown());
+    return v;
+  };
+  t.r_winding_housing = within(node.at("r_winding_housing"), Dimension::ThermalResistance, 1e-3,
+                               1e3, "thermal resistance");
+  t.r_housing_ambient = within(node.at("r_housing_ambient"), Dimension::ThermalResistance, 1e-3,
+                               1e3, "thermal resistance");
+  t.tau_winding = within(node.at("tau_winding"), Dimension::Time, 1e-2, 1e6, "time constant");
+  t.tau_housing = within(node.at("tau_housing"), Dimension::Time, 1e-2, 1e6, "time constant");
   const JsonNode limit = node.at("limit");
   t.limit = limit.quantity(Dimension::Temperature);
   if (t.limit <= 0.0 || t.limit > 300.0)

@@ -171,8 +171,9 @@ void thermal_section(std::ostringstream& md, const Outcome<ThermalResult>& o, co
       t.row({joint, jt.actuator, "—", "no thermal data", "—", "—", "—"});
       continue;
     }
+    const std::string runaway = runaway_reason(jt);
     t.row({joint, jt.actuator + (jt.network->estimated ? " (estimated)" : ""),
-           num(jt.heat_mean, 3, "W"), num(jt.peak, 1, "°C"),
+           num(jt.heat_mean, 3, "W"), runaway.empty() ? num(jt.peak, 1, "°C") : runaway,
            jt.steady_state_peak ? num(*jt.steady_state_peak, 1, "°C") : "runaway",
            num(jt.network->limit, 1, "°C"),
            jt.time_to_limit ? num(*jt.time_to_limit, 0, "s") : "never"});

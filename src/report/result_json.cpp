@@ -301,14 +301,18 @@ json thermal_json(const ThermalResult& r, const Robot& robot) {
     json entry = {{"name", robot.joint(static_cast<int>(j)).name}, {"actuator", t.actuator}};
     const bool known = t.network.has_value();
     entry["modelled"] = known;
-    entry["temperature_peak_C"] = known ? json(t.peak) : nullptr;
+    // Past the limit in a runaway the model's temperatures mean nothing (runaway_reason).
+    const std::string runaway = runaway_reason(t);
+    const bool meaningful = known && runaway.empty();
+    entry["temperature_peak_C"] = meaningful ? json(t.peak) : nullptr;
+    if (!runaway.empty()) entry["temperature_peak_reason"] = runaway;
     entry["steady_state_peak_C"] =
         known && t.steady_state_peak ? json(*t.steady_state_peak) : nullptr;
     entry["runaway"] = known && !t.steady_state_peak;
     entry["time_to_limit_s"] = known && t.time_to_limit ? json(*t.time_to_limit) : nullptr;
     entry["limit_C"] = known ? json(t.network->limit) : nullptr;
-    entry["end_winding_C"] = known ? json(t.end_winding) : nullptr;
-    entry["end_housing_C"] = known ? json(t.end_housing) : nullptr;
+    entry["end_winding_C"] = meaningful ? json(t.end_winding) : nullptr;
+    entry["end_housing_C"] = meaningful ? json(t.end_housing) : nullptr;
     entry["heat_mean_W"] = known ? json(t.heat_mean) : nullptr;
     entry["estimated"] = known && t.network->estimated;
     joints.push_back(entry);

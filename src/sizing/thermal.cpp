@@ -9,6 +9,7 @@
 #include "armcap/capacity/payload_problem.hpp"
 #include "armcap/capacity/payload_thermal.hpp"
 #include "armcap/core/error.hpp"
+#include "armcap/core/number_text.hpp"
 #include "armcap/model/joint_text.hpp"
 #include "armcap/model/supply_voltage.hpp"
 
@@ -78,6 +79,12 @@ double thermal_payload(const PayloadProblem& problem,
 
 }  // namespace
 
+std::string runaway_reason(const JointThermal& t) {
+  if (!t.network || t.steady_state_peak || !t.time_to_limit) return "";
+  return "runs away: passes " + fixed(t.network->limit, 1) + " °C " + fixed(*t.time_to_limit, 1) +
+         " s from cold";
+}
+
 ThermalResult thermal_analysis(const Robot& robot, const Task& task,
                                const TrajectorySamples& samples, const ActuatorCatalog& catalog,
                                const ThermalOptions& options) {
@@ -139,13 +146,19 @@ ThermalResult thermal_analysis(const Robot& robot, const Task& task,
       row.cycle = n;
       row.t = static_cast<double>(n) * out.cycle;
       const bool cut = n == run.whole;  // the run's last cycle, cut short
-      for (const auto& c : cycles) {
-        const Eigen::Vector2d start = c ? c->start_of_cycle(n) : Eigen::Vector2d::Constant(nan);
+      for (std::size_t j = 0; j < cycles.size(); ++j) {
+        const auto& c = cycles[j];
+        // A winding that ran away past its limit before this cycle has no temperature to trace
+        // (runaway_reason): the model's would grow without bound.
+        const JointThermal& jt = out.joints[j];
+        const bool gone = !runaway_reason(jt).empty() && *jt.time_to_limit < row.t;
+        const Eigen::Vector2d start =
+            c && !gone ? c->start_of_cycle(n) : Eigen::Vector2d::Constant(nan);
         row.winding_start.push_back(out.ambient + start(0));
         row.housing_start.push_back(out.ambient + start(1));
-        row.winding_peak.push_back(!c    ? nan
-                                   : cut ? c->winding_peak(start, run.remainder)
-                                         : c->winding_peak(start));
+        row.winding_peak.push_back(!c || gone ? nan
+                                   : cut      ? c->winding_peak(start, run.remainder)
+                                              : c->winding_peak(start));
       }
       out.trace.push_back(std::move(row));
     }

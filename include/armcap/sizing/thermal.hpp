@@ -72,6 +72,12 @@ struct ThermalOptions {
   bool trace = false;         // fill `trace`
 };
 
+/// Why a joint's temperatures are not numbers to print: its winding runs away and passes its
+/// limit during the run ("runs away: passes 300.0 °C 800.5 s from cold"), past which the model
+/// grows without bound while the servo's protection would have stopped it (or it burns); "" where
+/// its peak and end temperatures are what the servo reaches.
+std::string runaway_reason(const JointThermal& t);
+
 /// The task (with its payload) repeated from cold. Throws InputError when no servo gives
 /// thermal data, when one of them lacks the electrical figures its heat needs, and as
 /// robot_at_supply and PayloadProblem do.
