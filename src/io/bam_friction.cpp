@@ -5,9 +5,11 @@
 
 #include "io/bam_friction.hpp"
 
+#include <algorithm>
 #include <array>
 #include <string_view>
 
+#include "armcap/core/number_text.hpp"
 #include "io/load_helpers.hpp"
 
 namespace armcap::detail {
@@ -51,27 +53,15 @@ std::string models_text(std::string_view digits) {
 }
 
 void read_bam_object(const JsonNode& node, Actuator& a, const std::string& source) {
-  node.expect_object({"model",
-                      "kt",
-                      "R",
-                      "armature",
-                      "q_offset",
-                      "actuator",
-                      "source",
-                      "notes",
-                      "friction_base",
-                      "friction_stribeck",
-                      "load_friction_base",
-                      "load_friction_stribeck",
-                      "load_friction_motor",
-                      "load_friction_external",
-                      "load_friction_motor_stribeck",
-                      "load_friction_external_stribeck",
-                      "load_friction_motor_quad",
-                      "load_friction_external_quad",
-                      "dtheta_stribeck",
-                      "alpha",
-                      "friction_viscous"});
+  node.expect_object({"model", "kt", "R", "armature", "q_offset", "actuator", "source", "notes",
+                      "friction_base", "friction_stribeck", "load_friction_base",
+                      "load_friction_stribeck", "load_friction_motor", "load_friction_external",
+                      "load_friction_motor_stribeck", "load_friction_external_stribeck",
+                      "load_friction_motor_quad", "load_friction_external_quad", "dtheta_stribeck",
+                      "alpha", "friction_viscous",
+                      // The firmware controller's, as BAM's STS3215 class takes them; read with
+                      // the servo's controller.
+                      "error_gain_ratio", "max_velocity"});
   GearboxFriction f;
   const std::string model = choice(node.at("model"), {"m1", "m2", "m3", "m4", "m5", "m6"});
   f.model = model[1] - '0';
@@ -91,13 +81,28 @@ void read_bam_object(const JsonNode& node, Actuator& a, const std::string& sourc
   if (const auto n = node.find("notes")) n->string();
   f.source = source;
   if (const auto n = node.find("source")) f.source = n->string();
-  if (const auto n = node.find("armature"))
-    if (!a.armature && !a.rotor_inertia) a.armature = non_negative(*n, Dimension::Inertia);
-  // kt (N·m/A) and R (ohm) as BAM writes them: plain SI numbers.
-  if (const auto n = node.find("kt"))
-    if (!a.torque_constant) a.torque_constant = positive(*n, Dimension::Dimensionless);
-  if (const auto n = node.find("R"))
-    if (!a.winding_resistance) a.winding_resistance = positive(*n, Dimension::Dimensionless);
+  if (const auto n = node.find("error_gain_ratio")) positive(*n, Dimension::Dimensionless);
+  if (const auto n = node.find("max_velocity")) positive(*n, Dimension::AngularVelocity);
+  // Every value is checked, whether the catalog entry's own replaces it or not: a file that is
+  // read is a file that is right.
+  if (const auto n = node.find("armature")) {
+    const double armature = non_negative(*n, Dimension::Inertia);
+    if (!a.armature && !a.rotor_inertia) a.armature = armature;
+  }
+  // kt (N·m/A) and R (ohm) as BAM writes them: plain SI numbers, within what a motor has.
+  const auto motor_constant = [](const JsonNode& n, double least, double most, const char* what) {
+    const double v = positive(n, Dimension::Dimensionless);
+    if (v < least || v > most) n.fail(std::string("a servo's ") + what + ", got " + n.shown());
+    return v;
+  };
+  if (const auto n = node.find("kt")) {
+    const double kt = motor_constant(*n, 1e-4, 1e3, "torque constant kt is 0.0001 to 1000 N·m/A");
+    if (!a.torque_constant) a.torque_constant = kt;
+  }
+  if (const auto n = node.find("R")) {
+    const double r = motor_constant(*n, 1e-3, 1e3, "winding resistance R is 0.001 to 1000 ohm");
+    if (!a.winding_resistance) a.winding_resistance = r;
+  }
   // The budget's share of the motor's own torque, at rest where the Stribeck terms are whole:
   // from 1 on, the friction grows as fast as the torque that drives the load, and the gears lock.
   const double motor_share =
@@ -128,6 +133,19 @@ void read_gearbox_friction(const JsonNode& node, Actuator& a) {
     node.at("bam").fail("the BAM file " + path + ": " + e.message());
   }
   read_bam_object(JsonNode(doc, path), a, named);
+}
+
+void check_friction_budget(const JsonNode& node, const Actuator& a) {
+  const GearboxFriction& f = a.friction.value();
+  const double stall = a.stall_torque;
+  double most = 0.0;
+  for (const double tm : {-stall, 0.0, stall})
+    for (const double te : {-stall, 0.0, stall}) most = std::max(most, f.budget(tm, te, 1.0));
+  if (most > kMostBudgetPerStall * stall)
+    node.fail("BAM's friction budget reaches " + fixed(most, 3) + " N·m with the stall torque (" +
+              fixed(stall, 3) + " N·m) on the gears at rest, " + fixed(most / stall, 1) +
+              " times the stall torque: the servo could not move itself (BAM's fits take at "
+              "most 0.6 times); check the file's load_friction_* values");
 }
 
 nlohmann::json gearbox_friction_json(const Actuator& a) {

@@ -8,8 +8,18 @@
 namespace armcap::detail {
 
 /// Reads `node` into a.friction. The BAM object's `armature`, `kt` and `R` become a's armature,
-/// torque constant and winding resistance where a has none of its own.
+/// torque constant and winding resistance where a has none of its own; each is checked either way.
 void read_gearbox_friction(const JsonNode& node, Actuator& a);
+
+/// The most BAM's budget may take, as a multiple of the servo's stall torque, with the stall
+/// torque on the gears from the motor and from the load (at rest, in every direction): BAM's own
+/// fits take 0.03 (the STS3215's m1) to 0.53 (the MX-64's m6). More, and the motor torque a hold
+/// needs would be many times what the servo has before anything is carried.
+inline constexpr double kMostBudgetPerStall = 2.0;
+
+/// Throws InputError at `node` (the actuator's `friction`) when a.friction's budget passes
+/// kMostBudgetPerStall times a's stall torque.
+void check_friction_budget(const JsonNode& node, const Actuator& a);
 
 /// a.friction as the BAM object read_gearbox_friction reads back (with a's torque constant and
 /// winding resistance as BAM's `kt` and `R`).

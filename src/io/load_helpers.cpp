@@ -336,7 +336,10 @@ Actuator actuator(const JsonNode& node) {
   if (const auto n = node.find("idle_current"))
     a.idle_current = non_negative(*n, Dimension::Current);
   if (const auto n = node.find("notes")) n->string();
-  if (const auto n = node.find("friction")) read_gearbox_friction(*n, a);
+  if (const auto n = node.find("friction")) {
+    read_gearbox_friction(*n, a);
+    check_friction_budget(*n, a);
+  }
   read_protection(node, a);
   if (const auto n = node.find("thermal")) a.thermal = thermal_network(*n);
   if (const auto n = node.find("resolution")) a.resolution = positive(*n, Dimension::Angle);
