@@ -567,3 +567,25 @@ TEST_CASE("between its samples the fastest motion of a straight path keeps its l
     CHECK(worst >= 0.99);  // the limits are active, so the check has something to find
   }
 }
+
+TEST_CASE("payload along the fastest timing is the payload it was timed for, 0 kg included") {
+  // The timing reaches its limits within 1e-6 (its max_utilization): along it the exact payload
+  // is the task's own payload, and a task timed with none carries none (not "no answer").
+  struct Case {
+    std::string robot, task;
+    double kg;  // the task file's payload
+  };
+  for (const Case& c :
+       std::vector<Case>{{"sainsmart_s5", "cardoso_table8_link2", 0.0},
+                         {"sainsmart_s5", "cardoso_table8_link3", 0.0},
+                         {"sainsmart_s5", "sainsmart_pick_place", 0.1},
+                         {"open_manipulator_x", "open_manipulator_x_pick_place", 0.5}}) {
+    CAPTURE(c.task);
+    const auto r = test::run_cli(
+        "--json payload " + test::source_path("robots/" + c.robot + ".json") + " " +
+        test::source_path("robots/tasks/" + c.task + ".json") + " --method exact --timing optimal");
+    REQUIRE_MESSAGE(r.exit_code == 0, r.output);
+    const double kg = nlohmann::json::parse(r.output)["peak"]["payload_kg"];
+    CHECK(kg == doctest::Approx(c.kg).epsilon(1e-6).scale(1.0));
+  }
+}

@@ -18,6 +18,14 @@ namespace armcap {
 
 namespace {
 
+// A joint torque (or motor torque) above its limit by no more than this fraction is at the
+// limit: the fastest timing of a motion reaches its limits within it (timing's max_utilization
+// is 1 within 1e-6), and the payload that motion carries is then the one it was timed for, 0 kg
+// where that was none, not "no answer".
+constexpr double kAtLimit = 1e-6;
+// gearbox_lower_bounds' mark for a sample already at its limit unloaded (within kAtLimit).
+constexpr double kAtLimitUnloaded = -1.0;
+
 // Why zero payload is already beyond joint j's limit at time t, turning at `speed`: the servo
 // turns faster than it can, or the motion is too fast for its envelope at that speed though it
 // would hold the torque at rest, or the torque is beyond even the limit at rest.
@@ -230,8 +238,15 @@ double gearbox_lower_bounds(const PayloadTorques& torques, const TrajectorySampl
     // The balance unloaded is solved only where the bound on it does not settle the check.
     if (!(torques.bounds[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)].u0 <= L)) {
       const double unloaded = std::abs(motor_torque(f, motion, t0).torque);
-      if (unloaded > L)
+      if (unloaded > L * (1.0 + kAtLimit))
         throw NoAnswerError(cannot_hold(limits, j, samples.t(k), samples.qd(j, k), unloaded, L));
+      // At the limit already, within kAtLimit (a motion timed to it): no payload, which the scan
+      // takes from the mark kAtLimitUnloaded.
+      if (unloaded > L) {
+        lower(j, k) = kAtLimitUnloaded;
+        least = k;
+        continue;
+      }
     }
     const double t1 = torques.tau1(j, k);
     if (!payload_felt(t1, L)) continue;
@@ -239,6 +254,7 @@ double gearbox_lower_bounds(const PayloadTorques& torques, const TrajectorySampl
     if (least < 0 || lower(j, k) < lower(j, least)) least = k;
   }
   if (least < 0) return std::numeric_limits<double>::infinity();
+  if (lower(j, least) == kAtLimitUnloaded) return 0.0;
   return payload_at_motor_limit(f, motions[static_cast<std::size_t>(least)], torques.tau0(j, least),
                                 torques.tau1(j, least), limits.peak(j, samples.qd(j, least)));
 }
@@ -341,11 +357,13 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
     for (Eigen::Index k = 0; k < count; ++k) {
       const double L = limits.peak(j, samples.qd(j, k));
       const double t0 = torques.tau0(j, k), t1 = torques.tau1(j, k);
-      if (std::abs(t0) > L)
+      if (std::abs(t0) > L * (1.0 + kAtLimit))
         throw NoAnswerError(
             cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(t0), L));
       if (!payload_felt(t1, L)) continue;
-      take(payload_bound(t0, t1, L), j, k);
+      // Within kAtLimit above the limit unloaded (a motion timed to the limit): no payload.
+      const double bound = payload_bound(t0, t1, L);
+      take(std::abs(t0) > L ? std::max(bound, 0.0) : bound, j, k);
     }
   }
   for (int j = 0; j < limits.dof(); ++j) {
@@ -353,6 +371,10 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
     if (!limits.checked(j) || !gearbox) continue;
     for (Eigen::Index k = 0; k < count; ++k) {
       if (!(lower(j, k) < std::min(best.payload_kg, cap))) continue;
+      if (lower(j, k) == kAtLimitUnloaded) {
+        take(0.0, j, k);
+        continue;
+      }
       take(payload_at_motor_limit(
                *gearbox, torques.motions[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)],
                torques.tau0(j, k), torques.tau1(j, k), limits.peak(j, samples.qd(j, k))),
