@@ -359,6 +359,16 @@ ParsedQuantity parse_quantity_text(std::string_view text) {
     return q;
   }
   const ParsedQuantity q{value * spec->factor + spec->offset, spec->dimension};
+  // A finite number whose conversion overflows ("1e308 mAh" is 3.6e308 C) is named as written.
+  if (!std::isfinite(q.si_value)) {
+    char most[32];
+    std::snprintf(most, sizeof most, "%g", quantity_range(q.dimension).largest);
+    throw std::invalid_argument(quoted_value(s) + " is outside the accepted range of " +
+                                dimension_phrase(q.dimension) + ": up to " + most + " " +
+                                std::string(si_unit(q.dimension)) +
+                                " in magnitude (see \"Accepted ranges\" in the README); check "
+                                "the unit");
+  }
   check_quantity_range(q.si_value, q.dimension);
   if (q.dimension == Dimension::Temperature && q.si_value < kAbsoluteZeroCelsius)
     throw std::invalid_argument(quoted_value(s) + " is below absolute zero");

@@ -26,6 +26,12 @@ SweepSpec load_sweep(const std::string& path) {
     const detail::JsonNode node = root.at(key);
     const std::string file = detail::sibling_path(path, node.string());
     if (!detail::path_exists(file)) node.fail("no such file: " + file);
+    // A device or a folder is named here, before anything beside it (the catalog) is looked for.
+    try {
+      detail::require_regular_file(file);
+    } catch (const InputError&) {
+      node.fail("names " + quoted_value(file) + ", which is not a regular file");
+    }
     return file;
   };
   spec.robot_file = resolve("robot");

@@ -74,8 +74,12 @@ void check_sampling_plan(const JsonNode& node, const TrajectorySpec& t, const Jo
   const SamplingPlan plan = sampling_plan(t);
   const std::string timing = t.durations.empty() ? "max_velocity" : "durations";
   if (plan.duration > kMaxDuration)
-    node.at(timing).fail("give a motion of " + fixed(plan.duration, 1) +
-                         " s, longer than the limit of " + fixed(kMaxDuration, 0) + " s");
+    node.at(timing).fail(
+        std::string(t.durations.empty() ? "max_velocity and max_acceleration give"
+                                        : "the durations give") +
+        " a motion of " +
+        (plan.duration < 1e9 ? fixed(plan.duration, 1) : scientific(plan.duration, 2)) +
+        " s, longer than the limit of " + fixed(kMaxDuration, 0) + " s");
   // A Cartesian path is sampled for each of the robot's joints; without the robot, as one.
   const std::size_t joints = ctx.joints ? ctx.joints : 1;
   if (plan.samples > max_samples(joints)) {
