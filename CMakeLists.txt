@@ -83,7 +83,8 @@ target_include_directories(armcap PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The layers' internal headers (src/<layer>/*.hpp), never installed.
 target_include_directories(armcap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(armcap PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+find_package(Threads REQUIRED)  # the report's analyses run beside each other; sweeps on every core
+target_link_libraries(armcap PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
                              PRIVATE NLopt::nlopt Boost::headers urdfdom::urdfdom_model
                                      ${ARMCAP_MUJOCO_LIBRARY})
 target_include_directories(armcap SYSTEM PRIVATE ${ARMCAP_MUJOCO_INCLUDE_DIR})
@@ -106,8 +107,7 @@ file(GLOB ARMCAP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/c
 add_executable(armcap_cli ${ARMCAP_CLI_SOURCES})
 set_target_properties(armcap_cli PROPERTIES OUTPUT_NAME armcap
                                             RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-find_package(Threads REQUIRED)  # armcap sweep runs its designs on every core
-target_link_libraries(armcap_cli PRIVATE armcap CLI11::CLI11 Threads::Threads)
+target_link_libraries(armcap_cli PRIVATE armcap CLI11::CLI11)
 target_compile_options(armcap_cli PRIVATE ${ARMCAP_WARNINGS})
 # Every command registers its options through CLI11's header-only templates, which -O3 compiles
 # again in each translation unit that uses them: the commands are compiled in two batches.

@@ -266,8 +266,9 @@ RatedPayload rated_payload(const DynamicsModel& model, const Payload& unit,
     global.set_upper_bounds(upper);
     global.set_min_objective(static_limit_objective, &problem);
     // DIRECT's own tolerances stop it after a few dozen boxes; a budget of boxes is what
-    // makes it global.
-    const int budget = static_cast<int>(3000 * d);
+    // makes it global: 3,000 a free joint, at most 60,000 (20 joints; a 64-joint chain's 192,000
+    // took 1.8 s of each rated payload for no better answer than the grid check finds).
+    const int budget = static_cast<int>(std::min<std::size_t>(3000 * d, 60000));
     global.set_maxeval(budget);
     out.global = run_optimizer(global, x, "maxeval " + std::to_string(budget));
     // DIRECT can return a point a rounding error outside the box, which BOBYQA refuses.

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <limits>
+#include <system_error>
 #include <nlohmann/json.hpp>
 
 #include "armcap/capacity/payload_optimize.hpp"
@@ -63,11 +65,22 @@ Report build_report(const Robot& robot, const Task& task, const ActuatorCatalog&
                   : std::make_shared<const PayloadProblem>(at_supply, task);
   r.catalog = std::make_shared<const ActuatorCatalog>(catalog);
   const PayloadProblem& p = *r.problem;
-  r.datasheet = attempt<Datasheet>([&] {
-    DatasheetOptions sheet;
-    sheet.task = &task;
-    return datasheet(robot, catalog, sheet);
-  });
+  // The datasheet reads nothing the other analyses write: it runs beside them on another core
+  // (on the 64-joint chain of scripts/largest-inputs, 3.7 s of the report's 8), or here where
+  // the system gives no thread.
+  const auto sheet_of = [&] {
+    return attempt<Datasheet>([&] {
+      DatasheetOptions sheet;
+      sheet.task = &task;
+      return datasheet(robot, catalog, sheet);
+    });
+  };
+  std::future<Outcome<Datasheet>> sheet;
+  try {
+    sheet = std::async(std::launch::async, sheet_of);
+  } catch (const std::system_error&) {
+    sheet = std::async(std::launch::deferred, sheet_of);
+  }
   const Payload* payload = task.payload.carried();
   r.requirements = task_requirements(p.model, p.samples, payload);
   step(0.1);
@@ -104,6 +117,7 @@ Report build_report(const Robot& robot, const Task& task, const ActuatorCatalog&
   const Eigen::Index stride = std::max<Eigen::Index>(1, p.samples.t.size() / 1000);
   for (Eigen::Index k = 0; k < p.samples.t.size(); k += stride)
     r.tool_path.push_back(fkine(p.robot, p.samples.q.col(k)).translation());
+  r.datasheet = sheet.get();
   step(1.0);
   return r;
 }
