@@ -410,3 +410,23 @@ TEST_CASE(
   check_input_error([&] { arm("", inertial, "name=\"a&#9;b\" axis=\"0 0 1\""); },
                     "<joint name=\"a\\x09b\">, name", "without control characters");
 }
+
+TEST_CASE("a tendon's dry friction on chain joints is warned about, not taken silently") {
+  ScratchDir dir;
+  const std::string body = R"(<inertial pos="0.1 0 0" mass="1" diaginertia="0.01 0.01 0.01"/>)";
+  const std::string file = dir.write(
+      "arm.xml", "<mujoco><worldbody><body name=\"a\"><joint name=\"j1\" axis=\"0 0 1\"/>" + body +
+                     "<body name=\"b\" pos=\"0.2 0 0\"><joint name=\"j2\" "
+                     "axis=\"0 0 1\"/>" +
+                     body +
+                     "</body></body></worldbody><tendon><fixed name=\"coupler\" "
+                     "frictionloss=\"0.3\"><joint joint=\"j1\" coef=\"1\"/><joint "
+                     "joint=\"j2\" coef=\"-1\"/></fixed></tendon></mujoco>");
+  std::vector<std::string> warnings;
+  const Robot r = load_robot(file, nullptr, &warnings);
+  CHECK(r.dof() == 2);
+  CHECK(std::count_if(warnings.begin(), warnings.end(), [](const std::string& w) {
+          return w.find("tendon coupler: its frictionloss 0.3000 resists the chain's joints") !=
+                 std::string::npos;
+        }) == 1);
+}

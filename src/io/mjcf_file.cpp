@@ -390,7 +390,8 @@ std::vector<std::optional<std::pair<double, std::string>>> actuator_limits(const
 // What couples the chain's joints beyond the tree: equality constraints on them or on bodies
 // they move, and tendons through them that act (limited, sprung, damped, driven or
 // constrained). `chain` holds MuJoCo's ids of the chain's joints.
-void check_couplings(const std::string& path, const mjModel& m, const std::set<int>& chain) {
+void check_couplings(const std::string& path, const mjModel& m, const std::set<int>& chain,
+                     std::vector<std::string>* warnings) {
   std::vector<bool> moved(static_cast<std::size_t>(m.nbody), false);
   for (int b = 1; b < m.nbody; ++b) {
     bool own = false;
@@ -435,9 +436,12 @@ void check_couplings(const std::string& path, const mjModel& m, const std::set<i
   for (int u = 0; u < m.nu; ++u)
     if (m.actuator_trntype[u] == mjTRN_TENDON) acting_tendons.insert(m.actuator_trnid[2 * u]);
   for (int t = 0; t < m.ntendon; ++t) {
-    if (!(m.tendon_limited[t] || m.tendon_stiffness[t] > 0.0 || m.tendon_damping[t] > 0.0 ||
-          acting_tendons.count(t)))
-      continue;
+    const bool acts = m.tendon_limited[t] || m.tendon_stiffness[t] > 0.0 ||
+                      m.tendon_damping[t] > 0.0 || acting_tendons.count(t);
+    // Dry friction on a tendon only resists its motion: the arm holds and moves as armcap
+    // computes it, less that friction, which is said.
+    const bool rubs = m.tendon_frictionloss[t] > 0.0;
+    if (!acts && !rubs) continue;
     for (int w = m.tendon_adr[t]; w < m.tendon_adr[t] + m.tendon_num[t]; ++w) {
       const int id = m.wrap_objid[w];
       const int type = m.wrap_type[w];
@@ -446,9 +450,17 @@ void check_couplings(const std::string& path, const mjModel& m, const std::set<i
                            : type == mjWRAP_SPHERE || type == mjWRAP_CYLINDER
                                ? moves(m.geom_bodyid[id])
                                : false;  // a pulley divides the path, touching nothing
-      if (touches)
+      if (touches && acts)
         throw InputError(path, "tendon " + name_of(m, mjOBJ_TENDON, t, "tendon"),
                          "acts on the chain's joints; armcap models no tendons");
+      if (touches) {
+        if (warnings)
+          warnings->push_back(path + ": tendon " + name_of(m, mjOBJ_TENDON, t, "tendon") +
+                              ": its frictionloss " + fixed(m.tendon_frictionloss[t], 4) +
+                              " resists the chain's joints; armcap models no tendons, so it is "
+                              "ignored");
+        break;
+      }
     }
   }
 }
@@ -575,7 +587,7 @@ RobotDescription mjcf_description(const std::string& path, const std::string& te
                           (j.type == JointType::Revolute ? " N·m/rad" : " N/m") +
                           " is a spring armcap does not model; ignored");
   }
-  check_couplings(path, m, chain_ids);
+  check_couplings(path, m, chain_ids, warnings);
   d.gravity = (m.opt.disableflags & mjDSBL_GRAVITY)
                   ? Eigen::Vector3d::Zero()
                   : Eigen::Vector3d(m.opt.gravity[0], m.opt.gravity[1], m.opt.gravity[2]);
