@@ -1,14 +1,15 @@
 // libFuzzer target over the file loaders: robot files (armcap JSON, overlays, URDF: its XML
 // checks, every number, the nesting; MJCF: its includes, the edits before MuJoCo compiles it,
 // MuJoCo's compiler itself and the compiled tree), task files, actuator catalogs, sweep files, the
-// design lines armcap pareto reads and the heat-test logs armcap thermal --fit reads. Any input
+// design lines armcap pareto reads, the heat-test logs armcap thermal --fit reads and BAM's
+// parameter files (as a catalog entry names one); catalogs and robots carry heat networks and
+// supplies with their wiring, which the seeds hold (tests/fuzz/seeds). Any input
 // must end in a loaded object or an InputError; a crash, a leak, a sanitizer report or any other
 // exception is a finding.
 //
 // Input starting with '<' (after blanks) is written as a .xml file (MJCF by a <mujoco> root, else
-// URDF), anything else as .json
-// (then read as a robot, a task, a catalog, a sweep, design lines and a log): the loaders read
-// files, as the program does.
+// URDF), anything else as .json (then read as a robot, a task, a catalog, a sweep, design lines,
+// a log and a BAM file): the loaders read files, as the program does.
 
 #include <unistd.h>
 
@@ -57,6 +58,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     expect_loaded_or_refused(
         [&] { armcap::read_sweep_designs({path}, [](const auto&, const auto&, std::size_t) {}); });
     expect_loaded_or_refused([&] { armcap::read_thermal_log(path); });
+    // The input as a BAM parameter file, named by a catalog entry's {"bam": FILE}.
+    const std::string catalog = scratch(".catalog.json");
+    std::ofstream(catalog) << R"({"schema": "armcap.catalog/1", "actuators": [{"name": "servo",
+        "vendor": "fuzz", "voltage": "12 V", "stall_torque": "6 N*m", "no_load_speed": "60 rpm",
+        "stall_current": "5 A", "friction": {"bam": ")"
+                           << path.substr(path.rfind('/') + 1) << R"("}}]})";
+    expect_loaded_or_refused([&] { armcap::load_catalog(catalog); });
+    ::unlink(catalog.c_str());
   }
   ::unlink(path.c_str());
   return 0;
