@@ -109,9 +109,16 @@ set_target_properties(armcap_cli PROPERTIES OUTPUT_NAME armcap
                                             RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(armcap_cli PRIVATE armcap CLI11::CLI11)
 target_compile_options(armcap_cli PRIVATE ${ARMCAP_WARNINGS})
-# Every command registers its options through CLI11's header-only templates, which -O3 compiles
-# again in each translation unit that uses them: the commands are compiled in two batches.
-set_target_properties(armcap_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
+# The program parses options and prints what the library computed: its time is in the library,
+# and -O1 compiles its CLI11 templates in 12 CPU-s a batch instead of 20 (reports/BENCHMARKS.md,
+# "Build time"). The last -O given wins.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(armcap_cli PRIVATE -O1)
+endif()
+# Every command registers its options through CLI11's header-only templates, which are compiled
+# again in each translation unit that uses them: the commands are compiled as one (6 CPU-s less
+# than in two batches, reports/BENCHMARKS.md, "Build time").
+set_target_properties(armcap_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
 # ---- benchmark program ---------------------------------------------------
 if(ARMCAP_BUILD_BENCH)

@@ -1,10 +1,10 @@
 #include "armcap/kinematics/kinematics.hpp"
 
-#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 
 #include "armcap/core/error.hpp"
+#include "armcap/kinematics/svd.hpp"
 
 namespace armcap {
 
@@ -148,19 +148,20 @@ TwistSolution resolved_rates(const Jacobian& J, const Eigen::VectorXd& twist, do
   if (!twist.allFinite()) throw ArgumentError("twist", "values must be finite");
   const Eigen::MatrixXd A =
       twist.size() == 6 ? Eigen::MatrixXd(J) : Eigen::MatrixXd(J.topRows<3>());
-  const Eigen::VectorXd s = singular_values(A);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd& s = svd.singularValues();
   const double smallest = s.size() ? s(s.size() - 1) : 0.0;
   // Chiaverini's schedule: no damping while well-conditioned, then λ² rising smoothly to its
   // maximum as the smallest singular value goes to zero.
   const double ratio = smallest / threshold;
   const double damping2 =
       smallest >= threshold ? 0.0 : (1.0 - ratio * ratio) * max_damping * max_damping;
-  const Eigen::MatrixXd JJt =
-      A * A.transpose() + damping2 * Eigen::MatrixXd::Identity(A.rows(), A.rows());
   TwistSolution out;
-  // With fewer joints than twist rows J Jᵀ is singular; the SVD-based pseudo-inverse of the
-  // damped matrix handles both cases.
-  out.qd = A.transpose() * JJt.completeOrthogonalDecomposition().solve(twist);
+  // Jᵀ (J Jᵀ + λ² I)⁻¹ by the decomposition J = U Σ Vᵀ: V diag(σ / (σ² + λ²)) Uᵀ, the
+  // pseudo-inverse where λ = 0 (every σ is then at least `threshold`), also where there are fewer
+  // joints than twist rows and J Jᵀ is singular.
+  const Eigen::VectorXd gains = (s.array() / (s.array().square() + damping2)).matrix();
+  out.qd = svd.matrixV() * gains.asDiagonal() * (svd.matrixU().transpose() * twist);
   out.achieved = A * out.qd;
   out.residual = twist - out.achieved;
   out.damping = std::sqrt(damping2);
@@ -168,3 +169,6 @@ TwistSolution resolved_rates(const Jacobian& J, const Eigen::VectorXd& twist, do
 }
 
 }  // namespace armcap
+
+// The library's one instantiation (svd.hpp).
+template class Eigen::JacobiSVD<Eigen::MatrixXd>;

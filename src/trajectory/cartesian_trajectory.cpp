@@ -4,7 +4,6 @@
 // Jacobian, completed by the joints the inverse kinematics holds (a wrist roll that does not
 // move the point, the wrist pitch), give A q̇ = [ṗ; 0] and A q̈ = [p̈ − J̇ q̇; 0].
 
-#include <Eigen/SVD>
 #include <cmath>
 #include <sstream>
 
@@ -12,6 +11,7 @@
 #include "armcap/core/units.hpp"
 #include "armcap/kinematics/inverse_kinematics.hpp"
 #include "armcap/kinematics/kinematics.hpp"
+#include "armcap/kinematics/svd.hpp"
 #include "trajectory/detail.hpp"
 
 namespace armcap::detail {
