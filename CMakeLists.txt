@@ -65,15 +65,26 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/armcap
 
 # ---- library -------------------------------------------------------------
 # One folder a layer (README, "Code map"); src/cli and src/bench are programs, not library.
-# Each layer compiles as one unity translation unit: the same Eigen, nlohmann-json and
-# standard-library templates are then instantiated and optimized once a layer instead of once a
-# file, which halved the layers' compile time (reports/BENCHMARKS.md, "Build time").
+# Each pair of neighbouring layers compiles as one unity translation unit: the same Eigen,
+# nlohmann-json and standard-library templates are then instantiated and optimized once a group
+# instead of once a file (which halved the layers' compile time) or once a layer (10 CPU-s more
+# than in five groups; reports/BENCHMARKS.md, "Build time").
 set(ARMCAP_LAYERS core model io kinematics dynamics trajectory capacity sizing report)
 set(ARMCAP_LIB_SOURCES)
+# The groups, in the layers' order.
+set(ARMCAP_UNITY_GROUP_core base)
+set(ARMCAP_UNITY_GROUP_model base)
+set(ARMCAP_UNITY_GROUP_io io)
+set(ARMCAP_UNITY_GROUP_kinematics motion)
+set(ARMCAP_UNITY_GROUP_dynamics motion)
+set(ARMCAP_UNITY_GROUP_trajectory analyses)
+set(ARMCAP_UNITY_GROUP_capacity analyses)
+set(ARMCAP_UNITY_GROUP_sizing output)
+set(ARMCAP_UNITY_GROUP_report output)
 foreach(layer ${ARMCAP_LAYERS})
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
   list(APPEND ARMCAP_LIB_SOURCES ${layer_sources})
-  set_source_files_properties(${layer_sources} PROPERTIES UNITY_GROUP ${layer})
+  set_source_files_properties(${layer_sources} PROPERTIES UNITY_GROUP ${ARMCAP_UNITY_GROUP_${layer}})
 endforeach()
 add_library(armcap ${ARMCAP_LIB_SOURCES})
 add_library(armcap::armcap ALIAS armcap)
