@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <future>
 #include <limits>
-#include <system_error>
 #include <nlohmann/json.hpp>
+#include <system_error>
 
 #include "armcap/capacity/payload_optimize.hpp"
 #include "armcap/core/error.hpp"
