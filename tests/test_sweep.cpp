@@ -9,6 +9,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -29,9 +30,12 @@ namespace {
 
 // A small sweep of the SainSmart's pick and place (or `robot`): 2·3·2·2 servo sets, two time
 // scales.
+// Servos of the hobby and the smart kind on one arm: the designs that mix voltages are swept
+// as well (allow_mixed_voltages), so that the engine is tried on both kinds at once.
 std::string small_spec(const ScratchDir& dir,
                        const std::string& robot = source_path("robots/sainsmart_s5.json")) {
   const json spec = {{"schema", "armcap.sweep/1"},
+                     {"allow_mixed_voltages", true},
                      {"robot", robot},
                      {"catalog", source_path("robots/actuators.json")},
                      {"task", source_path("robots/tasks/sainsmart_pick_place.json")},
@@ -124,14 +128,15 @@ TEST_CASE("pareto: the front equals a brute-force one over the sweep's designs")
 }
 
 TEST_CASE("pareto: designs equal in every objective are ties, one row, the objectives' columns") {
-  // The issue's case: rows 2573, 2948 and 3323 of the bundled sweep differ only in the design
-  // payload (50, 100, 200 g), with the same payload limit and servo mass.
+  // Designs that differ only in the design payload (50, 100, 200 g) have the same payload limit
+  // and servo mass: the servos only set the limits of an arm whose links include them.
   const ScratchDir dir;
   json spec = json::parse(read_file(source_path("robots/sweeps/sainsmart_servos.json")));
   spec["robot"] = source_path("robots/sainsmart_s5.json");
   spec["task"] = source_path("robots/tasks/sainsmart_pick_place.json");
   spec["catalog"] = source_path("robots/actuators.json");
-  spec["axes"]["actuators"] = {{"SG90"}, {"DS3218@5V", "AX-12A"}, {"AX-12A"}, {"SG90"}};
+  spec["axes"]["actuators"] = {
+      {"AX-12A"}, {"XL430-W250@12V", "XM430-W350"}, {"AX-12A"}, {"AX-12A"}};
   spec["axes"].erase("links");
   spec["axes"]["time_scale"] = {2};
   REQUIRE(run_cli("sweep " + dir.write_json("s.json", spec) + " --out " + dir.path("d.jsonl"))
@@ -162,7 +167,8 @@ TEST_CASE("pareto: designs equal in every objective are ties, one row, the objec
   CHECK(text.output.find("design payload") != std::string::npos);
   CHECK(text.output.find(std::to_string(front["ties"][0][1].get<int>()) + ", " +
                          std::to_string(front["ties"][0][2].get<int>())) != std::string::npos);
-  CHECK(lines_of(text.output).size() == 3 + front["ties"].size());
+  // What was read and left out, the front's size, a blank line, the header, then a row a group.
+  CHECK(lines_of(text.output).size() == 4 + front["ties"].size());
   CHECK(t0 == std::to_string(front["front"][0].get<int>()));
   const auto with_duration =
       run_cli("pareto " + dir.path("d.jsonl") + " --objectives payload,mass,duration");
@@ -237,18 +243,41 @@ TEST_CASE("sweep: servos of several voltages on one arm, with a supply and witho
   r = run_cli("sweep " + dir.write_json("c.json", spec));
   CHECK(r.exit_code == 2);
   CHECK(r.output.find("a 12.00 V supply is outside") != std::string::npos);
-  // Without a supply (the SainSmart's), 4.8 V and 12 V servos on one arm are each evaluated at
-  // their own voltage, with a warning that names the voltages.
+  // Without a supply (the SainSmart's) each servo is taken at its own voltage, and one bus feeds
+  // an arm's servos: a design of 4.8 V and 12 V servos is infeasible, saying why, and a sweep of
+  // only such designs is refused.
   spec["robot"] = source_path("robots/sainsmart_s5.json");
   spec["task"] = source_path("robots/tasks/sainsmart_pick_place.json");
   spec["axes"]["actuators"] = {
-      {"MG996R@4.8V", "XM430-W350"}, {"DS3218@5V"}, {"MG996R@4.8V"}, {"MG996R@4.8V"}};
+      {"MG996R@4.8V", "XM430-W350"}, {"MG996R@4.8V"}, {"MG996R@4.8V"}, {"MG996R@4.8V"}};
   r = run_cli("sweep " + dir.write_json("d.json", spec) + " --out " + dir.path("d.jsonl"));
   CHECK(r.exit_code == 0);
-  CHECK(r.output.find("warning: " + dir.path("d.json") +
-                      ": /axes/actuators: the candidates are described at 4.80 V, 5.00 V, "
-                      "12.00 V and neither the task nor the robot gives a supply") !=
-        std::string::npos);
+  CHECK(r.output.find("warning") == std::string::npos);
+  const std::vector<std::string> lines = lines_of(read_file(dir.path("d.jsonl")));
+  REQUIRE(lines.size() == 2);
+  const json one = json::parse(lines[0]), mixed = json::parse(lines[1]);
+  CHECK(one["feasible"] == true);
+  CHECK(mixed["feasible"] == false);
+  CHECK(mixed["reason"] ==
+        "its servos are described at 4.80 V, 12.00 V: one bus feeds an arm's servos (the spec's "
+        "\"allow_mixed_voltages\" sweeps such designs)");
+  // Its limits are still given: the servos at their own voltages.
+  CHECK(mixed["payload_kg"].is_number());
+  spec["axes"]["actuators"][1] = {"DS3218@5V"};
+  r = run_cli("sweep " + dir.write_json("e.json", spec));
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find(dir.path("e.json") +
+                      ": /axes/actuators: every design mixes servos described at different "
+                      "voltages (4.80 V, 5.00 V, 12.00 V)") != std::string::npos);
+  // Allowed, every design is swept, with a warning that names the voltages.
+  spec["allow_mixed_voltages"] = true;
+  r = run_cli("sweep " + dir.write_json("f.json", spec) + " --out " + dir.path("f.jsonl"));
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.find("warning: " + dir.path("f.json") +
+                      ": /allow_mixed_voltages: the candidates are described at 4.80 V, 5.00 V, "
+                      "12.00 V") != std::string::npos);
+  for (const std::string& line : lines_of(read_file(dir.path("f.jsonl"))))
+    CHECK(json::parse(line).value("reason", std::string()).find("one bus") == std::string::npos);
 }
 
 TEST_CASE("sweep: a bad spec is exit 2 with its JSON path") {
@@ -308,6 +337,24 @@ TEST_CASE("sweep on existing engines: a Slurm job array and GNU parallel hold th
   for (std::size_t i = 0; i < whole.size(); ++i) CHECK(from_array.at(i) == whole[i]);
   CHECK(shell("bash " + source_path("scripts/slurm/sweep.sbatch") + " " + spec + " " +
               dir.path("array")) != 0);  // outside a job array it says so
+  // An array with a step (--array=1-15:2): its 8 ids are shards 1..8 in order.
+  std::vector<std::string> stepped;
+  for (int id = 1; id <= 15; id += 2) {
+    REQUIRE(shell("SLURM_ARRAY_TASK_ID=" + std::to_string(id) +
+                  " SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_MAX=15 SLURM_ARRAY_TASK_STEP=2 "
+                  "SLURM_ARRAY_TASK_COUNT=8 ARMCAP=" +
+                  ARMCAP_CLI_PATH + " bash " + source_path("scripts/slurm/sweep.sbatch") + " " +
+                  spec + " " + dir.path("stepped")) == 0);
+    stepped.push_back(dir.path("stepped/shard-" + std::to_string((id + 1) / 2) + "-of-8.jsonl"));
+  }
+  const auto from_steps = by_index(stepped);
+  REQUIRE(from_steps.size() == whole.size());
+  for (std::size_t i = 0; i < whole.size(); ++i) CHECK(from_steps.at(i) == whole[i]);
+  // A list of ids (--array=1,4,9) maps onto no range of shards: refused.
+  CHECK(shell("SLURM_ARRAY_TASK_ID=4 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_MAX=9 "
+              "SLURM_ARRAY_TASK_COUNT=3 ARMCAP=" +
+              std::string(ARMCAP_CLI_PATH) + " bash " + source_path("scripts/slurm/sweep.sbatch") +
+              " " + spec + " " + dir.path("list")) == 2);
 
   // GNU parallel, four shards at once.
   REQUIRE(shell("parallel " + std::string(ARMCAP_CLI_PATH) + " sweep " + spec +
@@ -480,4 +527,171 @@ TEST_CASE("sweep: a link scaled by s carries what its closed form says") {
     CHECK(*r.payload_kg ==
           doctest::Approx((stall - m * g * lc * s * s) / (g * l * s)).epsilon(1e-9));
   }
+}
+
+TEST_CASE("sweep --resume: a shard killed anywhere continues to the uninterrupted output") {
+  const ScratchDir dir;
+  const std::string spec = small_spec(dir), file = dir.path("shard.jsonl");
+  REQUIRE(run_cli("sweep " + spec + " --shard 2/3 --out " + dir.path("whole.jsonl")).exit_code ==
+          0);
+  const std::string whole = read_file(dir.path("whole.jsonl"));
+  // What a kill leaves: whole lines, and perhaps a torn one; every cut of the file resumes to the
+  // same bytes (the first byte, inside the first line, on a line break, inside the last line).
+  std::vector<std::size_t> cuts = {0,
+                                   1,
+                                   whole.find('\n'),
+                                   whole.find('\n') + 1,
+                                   whole.size() / 2,
+                                   whole.size() - 2,
+                                   whole.size() - 1,
+                                   whole.size()};
+  std::mt19937 rng(47);
+  for (int i = 0; i < 12; ++i)
+    cuts.push_back(std::uniform_int_distribution<std::size_t>(0, whole.size())(rng));
+  for (const std::size_t cut : cuts) {
+    CAPTURE(cut);
+    dir.write("shard.jsonl", whole.substr(0, cut));
+    const auto r = run_cli("sweep " + spec + " --shard 2/3 --resume --out " + file);
+    REQUIRE_MESSAGE(r.exit_code == 0, r.output);
+    CHECK(read_file(file) == whole);
+    const bool torn = cut > 0 && whole[cut - 1] != '\n';
+    CHECK((r.output.find("its torn last line redone") != std::string::npos) == torn);
+  }
+  // Resuming a whole file evaluates nothing more; no file at all is a fresh start.
+  std::filesystem::remove(file);
+  REQUIRE(run_cli("sweep " + spec + " --shard 2/3 --resume --out " + file).exit_code == 0);
+  CHECK(read_file(file) == whole);
+  const auto again = run_cli("sweep " + spec + " --shard 2/3 --resume --out " + file);
+  CHECK(again.exit_code == 0);
+  CHECK(again.output.find("resumed after " + std::to_string(lines_of(whole).size())) !=
+        std::string::npos);
+  CHECK(read_file(file) == whole);
+}
+
+TEST_CASE("sweep --resume: killed by SIGKILL while it writes, run again until it is done") {
+  const ScratchDir dir;
+  // The bundled sweep (3,888 designs) on one thread, killed after a random few milliseconds
+  // each time, then resumed: the output is the uninterrupted run's, byte for byte.
+  json spec = json::parse(read_file(source_path("robots/sweeps/sainsmart_servos.json")));
+  spec["robot"] = source_path("robots/sainsmart_s5.json");
+  spec["task"] = source_path("robots/tasks/sainsmart_pick_place.json");
+  spec["catalog"] = source_path("robots/actuators.json");
+  const std::string s = dir.write_json("s.json", spec), file = dir.path("killed.jsonl");
+  REQUIRE(run_cli("sweep " + s + " --threads 1 --out " + dir.path("whole.jsonl")).exit_code == 0);
+  const std::string whole = read_file(dir.path("whole.jsonl"));
+  std::mt19937 rng(9);
+  int kills = 0;
+  for (int run = 0; run < 60; ++run) {
+    const int ms = std::uniform_int_distribution<int>(5, 60)(rng);
+    const int status = std::system((std::string("timeout -s KILL ") + std::to_string(ms / 1000.0) +
+                                    " " + ARMCAP_CLI_PATH + " sweep " + s +
+                                    " --threads 1 --resume --out " + file + " >/dev/null 2>&1")
+                                       .c_str());
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;
+    ++kills;
+  }
+  CHECK(kills > 0);  // it was killed at least once along the way
+  REQUIRE(run_cli("sweep " + s + " --threads 1 --resume --out " + file).exit_code == 0);
+  CHECK(read_file(file) == whole);
+}
+
+TEST_CASE("sweep --resume: the file of another sweep or another shard is refused, unchanged") {
+  const ScratchDir dir;
+  const std::string spec = small_spec(dir);
+  REQUIRE(run_cli("sweep " + spec + " --shard 1/3 --out " + dir.path("one.jsonl")).exit_code == 0);
+  const std::string one = read_file(dir.path("one.jsonl"));
+  // Shard 1's lines resumed as shard 2's.
+  auto r = run_cli("sweep " + spec + " --shard 2/3 --resume --out " + dir.path("one.jsonl"));
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("first line: holds design 0, which the shard does not have") !=
+        std::string::npos);
+  CHECK(read_file(dir.path("one.jsonl")) == one);
+  // The same shard of another sweep (another payload axis): the same indices, other designs.
+  json other = json::parse(read_file(spec));
+  other["axes"]["payload"] = {"150 g"};
+  r = run_cli("sweep " + dir.write_json("other.json", other) + " --shard 1/3 --resume --out " +
+              dir.path("one.jsonl"));
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("with other axes than the spec's") != std::string::npos);
+  CHECK(read_file(dir.path("one.jsonl")) == one);
+  // Not a sweep's output at all, and --resume without --out.
+  dir.write("text.jsonl", "hello\nworld\n");
+  r = run_cli("sweep " + spec + " --resume --out " + dir.path("text.jsonl"));
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("is not a design line") != std::string::npos);
+  CHECK(run_cli("sweep " + spec + " --resume").exit_code == 2);
+}
+
+TEST_CASE("pareto --where and --group-by: the fronts of the designs with those axes fixed") {
+  const ScratchDir dir;
+  json spec = json::parse(read_file(small_spec(dir)));
+  spec["axes"]["payload"] = {"100 g", "300 g"};
+  spec["axes"]["links"] = {{"shoulder", {0.8, 1.2}}};
+  REQUIRE(run_cli("sweep " + dir.write_json("s.json", spec) + " --out " + dir.path("d.jsonl"))
+              .exit_code == 0);
+  std::vector<json> designs;
+  for (const std::string& line : lines_of(read_file(dir.path("d.jsonl"))))
+    designs.push_back(json::parse(line));
+  // Brute force over the designs a predicate keeps: feasible, and not dominated in payload up and
+  // servo mass down by another kept one.
+  const auto front_of = [&](const std::function<bool(const json&)>& keep) {
+    std::vector<std::size_t> expected;
+    const auto counts = [&](const json& d) {
+      return keep(d) && d["payload_kg"].is_number() && d["feasible"].get<bool>();
+    };
+    for (const json& a : designs) {
+      if (!counts(a)) continue;
+      bool dominated = false;
+      for (const json& b : designs) {
+        if (!counts(b)) continue;
+        const double pa = a["payload_kg"], pb = b["payload_kg"], ma = a["actuator_mass_kg"],
+                     mb = b["actuator_mass_kg"];
+        if (pb >= pa && mb <= ma && (pb > pa || mb < ma)) dominated = true;
+      }
+      if (!dominated) expected.push_back(a["index"]);
+    }
+    return expected;
+  };
+  const auto pareto = [&](const std::string& options) {
+    const auto r = run_cli("--json pareto " + dir.path("d.jsonl") + " " + options);
+    REQUIRE_MESSAGE(r.exit_code == 0, r.output);
+    return json::parse(r.output);
+  };
+  const auto at = [](const json& d, double scale, double shoulder) {
+    return std::abs(d["design"]["time_scale"].get<double>() - scale) < 1e-12 &&
+           std::abs(d["design"]["links"]["shoulder"].get<double>() - shoulder) < 1e-12;
+  };
+  const json fixed = pareto("--where 'time_scale=1,links.shoulder=1.2'");
+  CHECK(fixed["front"].get<std::vector<std::size_t>>() ==
+        front_of([&](const json& d) { return at(d, 1, 1.2); }));
+  // Each filter says how many it removed of those the filters before it kept: half each here.
+  CHECK(fixed["filters"][0]["removed"] == designs.size() / 2);
+  CHECK(fixed["filters"][1]["removed"] == designs.size() / 4);
+  // A range with units, and a servo on a joint.
+  const json range = pareto("--where 'payload=50g..0.2 kg,actuators.2=XM430-W350'");
+  CHECK(range["front"].get<std::vector<std::size_t>>() == front_of([](const json& d) {
+          return d["design"]["payload_kg"].get<double>() < 0.2 &&
+                 d["design"]["actuators"][1] == "XM430-W350";
+        }));
+  // One front per time scale.
+  const json grouped = pareto("--where links.shoulder=0.8 --group-by time_scale");
+  REQUIRE(grouped["groups"].size() == 2);
+  for (const json& g : grouped["groups"]) {
+    const double scale = g["value"];
+    CHECK(g["front"].get<std::vector<std::size_t>>() ==
+          front_of([&](const json& d) { return at(d, scale, 0.8); }));
+  }
+  // The text lists each front's designs with their servos joint by joint.
+  const auto text = run_cli("pareto " + dir.path("d.jsonl") + " --group-by time_scale");
+  CHECK(text.output.find("time_scale = 1.000: ") != std::string::npos);
+  CHECK(text.output.find("time_scale = 2.000: ") != std::string::npos);
+  CHECK(text.output.find("joint 1  joint 2") != std::string::npos);
+  // Filters that are none.
+  for (const char* bad : {"'time_scale'", "'speed=1'", "'payload=1 m'", "'time_scale=2..1'"}) {
+    CAPTURE(bad);
+    const auto r = run_cli("pareto " + dir.path("d.jsonl") + " --where " + bad);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("--where") != std::string::npos);
+  }
+  CHECK(run_cli("pareto " + dir.path("d.jsonl") + " --group-by links.elbow").exit_code == 2);
 }

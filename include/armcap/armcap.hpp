@@ -44,6 +44,7 @@
 #include "armcap/kinematics/dh_form.hpp"
 #include "armcap/kinematics/inverse_kinematics.hpp"
 #include "armcap/kinematics/kinematics.hpp"
+#include "armcap/kinematics/svd.hpp"
 #include "armcap/kinematics/workspace.hpp"
 #include "armcap/kinematics/zonotope.hpp"
 
@@ -74,10 +75,13 @@
 #include "armcap/sizing/sizing.hpp"
 #include "armcap/sizing/sizing_report.hpp"
 #include "armcap/sizing/sweep.hpp"
+#include "armcap/sizing/sweep_run.hpp"
 #include "armcap/sizing/thermal.hpp"
 #include "armcap/sizing/thermal_fit.hpp"
 
 #include "armcap/report/datasheet_tables.hpp"
+#include "armcap/report/pareto.hpp"
 #include "armcap/report/plots.hpp"
 #include "armcap/report/report.hpp"
 #include "armcap/report/result_json.hpp"
+#include "armcap/report/sweep_output.hpp"

@@ -6,9 +6,13 @@ ARMCAP_PACKAGES=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libcli11-dev nloh
                  doctest-dev libboost-dev liborocos-kdl-dev liburdfdom-dev libdart-dev libdart-utils-urdf-dev
                  libmujoco-dev clang-format cppcheck clang-14 libclang-rt-14-dev parallel)
 
+# The tests' Slurm stage also needs a scheduler (scripts/slurm/test-cluster).
+ARMCAP_TEST_PACKAGES=(slurm-wlm munge)
+
+# armcap_install_packages [more packages...]: ARMCAP_PACKAGES and those given.
 armcap_install_packages() {
   local missing=()
-  for p in "${ARMCAP_PACKAGES[@]}"; do
+  for p in "${ARMCAP_PACKAGES[@]}" "$@"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$p")
     fi

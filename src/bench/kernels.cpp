@@ -319,10 +319,12 @@ Runner time_optimal_constant_torque_runner(const Robot& robot) {
 // One call = one design of a sweep: the robot with one combination of four catalog servos per
 // joint, on a 200-sample quintic between two drawn poses (the shared torques computed once, as
 // the sweep does when link masses include the servos), its exact peak and continuous limits and
-// utilizations.
+// utilizations. The servos are of three voltages and every design is evaluated (mixed buses
+// allowed), so that the kernel measures the same work on every design.
 Runner sweep_design_runner(const Robot& robot) {
   SweepSpec spec;
   spec.file = "benchmark";
+  spec.allow_mixed_voltages = true;
   const std::vector<std::string> servos = {"MG996R@4.8V", "DS3218@5V", "AX-12A", "XM430-W350"};
   spec.actuators.assign(static_cast<std::size_t>(robot.dof()), servos);
   spec.time_scales = {1.0};

@@ -303,6 +303,43 @@ void commit_all(const std::vector<OutputFile*>& files) {
     if (!r.backup.empty()) ::unlink(r.backup.c_str());
 }
 
+LineAppender::LineAppender(const std::string& path, unsigned long long keep) : path_(path) {
+  if (path_.empty()) throw InputError("", "", "an output file needs a name (got an empty one)");
+  if (detail::is_input_file(path_))
+    throw InputError(path_, "",
+                     "is one of this command's input files; write the output to another file");
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd_ < 0)
+    throw InputError(path_, "",
+                     errno == ELOOP ? "is a link; give the output itself"
+                                    : "cannot write file: " + system_message(errno));
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(path_, "", "is not a regular file; a resumed output is a file");
+  }
+  if (::ftruncate(fd_, static_cast<off_t>(keep)) != 0 ||
+      ::lseek(fd_, static_cast<off_t>(keep), SEEK_SET) < 0) {
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(path_, "", "cannot write file: " + system_message(error));
+  }
+}
+
+LineAppender::~LineAppender() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void LineAppender::append(const std::string& line) {
+  buffer_.assign(line);
+  buffer_.push_back('\n');
+  if (!write_all(fd_, buffer_))
+    throw InputError(path_, "",
+                     "writing failed (is the disk full?); the lines before this one are kept");
+}
+
 void write_file_atomically(const std::string& path, const std::string& content) {
   write_files_atomically({{path, content}});
 }

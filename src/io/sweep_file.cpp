@@ -18,10 +18,12 @@ SweepSpec load_sweep(const std::string& path) {
   const nlohmann::json doc = detail::read_json_file(path);
   const detail::JsonNode root(doc, path);
   detail::expect_schema(root, kSweepSchema);
-  root.expect_object({"schema", "name", "source", "robot", "task", "catalog", "axes"});
+  root.expect_object(
+      {"schema", "name", "source", "robot", "task", "catalog", "axes", "allow_mixed_voltages"});
   SweepSpec spec;
   spec.file = path;
   if (const auto n = root.find("name")) spec.name = n->name();
+  if (const auto m = root.find("allow_mixed_voltages")) spec.allow_mixed_voltages = m->boolean();
   const auto resolve = [&](const char* key) {
     const detail::JsonNode node = root.at(key);
     const std::string file = detail::sibling_path(path, node.string());

@@ -71,11 +71,24 @@ void draw_panel(detail::SvgWriter& svg, const ChartPanel& panel, double y0) {
   svg.text(kLeft + w / 2, y0 + h + 32, panel.x_label, 11, "middle");
   svg.vertical_text(16, y0 + h / 2, panel.y_label, 11);
   double legend_y = y0 + 12;
+  // Point labels that would overlap one already drawn are left out (points that coincide, as
+  // the same design on several fronts, keep the first label).
+  std::vector<std::pair<double, double>> labelled;
+  const auto free_place = [&](double x, double y) {
+    for (const auto& [lx, ly] : labelled)
+      if (std::abs(lx - x) < 24 && std::abs(ly - y) < 9) return false;
+    labelled.emplace_back(x, y);
+    return true;
+  };
   for (const auto& s : panel.series) {
     if (s.points) {
       for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
-        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
-          svg.circle(X(s.x[i]), Y(s.y[i]), 1.6, s.color);
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
+          svg.circle(X(s.x[i]), Y(s.y[i]), s.radius, s.color);
+          const double lx = X(s.x[i]) + s.radius + 2, ly = Y(s.y[i]) - s.radius - 1;
+          if (i < s.point_labels.size() && free_place(lx, ly))
+            svg.text(lx, ly, s.point_labels[i], 9);
+        }
     } else {
       std::ostringstream pts;
       pts.precision(6);

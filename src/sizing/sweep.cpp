@@ -22,6 +22,10 @@ bool moves_its_rotor(const Actuator& a) {
   return a.output_inertia() > 0.0;
 }
 
+bool same_voltage(double a, double b) {
+  return std::abs(a - b) <= 1e-9 * std::max(a, b);
+}
+
 }  // namespace
 
 SweepEvaluator::SweepEvaluator(const SweepSpec& spec, const Robot& robot, const Task& task,
@@ -42,6 +46,7 @@ SweepEvaluator::SweepEvaluator(const SweepSpec& spec, const Robot& robot, const 
     const auto& own = robot.joint(j).actuator;
     if (own && moves_its_rotor(*own)) shares_ = false;
     std::vector<Actuator> list;
+    std::vector<double> described;
     for (std::size_t k = 0; k < spec.actuators[static_cast<std::size_t>(j)].size(); ++k) {
       const std::string& name = spec.actuators[static_cast<std::size_t>(j)][k];
       const Actuator* a = catalog.find(name);
@@ -59,25 +64,43 @@ SweepEvaluator::SweepEvaluator(const SweepSpec& spec, const Robot& robot, const 
               spec.file, pointer,
               e.message() + " (the supply of " + (task.supply ? task.file : "the robot") + ")");
         }
-      } else if (std::none_of(voltages.begin(), voltages.end(),
-                              [&](double v) { return std::abs(v - a->voltage) <= 1e-9 * v; })) {
-        voltages.push_back(a->voltage);
+      } else {
+        described.push_back(a->voltage);
+        if (std::none_of(voltages.begin(), voltages.end(),
+                         [&](double v) { return same_voltage(v, a->voltage); }))
+          voltages.push_back(a->voltage);
       }
       if (moves_its_rotor(candidate)) shares_ = false;
       list.push_back(candidate);
     }
     combinations_ *= list.size();
     candidates_.push_back(list);
+    described_.push_back(described);
   }
   if (voltages.size() > 1) {
     std::sort(voltages.begin(), voltages.end());
     std::string list;
     for (const double v : voltages) list += (list.empty() ? "" : ", ") + fixed(v, 2) + " V";
-    warnings_.push_back(
-        spec.file + ": /axes/actuators: the candidates are described at " + list +
-        " and neither the task nor the robot gives a supply, so each is taken at its own voltage, "
-        "though one arm's servos share one supply; a \"supply\" in the task takes "
-        "every candidate at its voltage");
+    if (spec.allow_mixed_voltages) {
+      warnings_.push_back(spec.file + ": /allow_mixed_voltages: the candidates are described at " +
+                          list +
+                          ", each taken at its own voltage: a design that mixes them has "
+                          "a bus of several voltages, which no arm has");
+    } else {
+      // A design of one voltage needs one voltage every joint has a candidate at.
+      const bool one = std::any_of(voltages.begin(), voltages.end(), [&](double v) {
+        return std::all_of(described_.begin(), described_.end(), [&](const auto& joint) {
+          return std::any_of(joint.begin(), joint.end(),
+                             [&](double w) { return same_voltage(v, w); });
+        });
+      });
+      if (!one)
+        throw InputError(spec.file, "/axes/actuators",
+                         "every design mixes servos described at different voltages (" + list +
+                             "), and one bus feeds an arm's servos: give every joint candidates "
+                             "of one voltage, a \"supply\" in the task (which takes each "
+                             "candidate at its voltage), or \"allow_mixed_voltages\": true");
+    }
   }
   if (spec_.payloads.empty()) spec_.payloads = {task.payload.body.mass};
   std::size_t variants = 1;
@@ -125,25 +148,46 @@ SweepEvaluator::SweepEvaluator(const SweepSpec& spec, const Robot& robot, const 
   }
 }
 
-DesignResult SweepEvaluator::evaluate(std::size_t index) const {
+SweepEvaluator::Choice SweepEvaluator::choice_of(std::size_t index) const {
   // The order: time scale, then payload, then the actuators with joint 1 the slowest to change.
-  DesignResult out;
-  out.index = index;
+  Choice c;
   std::size_t rest = index;
-  std::vector<std::size_t> choice(candidates_.size());
+  c.candidate.resize(candidates_.size());
   for (std::size_t j = candidates_.size(); j-- > 0;) {
-    choice[j] = rest % candidates_[j].size();
+    c.candidate[j] = rest % candidates_[j].size();
     rest /= candidates_[j].size();
   }
-  const std::size_t payload_index = rest % spec_.payloads.size();
+  c.payload = rest % spec_.payloads.size();
   rest /= spec_.payloads.size();
-  const Variant& variant = variants_[rest / spec_.time_scales.size()];
-  const Timing& timing = variant.timings[rest % spec_.time_scales.size()];
+  c.variant = rest / spec_.time_scales.size();
+  c.timing = rest % spec_.time_scales.size();
+  return c;
+}
+
+DesignResult SweepEvaluator::describe(std::size_t index) const {
+  return described(index, choice_of(index));
+}
+
+DesignResult SweepEvaluator::described(std::size_t index, const Choice& c) const {
+  DesignResult out;
+  out.index = index;
+  const Variant& variant = variants_[c.variant];
+  const Timing& timing = variant.timings[c.timing];
   out.link_factors = variant.factors;
   out.time_scale = timing.scale;
   out.duration = timing.samples.duration;
-  out.design_payload_kg = spec_.payloads[payload_index];
+  out.design_payload_kg = spec_.payloads[c.payload];
+  for (std::size_t j = 0; j < candidates_.size(); ++j)
+    out.actuators.push_back(spec_.actuators[j][c.candidate[j]]);  // as named, whatever the supply
+  return out;
+}
 
+DesignResult SweepEvaluator::evaluate(std::size_t index) const {
+  const Choice c = choice_of(index);
+  DesignResult out = described(index, c);
+  const Variant& variant = variants_[c.variant];
+  const Timing& timing = variant.timings[c.timing];
+  const std::vector<std::size_t>& choice = c.candidate;
   RobotDescription d = variant.robot.description();
   double mass = 0.0, cost = 0.0;
   bool all_masses = true, all_costs = true;
@@ -151,7 +195,6 @@ DesignResult SweepEvaluator::evaluate(std::size_t index) const {
     const Actuator& a = candidates_[j][choice[j]];
     d.joints[j].actuator = a;
     d.joints[j].actuator_inline = false;
-    out.actuators.push_back(spec_.actuators[j][choice[j]]);  // as named, whatever the supply
     if (a.mass)
       mass += *a.mass;
     else
@@ -206,6 +249,31 @@ DesignResult SweepEvaluator::evaluate(std::size_t index) const {
                  fixed(*out.continuous_payload_kg, 4) + " kg (the task checks RMS torques)";
   const Eigen::MatrixXd u = torque_utilization(*torques, timing.samples, limits, m);
   for (Eigen::Index j = 0; j < u.rows(); ++j) out.utilization.push_back(u.row(j).maxCoeff());
+  // Servos of several voltages on one arm (each at its own, there being no supply): a bus no
+  // arm has, whatever the limits say.
+  const auto mixes = [&] {
+    for (std::size_t j = 1; j < choice.size(); ++j)
+      if (!same_voltage(described_[j][choice[j]], described_[0][choice[0]])) return true;
+    return false;
+  };
+  if (!spec_.allow_mixed_voltages && !described_.empty() && !described_.front().empty() &&
+      mixes()) {
+    std::vector<double> on_bus;
+    for (std::size_t j = 0; j < choice.size(); ++j) {
+      const double v = described_[j][choice[j]];
+      if (std::none_of(on_bus.begin(), on_bus.end(), [&](double w) { return same_voltage(v, w); }))
+        on_bus.push_back(v);
+    }
+    {
+      std::sort(on_bus.begin(), on_bus.end());
+      std::string list;
+      for (const double v : on_bus) list += (list.empty() ? "" : ", ") + fixed(v, 2) + " V";
+      out.feasible = false;
+      out.reason = "its servos are described at " + list +
+                   ": one bus feeds an arm's servos (the spec's \"allow_mixed_voltages\" sweeps "
+                   "such designs)";
+    }
+  }
   return out;
 }
 

@@ -57,6 +57,26 @@ class OutputFile {
 /// earlier targets back as they were.
 void commit_all(const std::vector<OutputFile*>& files);
 
+/// An output that grows a whole line at a time, in place (sweep --resume): opened without
+/// following a link (a regular file, created where there is none), cut to its first `keep`
+/// bytes, and each line then written by one write(2) with its line break, so that a process
+/// killed between two lines leaves whole lines only, and one killed inside a write leaves at
+/// most one torn line at the end. Errors are InputErrors naming the file.
+class LineAppender {
+ public:
+  LineAppender(const std::string& path, unsigned long long keep);
+  ~LineAppender();
+  LineAppender(const LineAppender&) = delete;
+  LineAppender& operator=(const LineAppender&) = delete;
+  /// Writes `line` and a line break.
+  void append(const std::string& line);
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  std::string buffer_;
+};
+
 /// Writes `content` to `path` whole or not at all (an OutputFile). Throws InputError naming the
 /// file.
 void write_file_atomically(const std::string& path, const std::string& content);

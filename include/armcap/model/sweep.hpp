@@ -22,6 +22,10 @@ struct SweepSpec {
   std::vector<double> time_scales;  // factors of the task's own timing
   std::vector<double> payloads;     // kg, of the task's payload shape
   std::vector<LinkAxis> links;      // link lengths scaled (link_scaling.hpp's rule)
+  /// Whether a design may mix servos described at different voltages (without a supply, each is
+  /// taken at its own): by default such a design is infeasible, as no arm has a bus of two
+  /// voltages.
+  bool allow_mixed_voltages = false;
 };
 
 /// The most designs one sweep may enumerate.

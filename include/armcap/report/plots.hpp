@@ -25,6 +25,8 @@ struct ChartSeries {
   bool dashed = false;
   bool points = false;  // dots instead of a line
   bool dotted = false;  // a dotted line (a rating), apart from the dashed ones (limits)
+  double radius = 1.6;  // of a point
+  std::vector<std::string> point_labels = {};  // beside each point, where given (a design's index)
 };
 
 struct ChartPanel {

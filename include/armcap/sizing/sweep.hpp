@@ -46,11 +46,14 @@ class SweepEvaluator {
                  const ActuatorCatalog& catalog);
 
   std::size_t count() const { return count_; }
-  /// What is legal but doubtful in the sweep (candidates of several voltages and no supply),
-  /// each naming the sweep file and pointer.
+  /// What is legal but doubtful in the sweep (designs that mix voltages, where the spec allows
+  /// them), each naming the sweep file and pointer.
   const std::vector<std::string>& warnings() const { return warnings_; }
   /// Design `index`'s answers; thread-safe.
   DesignResult evaluate(std::size_t index) const;
+  /// Design `index` as its axes set it, nothing evaluated: its index, actuators, link factors,
+  /// time scale, duration and design payload (what a resumed output's lines are checked by).
+  DesignResult describe(std::size_t index) const;
   /// Whether the designs share their torques (the fast path).
   bool shares_torques() const { return shares_; }
   /// The axes' sizes in the designs' order: the link axes, time scales, payloads, then each
@@ -75,8 +78,19 @@ class SweepEvaluator {
   Task task_;
   std::vector<int> link_joints_;                   // per link axis
   std::vector<std::vector<Actuator>> candidates_;  // per joint
+  /// Each candidate's voltage as its catalog entry describes it, where there is no supply (which
+  /// would take them all at its own): a design may not mix them unless the spec allows it.
+  std::vector<std::vector<double>> described_;
   std::vector<Variant> variants_;
   Payload unit_;
+  /// The design's choice of candidate per joint, its payload's and its variant's and timing's
+  /// places on their axes.
+  struct Choice {
+    std::vector<std::size_t> candidate;
+    std::size_t payload, variant, timing;
+  };
+  Choice choice_of(std::size_t index) const;
+  DesignResult described(std::size_t index, const Choice& c) const;
   std::size_t count_ = 0, combinations_ = 1;
   bool shares_ = false;
   std::vector<std::string> warnings_;
