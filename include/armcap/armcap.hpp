@@ -29,6 +29,7 @@
 #include "armcap/model/thermal_network.hpp"
 #include "armcap/model/torque_limits.hpp"
 
+#include "armcap/io/argument_values.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/mjcf_file.hpp"
@@ -79,6 +80,7 @@
 #include "armcap/sizing/thermal.hpp"
 #include "armcap/sizing/thermal_fit.hpp"
 
+#include "armcap/report/command_answers.hpp"
 #include "armcap/report/datasheet_tables.hpp"
 #include "armcap/report/pareto.hpp"
 #include "armcap/report/plots.hpp"

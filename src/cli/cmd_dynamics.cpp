@@ -4,11 +4,7 @@
 
 #include "args.hpp"
 #include "armcap/core/error.hpp"
-#include "armcap/dynamics/christoffel.hpp"
-#include "armcap/dynamics/crba.hpp"
-#include "armcap/dynamics/gearbox_balance.hpp"
-#include "armcap/dynamics/model.hpp"
-#include "armcap/dynamics/rnea.hpp"
+#include "armcap/report/command_answers.hpp"
 #include "table.hpp"
 
 namespace armcap::cli {
@@ -43,35 +39,15 @@ int run_dynamics(const DynamicsOptions& o, const GlobalOptions& g) {
   if (!o.payload_com.empty())
     payload.com = parse_quantity_list(o.payload_com, Dimension::Length, 3, "--payload-com");
   const Payload* p = payload.mass > 0.0 ? &payload : nullptr;
-  const DynamicsModel model(robot);
-  DynamicsData data;
-  const JointVector tau = rnea(model, data, q, qd, qdd, p);
-  JointMatrix M;
-  crba(model, data, q, M, p);
-  const JointMatrix C = coriolis_matrix(model, q, qd, p);
-  const JointVector gravity = gravity_torque(model, data, q, p);
-  const JointVector friction = friction_torque(model, qd);
-  const JointVector rotor = rotor_inertia_torque(model, qdd);
-  const JointVector motor = motor_torques(model, qd, qdd, tau);
+  const DynamicsAnswer a = dynamics_answer(robot, q, qd, qdd, payload);
+  const JointVector &tau = a.tau, &gravity = a.gravity, &friction = a.friction, &rotor = a.rotor,
+                    &motor = a.motor;
+  const JointMatrix &M = a.mass_matrix, &C = a.coriolis;
   bool gearbox = false;
   for (int i = 0; i < n; ++i)
     gearbox = gearbox || (robot.joint(i).actuator && robot.joint(i).actuator->friction);
   if (g.json) {
-    const nlohmann::json out = {{"robot", robot.name()},
-                                {"q", vector_json(q)},
-                                {"qd", vector_json(qd)},
-                                {"qdd", vector_json(qdd)},
-                                {"payload_kg", o.payload_mass},
-                                {"tau", vector_json(tau)},
-                                {"mass_matrix", matrix_json(M)},
-                                {"coriolis", matrix_json(C)},
-                                {"coriolis_torque", vector_json(C * qd)},
-                                {"gravity", vector_json(gravity)},
-                                {"friction", vector_json(friction)},
-                                {"rotor_inertia_torque", vector_json(rotor)},
-                                {"motor_torque", vector_json(motor)},
-                                {"gearbox_friction", vector_json(motor - tau)}};
-    print_json(out);
+    print_json(dynamics_document(robot, a));
     return 0;
   }
   std::cout << robot.name() << ": inverse dynamics (recursive Newton-Euler)";

@@ -5,10 +5,11 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <variant>
 
 #include "args.hpp"
 #include "armcap/io/task_file.hpp"
-#include "armcap/report/result_json.hpp"
+#include "armcap/report/command_answers.hpp"
 #include "payload_text.hpp"
 #include "progress.hpp"
 
@@ -32,77 +33,46 @@ PhaseProgress phase_bars(std::optional<ProgressBar>& bar, std::string& phase) {
 }
 
 int run_payload(const PayloadOptions& o, const GlobalOptions& g) {
-  const Robot named = o.robot.load();
-  Task task = load_task(o.task, &named);
-  const Robot robot = robot_on_task_wiring(o.robot, named, task);
+  const Robot robot = o.robot.load();
+  const Task task = load_task(o.task, &robot);
+  PayloadQuery query;
+  query.method = o.method;
   if (!o.reading.empty())
-    task.search.paper_reading =
-        o.reading == "as-printed" ? PaperReading::AsPrinted : PaperReading::Cumulative;
-  const PayloadProblem p(robot, task, o.timing.motion(robot, task));
-  const bool print = !g.json;
-  nlohmann::json checked = nlohmann::json::array();
-  for (int j = 0; j < robot.dof(); ++j)
-    if (p.limits.checked(j)) checked.push_back(j + 1);
-  nlohmann::json out = {{"robot", robot.name()},
-                        {"task", task.name},
-                        {"method", o.method},
-                        {"time_scale", o.timing.time_scale},
-                        {"timing", o.timing.timing},
-                        {"duration_s", p.samples.duration},
-                        {"samples", p.samples.t.size()},
-                        {"check_joints", checked},
-                        {"peak_factor", task.peak_factor},
-                        {"continuous_factor", task.continuous_factor},
-                        {"payload_com", vector_json(task.payload.body.com)}};
-  if (print)
-    std::cout << robot.name() << ", task \"" << task.name << "\": " << fixed(p.samples.duration, 4)
-              << " s, " << p.samples.t.size() << " samples, safety factors "
-              << fixed(task.peak_factor, 2) << " (peak), " << fixed(task.continuous_factor, 2)
-              << " (continuous)\n";
-  if (print && o.timing.optimal()) std::cout << o.timing.describe(p.samples) << "\n";
-  if (print && p.samples.first_violation)
-    std::cout << "note: the motion leaves the robot's joint " << p.samples.first_violation->what
-              << " limits (joint " << p.samples.first_violation->joint + 1
-              << " at t = " << fixed(p.samples.first_violation->t, 4) << " s)\n";
-  if (print) std::cout << "\n";
-  // A result's JSON merged into the command's, and its text printed.
-  const auto report = [&](const auto& result) {
-    out.update(payload_json(p, result));
-    if (print) print_payload(std::cout, p, result);
-  };
-  // Each joint's utilization along the motion at the payload found.
-  const auto utilization = [&](double payload_kg) {
-    const std::vector<JointUtilization> u = joint_utilization(p, payload_kg);
-    out["joints"] = utilization_json(p, u);
-    out["t"] = vector_json(p.samples.t);
-    if (print) print_utilization(std::cout, p, u, payload_kg);
-  };
-  if (o.method == "paper") {
-    report(paper_method(p));
-  } else if (o.method == "increment") {
-    report(increment_method(p));
-  } else if (o.method == "exact") {
-    const ExactPayload r = exact_method(p);
-    report(r);
-    utilization(r.limit.payload_kg);
-  } else {
-    OptimizeSettings settings;
-    settings.region = o.region == "limits" ? PoseRegionKind::JointLimits : PoseRegionKind::Task;
-    if (o.scales) {
-      const Eigen::VectorXd scales = parse_number_list(*o.scales, "--scales");
-      settings.scales.assign(scales.data(), scales.data() + scales.size());
-    }
-    if (!o.for_payload.empty())
-      settings.for_payload =
-          parse_quantity_argument(o.for_payload, Dimension::Mass, "--for-payload");
-    std::optional<ProgressBar> bar;
-    std::string phase;
-    const OptimizePayload r = optimize_method(p, settings, phase_bars(bar, phase));
-    bar.reset();
-    report(r);
-    utilization(r.motion.payload_kg);
+    query.reading = o.reading == "as-printed" ? PaperReading::AsPrinted : PaperReading::Cumulative;
+  query.timing = o.timing.choice();
+  query.optimize.region = o.region == "limits" ? PoseRegionKind::JointLimits : PoseRegionKind::Task;
+  if (o.scales) {
+    const Eigen::VectorXd scales = parse_number_list(*o.scales, "--scales");
+    query.optimize.scales.assign(scales.data(), scales.data() + scales.size());
   }
-  if (g.json) print_json(out);
+  if (!o.for_payload.empty())
+    query.optimize.for_payload =
+        parse_quantity_argument(o.for_payload, Dimension::Mass, "--for-payload");
+  const auto problem = payload_problem(robot, task, o.robot.catalog_if_any(), query);
+  const PayloadProblem& p = *problem;
+  if (!g.json) {
+    std::cout << p.robot.name() << ", task \"" << p.task.name
+              << "\": " << fixed(p.samples.duration, 4) << " s, " << p.samples.t.size()
+              << " samples, safety factors " << fixed(p.task.peak_factor, 2) << " (peak), "
+              << fixed(p.task.continuous_factor, 2) << " (continuous)\n";
+    if (query.timing.optimal) std::cout << motion_text(query.timing, p.samples) << "\n";
+    if (p.samples.first_violation)
+      std::cout << "note: the motion leaves the robot's joint " << p.samples.first_violation->what
+                << " limits (joint " << p.samples.first_violation->joint + 1
+                << " at t = " << fixed(p.samples.first_violation->t, 4) << " s)\n";
+    std::cout << "\n";
+  }
+  std::optional<ProgressBar> bar;
+  std::string phase;
+  const PayloadAnswer a = payload_answer(problem, query, phase_bars(bar, phase));
+  bar.reset();
+  if (g.json) {
+    print_json(payload_document(a));
+    return 0;
+  }
+  std::visit([&](const auto& r) { print_payload(std::cout, p, r); }, a.result);
+  if (a.utilization_payload_kg)
+    print_utilization(std::cout, p, a.utilization, *a.utilization_payload_kg);
   return 0;
 }
 

@@ -7,7 +7,7 @@
 #include "armcap/core/error.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/task_file.hpp"
-#include "armcap/report/result_json.hpp"
+#include "armcap/report/command_answers.hpp"
 #include "armcap/sizing/power.hpp"
 #include "table.hpp"
 
@@ -95,25 +95,17 @@ void print_power(std::ostream& out, const Robot& robot, const PowerResult& r) {
 int run_power(const PowerOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const Task task = load_task(o.task, &robot);
-  const ActuatorCatalog catalog = o.robot.catalog_if_any();
-  const TrajectorySamples samples = o.timing.motion(robot, task);
-  const PowerResult r =
-      in_file(task.file, [&] { return power_analysis(robot, task, samples, catalog); });
+  const PowerAnswer a = power_answer(robot, task, o.robot.catalog_if_any(), o.timing.choice());
   if (g.json) {
-    nlohmann::json out = power_json(r, robot);
-    out["robot"] = robot.name();
-    out["task"] = task.name;
-    out["time_scale"] = o.timing.time_scale;
-    out["timing"] = o.timing.timing;
-    out["payload_kg"] = task.payload.body.mass;
-    print_json(out);
+    print_json(power_document(a));
     return 0;
   }
-  std::cout << robot.name() << ", task \"" << task.name << "\": " << fixed(samples.duration, 3)
-            << " s of motion and " << fixed(samples.rest, 3) << " s of rest, payload "
+  std::cout << robot.name() << ", task \"" << task.name << "\": " << fixed(a.samples.duration, 3)
+            << " s of motion and " << fixed(a.samples.rest, 3) << " s of rest, payload "
             << fixed(task.payload.body.mass, 4) << " kg"
-            << (o.timing.optimal() ? "\n" + o.timing.describe(samples) : std::string()) << "\n\n";
-  print_power(std::cout, robot, r);
+            << (a.timing.optimal ? "\n" + motion_text(a.timing, a.samples) : std::string())
+            << "\n\n";
+  print_power(std::cout, robot, a.result);
   return 0;
 }
 

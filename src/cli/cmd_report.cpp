@@ -28,8 +28,8 @@ int run_report(const ReportOptions& o, const GlobalOptions& g) {
   const ActuatorCatalog catalog = o.robot.catalog_to_choose_from();
   ReportSettings settings;
   settings.objective = parse_objective(o.objective);
-  settings.fastest_timing = o.timing.optimal();
-  settings.timing = o.timing.options();
+  settings.fastest_timing = o.timing.choice().optimal;
+  settings.timing = o.timing.choice().options();
   Report report;
   {
     ProgressBar bar("report");

@@ -7,7 +7,7 @@
 #include "armcap/core/error.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/task_file.hpp"
-#include "armcap/report/result_json.hpp"
+#include "armcap/report/command_answers.hpp"
 #include "sizing_text.hpp"
 
 namespace armcap::cli {
@@ -23,32 +23,24 @@ struct SizeOptions {
 int run_size(const SizeOptions& o, const GlobalOptions& g) {
   const Robot named = o.robot.load();
   const Task task = load_task(o.task, &named);
-  const Robot robot = robot_at_task_supply(o.robot, named, task);
   const ActuatorCatalog catalog = o.robot.catalog_to_choose_from();
-  const TrajectorySamples samples = o.timing.motion(robot, task);
-  if (!g.json)
-    std::cout << robot.name() << ", task \"" << task.name << "\": " << fixed(samples.duration, 4)
-              << " s, " << samples.t.size() << " samples, payload "
-              << fixed(task.payload.body.mass, 4) << " kg; candidates from " << catalog.file
-              << (o.timing.optimal() ? "\n" + o.timing.describe(samples) : std::string()) << "\n\n";
-  const TaskSizing sizing = [&] {
-    try {
-      return size_task(robot, task, samples, catalog, parse_objective(o.objective));
-    } catch (const NoActuatorFits& e) {
-      // What the task asks of every joint, then (from main) which one nothing fits.
-      if (!g.json) print_requirements(std::cout, robot, e.requirements(), e.joint());
-      throw;
+  const MotionChoice timing = o.timing.choice();
+  try {
+    const SizeAnswer a = size_answer(named, task, catalog, parse_objective(o.objective), timing);
+    if (g.json) {
+      print_json(size_document(a));
+      return 0;
     }
-  }();
-  if (g.json) {
-    nlohmann::json out = sizing_json(sizing, robot, samples);
-    out["robot"] = robot.name();
-    out["task"] = task.name;
-    out["time_scale"] = o.timing.time_scale;
-    out["timing"] = o.timing.timing;
-    print_json(out);
-  } else {
-    print_sizing(std::cout, robot, sizing);
+    std::cout << a.robot.name() << ", task \"" << task.name
+              << "\": " << fixed(a.samples.duration, 4) << " s, " << a.samples.t.size()
+              << " samples, payload " << fixed(task.payload.body.mass, 4) << " kg; candidates from "
+              << catalog.file
+              << (timing.optimal ? "\n" + motion_text(timing, a.samples) : std::string()) << "\n\n";
+    print_sizing(std::cout, a.robot, a.sizing);
+  } catch (const NoActuatorFits& e) {
+    // What the task asks of every joint, then (from main) which one nothing fits.
+    if (!g.json) print_requirements(std::cout, named, e.requirements(), e.joint());
+    throw;
   }
   return 0;
 }

@@ -12,6 +12,7 @@
 #include "armcap/io/output_file.hpp"
 #include "armcap/io/task_file.hpp"
 #include "armcap/io/thermal_log.hpp"
+#include "armcap/report/command_answers.hpp"
 #include "armcap/report/plots.hpp"
 #include "armcap/report/result_json.hpp"
 #include "armcap/sizing/thermal.hpp"
@@ -164,11 +165,11 @@ int run_thermal(const ThermalCommandOptions& o, const GlobalOptions& g) {
     throw ArgumentError("robot", "give ROBOT and TASK, or --fit LOG.csv --actuator NAME");
   if (!o.actuator.empty()) throw ArgumentError("--actuator", "belongs to --fit");
   const Robot robot = o.robot.load();
-  Task task = load_task(o.task, &robot);
+  const Task task = load_task(o.task, &robot);
+  std::optional<double> payload_kg;
   if (!o.payload.empty()) {
-    const double kg = parse_quantity_argument(o.payload, Dimension::Mass, "--payload");
-    if (!(kg >= 0.0)) throw ArgumentError("--payload", "must be a mass of 0 or more");
-    task.payload.body.mass = kg;
+    payload_kg = parse_quantity_argument(o.payload, Dimension::Mass, "--payload");
+    if (!(*payload_kg >= 0.0)) throw ArgumentError("--payload", "must be a mass of 0 or more");
   }
   ThermalOptions options;
   if (o.cycles > 0) options.run.cycles = o.cycles;
@@ -178,26 +179,23 @@ int run_thermal(const ThermalCommandOptions& o, const GlobalOptions& g) {
     options.run.duration = d;
   }
   options.trace = !o.out.empty() || !o.svg.empty();
-  const ActuatorCatalog catalog = o.robot.catalog_if_any();
-  const TrajectorySamples samples = o.timing.motion(robot, task);
-  const ThermalResult r =
-      in_file(task.file, [&] { return thermal_analysis(robot, task, samples, catalog, options); });
+  const ThermalAnswer a =
+      thermal_answer(robot, task, o.robot.catalog_if_any(), options, o.timing.choice(), payload_kg);
+  const ThermalResult& r = a.result;
+  const TrajectorySamples& samples = a.samples;
   std::vector<std::pair<std::string, std::string>> files;
   if (!o.out.empty()) files.emplace_back(o.out, trace_csv(r));
   if (!o.svg.empty())
     files.emplace_back(o.svg, thermal_svg(r, robot, robot.name() + ", " + task.name));
   write_files_atomically(files);
   if (g.json) {
-    nlohmann::json out = thermal_json(r, robot);
-    out["robot"] = robot.name();
-    out["task"] = task.name;
-    print_json(out);
+    print_json(thermal_document(a));
     return 0;
   }
   std::cout << robot.name() << ", task \"" << task.name << "\", payload " << fixed(r.payload, 4)
             << " kg: a cycle of " << fixed(r.cycle, 3) << " s repeated " << r.cycles << " times ("
             << span(r.duration) << ") from cold, in air at " << degrees(r.ambient)
-            << (o.timing.optimal() ? "\n" + o.timing.describe(samples) : std::string()) << "\n\n";
+            << (a.timing.optimal ? "\n" + motion_text(a.timing, samples) : std::string()) << "\n\n";
   print_thermal(std::cout, robot, r);
   for (const auto& [path, text] : files) std::cout << "wrote " << path << "\n";
   return 0;

@@ -11,7 +11,7 @@
 #include "armcap/core/error.hpp"
 #include "armcap/io/task_file.hpp"
 #include "armcap/model/joint_text.hpp"
-#include "armcap/report/result_json.hpp"
+#include "armcap/report/command_answers.hpp"
 #include "table.hpp"
 
 namespace armcap::cli {
@@ -24,24 +24,6 @@ struct TimingCommandOptions {
   int grid_points = TimingOptions{}.grid_points;
   bool kinematic = false;
 };
-
-std::string timing_csv(const TimeOptimalTiming& r) {
-  std::ostringstream csv;
-  csv.precision(12);
-  const Eigen::Index n = r.motion.q.rows();
-  csv << "t_s,s_s";
-  for (const char* name : {"q", "qd", "qdd"})
-    for (Eigen::Index j = 0; j < n; ++j) csv << ',' << name << j + 1;
-  csv << ",active_joint,active_limit,utilization\n";
-  for (Eigen::Index k = 0; k < r.motion.t.size(); ++k) {
-    csv << r.motion.t(k) << ',' << r.s(k);
-    for (const Eigen::MatrixXd* m : {&r.motion.q, &r.motion.qd, &r.motion.qdd})
-      for (Eigen::Index j = 0; j < n; ++j) csv << ',' << (*m)(j, k);
-    const ActiveLimit& a = r.active[static_cast<std::size_t>(k)];
-    csv << ',' << a.joint + 1 << ',' << timing_limit_name(a.limit) << ',' << a.utilization << '\n';
-  }
-  return csv.str();
-}
 
 void print_timing(std::ostream& out, const Robot& robot, const TimeOptimalTiming& r) {
   out << "fastest timing: " << fixed(r.duration, 4)
@@ -98,33 +80,28 @@ void print_timing(std::ostream& out, const Robot& robot, const TimeOptimalTiming
 int run_timing(const TimingCommandOptions& o, const GlobalOptions& g) {
   const Robot named = o.robot.load();
   const Task task = load_task(o.task, &named);
-  const Robot robot = robot_on_task_wiring(o.robot, named, task);
-  const double payload_kg = o.payload.empty()
-                                ? task.payload.body.mass
-                                : parse_quantity_argument(o.payload, Dimension::Mass, "--payload");
-  if (!(payload_kg >= 0.0))
-    throw InputError("", "--payload",
-                     "must be a mass of 0 or more, got " + quoted_value(o.payload));
+  std::optional<double> payload_kg;
+  if (!o.payload.empty()) {
+    payload_kg = parse_quantity_argument(o.payload, Dimension::Mass, "--payload");
+    if (!(*payload_kg >= 0.0))
+      throw InputError("", "--payload",
+                       "must be a mass of 0 or more, got " + quoted_value(o.payload));
+  }
   TimingOptions options;
   options.grid_points = o.grid_points;
   options.kinematic = o.kinematic;
-  const TimeOptimalTiming r = fastest_motion(robot, task, payload_kg, options);
-  const double grid_error = grid_error_estimate(robot, task, payload_kg, options, r);
+  const TimingAnswer a = timing_answer(named, task, o.robot.catalog_if_any(), payload_kg, options);
+  const TimeOptimalTiming& r = a.result;
   if (!o.out.empty()) write_file_atomically(o.out, timing_csv(r));
   if (g.json) {
-    nlohmann::json out = timing_json(r, robot);
-    out["grid_error_estimate"] = optional_number(grid_error);
-    out["robot"] = robot.name();
-    out["task"] = task.name;
-    out["payload_kg"] = payload_kg;
-    print_json(out);
+    print_json(timing_document(a));
     return 0;
   }
-  std::cout << robot.name() << ", task \"" << task.name << "\", payload " << fixed(payload_kg, 4)
-            << " kg\n";
-  print_timing(std::cout, robot, r);
-  if (std::isfinite(grid_error))
-    std::cout << "the grid's own error: about " << fixed(100.0 * grid_error, 3)
+  std::cout << a.robot.name() << ", task \"" << task.name << "\", payload "
+            << fixed(a.payload_kg, 4) << " kg\n";
+  print_timing(std::cout, a.robot, r);
+  if (std::isfinite(a.grid_error))
+    std::cout << "the grid's own error: about " << fixed(100.0 * a.grid_error, 3)
               << " % of the duration (the same timing on half the points is that much slower; "
                  "the error falls as the spacing or faster: --grid "
               << std::min(4 * r.grid_points, kMaxGridPoints) << " for "

@@ -9,6 +9,7 @@
 #include "armcap/core/units.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/task_file.hpp"
+#include "armcap/report/command_answers.hpp"
 #include "armcap/trajectory/trajectory.hpp"
 #include "table.hpp"
 
@@ -28,44 +29,13 @@ int run_trajectory(const TrajectoryOptions& o, const GlobalOptions& g) {
     robot = std::make_unique<Robot>(load_robot(o.robot, nullptr, nullptr, o.chain));
   const Task task = load_task(o.task, robot.get());
   if (!robot && task.robot_file) robot = std::make_unique<Robot>(load_robot(*task.robot_file));
-  const TrajectorySamples s = in_file(
-      task.file, [&] { return sample_trajectory(task.trajectory, robot.get(), o.time_scale); });
-  const TrajectorySummary summary = summarize(s);
+  const TrajectoryAnswer a = trajectory_answer(task, robot.get(), o.time_scale);
+  const TrajectorySamples& s = a.samples;
+  const TrajectorySummary& summary = a.summary;
   const int n = static_cast<int>(s.q.rows());
-  if (!o.out.empty()) {
-    std::ostringstream csv;
-    csv.precision(12);
-    csv << "t_s";
-    for (const char* name : {"q", "qd", "qdd"})
-      for (int j = 0; j < n; ++j) csv << ',' << name << j + 1;
-    csv << '\n';
-    for (Eigen::Index k = 0; k < s.t.size(); ++k) {
-      csv << s.t(k);
-      for (const Eigen::MatrixXd* m : {&s.q, &s.qd, &s.qdd})
-        for (int j = 0; j < n; ++j) csv << ',' << (*m)(j, k);
-      csv << '\n';
-    }
-    write_file_atomically(o.out, csv.str());
-  }
-  nlohmann::json violation = nullptr;
-  if (s.first_violation) {
-    const auto& v = *s.first_violation;
-    violation = {{"sample", v.sample}, {"t", v.t},         {"joint", v.joint + 1},
-                 {"what", v.what},     {"value", v.value}, {"limit", v.limit}};
-  }
+  if (!o.out.empty()) write_file_atomically(o.out, trajectory_csv(s));
   if (g.json) {
-    const nlohmann::json out = {{"task", task.name},
-                                {"duration", s.duration},
-                                {"segment_durations", s.durations},
-                                {"samples", s.t.size()},
-                                {"t", vector_json(s.t)},
-                                {"q", matrix_json(s.q.transpose())},
-                                {"qd", matrix_json(s.qd.transpose())},
-                                {"qdd", matrix_json(s.qdd.transpose())},
-                                {"peak_speed", vector_json(summary.peak_speed)},
-                                {"peak_acceleration", vector_json(summary.peak_acceleration)},
-                                {"first_violation", violation}};
-    print_json(out);
+    print_json(trajectory_document(a));
     return 0;
   }
   std::cout << task.name << ": " << fixed(s.duration, 4) << " s, " << s.durations.size()

@@ -9,8 +9,8 @@
 #include "armcap/core/error.hpp"
 #include "armcap/io/output_file.hpp"
 #include "armcap/kinematics/workspace.hpp"
+#include "armcap/report/command_answers.hpp"
 #include "armcap/report/plots.hpp"
-#include "armcap/report/result_json.hpp"
 #include "progress.hpp"
 #include "table.hpp"
 
@@ -85,11 +85,7 @@ int run_workspace(const WorkspaceCommandOptions& o, const GlobalOptions& g) {
   commit_all(outputs);
 
   if (g.json) {
-    nlohmann::json out = workspace_json(ws);
-    out["robot"] = robot.name();
-    out["sampling"] = o.random > 0 ? "random" : "grid";
-    out["seconds"] = seconds;
-    print_json(out);
+    print_json(workspace_document(robot, ws, o.random > 0, seconds));
     return 0;
   }
   std::cout << robot.name() << ": " << ws.poses << " poses ("

@@ -1,0 +1,169 @@
+#pragma once
+// Each analysis command's question and answer, whoever asks it: the program's commands and the
+// Python module build the same query, run the same analysis and print (or return) the same
+// document, `armcap COMMAND --json`'s, from one builder here.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "armcap/capacity/payload_methods.hpp"
+#include "armcap/capacity/payload_problem.hpp"
+#include "armcap/dynamics/model.hpp"
+#include "armcap/kinematics/workspace.hpp"
+#include "armcap/model/actuator.hpp"
+#include "armcap/model/robot.hpp"
+#include "armcap/model/task.hpp"
+#include "armcap/sizing/datasheet.hpp"
+#include "armcap/sizing/power.hpp"
+#include "armcap/sizing/sizing.hpp"
+#include "armcap/sizing/sizing_report.hpp"
+#include "armcap/sizing/thermal.hpp"
+#include "armcap/trajectory/time_optimal.hpp"
+#include "armcap/trajectory/trajectory.hpp"
+
+namespace armcap {
+
+/// Which motion of a task an analysis takes (`--time-scale`, `--timing`, `--grid`): the task's
+/// own timing stretched by a factor, or its fastest timing (armcap timing) for its payload.
+struct MotionChoice {
+  double time_scale = 1.0;
+  bool optimal = false;
+  int grid_points = 0;  // 0: the timing's own default (TimingOptions)
+  const char* name() const { return optimal ? "optimal" : "task"; }
+  TimingOptions options() const;
+};
+
+/// The motion `robot` makes of `task` as `choice` times it. ArgumentError ("time_scale") where
+/// a time scale is asked of the fastest timing, which replaces the task's own.
+TrajectorySamples chosen_motion(const Robot& robot, const Task& task, const MotionChoice& choice);
+/// One line for people saying which timing the motion has.
+std::string motion_text(const MotionChoice& choice, const TrajectorySamples& motion);
+
+/// The robot as `task` runs it: each actuator taken at the task's or the robot's supply voltage
+/// from `catalog` (robot_at_supply), or (`wired`) at the voltage the supply's wiring leaves it
+/// (robot_on_its_wiring); unchanged without a supply.
+Robot robot_for_task(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
+                     bool wired);
+
+// ---- dynamics ---------------------------------------------------------------------------
+
+struct DynamicsAnswer {
+  JointVector q, qd, qdd;
+  Payload payload;  // mass 0: none
+  JointVector tau, gravity, friction, rotor, motor;
+  JointMatrix mass_matrix, coriolis;
+};
+/// Inverse dynamics at (q, q̇, q̈) with a payload in the last link's frame, and its terms.
+DynamicsAnswer dynamics_answer(const Robot& robot, const JointVector& q, const JointVector& qd,
+                               const JointVector& qdd, const Payload& payload);
+nlohmann::json dynamics_document(const Robot& robot, const DynamicsAnswer& a);
+
+// ---- trajectory ------------------------------------------------------------------------
+
+struct TrajectoryAnswer {
+  std::string task;
+  TrajectorySamples samples;
+  TrajectorySummary summary;
+};
+/// The task's motion, with `robot` (or none: a joint-space task alone) for its limits and a
+/// Cartesian task's inverse kinematics.
+TrajectoryAnswer trajectory_answer(const Task& task, const Robot* robot, double time_scale);
+nlohmann::json trajectory_document(const TrajectoryAnswer& a);
+/// The samples as CSV: t_s, q1.., qd1.., qdd1...
+std::string trajectory_csv(const TrajectorySamples& s);
+
+// ---- workspace -------------------------------------------------------------------------
+
+nlohmann::json workspace_document(const Robot& robot, const WorkspaceResult& ws, bool random,
+                                  double seconds);
+
+// ---- payload ---------------------------------------------------------------------------
+
+struct PayloadQuery {
+  std::string method = "exact";  // paper, increment, exact, optimize
+  std::optional<PaperReading> reading;
+  MotionChoice timing;
+  OptimizeSettings optimize;
+};
+struct PayloadAnswer {
+  std::string method;
+  MotionChoice timing;
+  std::shared_ptr<const PayloadProblem> problem;
+  std::variant<PaperPayload, IncrementPayload, ExactPayload, OptimizePayload> result;
+  /// exact and optimize: every joint along the motion at the payload found.
+  std::optional<double> utilization_payload_kg;
+  std::vector<JointUtilization> utilization;
+};
+/// The payload question on `robot` (as loaded) and `task`: the servos at the voltages the task's
+/// supply and wiring leave them (from `catalog`), the motion `query.timing` chooses, the paper's
+/// reading `query.reading` asks.
+std::shared_ptr<const PayloadProblem> payload_problem(const Robot& robot, Task task,
+                                                      const ActuatorCatalog& catalog,
+                                                      const PayloadQuery& query);
+/// The query's method on that problem.
+PayloadAnswer payload_answer(std::shared_ptr<const PayloadProblem> problem,
+                             const PayloadQuery& query, const PhaseProgress& progress = nullptr);
+nlohmann::json payload_document(const PayloadAnswer& a);
+
+// ---- size ------------------------------------------------------------------------------
+
+struct SizeAnswer {
+  Robot robot;  // at the task's supply
+  Task task;
+  MotionChoice timing;
+  TrajectorySamples samples;
+  TaskSizing sizing;
+};
+/// Each joint's servo from `catalog` for the task. NoActuatorFits where nothing fits a joint.
+SizeAnswer size_answer(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
+                       SizingObjective objective, const MotionChoice& timing);
+nlohmann::json size_document(const SizeAnswer& a);
+
+// ---- power -----------------------------------------------------------------------------
+
+struct PowerAnswer {
+  Robot robot;
+  Task task;
+  MotionChoice timing;
+  TrajectorySamples samples;
+  PowerResult result;
+};
+PowerAnswer power_answer(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
+                         const MotionChoice& timing);
+nlohmann::json power_document(const PowerAnswer& a);
+
+// ---- thermal ---------------------------------------------------------------------------
+
+struct ThermalAnswer {
+  Robot robot;
+  Task task;  // with the payload analysed
+  MotionChoice timing;
+  TrajectorySamples samples;
+  ThermalResult result;
+};
+/// `payload_kg`, when given, in place of the task's payload mass.
+ThermalAnswer thermal_answer(const Robot& robot, Task task, const ActuatorCatalog& catalog,
+                             const ThermalOptions& options, const MotionChoice& timing,
+                             std::optional<double> payload_kg);
+nlohmann::json thermal_document(const ThermalAnswer& a);
+
+// ---- timing ----------------------------------------------------------------------------
+
+struct TimingAnswer {
+  Robot robot;  // on the task's wiring
+  Task task;
+  double payload_kg = 0.0;
+  TimeOptimalTiming result;
+  double grid_error = 0.0;  // NaN where not estimated
+};
+/// The fastest timing of the task's path with `payload_kg` (the task's, where not given).
+TimingAnswer timing_answer(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
+                           std::optional<double> payload_kg, const TimingOptions& options);
+nlohmann::json timing_document(const TimingAnswer& a);
+/// The re-timed motion as CSV: t, s, q, q̇, q̈ and the active limit at every sample.
+std::string timing_csv(const TimeOptimalTiming& r);
+
+}  // namespace armcap

@@ -1,0 +1,313 @@
+// Each analysis command's query, run, and document.
+
+#include "armcap/report/command_answers.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "armcap/capacity/fastest_motion.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/core/number_text.hpp"
+#include "armcap/dynamics/christoffel.hpp"
+#include "armcap/dynamics/crba.hpp"
+#include "armcap/dynamics/gearbox_balance.hpp"
+#include "armcap/dynamics/rnea.hpp"
+#include "armcap/io/json_values.hpp"
+#include "armcap/model/supply_voltage.hpp"
+#include "armcap/report/result_json.hpp"
+
+namespace armcap {
+
+TimingOptions MotionChoice::options() const {
+  TimingOptions o;
+  o.grid_points = grid_points;
+  return o;
+}
+
+TrajectorySamples chosen_motion(const Robot& robot, const Task& task, const MotionChoice& choice) {
+  if (!choice.optimal)
+    return in_file(task.file,
+                   [&] { return sample_trajectory(task.trajectory, &robot, choice.time_scale); });
+  if (choice.time_scale != 1.0)
+    throw ArgumentError("time_scale",
+                        "stretches the task's own timing, which --timing optimal replaces");
+  return fastest_motion(robot, task, task.payload.body.mass, choice.options()).motion;
+}
+
+std::string motion_text(const MotionChoice& choice, const TrajectorySamples& motion) {
+  if (choice.optimal)
+    return "timing: the fastest within the limits for the task's payload (armcap timing), " +
+           fixed(motion.duration, 4) + " s";
+  return "timing: the task's own" +
+         (choice.time_scale != 1.0 ? std::string(", stretched by ") + fixed(choice.time_scale, 3)
+                                   : std::string()) +
+         ", " + fixed(motion.duration, 4) + " s";
+}
+
+Robot robot_for_task(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
+                     bool wired) {
+  if (!task.supply && !robot.description().supply) return robot;
+  if (wired) return robot_on_its_wiring(robot, task, catalog);
+  return in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); });
+}
+
+// ---- dynamics ---------------------------------------------------------------------------
+
+DynamicsAnswer dynamics_answer(const Robot& robot, const JointVector& q, const JointVector& qd,
+                               const JointVector& qdd, const Payload& payload) {
+  DynamicsAnswer a{q, qd, qdd, payload, {}, {}, {}, {}, {}, {}, {}};
+  const Payload* p = payload.mass > 0.0 ? &payload : nullptr;
+  const DynamicsModel model(robot);
+  DynamicsData data;
+  a.tau = rnea(model, data, q, qd, qdd, p);
+  crba(model, data, q, a.mass_matrix, p);
+  a.coriolis = coriolis_matrix(model, q, qd, p);
+  a.gravity = gravity_torque(model, data, q, p);
+  a.friction = friction_torque(model, qd);
+  a.rotor = rotor_inertia_torque(model, qdd);
+  a.motor = motor_torques(model, qd, qdd, a.tau);
+  return a;
+}
+
+nlohmann::json dynamics_document(const Robot& robot, const DynamicsAnswer& a) {
+  return {{"robot", robot.name()},
+          {"q", vector_json(a.q)},
+          {"qd", vector_json(a.qd)},
+          {"qdd", vector_json(a.qdd)},
+          {"payload_kg", a.payload.mass},
+          {"payload_com", vector_json(a.payload.com)},
+          {"tau", vector_json(a.tau)},
+          {"mass_matrix", matrix_json(a.mass_matrix)},
+          {"coriolis", matrix_json(a.coriolis)},
+          {"coriolis_torque", vector_json(a.coriolis * a.qd)},
+          {"gravity", vector_json(a.gravity)},
+          {"friction", vector_json(a.friction)},
+          {"rotor_inertia_torque", vector_json(a.rotor)},
+          {"motor_torque", vector_json(a.motor)},
+          {"gearbox_friction", vector_json(a.motor - a.tau)}};
+}
+
+// ---- trajectory ------------------------------------------------------------------------
+
+TrajectoryAnswer trajectory_answer(const Task& task, const Robot* robot, double time_scale) {
+  TrajectoryAnswer a;
+  a.task = task.name;
+  a.samples =
+      in_file(task.file, [&] { return sample_trajectory(task.trajectory, robot, time_scale); });
+  a.summary = summarize(a.samples);
+  return a;
+}
+
+nlohmann::json trajectory_document(const TrajectoryAnswer& a) {
+  const TrajectorySamples& s = a.samples;
+  nlohmann::json violation = nullptr;
+  if (s.first_violation) {
+    const auto& v = *s.first_violation;
+    violation = {{"sample", v.sample}, {"t", v.t},         {"joint", v.joint + 1},
+                 {"what", v.what},     {"value", v.value}, {"limit", v.limit}};
+  }
+  return {{"task", a.task},
+          {"duration", s.duration},
+          {"segment_durations", s.durations},
+          {"samples", s.t.size()},
+          {"t", vector_json(s.t)},
+          {"q", matrix_json(s.q.transpose())},
+          {"qd", matrix_json(s.qd.transpose())},
+          {"qdd", matrix_json(s.qdd.transpose())},
+          {"peak_speed", vector_json(a.summary.peak_speed)},
+          {"peak_acceleration", vector_json(a.summary.peak_acceleration)},
+          {"first_violation", violation}};
+}
+
+std::string trajectory_csv(const TrajectorySamples& s) {
+  std::ostringstream csv;
+  csv.precision(12);
+  const auto n = s.q.rows();
+  csv << "t_s";
+  for (const char* name : {"q", "qd", "qdd"})
+    for (Eigen::Index j = 0; j < n; ++j) csv << ',' << name << j + 1;
+  csv << '\n';
+  for (Eigen::Index k = 0; k < s.t.size(); ++k) {
+    csv << s.t(k);
+    for (const Eigen::MatrixXd* m : {&s.q, &s.qd, &s.qdd})
+      for (Eigen::Index j = 0; j < n; ++j) csv << ',' << (*m)(j, k);
+    csv << '\n';
+  }
+  return csv.str();
+}
+
+// ---- workspace -------------------------------------------------------------------------
+
+nlohmann::json workspace_document(const Robot& robot, const WorkspaceResult& ws, bool random,
+                                  double seconds) {
+  nlohmann::json out = workspace_json(ws);
+  out["robot"] = robot.name();
+  out["sampling"] = random ? "random" : "grid";
+  out["seconds"] = seconds;
+  return out;
+}
+
+// ---- size ------------------------------------------------------------------------------
+
+SizeAnswer size_answer(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
+                       SizingObjective objective, const MotionChoice& timing) {
+  SizeAnswer a{robot_for_task(robot, task, catalog, false), task, timing, {}, {}};
+  a.samples = chosen_motion(a.robot, task, timing);
+  a.sizing = size_task(a.robot, task, a.samples, catalog, objective);
+  return a;
+}
+
+nlohmann::json size_document(const SizeAnswer& a) {
+  nlohmann::json out = sizing_json(a.sizing, a.robot, a.samples);
+  out["robot"] = a.robot.name();
+  out["task"] = a.task.name;
+  out["time_scale"] = a.timing.time_scale;
+  out["timing"] = a.timing.name();
+  return out;
+}
+
+// ---- power -----------------------------------------------------------------------------
+
+PowerAnswer power_answer(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
+                         const MotionChoice& timing) {
+  PowerAnswer a{robot, task, timing, chosen_motion(robot, task, timing), {}};
+  a.result = in_file(task.file, [&] { return power_analysis(robot, task, a.samples, catalog); });
+  return a;
+}
+
+nlohmann::json power_document(const PowerAnswer& a) {
+  nlohmann::json out = power_json(a.result, a.robot);
+  out["robot"] = a.robot.name();
+  out["task"] = a.task.name;
+  out["time_scale"] = a.timing.time_scale;
+  out["timing"] = a.timing.name();
+  out["payload_kg"] = a.task.payload.body.mass;
+  return out;
+}
+
+// ---- thermal ---------------------------------------------------------------------------
+
+ThermalAnswer thermal_answer(const Robot& robot, Task task, const ActuatorCatalog& catalog,
+                             const ThermalOptions& options, const MotionChoice& timing,
+                             std::optional<double> payload_kg) {
+  if (payload_kg) task.payload.body.mass = *payload_kg;
+  ThermalAnswer a{robot, task, timing, chosen_motion(robot, task, timing), {}};
+  a.result = in_file(task.file,
+                     [&] { return thermal_analysis(robot, a.task, a.samples, catalog, options); });
+  return a;
+}
+
+nlohmann::json thermal_document(const ThermalAnswer& a) {
+  nlohmann::json out = thermal_json(a.result, a.robot);
+  out["robot"] = a.robot.name();
+  out["task"] = a.task.name;
+  return out;
+}
+
+// ---- timing ----------------------------------------------------------------------------
+
+TimingAnswer timing_answer(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
+                           std::optional<double> payload_kg, const TimingOptions& options) {
+  TimingAnswer a{robot_for_task(robot, task, catalog, true),
+                 task,
+                 payload_kg.value_or(task.payload.body.mass),
+                 {},
+                 0.0};
+  a.result = fastest_motion(a.robot, task, a.payload_kg, options);
+  a.grid_error = grid_error_estimate(a.robot, task, a.payload_kg, options, a.result);
+  return a;
+}
+
+nlohmann::json timing_document(const TimingAnswer& a) {
+  nlohmann::json out = timing_json(a.result, a.robot);
+  out["grid_error_estimate"] = optional_number(a.grid_error);
+  out["robot"] = a.robot.name();
+  out["task"] = a.task.name;
+  out["payload_kg"] = a.payload_kg;
+  return out;
+}
+
+std::string timing_csv(const TimeOptimalTiming& r) {
+  std::ostringstream csv;
+  csv.precision(12);
+  const Eigen::Index n = r.motion.q.rows();
+  csv << "t_s,s_s";
+  for (const char* name : {"q", "qd", "qdd"})
+    for (Eigen::Index j = 0; j < n; ++j) csv << ',' << name << j + 1;
+  csv << ",active_joint,active_limit,utilization\n";
+  for (Eigen::Index k = 0; k < r.motion.t.size(); ++k) {
+    csv << r.motion.t(k) << ',' << r.s(k);
+    for (const Eigen::MatrixXd* m : {&r.motion.q, &r.motion.qd, &r.motion.qdd})
+      for (Eigen::Index j = 0; j < n; ++j) csv << ',' << (*m)(j, k);
+    const ActiveLimit& l = r.active[static_cast<std::size_t>(k)];
+    csv << ',' << l.joint + 1 << ',' << timing_limit_name(l.limit) << ',' << l.utilization << '\n';
+  }
+  return csv.str();
+}
+
+// ---- payload ---------------------------------------------------------------------------
+
+std::shared_ptr<const PayloadProblem> payload_problem(const Robot& robot, Task task,
+                                                      const ActuatorCatalog& catalog,
+                                                      const PayloadQuery& query) {
+  const Robot wired = robot_for_task(robot, task, catalog, true);
+  if (query.reading) task.search.paper_reading = *query.reading;
+  return std::make_shared<const PayloadProblem>(wired, task,
+                                                chosen_motion(wired, task, query.timing));
+}
+
+PayloadAnswer payload_answer(std::shared_ptr<const PayloadProblem> problem,
+                             const PayloadQuery& query, const PhaseProgress& progress) {
+  PayloadAnswer a;
+  a.method = query.method;
+  a.timing = query.timing;
+  a.problem = std::move(problem);
+  const PayloadProblem& p = *a.problem;
+  const auto utilization = [&](double kg) {
+    a.utilization_payload_kg = kg;
+    a.utilization = joint_utilization(p, kg);
+  };
+  if (query.method == "paper") {
+    a.result = paper_method(p);
+  } else if (query.method == "increment") {
+    a.result = increment_method(p);
+  } else if (query.method == "exact") {
+    const ExactPayload r = exact_method(p);
+    utilization(r.limit.payload_kg);
+    a.result = r;
+  } else if (query.method == "optimize") {
+    const OptimizePayload r = optimize_method(p, query.optimize, progress);
+    utilization(r.motion.payload_kg);
+    a.result = r;
+  } else {
+    throw ArgumentError(
+        "method", quoted_value(query.method) + " is not one of exact, increment, paper, optimize");
+  }
+  return a;
+}
+
+nlohmann::json payload_document(const PayloadAnswer& a) {
+  const PayloadProblem& p = *a.problem;
+  nlohmann::json checked = nlohmann::json::array();
+  for (int j = 0; j < p.robot.dof(); ++j)
+    if (p.limits.checked(j)) checked.push_back(j + 1);
+  nlohmann::json out = {{"robot", p.robot.name()},
+                        {"task", p.task.name},
+                        {"method", a.method},
+                        {"time_scale", a.timing.time_scale},
+                        {"timing", a.timing.name()},
+                        {"duration_s", p.samples.duration},
+                        {"samples", p.samples.t.size()},
+                        {"check_joints", checked},
+                        {"peak_factor", p.task.peak_factor},
+                        {"continuous_factor", p.task.continuous_factor},
+                        {"payload_com", vector_json(p.task.payload.body.com)}};
+  std::visit([&](const auto& r) { out.update(payload_json(p, r)); }, a.result);
+  if (a.utilization_payload_kg) {
+    out["joints"] = utilization_json(p, a.utilization);
+    out["t"] = vector_json(p.samples.t);
+  }
+  return out;
+}
+
+}  // namespace armcap
