@@ -16,6 +16,7 @@ option(ARMCAP_BUILD_TESTS "Build the doctest suite" ON)
 option(ARMCAP_BUILD_BENCH "Build armcap-bench" ON)
 option(ARMCAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARMCAP_FUZZ "Build the libFuzzer target over the file loaders (clang only)" OFF)
+option(ARMCAP_PYTHON "Build the Python module armcap (pybind11) in build/python" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -149,7 +150,7 @@ if(ARMCAP_BUILD_BENCH)
 endif()
 
 # ---- tests ---------------------------------------------------------------
-if(ARMCAP_BUILD_TESTS OR ARMCAP_BUILD_BENCH)
+if(ARMCAP_BUILD_TESTS OR ARMCAP_BUILD_BENCH OR ARMCAP_PYTHON)
   enable_testing()
 endif()
 if(ARMCAP_BUILD_BENCH AND orocos_kdl_FOUND)
@@ -278,6 +279,45 @@ if(ARMCAP_BUILD_TESTS)
                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     endif()
   endforeach()
+endif()
+
+# ---- Python module ----------------------------------------------------------
+if(ARMCAP_PYTHON)
+  # Debian's interpreter, whose dist-packages hold NumPy, pytest and matplotlib: a python3 earlier
+  # on PATH (pyenv, a virtual environment) cannot see them. -DPython_EXECUTABLE=... chooses another.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  file(GLOB ARMCAP_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/python/*.cpp)
+  # NO_EXTRAS: no link-time optimization, whose serial link costs more than it gains where the
+  # time is in the library (reports/BENCHMARKS.md, "Python").
+  pybind11_add_module(armcap_python MODULE NO_EXTRAS ${ARMCAP_PYTHON_SOURCES})
+  set(ARMCAP_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+  set_target_properties(armcap_python PROPERTIES OUTPUT_NAME armcap
+                                                 LIBRARY_OUTPUT_DIRECTORY ${ARMCAP_PYTHON_DIR})
+  target_link_libraries(armcap_python PRIVATE armcap)
+  target_compile_options(armcap_python PRIVATE ${ARMCAP_WARNINGS})
+  # The bindings' pybind11 templates compile as one translation unit, as the program's CLI11 ones.
+  set_target_properties(armcap_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  # The type stubs editors read, beside the module.
+  add_custom_command(TARGET armcap_python POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/src/python/armcap.pyi
+            ${ARMCAP_PYTHON_DIR}/armcap.pyi)
+  # Debian's python3 reads PREFIX/lib/python3/dist-packages for the prefixes /usr/local and /usr.
+  set(ARMCAP_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+      "Where cmake --install puts the Python module, under the prefix")
+  install(TARGETS armcap_python LIBRARY DESTINATION ${ARMCAP_PYTHON_INSTALL_DIR})
+  install(FILES src/python/armcap.pyi DESTINATION ${ARMCAP_PYTHON_INSTALL_DIR})
+  install(CODE "message(STATUS \"armcap's Python module: \${CMAKE_INSTALL_PREFIX}/${ARMCAP_PYTHON_INSTALL_DIR} (Debian's python3 reads it for the prefixes /usr/local and /usr; elsewhere add it to PYTHONPATH)\")")
+  # The pytest suite, against the module and the program built here.
+  add_test(NAME "python: pytest"
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${ARMCAP_PYTHON_DIR}
+                   ARMCAP_CLI=$<TARGET_FILE:armcap_cli>
+                   ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/python
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 
 # ---- fuzzing ---------------------------------------------------------------

@@ -61,37 +61,18 @@ Robot RobotArgument::load() const {
   return load_robot(file, &c, nullptr, chain);
 }
 
-bool RobotArgument::has_catalog() const {
-  std::error_code ec;  // a path the system cannot look up is a missing catalog, not an error
-  return !catalog.empty() || std::filesystem::exists(catalog_file(), ec);
-}
-
 ActuatorCatalog RobotArgument::catalog_if_any() const {
-  return has_catalog() ? load_catalog(catalog_file()) : ActuatorCatalog{};
+  return armcap::catalog_if_any(file, catalog);
 }
 
 ActuatorCatalog RobotArgument::catalog_to_choose_from() const {
-  if (!has_catalog())
-    throw InputError("", "--catalog",
-                     "actuators are chosen from a catalog, and there is none beside the robot (" +
-                         catalog_file() +
-                         "): give one with --catalog (robots/actuators.json is bundled)");
-  return load_catalog(catalog_file());
-}
-
-std::string RobotArgument::catalog_file() const {
-  if (!catalog.empty()) return catalog;
-  return (std::filesystem::path(file).parent_path() / "actuators.json").string();
+  return armcap::catalog_to_choose_from(file, catalog);
 }
 
 void warn_outside_limits(const Robot& robot, const JointVector& q, bool degrees,
                          const char* option) {
-  for (const OutsideLimits& o : joints_outside_limits(robot, q)) {
-    std::cerr << "warning: " << option << ": " << outside_limits_text(robot, o);
-    if (o.degrees_likely && !degrees)
-      std::cerr << "; plain numbers are radians: were degrees meant? add --deg";
-    std::cerr << '\n';
-  }
+  for (const std::string& w : outside_limits_warnings(robot, q, degrees, option, "add --deg"))
+    std::cerr << "warning: " << w << '\n';
 }
 
 void print_json(const nlohmann::json& doc) {

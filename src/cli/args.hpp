@@ -30,15 +30,11 @@ struct RobotArgument {
   UrdfChain chain;  // --tip, --base
   void add_to(CLI::App& cmd);
   Robot load() const;
-  /// The catalog: --catalog, else actuators.json beside the robot file.
-  std::string catalog_file() const;
-  /// That catalog loaded, or an empty one when no --catalog is given and none is beside the
-  /// robot (inline actuators need none).
+  /// The catalog (--catalog, else actuators.json beside the robot file) loaded, or an empty
+  /// one when there is none (armcap::catalog_if_any).
   ActuatorCatalog catalog_if_any() const;
   /// The catalog a command chooses actuators from; exit 2 naming --catalog when there is none.
   ActuatorCatalog catalog_to_choose_from() const;
-  /// Whether --catalog is given or a catalog lies beside the robot.
-  bool has_catalog() const;
 };
 
 /// The TASK positional argument of the commands that run a task file.

@@ -33,9 +33,7 @@ int run_dynamics(const DynamicsOptions& o, const GlobalOptions& g) {
       o.qdd.empty() ? JointVector::Zero(n)
                     : parse_joint_list(o.qdd, robot, g.deg, "--qdd", JointQuantity::Acceleration);
   Payload payload;
-  payload.mass = parse_quantity_argument(o.payload_mass, Dimension::Mass, "--payload");
-  if (!(payload.mass >= 0.0) || payload.mass > 1e4)
-    throw InputError("", "--payload", "must be a mass between 0 and 10^4 kg");
+  payload.mass = parse_payload_argument(o.payload_mass, "--payload");
   if (!o.payload_com.empty())
     payload.com = parse_quantity_list(o.payload_com, Dimension::Length, 3, "--payload-com");
   const Payload* p = payload.mass > 0.0 ? &payload : nullptr;

@@ -20,8 +20,10 @@ int run_fk(const FkOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const JointVector q = parse_joint_list(o.q, robot, g.deg, "--q");
   warn_outside_limits(robot, q, g.deg, "--q");
-  const auto frames = link_frames(robot, q);
-  const Eigen::Isometry3d& tool = frames.back();
+  // The tool pose is fkine's, the one every analysis and the Python module use; the link frames
+  // are for --frames.
+  const Eigen::Isometry3d tool = fkine(robot, q);
+  const auto frames = o.frames ? link_frames(robot, q) : std::vector<Eigen::Isometry3d>{};
   const Eigen::Vector3d rpy = rotation_to_rpy(tool.linear());
   if (g.json) {
     nlohmann::json out = {{"robot", robot.name()},

@@ -27,7 +27,7 @@ int run_report(const ReportOptions& o, const GlobalOptions& g) {
   const Task task = load_task(o.task, &robot);
   const ActuatorCatalog catalog = o.robot.catalog_to_choose_from();
   ReportSettings settings;
-  settings.objective = parse_objective(o.objective);
+  settings.objective = sizing_objective(o.objective);
   settings.fastest_timing = o.timing.choice().optimal;
   settings.timing = o.timing.choice().options();
   Report report;

@@ -26,7 +26,7 @@ int run_size(const SizeOptions& o, const GlobalOptions& g) {
   const ActuatorCatalog catalog = o.robot.catalog_to_choose_from();
   const MotionChoice timing = o.timing.choice();
   try {
-    const SizeAnswer a = size_answer(named, task, catalog, parse_objective(o.objective), timing);
+    const SizeAnswer a = size_answer(named, task, catalog, sizing_objective(o.objective), timing);
     if (g.json) {
       print_json(size_document(a));
       return 0;

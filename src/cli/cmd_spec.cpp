@@ -1,14 +1,11 @@
 // armcap spec ROBOT : the arm's datasheet, every figure with its definition.
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "args.hpp"
-#include "armcap/core/error.hpp"
 #include "armcap/io/task_file.hpp"
 #include "armcap/report/datasheet_tables.hpp"
-#include "armcap/report/plots.hpp"
 #include "armcap/sizing/datasheet.hpp"
 #include "table.hpp"
 
@@ -21,12 +18,6 @@ struct SpecOptions {
   std::string q, task, markdown;
   long long poses = DatasheetOptions{}.survey_poses;
 };
-
-// The plot written beside the Markdown file: "sheet.md" -> "sheet_workspace.svg".
-std::string plot_path(const std::string& markdown) {
-  const std::filesystem::path p(markdown);
-  return (p.parent_path() / (p.stem().string() + "_workspace.svg")).string();
-}
 
 int run_spec(const SpecOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
@@ -41,17 +32,8 @@ int run_spec(const SpecOptions& o, const GlobalOptions& g) {
     task = load_task(o.task, &robot);
     options.task = &*task;
   }
-  const ActuatorCatalog catalog = o.robot.catalog_if_any();
-  const Datasheet sheet = in_file(o.task.empty() ? o.robot.file : o.task,
-                                  [&] { return datasheet(robot, catalog, options); });
-  if (!o.markdown.empty()) {
-    const std::string svg = plot_path(o.markdown);
-    write_files_atomically(
-        {{o.markdown,
-          "# " + robot.name() + "\n\n" +
-              datasheet_markdown(sheet, robot, std::filesystem::path(svg).filename().string())},
-         {svg, workspace_projections_svg(sheet.workspace, robot.name() + ": workspace")}});
-  }
+  const Datasheet sheet = spec_answer(robot, o.robot.catalog_if_any(), options,
+                                      o.task.empty() ? o.robot.file : o.task, o.markdown);
   if (g.json) {
     print_json(datasheet_json(sheet));
     return 0;
@@ -67,7 +49,7 @@ int run_spec(const SpecOptions& o, const GlobalOptions& g) {
     for (const std::string& n : t.notes) std::cout << "  " << n << "\n";
   }
   if (!o.markdown.empty())
-    std::cout << "\nwrote " << o.markdown << " and " << plot_path(o.markdown) << "\n";
+    std::cout << "\nwrote " << o.markdown << " and " << spec_plot_path(o.markdown) << "\n";
   return 0;
 }
 

@@ -11,10 +11,8 @@
 
 #include "args.hpp"
 #include "armcap/core/error.hpp"
-#include "armcap/io/catalog_file.hpp"
-#include "armcap/io/robot_file.hpp"
 #include "armcap/io/sweep_file.hpp"
-#include "armcap/io/task_file.hpp"
+#include "armcap/report/command_answers.hpp"
 #include "armcap/report/pareto.hpp"
 #include "armcap/report/plots.hpp"
 #include "armcap/report/result_json.hpp"
@@ -34,41 +32,17 @@ struct SweepOptions {
   bool resume = false;   // continue --out in place
 };
 
-struct Shard {
-  std::size_t k = 0, n = 1;  // 0-based
-};
-
-Shard parse_shard(const std::string& text) {
-  const std::size_t slash = text.find('/');
-  std::size_t k = 0, n = 0;
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    std::size_t used = 0;
-    k = std::stoul(text.substr(0, slash), &used);
-    if (used != slash) throw std::invalid_argument("junk");
-    n = std::stoul(text.substr(slash + 1), &used);
-    if (used != text.size() - slash - 1) throw std::invalid_argument("junk");
-  } catch (const std::exception&) {
-    throw InputError("", "--shard", "must be K/N with 1 ≤ K ≤ N, got " + quoted_value(text));
-  }
-  if (k < 1 || k > n || n > 1'000'000)
-    throw InputError("", "--shard", "must be K/N with 1 ≤ K ≤ N ≤ 10^6, got " + quoted_value(text));
-  return {k - 1, n};
-}
-
 int run_sweep(const SweepOptions& o, const GlobalOptions&) {
   const SweepSpec spec = load_sweep(o.spec);
-  const ActuatorCatalog catalog = load_catalog(spec.catalog_file);
-  const Robot robot = load_robot(spec.robot_file, &catalog);
-  const Task task = load_task(spec.task_file, &robot);
-  const SweepEvaluator sweep(spec, robot, task, catalog);
+  const SweepEvaluator sweep = sweep_evaluator(spec);
   for (const std::string& w : sweep.warnings()) std::cerr << "warning: " << w << '\n';
-  const Shard shard = parse_shard(o.shard);
+  const ShardArgument shard = parse_shard_argument(o.shard, "--shard");
   if (o.resume && o.out.empty())
     throw InputError("", "--resume", "continues the file --out names: give --out");
   // The designs to run: every one, or a Latin hypercube sample of the budget's size; this
   // shard's are the k-th, (k + n)-th, ... of them.
-  const SweepSelection selection(sweep, shard.k, shard.n, static_cast<std::size_t>(o.budget));
+  const SweepSelection selection(sweep, shard.index, shard.count,
+                                 static_cast<std::size_t>(o.budget));
   const SweepResume resume =
       o.resume ? sweep_resume_point(o.out, selection, sweep, spec) : SweepResume{};
   SweepRunner runner(sweep, o.threads > 0 ? static_cast<unsigned>(o.threads)
@@ -85,7 +59,7 @@ int run_sweep(const SweepOptions& o, const GlobalOptions&) {
   const std::size_t in_shard = selection.size();
   ProgressBar bar("sweep");
   runner.run(
-      selection, resume.designs,
+      selection, resume.designs, selection.size(),
       [&](const DesignResult& r) { return json_text(design_json(r, spec), -1); },
       [&](const RenderedDesign& d) {
         if (appended)

@@ -44,27 +44,6 @@ std::string span(double seconds) {
   return fixed(seconds / 3600.0, 2) + " h";
 }
 
-std::string trace_csv(const ThermalResult& r) {
-  std::ostringstream csv;
-  csv.precision(10);
-  csv << "cycle,t_s";
-  for (std::size_t j = 0; j < r.joints.size(); ++j)
-    for (const char* what : {"winding_start_C", "winding_peak_C", "housing_start_C"})
-      csv << ",j" << j + 1 << '_' << what;
-  csv << '\n';
-  for (const ThermalTraceRow& row : r.trace) {
-    csv << row.cycle << ',' << row.t;
-    for (std::size_t j = 0; j < r.joints.size(); ++j) {
-      for (const double v : {row.winding_start[j], row.winding_peak[j], row.housing_start[j]}) {
-        csv << ',';
-        if (std::isfinite(v)) csv << v;
-      }
-    }
-    csv << '\n';
-  }
-  return csv.str();
-}
-
 void print_thermal(std::ostream& out, const Robot& robot, const ThermalResult& r) {
   Table table({"joint", "servo", "mean heat", "winding peak", "steady-state peak", "limit",
                "time to limit"});
@@ -105,20 +84,13 @@ void print_thermal(std::ostream& out, const Robot& robot, const ThermalResult& r
 int run_fit(const ThermalCommandOptions& o, const GlobalOptions& g) {
   if (o.actuator.empty())
     throw ArgumentError("--actuator", "--fit needs the servo whose electrical data give the heat");
-  const std::string catalog_path = o.robot.catalog.empty() ? kDefaultFitCatalog : o.robot.catalog;
-  const ActuatorCatalog catalog = load_catalog(catalog_path);
-  const Actuator* a = catalog.find(o.actuator);
-  if (!a)
-    throw ArgumentError("--actuator",
-                        "no actuator " + quoted_value(o.actuator) + " in " + catalog_path);
-  const ElectricalModel motor = in_file(catalog_path, [&] { return ElectricalModel::of(*a); });
-  const ThermalLog log = read_thermal_log(o.fit);
-  const ThermalFit fit = fit_thermal_network(log, motor);
+  const ThermalFitAnswer answer = thermal_fit_answer(
+      o.fit, o.actuator, o.robot.catalog.empty() ? kDefaultFitCatalog : o.robot.catalog);
+  const ThermalFit& fit = answer.fit;
+  const ElectricalModel& motor = answer.motor;
+  const Actuator* a = &answer.actuator;
   if (g.json) {
-    nlohmann::json out = thermal_fit_json(fit);
-    out["actuator"] = a->name;
-    out["log"] = o.fit;
-    print_json(out);
+    print_json(thermal_fit_document(answer));
     return 0;
   }
   const ThermalNetwork& n = fit.network;
@@ -167,24 +139,17 @@ int run_thermal(const ThermalCommandOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const Task task = load_task(o.task, &robot);
   std::optional<double> payload_kg;
-  if (!o.payload.empty()) {
-    payload_kg = parse_quantity_argument(o.payload, Dimension::Mass, "--payload");
-    if (!(*payload_kg >= 0.0)) throw ArgumentError("--payload", "must be a mass of 0 or more");
-  }
+  if (!o.payload.empty()) payload_kg = parse_payload_argument(o.payload, "--payload");
   ThermalOptions options;
   if (o.cycles > 0) options.run.cycles = o.cycles;
-  if (!o.duration.empty()) {
-    const double d = parse_quantity_argument(o.duration, Dimension::Time, "--duration");
-    if (!(d > 0.0)) throw ArgumentError("--duration", "must be a positive time");
-    options.run.duration = d;
-  }
+  if (!o.duration.empty()) options.run.duration = parse_duration_argument(o.duration, "--duration");
   options.trace = !o.out.empty() || !o.svg.empty();
   const ThermalAnswer a =
       thermal_answer(robot, task, o.robot.catalog_if_any(), options, o.timing.choice(), payload_kg);
   const ThermalResult& r = a.result;
   const TrajectorySamples& samples = a.samples;
   std::vector<std::pair<std::string, std::string>> files;
-  if (!o.out.empty()) files.emplace_back(o.out, trace_csv(r));
+  if (!o.out.empty()) files.emplace_back(o.out, thermal_trace_csv(r));
   if (!o.svg.empty())
     files.emplace_back(o.svg, thermal_svg(r, robot, robot.name() + ", " + task.name));
   write_files_atomically(files);

@@ -81,12 +81,7 @@ int run_timing(const TimingCommandOptions& o, const GlobalOptions& g) {
   const Robot named = o.robot.load();
   const Task task = load_task(o.task, &named);
   std::optional<double> payload_kg;
-  if (!o.payload.empty()) {
-    payload_kg = parse_quantity_argument(o.payload, Dimension::Mass, "--payload");
-    if (!(*payload_kg >= 0.0))
-      throw InputError("", "--payload",
-                       "must be a mass of 0 or more, got " + quoted_value(o.payload));
-  }
+  if (!o.payload.empty()) payload_kg = parse_payload_argument(o.payload, "--payload");
   TimingOptions options;
   options.grid_points = o.grid_points;
   options.kinematic = o.kinematic;

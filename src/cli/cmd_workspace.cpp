@@ -1,16 +1,13 @@
 // armcap workspace ROBOT : the reachable set of the tool point, by sampling.
 
-#include <chrono>
 #include <iostream>
 #include <memory>
 #include <vector>
 
 #include "args.hpp"
 #include "armcap/core/error.hpp"
-#include "armcap/io/output_file.hpp"
 #include "armcap/kinematics/workspace.hpp"
 #include "armcap/report/command_answers.hpp"
-#include "armcap/report/plots.hpp"
 #include "progress.hpp"
 #include "table.hpp"
 
@@ -26,66 +23,22 @@ struct WorkspaceCommandOptions {
   std::vector<std::string> out;
 };
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 int run_workspace(const WorkspaceCommandOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
-  std::string csv_path, svg_path;
-  for (const auto& f : o.out) {
-    if (ends_with(f, ".csv"))
-      csv_path = f;
-    else if (ends_with(f, ".svg"))
-      svg_path = f;
-    else
-      throw InputError("", "--out",
-                       quoted_value(f) + ": the file type comes from the extension, .csv or .svg");
-  }
   WorkspaceOptions options;
   options.grid = o.samples;
   options.random = o.random;
   options.seed = o.seed;
-  // Points stream into a temporary file renamed at the end, so an error leaves no partial file.
-  std::unique_ptr<OutputFile> csv;
-  PoseVisitor visit;
-  if (!csv_path.empty()) {
-    csv = std::make_unique<OutputFile>(csv_path);
-    std::ostream& out = csv->stream();
-    out.precision(9);
-    out << "x_m,y_m,z_m";
-    for (int i = 0; i < robot.dof(); ++i)
-      out << ",q" << i + 1 << (robot.joint(i).type == JointType::Revolute ? "_rad" : "_m");
-    out << '\n';
-    visit = [&out](const Eigen::Vector3d& p, const JointVector& q) {
-      out << p.x() << ',' << p.y() << ',' << p.z();
-      for (int i = 0; i < q.size(); ++i) out << ',' << q(i);
-      out << '\n';
-    };
-  }
-  const auto start = std::chrono::steady_clock::now();
-  WorkspaceResult ws;
+  WorkspaceAnswer a;
   {
     ProgressBar bar("workspace");
     options.progress = bar.callback();
-    ws = sample_workspace(robot, options, visit);
+    a = workspace_answer(robot, options, o.out);
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // Both files or neither.
-  std::unique_ptr<OutputFile> svg;
-  if (!svg_path.empty()) {
-    svg = std::make_unique<OutputFile>(svg_path);
-    svg->stream() << workspace_projections_svg(ws, robot.name());
-  }
-  std::vector<OutputFile*> outputs;
-  for (OutputFile* f : {csv.get(), svg.get()})
-    if (f) outputs.push_back(f);
-  commit_all(outputs);
-
+  const WorkspaceResult& ws = a.result;
+  const double seconds = a.seconds;
   if (g.json) {
-    print_json(workspace_document(robot, ws, o.random > 0, seconds));
+    print_json(workspace_document(robot, a));
     return 0;
   }
   std::cout << robot.name() << ": " << ws.poses << " poses ("
@@ -98,8 +51,7 @@ int run_workspace(const WorkspaceCommandOptions& o, const GlobalOptions& g) {
   table.print(std::cout);
   std::cout << "\nreach: " << fixed(ws.reach, 4) << " m from the base origin, "
             << fixed(ws.horizontal_reach, 4) << " m from the base axis\n";
-  if (!csv_path.empty()) std::cout << "wrote " << csv_path << "\n";
-  if (!svg_path.empty()) std::cout << "wrote " << svg_path << "\n";
+  for (const std::string& f : o.out) std::cout << "wrote " << f << "\n";
   return 0;
 }
 

@@ -7,12 +7,6 @@
 
 namespace armcap::cli {
 
-SizingObjective parse_objective(const std::string& name) {
-  return name == "cost"     ? SizingObjective::Cost
-         : name == "margin" ? SizingObjective::Margin
-                            : SizingObjective::Mass;
-}
-
 void print_requirements(std::ostream& out, const Robot& robot, const TaskRequirements& req,
                         int unfitted) {
   Table table({"joint", "peak |τ|", "RMS τ", "peak |q̇|", "peak power", "actuator"});

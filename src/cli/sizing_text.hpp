@@ -8,9 +8,6 @@
 
 namespace armcap::cli {
 
-/// "mass", "cost" or "margin" (the option's allowed values).
-SizingObjective parse_objective(const std::string& name);
-
 /// Every joint's requirement along the task, marking the one no catalog actuator fits.
 void print_requirements(std::ostream& out, const Robot& robot, const TaskRequirements& req,
                         int unfitted);

@@ -117,6 +117,40 @@ double parse_quantity_argument(const std::string& text, Dimension dim, const cha
   return quantity_text(text, {dim}, option);
 }
 
+double parse_payload_argument(const std::string& text, const char* option) {
+  const double kg = parse_quantity_argument(text, Dimension::Mass, option);
+  if (!(kg >= 0.0))
+    throw InputError("", option, "must be a mass of 0 or more, got " + quoted_value(text));
+  if (kg > 1e4)
+    throw InputError("", option, "must be a mass of at most 10^4 kg, got " + quoted_value(text));
+  return kg;
+}
+
+double parse_duration_argument(const std::string& text, const char* option) {
+  const double s = parse_quantity_argument(text, Dimension::Time, option);
+  if (!(s > 0.0))
+    throw InputError("", option, "must be a positive time, got " + quoted_value(text));
+  return s;
+}
+
+ShardArgument parse_shard_argument(const std::string& text, const char* option) {
+  const std::size_t slash = text.find('/');
+  std::size_t k = 0, n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    k = std::stoul(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("junk");
+    n = std::stoul(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1) throw std::invalid_argument("junk");
+  } catch (const std::exception&) {
+    throw InputError("", option, "must be K/N with 1 ≤ K ≤ N, got " + quoted_value(text));
+  }
+  if (k < 1 || k > n || n > 1'000'000)
+    throw InputError("", option, "must be K/N with 1 ≤ K ≤ N ≤ 10^6, got " + quoted_value(text));
+  return {k - 1, n};
+}
+
 Eigen::VectorXd parse_quantity_list(const std::string& text, Dimension dim, int count,
                                     const char* option, double plain_scale) {
   return parse_quantity_list(text, std::vector<Dimension>(static_cast<std::size_t>(count), dim),

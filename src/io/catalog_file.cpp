@@ -3,7 +3,10 @@
 
 #include "armcap/io/catalog_file.hpp"
 
+#include <filesystem>
 #include <set>
+
+#include "armcap/core/error.hpp"
 
 #include "io/load_helpers.hpp"
 
@@ -33,6 +36,34 @@ ActuatorCatalog load_catalog(const std::string& path) {
     catalog.actuators.push_back(std::move(a));
   }
   return catalog;
+}
+
+std::string catalog_path_for(const std::string& robot_file, const std::string& catalog) {
+  if (!catalog.empty()) return catalog;
+  return (std::filesystem::path(robot_file).parent_path() / "actuators.json").string();
+}
+
+namespace {
+
+bool has_catalog(const std::string& robot_file, const std::string& catalog) {
+  std::error_code ec;  // a path the system cannot look up is a missing catalog, not an error
+  return !catalog.empty() || std::filesystem::exists(catalog_path_for(robot_file, catalog), ec);
+}
+
+}  // namespace
+
+ActuatorCatalog catalog_if_any(const std::string& robot_file, const std::string& catalog) {
+  return has_catalog(robot_file, catalog) ? load_catalog(catalog_path_for(robot_file, catalog))
+                                          : ActuatorCatalog{};
+}
+
+ActuatorCatalog catalog_to_choose_from(const std::string& robot_file, const std::string& catalog) {
+  if (!has_catalog(robot_file, catalog))
+    throw ArgumentError(
+        "catalog", "actuators are chosen from a catalog, and there is none beside the robot (" +
+                       catalog_path_for(robot_file, catalog) +
+                       "): give one (robots/actuators.json is bundled)");
+  return load_catalog(catalog_path_for(robot_file, catalog));
 }
 
 }  // namespace armcap

@@ -53,4 +53,17 @@ std::string outside_limits_text(const Robot& robot, const OutsideLimits& o) {
   return s.str();
 }
 
+std::vector<std::string> outside_limits_warnings(const Robot& robot, const JointVector& q,
+                                                 bool degrees, const std::string& option,
+                                                 const std::string& degrees_hint) {
+  std::vector<std::string> out;
+  for (const OutsideLimits& o : joints_outside_limits(robot, q)) {
+    std::string w = option + ": " + outside_limits_text(robot, o);
+    if (o.degrees_likely && !degrees)
+      w += "; plain numbers are radians: were degrees meant? " + degrees_hint;
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
 }  // namespace armcap

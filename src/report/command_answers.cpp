@@ -2,7 +2,10 @@
 
 #include "armcap/report/command_answers.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include "armcap/capacity/fastest_motion.hpp"
@@ -12,8 +15,15 @@
 #include "armcap/dynamics/crba.hpp"
 #include "armcap/dynamics/gearbox_balance.hpp"
 #include "armcap/dynamics/rnea.hpp"
+#include "armcap/io/catalog_file.hpp"
 #include "armcap/io/json_values.hpp"
+#include "armcap/io/output_file.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/io/task_file.hpp"
+#include "armcap/io/thermal_log.hpp"
 #include "armcap/model/supply_voltage.hpp"
+#include "armcap/report/datasheet_tables.hpp"
+#include "armcap/report/plots.hpp"
 #include "armcap/report/result_json.hpp"
 
 namespace armcap {
@@ -138,12 +148,70 @@ std::string trajectory_csv(const TrajectorySamples& s) {
 
 // ---- workspace -------------------------------------------------------------------------
 
-nlohmann::json workspace_document(const Robot& robot, const WorkspaceResult& ws, bool random,
-                                  double seconds) {
-  nlohmann::json out = workspace_json(ws);
+namespace {
+
+// Writes every sampled pose as CSV rows, after the header.
+PoseVisitor workspace_csv_rows(std::ostream& out, const Robot& robot) {
+  out.precision(9);
+  out << "x_m,y_m,z_m";
+  for (int i = 0; i < robot.dof(); ++i)
+    out << ",q" << i + 1 << (robot.joint(i).type == JointType::Revolute ? "_rad" : "_m");
+  out << '\n';
+  return [&out](const Eigen::Vector3d& p, const JointVector& q) {
+    out << p.x() << ',' << p.y() << ',' << p.z();
+    for (int i = 0; i < q.size(); ++i) out << ',' << q(i);
+    out << '\n';
+  };
+}
+
+}  // namespace
+
+WorkspaceAnswer workspace_answer(const Robot& robot, const WorkspaceOptions& options,
+                                 const std::vector<std::string>& out) {
+  const auto ends_with = [](const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  std::string csv, svg;
+  for (const std::string& f : out) {
+    std::string* kind = ends_with(f, ".csv") ? &csv : ends_with(f, ".svg") ? &svg : nullptr;
+    if (!kind)
+      throw ArgumentError(
+          "out", quoted_value(f) + ": the file type comes from the extension, .csv or .svg");
+    if (!kind->empty())
+      throw ArgumentError("out", quoted_value(f) + " and " + quoted_value(*kind) +
+                                     ": one file of each type (.csv, .svg)");
+    *kind = f;
+  }
+  // Points stream into a temporary file renamed at the end, so an error leaves no partial file.
+  std::unique_ptr<OutputFile> points;
+  PoseVisitor visit;
+  if (!csv.empty()) {
+    points = std::make_unique<OutputFile>(csv);
+    visit = workspace_csv_rows(points->stream(), robot);
+  }
+  WorkspaceAnswer a;
+  a.random = options.random > 0;
+  const auto start = std::chrono::steady_clock::now();
+  a.result = sample_workspace(robot, options, visit);
+  a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::unique_ptr<OutputFile> plot;
+  if (!svg.empty()) {
+    plot = std::make_unique<OutputFile>(svg);
+    plot->stream() << workspace_projections_svg(a.result, robot.name());
+  }
+  std::vector<OutputFile*> outputs;
+  for (OutputFile* f : {points.get(), plot.get()})
+    if (f) outputs.push_back(f);
+  commit_all(outputs);
+  return a;
+}
+
+nlohmann::json workspace_document(const Robot& robot, const WorkspaceAnswer& a) {
+  nlohmann::json out = workspace_json(a.result);
   out["robot"] = robot.name();
-  out["sampling"] = random ? "random" : "grid";
-  out["seconds"] = seconds;
+  out["sampling"] = a.random ? "random" : "grid";
+  out["seconds"] = a.seconds;
   return out;
 }
 
@@ -202,6 +270,67 @@ nlohmann::json thermal_document(const ThermalAnswer& a) {
   out["robot"] = a.robot.name();
   out["task"] = a.task.name;
   return out;
+}
+
+std::string thermal_trace_csv(const ThermalResult& r) {
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "cycle,t_s";
+  for (std::size_t j = 0; j < r.joints.size(); ++j)
+    for (const char* what : {"winding_start_C", "winding_peak_C", "housing_start_C"})
+      csv << ",j" << j + 1 << '_' << what;
+  csv << '\n';
+  for (const ThermalTraceRow& row : r.trace) {
+    csv << row.cycle << ',' << row.t;
+    for (std::size_t j = 0; j < r.joints.size(); ++j) {
+      for (const double v : {row.winding_start[j], row.winding_peak[j], row.housing_start[j]}) {
+        csv << ',';
+        if (std::isfinite(v)) csv << v;
+      }
+    }
+    csv << '\n';
+  }
+  return csv.str();
+}
+
+ThermalFitAnswer thermal_fit_answer(const std::string& log, const std::string& actuator,
+                                    const std::string& catalog) {
+  const ActuatorCatalog c = load_catalog(catalog);
+  const Actuator* a = c.find(actuator);
+  if (!a)
+    throw ArgumentError("actuator", "no actuator " + quoted_value(actuator) + " in " + catalog);
+  const ElectricalModel motor = in_file(catalog, [&] { return ElectricalModel::of(*a); });
+  const ThermalLog data = read_thermal_log(log);
+  return {log, *a, motor, fit_thermal_network(data, motor)};
+}
+
+nlohmann::json thermal_fit_document(const ThermalFitAnswer& a) {
+  nlohmann::json out = thermal_fit_json(a.fit);
+  out["actuator"] = a.actuator.name;
+  out["log"] = a.log;
+  return out;
+}
+
+// ---- spec ------------------------------------------------------------------------------
+
+Datasheet spec_answer(const Robot& robot, const ActuatorCatalog& catalog,
+                      const DatasheetOptions& options, const std::string& file,
+                      const std::string& markdown) {
+  const Datasheet sheet = in_file(file, [&] { return datasheet(robot, catalog, options); });
+  if (!markdown.empty()) {
+    const std::string svg = spec_plot_path(markdown);
+    write_files_atomically(
+        {{markdown,
+          "# " + robot.name() + "\n\n" +
+              datasheet_markdown(sheet, robot, std::filesystem::path(svg).filename().string())},
+         {svg, workspace_projections_svg(sheet.workspace, robot.name() + ": workspace")}});
+  }
+  return sheet;
+}
+
+std::string spec_plot_path(const std::string& markdown) {
+  const std::filesystem::path p(markdown);
+  return (p.parent_path() / (p.stem().string() + "_workspace.svg")).string();
 }
 
 // ---- timing ----------------------------------------------------------------------------
@@ -308,6 +437,15 @@ nlohmann::json payload_document(const PayloadAnswer& a) {
     out["t"] = vector_json(p.samples.t);
   }
   return out;
+}
+
+// ---- sweep -----------------------------------------------------------------------------
+
+SweepEvaluator sweep_evaluator(const SweepSpec& spec) {
+  const ActuatorCatalog catalog = load_catalog(spec.catalog_file);
+  const Robot robot = load_robot(spec.robot_file, &catalog);
+  const Task task = load_task(spec.task_file, &robot);
+  return SweepEvaluator(spec, robot, task, catalog);
 }
 
 }  // namespace armcap

@@ -86,6 +86,13 @@ JointSizing choose(const Robot& robot, int j, const TrajectorySamples& samples,
 
 }  // namespace
 
+SizingObjective sizing_objective(const std::string& name) {
+  if (name == "mass") return SizingObjective::Mass;
+  if (name == "cost") return SizingObjective::Cost;
+  if (name == "margin") return SizingObjective::Margin;
+  throw ArgumentError("objective", "must be mass, cost or margin, got " + quoted_value(name));
+}
+
 double ActuatorFit::utilization() const {
   return std::max({peak_utilization, rms_checked ? rms_utilization : 0.0, speed_utilization});
 }

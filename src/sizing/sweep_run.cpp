@@ -124,10 +124,14 @@ unsigned SweepRunner::threads() const {
   return static_cast<unsigned>(pool_->threads.size()) + 1;
 }
 
-void SweepRunner::run(const SweepSelection& selection, std::size_t from,
+std::size_t SweepRunner::block() const {
+  return pool_->threads.empty() ? 1 : pool_->slots.size();
+}
+
+void SweepRunner::run(const SweepSelection& selection, std::size_t from, std::size_t to,
                       const std::function<std::string(const DesignResult&)>& render,
                       const std::function<void(const RenderedDesign&)>& emit) {
-  const std::size_t end = selection.size();
+  const std::size_t end = std::min(to, selection.size());
   Pool& p = *pool_;
   if (p.threads.empty()) {
     for (std::size_t position = from; position < end; ++position) {

@@ -4,6 +4,7 @@
 // error an InputError naming the option (`--payload`) as its place.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,19 @@ JointVector parse_joint_list(const std::string& text, const Robot& robot, bool d
 
 /// A single quantity: a plain SI number or "VALUE UNIT".
 double parse_quantity_argument(const std::string& text, Dimension dim, const char* option);
+
+/// A payload's mass: a plain number of kg or "VALUE UNIT", from 0 to 10^4 kg.
+double parse_payload_argument(const std::string& text, const char* option);
+
+/// A time span above zero: a plain number of seconds or "VALUE UNIT".
+double parse_duration_argument(const std::string& text, const char* option);
+
+/// Which part of a sweep a run takes: the `index`-th (0-based) of `count` shards.
+struct ShardArgument {
+  std::size_t index = 0, count = 1;
+};
+/// "K/N", shard K (from 1) of N, 1 ≤ K ≤ N ≤ 10^6.
+ShardArgument parse_shard_argument(const std::string& text, const char* option);
 
 /// A comma-separated list of `count` quantities of one dimension ("126 mm,0,0"): plain numbers
 /// are SI, times `plain_scale` (an option such as ik's --units may say what they are).

@@ -23,5 +23,11 @@ std::vector<OutsideLimits> joints_outside_limits(const Robot& robot, const Joint
 
 /// For people: "joint 2 (shoulder) at 90 rad = 5157° is outside its limits [-90°, 90°]".
 std::string outside_limits_text(const Robot& robot, const OutsideLimits& o);
+/// The warnings for joint values `q` given by `option` (in degrees when `degrees`): one a joint
+/// outside its limits, suggesting degrees (`degrees_hint`: "add --deg") where the value looks
+/// like them.
+std::vector<std::string> outside_limits_warnings(const Robot& robot, const JointVector& q,
+                                                 bool degrees, const std::string& option,
+                                                 const std::string& degrees_hint);
 
 }  // namespace armcap

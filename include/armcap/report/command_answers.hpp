@@ -15,12 +15,15 @@
 #include "armcap/kinematics/workspace.hpp"
 #include "armcap/model/actuator.hpp"
 #include "armcap/model/robot.hpp"
+#include "armcap/model/sweep.hpp"
 #include "armcap/model/task.hpp"
 #include "armcap/sizing/datasheet.hpp"
 #include "armcap/sizing/power.hpp"
 #include "armcap/sizing/sizing.hpp"
 #include "armcap/sizing/sizing_report.hpp"
+#include "armcap/sizing/sweep.hpp"
 #include "armcap/sizing/thermal.hpp"
+#include "armcap/sizing/thermal_fit.hpp"
 #include "armcap/trajectory/time_optimal.hpp"
 #include "armcap/trajectory/trajectory.hpp"
 
@@ -77,8 +80,17 @@ std::string trajectory_csv(const TrajectorySamples& s);
 
 // ---- workspace -------------------------------------------------------------------------
 
-nlohmann::json workspace_document(const Robot& robot, const WorkspaceResult& ws, bool random,
-                                  double seconds);
+struct WorkspaceAnswer {
+  WorkspaceResult result;
+  bool random = false;   // random poses, not a grid
+  double seconds = 0.0;  // the sampling's wall time
+};
+/// The sampled workspace, and each file of `out` written by its extension: .csv every pose (x_m,
+/// y_m, z_m, then each joint's value), .svg the xy, xz and yz projections; all or none, each
+/// whole (OutputFile). ArgumentError ("out") for another extension.
+WorkspaceAnswer workspace_answer(const Robot& robot, const WorkspaceOptions& options,
+                                 const std::vector<std::string>& out = {});
+nlohmann::json workspace_document(const Robot& robot, const WorkspaceAnswer& a);
 
 // ---- payload ---------------------------------------------------------------------------
 
@@ -149,6 +161,33 @@ ThermalAnswer thermal_answer(const Robot& robot, Task task, const ActuatorCatalo
                              const ThermalOptions& options, const MotionChoice& timing,
                              std::optional<double> payload_kg);
 nlohmann::json thermal_document(const ThermalAnswer& a);
+/// Each cycle's winding temperature at its start and its highest, and the housing's, as CSV
+/// (the trace ThermalOptions::trace keeps).
+std::string thermal_trace_csv(const ThermalResult& r);
+
+struct ThermalFitAnswer {
+  std::string log;  // the log's path
+  Actuator actuator;
+  ElectricalModel motor;  // the actuator's, whose I²·R is the heat
+  ThermalFit fit;
+};
+/// A servo's thermal network fitted to a logged test (read_thermal_log's CSV), the heat from the
+/// electrical data of `catalog`'s actuator `actuator` (ArgumentError "actuator" where it has none
+/// of that name).
+ThermalFitAnswer thermal_fit_answer(const std::string& log, const std::string& actuator,
+                                    const std::string& catalog);
+nlohmann::json thermal_fit_document(const ThermalFitAnswer& a);
+
+// ---- spec ------------------------------------------------------------------------------
+
+/// The arm's datasheet (errors of the task's values named in `file`: the task's, else the
+/// robot's), and where `markdown` is named, the datasheet written there as Markdown with the
+/// workspace plot beside it (spec_plot_path), both whole or neither.
+Datasheet spec_answer(const Robot& robot, const ActuatorCatalog& catalog,
+                      const DatasheetOptions& options, const std::string& file,
+                      const std::string& markdown = "");
+/// The plot written beside the Markdown file: "sheet.md" -> "sheet_workspace.svg".
+std::string spec_plot_path(const std::string& markdown);
 
 // ---- timing ----------------------------------------------------------------------------
 
@@ -165,5 +204,11 @@ TimingAnswer timing_answer(const Robot& robot, const Task& task, const ActuatorC
 nlohmann::json timing_document(const TimingAnswer& a);
 /// The re-timed motion as CSV: t, s, q, q̇, q̈ and the active limit at every sample.
 std::string timing_csv(const TimeOptimalTiming& r);
+
+// ---- sweep -----------------------------------------------------------------------------
+
+/// The designs of the sweep `spec` describes, its robot, task and catalog loaded from the files
+/// it names.
+SweepEvaluator sweep_evaluator(const SweepSpec& spec);
 
 }  // namespace armcap

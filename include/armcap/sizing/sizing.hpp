@@ -21,6 +21,8 @@
 namespace armcap {
 
 enum class SizingObjective { Mass, Cost, Margin };
+/// The objective by its name, "mass", "cost" or "margin"; ArgumentError ("objective") for another.
+SizingObjective sizing_objective(const std::string& name);
 
 /// How one actuator fares on one joint. Utilizations are fractions of what the factors allow.
 struct ActuatorFit {

@@ -53,13 +53,17 @@ class SweepRunner {
   /// The threads asked for.
   unsigned asked() const { return asked_; }
 
-  /// Evaluates `selection`'s designs from position `from` on, each rendered by `render` on the
-  /// thread that evaluated it (a JSON line), and hands `emit` every rendered design in order on
-  /// the calling thread. The first exception of `render`, of an evaluation or of `emit` stops
-  /// the run and is thrown here.
-  void run(const SweepSelection& selection, std::size_t from,
+  /// Evaluates `selection`'s designs at positions `from` to `to` (excluded; `to` beyond the
+  /// selection's size stops at its end), each rendered by `render` on the thread that evaluated
+  /// it (a JSON line), and hands `emit` every rendered design in order on the calling thread.
+  /// The first exception of `render`, of an evaluation or of `emit` stops the run and is thrown
+  /// here.
+  void run(const SweepSelection& selection, std::size_t from, std::size_t to,
            const std::function<std::string(const DesignResult&)>& render,
            const std::function<void(const RenderedDesign&)>& emit);
+  /// The designs the threads evaluate between two hand-overs: a caller taking designs a few at
+  /// a time (Python's sweep iterator) keeps every thread busy by asking this many.
+  std::size_t block() const;
 
  private:
   struct Pool;

@@ -1,0 +1,370 @@
+// armcap's analyses from Python: each takes the program's options as keywords (their values as
+// the command line's text, or numbers and lists of them) and returns the dict its command's
+// --json prints, from the same query, analysis and document builder (report/command_answers).
+
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "analyses.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/io/argument_values.hpp"
+#include "armcap/io/json_values.hpp"
+#include "armcap/io/output_file.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/model/joint_limits.hpp"
+#include "armcap/report/command_answers.hpp"
+#include "armcap/report/datasheet_tables.hpp"
+#include "armcap/report/plots.hpp"
+#include "armcap/report/report.hpp"
+#include "models.hpp"
+#include "python_values.hpp"
+
+namespace armcap::python {
+
+namespace {
+
+// --time-scale, --timing and --grid: the motion an analysis takes.
+MotionChoice motion_choice(const py::handle& time_scale, const py::handle& timing,
+                           const py::handle& grid) {
+  MotionChoice c;
+  c.time_scale = number_option(time_scale, "time_scale", 1e-3, 1e3);
+  c.optimal = choice_option(timing, "timing", {"task", "optimal"}) == "optimal";
+  if (!grid.is_none())
+    c.grid_points = static_cast<int>(integer_option(grid, "grid", 3, kMaxGridPoints));
+  return c;
+}
+
+// The analysis run without the GIL, its document returned as Python values.
+template <class Analysis>
+py::object answered(const Analysis& analysis) {
+  nlohmann::json doc;
+  {
+    py::gil_scoped_release unlocked;
+    doc = analysis();
+  }
+  return to_python(doc);
+}
+
+// Where a joint list given by a keyword lies outside the limits: a Python warning, as the
+// program prints one on stderr.
+void warn_outside_limits(const Robot& robot, const JointVector& q, bool degrees,
+                         const char* keyword) {
+  for (const std::string& w : outside_limits_warnings(robot, q, degrees, keyword, "pass deg=True"))
+    if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 2) != 0) throw py::error_already_set();
+}
+
+std::optional<std::string> optional_path(const py::handle& value, const char* keyword) {
+  if (value.is_none()) return std::nullopt;
+  return path_text(value, keyword);
+}
+
+}  // namespace
+
+void add_analyses(py::module_& m) {
+  using py::arg;
+
+  m.def(
+      "payload",
+      [](const py::handle& robot, const py::handle& task, const py::handle& method,
+         const py::handle& reading, const py::handle& time_scale, const py::handle& timing,
+         const py::handle& grid, const py::handle& region, const py::handle& scales,
+         const py::handle& for_payload) {
+        const auto r = robot_argument(robot);
+        const auto t = task_argument(task, &r->robot);
+        PayloadQuery query;
+        query.method = choice_option(method, "method", {"exact", "increment", "paper", "optimize"});
+        if (!reading.is_none())
+          query.reading =
+              choice_option(reading, "reading", {"as-printed", "cumulative"}) == "as-printed"
+                  ? PaperReading::AsPrinted
+                  : PaperReading::Cumulative;
+        query.timing = motion_choice(time_scale, timing, grid);
+        query.optimize.region = choice_option(region, "region", {"task", "limits"}) == "limits"
+                                    ? PoseRegionKind::JointLimits
+                                    : PoseRegionKind::Task;
+        if (const auto text = optional_text(scales, "scales")) {
+          const Eigen::VectorXd k = parse_number_list(*text, "scales");
+          query.optimize.scales.assign(k.data(), k.data() + k.size());
+        }
+        if (const auto text = optional_text(for_payload, "for_payload"))
+          query.optimize.for_payload =
+              parse_quantity_argument(*text, Dimension::Mass, "for_payload");
+        return answered([&] {
+          return payload_document(payload_answer(
+              payload_problem(r->robot, t->task, r->catalog_if_any(), query), query));
+        });
+      },
+      arg("robot"), arg("task"), py::kw_only(), arg("method") = "exact",
+      arg("reading") = py::none(), arg("time_scale") = 1.0, arg("timing") = "task",
+      arg("grid") = py::none(), arg("region") = "task", arg("scales") = py::none(),
+      arg("for_payload") = py::none(),
+      "The largest payload (kg) the arm carries along the task's motion within its torque\n"
+      "limits: armcap payload ROBOT TASK --json, as a dict.\n\n"
+      "robot, task: objects (load_robot, load_task) or paths. method: \"exact\" (the closed form\n"
+      "from τ = τ₀ + m·τ₁), \"increment\" (step the mass), \"paper\" (seed 001's Listing 1) or\n"
+      "\"optimize\" (NLopt: this motion, the rated payload, the duration). reading: the paper's\n"
+      "reading, \"as-printed\" or \"cumulative\". time_scale: stretch the task's timing (10⁻³ to\n"
+      "10³); timing: \"task\" or \"optimal\" (its fastest timing); grid: the fastest timing's "
+      "grid\n"
+      "points. region, scales, for_payload (kg or \"250 g\"): the optimize method's, as the\n"
+      "program's --region, --scales and --for-payload.");
+
+  m.def(
+      "size",
+      [](const py::handle& robot, const py::handle& task, const py::handle& objective,
+         const py::handle& time_scale, const py::handle& timing, const py::handle& grid) {
+        const auto r = robot_argument(robot);
+        const auto t = task_argument(task, &r->robot);
+        const SizingObjective o =
+            sizing_objective(choice_option(objective, "objective", {"mass", "cost", "margin"}));
+        const MotionChoice c = motion_choice(time_scale, timing, grid);
+        return answered([&] {
+          return size_document(size_answer(r->robot, t->task, r->catalog_to_choose_from(), o, c));
+        });
+      },
+      arg("robot"), arg("task"), py::kw_only(), arg("objective") = "mass", arg("time_scale") = 1.0,
+      arg("timing") = "task", arg("grid") = py::none(),
+      "Each joint's servo chosen from the catalog for the task's motion and payload: armcap size\n"
+      "ROBOT TASK --json, as a dict. objective: \"mass\" (the lightest that fits), \"cost\" or\n"
+      "\"margin\"; time_scale, timing, grid as payload's. Raises NoAnswer where nothing fits a\n"
+      "joint, InputError where the robot has no catalog (pass catalog= to load_robot).");
+
+  m.def(
+      "power",
+      [](const py::handle& robot, const py::handle& task, const py::handle& time_scale,
+         const py::handle& timing, const py::handle& grid) {
+        const auto r = robot_argument(robot);
+        const auto t = task_argument(task, &r->robot);
+        const MotionChoice c = motion_choice(time_scale, timing, grid);
+        return answered([&] {
+          return power_document(power_answer(r->robot, t->task, r->catalog_if_any(), c));
+        });
+      },
+      arg("robot"), arg("task"), py::kw_only(), arg("time_scale") = 1.0, arg("timing") = "task",
+      arg("grid") = py::none(),
+      "The servos' currents (A), power (W) and the supply's, the wiring's voltage drops and the\n"
+      "battery's life along the task: armcap power ROBOT TASK --json, as a dict.");
+
+  m.def(
+      "thermal",
+      [](const py::handle& robot, const py::handle& task, const py::handle& time_scale,
+         const py::handle& timing, const py::handle& grid, const py::handle& cycles,
+         const py::handle& duration, const py::handle& payload, const py::handle& out,
+         const py::handle& svg) {
+        const auto r = robot_argument(robot);
+        const auto t = task_argument(task, &r->robot);
+        const MotionChoice c = motion_choice(time_scale, timing, grid);
+        ThermalOptions options;
+        if (!cycles.is_none()) {
+          if (!duration.is_none())
+            throw ArgumentError("duration", "give cycles or duration, not both");
+          options.run.cycles = integer_option(cycles, "cycles", 1, kMaxThermalCycles);
+        }
+        if (const auto text = optional_text(duration, "duration"))
+          options.run.duration = parse_duration_argument(*text, "duration");
+        std::optional<double> kg;
+        if (const auto text = optional_text(payload, "payload"))
+          kg = parse_payload_argument(*text, "payload");
+        const std::optional<std::string> csv = optional_path(out, "out"),
+                                         plot = optional_path(svg, "svg");
+        options.trace = csv || plot;
+        return answered([&] {
+          const ThermalAnswer a =
+              thermal_answer(r->robot, t->task, r->catalog_if_any(), options, c, kg);
+          std::vector<std::pair<std::string, std::string>> files;
+          if (csv) files.emplace_back(*csv, thermal_trace_csv(a.result));
+          if (plot)
+            files.emplace_back(
+                *plot, thermal_svg(a.result, r->robot, r->robot.name() + ", " + a.task.name));
+          write_files_atomically(files);
+          return thermal_document(a);
+        });
+      },
+      arg("robot"), arg("task"), py::kw_only(), arg("time_scale") = 1.0, arg("timing") = "task",
+      arg("grid") = py::none(), arg("cycles") = py::none(), arg("duration") = py::none(),
+      arg("payload") = py::none(), arg("out") = py::none(), arg("svg") = py::none(),
+      "How hot each servo gets when the task is repeated from cold (°C), when it reaches its\n"
+      "limit, and the payload heat allows: armcap thermal ROBOT TASK --json, as a dict.\n"
+      "cycles, or duration (s or \"2 h\"; default 1 h): how long the task repeats. payload (kg or\n"
+      "\"250 g\"; default the task's). out: a CSV of each cycle's temperatures; svg: their plot.");
+
+  m.def(
+      "thermal_fit",
+      [](const py::handle& log, const py::handle& actuator, const py::handle& catalog) {
+        const std::string path = path_text(log, "log");
+        const std::string name = py::str(actuator).cast<std::string>();
+        const std::string file =
+            catalog.is_none() ? "robots/actuators.json" : path_text(catalog, "catalog");
+        return answered([&] { return thermal_fit_document(thermal_fit_answer(path, name, file)); });
+      },
+      arg("log"), arg("actuator"), arg("catalog") = py::none(),
+      "A servo's thermal network (r_winding_housing, r_housing_ambient in K/W; tau_winding,\n"
+      "tau_housing in s) fitted to a logged test, a CSV of t (s), temperature (°C) and current\n"
+      "(A) or torque (N·m): armcap thermal --fit LOG --actuator NAME --json, as a dict. The heat\n"
+      "comes from the catalog entry's electrical data (catalog default robots/actuators.json).");
+
+  m.def(
+      "timing",
+      [](const py::handle& robot, const py::handle& task, const py::handle& payload,
+         const py::handle& grid, const py::handle& kinematic, const py::handle& out) {
+        const auto r = robot_argument(robot);
+        const auto t = task_argument(task, &r->robot);
+        std::optional<double> kg;
+        if (const auto text = optional_text(payload, "payload"))
+          kg = parse_payload_argument(*text, "payload");
+        TimingOptions options;
+        if (!grid.is_none())
+          options.grid_points = static_cast<int>(integer_option(grid, "grid", 3, kMaxGridPoints));
+        options.kinematic = kinematic.cast<bool>();
+        const std::optional<std::string> csv = optional_path(out, "out");
+        return answered([&] {
+          const TimingAnswer a = timing_answer(r->robot, t->task, r->catalog_if_any(), kg, options);
+          if (csv) write_file_atomically(*csv, timing_csv(a.result));
+          return timing_document(a);
+        });
+      },
+      arg("robot"), arg("task"), py::kw_only(), arg("payload") = py::none(),
+      arg("grid") = py::none(), arg("kinematic") = false, arg("out") = py::none(),
+      "The fastest timing (s) of the task's path within every joint's torque-speed envelope,\n"
+      "velocity and acceleration limits (TOPP-RA): armcap timing ROBOT TASK --json, as a dict.\n"
+      "payload: kg or \"250 g\" (default the task's); grid: grid points along the path;\n"
+      "kinematic: velocity and acceleration limits only; out: the re-timed motion as CSV.");
+
+  m.def(
+      "spec",
+      [](const py::handle& robot, const py::handle& q, const py::handle& task,
+         const py::handle& markdown, const py::handle& poses, bool deg) {
+        const auto r = robot_argument(robot);
+        DatasheetOptions options;
+        options.survey_poses = integer_option(poses, "poses", 1, 200'000);
+        if (const auto text = optional_text(q, "q")) {
+          options.force_pose = parse_joint_list(*text, r->robot, deg, "q");
+          warn_outside_limits(r->robot, *options.force_pose, deg, "q");
+        }
+        std::shared_ptr<const TaskObject> t;
+        if (!task.is_none()) {
+          t = task_argument(task, &r->robot);
+          options.task = &t->task;
+        }
+        const std::string md = markdown.is_none() ? "" : path_text(markdown, "markdown");
+        return answered([&] {
+          return datasheet_json(
+              spec_answer(r->robot, r->catalog_if_any(), options, t ? t->task.file : r->file, md));
+        });
+      },
+      arg("robot"), py::kw_only(), arg("q") = py::none(), arg("task") = py::none(),
+      arg("markdown") = py::none(), arg("poses") = DatasheetOptions{}.survey_poses,
+      arg("deg") = false,
+      "The arm's datasheet: mass, reach, DH tables, joint and tool speeds, payload by named\n"
+      "definitions, force at the tool, accuracy, current, and the maker's claims beside them:\n"
+      "armcap spec ROBOT --json, as a dict. q: the force table's pose (rad, or degrees with\n"
+      "deg=True); task: its payload's shape and safety factors; markdown: also write the\n"
+      "datasheet there with its workspace plot; poses: the survey grid's size (1 to 200000).");
+
+  m.def(
+      "dynamics",
+      [](const py::handle& robot, const py::handle& q, const py::handle& qd, const py::handle& qdd,
+         const py::handle& payload, const py::handle& payload_com, bool deg) {
+        const auto r = robot_argument(robot);
+        const Robot& arm = r->robot;
+        const int n = arm.dof();
+        const JointVector q0 = parse_joint_list(option_text(q, "q"), arm, deg, "q");
+        warn_outside_limits(arm, q0, deg, "q");
+        const auto rates = [&](const py::handle& v, const char* keyword, JointQuantity kind) {
+          const auto text = optional_text(v, keyword);
+          return text ? parse_joint_list(*text, arm, deg, keyword, kind)
+                      : JointVector(JointVector::Zero(n));
+        };
+        const JointVector v = rates(qd, "qd", JointQuantity::Rate),
+                          a = rates(qdd, "qdd", JointQuantity::Acceleration);
+        Payload p;
+        p.mass = parse_payload_argument(option_text(payload, "payload"), "payload");
+        if (const auto text = optional_text(payload_com, "payload_com"))
+          p.com = parse_quantity_list(*text, Dimension::Length, 3, "payload_com");
+        return answered([&] { return dynamics_document(arm, dynamics_answer(arm, q0, v, a, p)); });
+      },
+      arg("robot"), py::kw_only(), arg("q"), arg("qd") = py::none(), arg("qdd") = py::none(),
+      arg("payload") = 0.0, arg("payload_com") = py::none(), arg("deg") = false,
+      "Inverse dynamics at one state and its terms (mass matrix, Coriolis, gravity, friction,\n"
+      "rotor inertia, the servos' motor torques): armcap dynamics ROBOT --json, as a dict.\n"
+      "q, qd, qdd: one value per joint (rad, rad/s, rad/s²; degrees with deg=True; strings with\n"
+      "units as the program takes them); payload: kg or \"200 g\" at payload_com (m, in the last\n"
+      "link frame). For arrays of states, Robot.rnea and its siblings.");
+
+  m.def(
+      "trajectory",
+      [](const py::handle& task, const py::handle& robot, const py::handle& time_scale,
+         const py::handle& out) {
+        std::shared_ptr<const RobotObject> r = robot.is_none() ? nullptr : robot_argument(robot);
+        const auto t = task_argument(task, r ? &r->robot : nullptr);
+        const double k = number_option(time_scale, "time_scale", 1e-3, 1e3);
+        const std::optional<std::string> csv = optional_path(out, "out");
+        return answered([&] {
+          std::optional<Robot> named;
+          if (!r && t->task.robot_file) named = load_robot(*t->task.robot_file);
+          const Robot* arm = r ? &r->robot : named ? &*named : nullptr;
+          const TrajectoryAnswer a = trajectory_answer(t->task, arm, k);
+          if (csv) write_file_atomically(*csv, trajectory_csv(a.samples));
+          return trajectory_document(a);
+        });
+      },
+      arg("task"), arg("robot") = py::none(), py::kw_only(), arg("time_scale") = 1.0,
+      arg("out") = py::none(),
+      "The task's motion sampled (t in s, q, q̇, q̈) and its limits checked against the robot\n"
+      "(default: the one the task names): armcap trajectory TASK --json, as a dict. out: every\n"
+      "sample as CSV.");
+
+  m.def(
+      "workspace",
+      [](const py::handle& robot, const py::handle& samples, const py::handle& random,
+         const py::handle& seed, const py::handle& out) {
+        const auto r = robot_argument(robot);
+        WorkspaceOptions options;
+        options.grid = static_cast<int>(integer_option(samples, "samples", 2, 100'000));
+        if (!random.is_none())
+          options.random = integer_option(random, "random", 1, kMaxWorkspacePoses);
+        options.seed = static_cast<unsigned>(integer_option(seed, "seed", 0, 4'294'967'295LL));
+        const std::vector<std::string> files =
+            out.is_none() ? std::vector<std::string>{} : path_list(out, "out");
+        return answered([&] {
+          return workspace_document(r->robot, workspace_answer(r->robot, options, files));
+        });
+      },
+      arg("robot"), py::kw_only(), arg("samples") = 50, arg("random") = py::none(), arg("seed") = 1,
+      arg("out") = py::none(),
+      "The tool point's reachable set by sampling the joint limits (m): armcap workspace ROBOT\n"
+      "--json, as a dict (its \"seconds\" the sampling's wall time). samples: grid values per\n"
+      "joint; random: that many uniform random poses instead; out: a .csv of every pose and/or\n"
+      "an .svg of the projections (a path or a list of them).");
+
+  m.def(
+      "report",
+      [](const py::handle& robot, const py::handle& task, const py::handle& out_dir,
+         const py::handle& objective, const py::handle& timing, const py::handle& grid) {
+        const auto r = robot_argument(robot);
+        const auto t = task_argument(task, &r->robot);
+        const std::string dir = path_text(out_dir, "out_dir");
+        ReportSettings settings;
+        settings.objective =
+            sizing_objective(choice_option(objective, "objective", {"mass", "cost", "margin"}));
+        const MotionChoice c = motion_choice(py::float_(1.0), timing, grid);
+        settings.fastest_timing = c.optimal;
+        settings.timing = c.options();
+        return answered([&] {
+          const Report report =
+              build_report(r->robot, t->task, r->catalog_to_choose_from(), settings);
+          write_report(report, dir);
+          return report_json(report);
+        });
+      },
+      arg("robot"), arg("task"), arg("out_dir"), py::kw_only(), arg("objective") = "mass",
+      arg("timing") = "task", arg("grid") = py::none(),
+      "Writes the design report (report.md, report.json and SVG plots) into out_dir and returns\n"
+      "report.json's dict: armcap report ROBOT TASK --out DIR. objective: the servos' choice,\n"
+      "\"mass\", \"cost\" or \"margin\"; timing, grid as payload's.");
+}
+
+}  // namespace armcap::python
