@@ -68,10 +68,10 @@ void add_analyses(py::module_& m) {
 
   m.def(
       "payload",
-      [](const py::handle& robot, const py::handle& task, const py::handle& method,
-         const py::handle& reading, const py::handle& time_scale, const py::handle& timing,
-         const py::handle& grid, const py::handle& region, const py::handle& scales,
-         const py::handle& for_payload) {
+      [](const py::object& robot, const py::object& task, const py::object& method,
+         const py::object& reading, const py::object& time_scale, const py::object& timing,
+         const py::object& grid, const py::object& region, const py::object& scales,
+         const py::object& for_payload) {
         const auto r = robot_argument(robot);
         const auto t = task_argument(task, &r->robot);
         PayloadQuery query;
@@ -114,8 +114,8 @@ void add_analyses(py::module_& m) {
 
   m.def(
       "size",
-      [](const py::handle& robot, const py::handle& task, const py::handle& objective,
-         const py::handle& time_scale, const py::handle& timing, const py::handle& grid) {
+      [](const py::object& robot, const py::object& task, const py::object& objective,
+         const py::object& time_scale, const py::object& timing, const py::object& grid) {
         const auto r = robot_argument(robot);
         const auto t = task_argument(task, &r->robot);
         const SizingObjective o =
@@ -134,8 +134,8 @@ void add_analyses(py::module_& m) {
 
   m.def(
       "power",
-      [](const py::handle& robot, const py::handle& task, const py::handle& time_scale,
-         const py::handle& timing, const py::handle& grid) {
+      [](const py::object& robot, const py::object& task, const py::object& time_scale,
+         const py::object& timing, const py::object& grid) {
         const auto r = robot_argument(robot);
         const auto t = task_argument(task, &r->robot);
         const MotionChoice c = motion_choice(time_scale, timing, grid);
@@ -150,10 +150,10 @@ void add_analyses(py::module_& m) {
 
   m.def(
       "thermal",
-      [](const py::handle& robot, const py::handle& task, const py::handle& time_scale,
-         const py::handle& timing, const py::handle& grid, const py::handle& cycles,
-         const py::handle& duration, const py::handle& payload, const py::handle& out,
-         const py::handle& svg) {
+      [](const py::object& robot, const py::object& task, const py::object& time_scale,
+         const py::object& timing, const py::object& grid, const py::object& cycles,
+         const py::object& duration, const py::object& payload, const py::object& out,
+         const py::object& svg) {
         const auto r = robot_argument(robot);
         const auto t = task_argument(task, &r->robot);
         const MotionChoice c = motion_choice(time_scale, timing, grid);
@@ -193,7 +193,7 @@ void add_analyses(py::module_& m) {
 
   m.def(
       "thermal_fit",
-      [](const py::handle& log, const py::handle& actuator, const py::handle& catalog) {
+      [](const py::object& log, const py::object& actuator, const py::object& catalog) {
         const std::string path = path_text(log, "log");
         const std::string name = py::str(actuator).cast<std::string>();
         const std::string file =
@@ -208,8 +208,8 @@ void add_analyses(py::module_& m) {
 
   m.def(
       "timing",
-      [](const py::handle& robot, const py::handle& task, const py::handle& payload,
-         const py::handle& grid, const py::handle& kinematic, const py::handle& out) {
+      [](const py::object& robot, const py::object& task, const py::object& payload,
+         const py::object& grid, const py::object& kinematic, const py::object& out) {
         const auto r = robot_argument(robot);
         const auto t = task_argument(task, &r->robot);
         std::optional<double> kg;
@@ -235,8 +235,8 @@ void add_analyses(py::module_& m) {
 
   m.def(
       "spec",
-      [](const py::handle& robot, const py::handle& q, const py::handle& task,
-         const py::handle& markdown, const py::handle& poses, bool deg) {
+      [](const py::object& robot, const py::object& q, const py::object& task,
+         const py::object& markdown, const py::object& poses, bool deg) {
         const auto r = robot_argument(robot);
         DatasheetOptions options;
         options.survey_poses = integer_option(poses, "poses", 1, 200'000);
@@ -266,8 +266,8 @@ void add_analyses(py::module_& m) {
 
   m.def(
       "dynamics",
-      [](const py::handle& robot, const py::handle& q, const py::handle& qd, const py::handle& qdd,
-         const py::handle& payload, const py::handle& payload_com, bool deg) {
+      [](const py::object& robot, const py::object& q, const py::object& qd, const py::object& qdd,
+         const py::object& payload, const py::object& payload_com, bool deg) {
         const auto r = robot_argument(robot);
         const Robot& arm = r->robot;
         const int n = arm.dof();
@@ -296,8 +296,8 @@ void add_analyses(py::module_& m) {
 
   m.def(
       "trajectory",
-      [](const py::handle& task, const py::handle& robot, const py::handle& time_scale,
-         const py::handle& out) {
+      [](const py::object& task, const py::object& robot, const py::object& time_scale,
+         const py::object& out) {
         std::shared_ptr<const RobotObject> r = robot.is_none() ? nullptr : robot_argument(robot);
         const auto t = task_argument(task, r ? &r->robot : nullptr);
         const double k = number_option(time_scale, "time_scale", 1e-3, 1e3);
@@ -319,8 +319,8 @@ void add_analyses(py::module_& m) {
 
   m.def(
       "workspace",
-      [](const py::handle& robot, const py::handle& samples, const py::handle& random,
-         const py::handle& seed, const py::handle& out) {
+      [](const py::object& robot, const py::object& samples, const py::object& random,
+         const py::object& seed, const py::object& out) {
         const auto r = robot_argument(robot);
         WorkspaceOptions options;
         options.grid = static_cast<int>(integer_option(samples, "samples", 2, 100'000));
@@ -342,8 +342,8 @@ void add_analyses(py::module_& m) {
 
   m.def(
       "report",
-      [](const py::handle& robot, const py::handle& task, const py::handle& out_dir,
-         const py::handle& objective, const py::handle& timing, const py::handle& grid) {
+      [](const py::object& robot, const py::object& task, const py::object& out_dir,
+         const py::object& objective, const py::object& timing, const py::object& grid) {
         const auto r = robot_argument(robot);
         const auto t = task_argument(task, &r->robot);
         const std::string dir = path_text(out_dir, "out_dir");

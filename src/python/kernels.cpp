@@ -143,7 +143,7 @@ void write(const JointVector& v, double* out) {
 void add_kernels(py::class_<RobotObject, std::shared_ptr<RobotObject>>& robot) {
   robot.def(
       "fk",
-      [](const RobotObject& r, const py::handle& q) {
+      [](const RobotObject& r, const py::object& q) {
         const int n = r.robot.dof();
         return evaluate(matching_states({{q, "q"}}, n), {4, 4},
                         [&](const std::vector<const double*>& in, double* out) {
@@ -157,7 +157,7 @@ void add_kernels(py::class_<RobotObject, std::shared_ptr<RobotObject>>& robot) {
       "or (N, n). Corke: fkine.");
   robot.def(
       "jacobian",
-      [](const RobotObject& r, const py::handle& q) {
+      [](const RobotObject& r, const py::object& q) {
         const int n = r.robot.dof();
         return evaluate(matching_states({{q, "q"}}, n), {6, n},
                         [&](const std::vector<const double*>& in, double* out) {
@@ -169,8 +169,8 @@ void add_kernels(py::class_<RobotObject, std::shared_ptr<RobotObject>>& robot) {
       "(m/s) and ωx, ωy, ωz (rad/s) per unit joint rate; (N, 6, n) for N states. Corke: jacob0.");
   robot.def(
       "rnea",
-      [](const RobotObject& r, const py::handle& q, const py::handle& qd, const py::handle& qdd,
-         const py::handle& payload) {
+      [](const RobotObject& r, const py::object& q, const py::object& qd, const py::object& qdd,
+         const py::object& payload) {
         const int n = r.robot.dof();
         const std::optional<Payload> p = payload_argument(payload);
         const Payload* body = p ? &*p : nullptr;
@@ -189,7 +189,7 @@ void add_kernels(py::class_<RobotObject, std::shared_ptr<RobotObject>>& robot) {
       "as armcap dynamics --payload and --payload-com. Corke: rne.");
   robot.def(
       "mass_matrix",
-      [](const RobotObject& r, const py::handle& q, const py::handle& payload) {
+      [](const RobotObject& r, const py::object& q, const py::object& payload) {
         const int n = r.robot.dof();
         const std::optional<Payload> p = payload_argument(payload);
         return evaluate(matching_states({{q, "q"}}, n), {n, n},
@@ -205,7 +205,7 @@ void add_kernels(py::class_<RobotObject, std::shared_ptr<RobotObject>>& robot) {
       "reflected rotor inertias, shape (n, n) (kg·m²), or (N, n, n). Corke: inertia.");
   robot.def(
       "gravity",
-      [](const RobotObject& r, const py::handle& q, const py::handle& payload) {
+      [](const RobotObject& r, const py::object& q, const py::object& payload) {
         const int n = r.robot.dof();
         const std::optional<Payload> p = payload_argument(payload);
         return evaluate(matching_states({{q, "q"}}, n), {n},
@@ -220,8 +220,8 @@ void add_kernels(py::class_<RobotObject, std::shared_ptr<RobotObject>>& robot) {
       "gravload.");
   robot.def(
       "motor_torque",
-      [](const RobotObject& r, const py::handle& q, const py::handle& qd, const py::handle& qdd,
-         const py::handle& payload) {
+      [](const RobotObject& r, const py::object& q, const py::object& qd, const py::object& qdd,
+         const py::object& payload) {
         const int n = r.robot.dof();
         const std::optional<Payload> p = payload_argument(payload);
         const Payload* body = p ? &*p : nullptr;

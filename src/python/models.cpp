@@ -174,7 +174,7 @@ void add_models(py::module_& m) {
 
   m.def(
       "load_robot",
-      [](const py::handle& path, const py::object& tip, const py::object& base,
+      [](const py::object& path, const py::object& tip, const py::object& base,
          const py::object& catalog) {
         return load(path_text(path, "path"), tip.is_none() ? "" : path_text(tip, "tip"),
                     base.is_none() ? "" : path_text(base, "base"),
@@ -190,7 +190,7 @@ void add_models(py::module_& m) {
       "Raises InputError (with file and pointer) for a file that is not a robot.");
   m.def(
       "load_task",
-      [](const py::handle& path, const py::object& robot) {
+      [](const py::object& path, const py::object& robot) {
         const std::shared_ptr<const RobotObject> r =
             robot.is_none() ? nullptr : robot_argument(robot);
         return task_argument(py::str(path_text(path, "path")), r ? &r->robot : nullptr);

@@ -49,9 +49,11 @@ class SweepIterator {
           [this](const RenderedDesign& d) { lines_.push_back(d.line); });
       next_ = std::min(to, selection_.size());
     }
-    const nlohmann::json design = nlohmann::json::parse(lines_.front());
+    // The line as Python's json module reads it: the dict of the program's line, and no JSON
+    // parser compiled into the module.
+    const py::object design = py::module_::import("json").attr("loads")(py::bytes(lines_.front()));
     lines_.pop_front();
-    return to_python(design);
+    return design;
   }
 
  private:
@@ -82,8 +84,8 @@ void add_sweeps(py::module_& m) {
 
   m.def(
       "sweep",
-      [](const py::handle& spec, const py::handle& shard, const py::handle& threads,
-         const py::handle& budget) {
+      [](const py::object& spec, const py::object& shard, const py::object& threads,
+         const py::object& budget) {
         const std::string file = path_text(spec, "spec");
         const ShardArgument part = parse_shard_argument(option_text(shard, "shard"), "shard");
         const auto b =
@@ -106,8 +108,8 @@ void add_sweeps(py::module_& m) {
 
   m.def(
       "pareto",
-      [](const py::handle& files, const py::handle& objectives, const py::handle& where,
-         const py::handle& group_by, bool all, const py::handle& svg) {
+      [](const py::object& files, const py::object& objectives, const py::object& where,
+         const py::object& group_by, bool all, const py::object& svg) {
         const std::vector<std::string> paths = path_list(files, "files");
         const std::string names = option_text(objectives, "objectives");
         ParetoOptions options;
