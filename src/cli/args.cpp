@@ -1,19 +1,10 @@
 #include "args.hpp"
 
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
-#include "armcap/capacity/fastest_motion.hpp"
-#include "armcap/core/error.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/model/joint_limits.hpp"
-#include "armcap/model/supply_voltage.hpp"
-#include "armcap/sizing/power.hpp"
 
 namespace armcap::cli {
 

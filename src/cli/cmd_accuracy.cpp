@@ -15,33 +15,13 @@ struct AccuracyOptions {
   std::string q, resolution;
 };
 
-nlohmann::json axes_json(const Eigen::Vector3d& v, double norm) {
-  return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}, {"norm", norm}};
-}
-
 int run_accuracy(const AccuracyOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const JointVector q = parse_joint_list(o.q, robot, g.deg, "--q");
-  JointVector resolution(robot.dof());
-  if (o.resolution.find(',') == std::string::npos) {
-    // One value for every joint: an angle for revolute joints, a length for prismatic ones.
-    for (int i = 0; i < robot.dof(); ++i)
-      resolution(i) = parse_joint_value(o.resolution, robot.joint(i).type, g.deg, "--resolution");
-  } else {
-    resolution = parse_joint_list(o.resolution, robot, g.deg, "--resolution");
-  }
+  const JointVector resolution = parse_joint_resolution(o.resolution, robot, g.deg, "--resolution");
   const AccuracyResult r = position_accuracy(robot, q, resolution);
   if (g.json) {
-    const nlohmann::json out = {{"robot", robot.name()},
-                                {"q", vector_json(q)},
-                                {"resolution", vector_json(resolution)},
-                                {"nominal", vector_json(r.nominal)},
-                                {"corners", r.corners},
-                                {"worst", axes_json(r.worst_axis, r.worst_norm)},
-                                {"worst_corner", vector_json(r.worst_corner)},
-                                {"rms", axes_json(r.rms_axis, r.rms_norm)},
-                                {"linear_estimate", axes_json(r.linear_axis, r.linear_norm)}};
-    print_json(out);
+    print_json(accuracy_document(robot, q, resolution, r));
     return 0;
   }
   std::cout << robot.name() << ": tool point (" << fixed(r.nominal.x(), 6) << ", "

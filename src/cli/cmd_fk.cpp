@@ -20,25 +20,14 @@ int run_fk(const FkOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const JointVector q = parse_joint_list(o.q, robot, g.deg, "--q");
   warn_outside_limits(robot, q, g.deg, "--q");
-  // The tool pose is fkine's, the one every analysis and the Python module use; the link frames
-  // are for --frames.
-  const Eigen::Isometry3d tool = fkine(robot, q);
-  const auto frames = o.frames ? link_frames(robot, q) : std::vector<Eigen::Isometry3d>{};
-  const Eigen::Vector3d rpy = rotation_to_rpy(tool.linear());
+  const FkAnswer a = fk_answer(robot, q, o.frames);
   if (g.json) {
-    nlohmann::json out = {{"robot", robot.name()},
-                          {"q", vector_json(q)},
-                          {"position", vector_json(tool.translation())},
-                          {"rotation", matrix_json(tool.linear())},
-                          {"rpy", vector_json(rpy)},
-                          {"transform", matrix_json(tool.matrix())}};
-    if (o.frames) {
-      out["frames"] = nlohmann::json::array();
-      for (const auto& f : frames) out["frames"].push_back(matrix_json(f.matrix()));
-    }
-    print_json(out);
+    print_json(fk_document(robot, a));
     return 0;
   }
+  const Eigen::Isometry3d& tool = a.tool;
+  const std::vector<Eigen::Isometry3d>& frames = a.frames;
+  const Eigen::Vector3d rpy = rotation_to_rpy(tool.linear());
   std::cout << robot.name() << ", q = (";
   for (int i = 0; i < robot.dof(); ++i)
     std::cout << (i ? ", " : "") << joint_value_text(robot, i, q(i));

@@ -15,41 +15,17 @@ namespace {
 
 struct IkCommandOptions {
   RobotArgument robot;
-  std::string xyz, units = "m", pitch, roll, rpy, q0;
+  IkText text;
 };
 
 int run_ik(const IkCommandOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
-  const double scale = o.units == "mm" ? 1e-3 : o.units == "cm" ? 1e-2 : 1.0;
-  const Eigen::Vector3d target = parse_quantity_list(o.xyz, Dimension::Length, 3, "--xyz", scale);
-  IkOptions options;
-  if (!o.pitch.empty())
-    options.wrist_pitch = parse_joint_value(o.pitch, JointType::Revolute, g.deg, "--pitch");
-  if (!o.roll.empty())
-    options.wrist_roll = parse_joint_value(o.roll, JointType::Revolute, g.deg, "--roll");
-  if (!o.rpy.empty()) {
-    // Angles as for --pitch: radians, degrees with --deg, or with their unit.
-    const Eigen::Vector3d rpy =
-        parse_quantity_list(o.rpy, Dimension::Angle, 3, "--rpy", g.deg ? kPi / 180.0 : 1.0);
-    options.orientation = rpy_to_rotation(rpy);
-  }
-  if (!o.q0.empty()) options.current = parse_joint_list(o.q0, robot, g.deg, "--q0");
+  const IkQuestion question = ik_question(robot, o.text, g.deg, "--");
+  const Eigen::Vector3d& target = question.target;
+  const IkOptions& options = question.options;
   const IkResult result = inverse_kinematics(robot, target, options);
   if (g.json) {
-    nlohmann::json out = {{"robot", robot.name()},
-                          {"target", vector_json(target)},
-                          {"method", result.method},
-                          {"notes", result.notes}};
-    out["solutions"] = nlohmann::json::array();
-    for (const auto& s : result.solutions) {
-      out["solutions"].push_back({{"q", vector_json(s.q)},
-                                  {"residual", s.residual},
-                                  {"within_limits", s.within_limits},
-                                  {"branch", s.branch}});
-      if (options.orientation || options.wrist_pitch)
-        out["solutions"].back()["orientation_residual"] = s.orientation_residual;
-    }
-    print_json(out);
+    print_json(ik_document(robot, target, options, result));
     return 0;
   }
   std::cout << robot.name() << ": tool point at (" << fixed(target.x(), 6) << ", "
@@ -94,29 +70,30 @@ void add_ik_command(CLI::App& app, const GlobalOptions& global, Action& run) {
   CLI::App* cmd = app.add_subcommand(
       "ik", "Inverse kinematics: every joint solution that puts the tool point at a target");
   o->robot.add_to(*cmd);
-  cmd->add_option("--xyz", o->xyz,
+  cmd->add_option("--xyz", o->text.xyz,
                   "Target tool point x,y,z in the base frame (m, or --units; or with units: "
                   "\"10 cm,10 cm,15 cm\")")
       ->required()
       ->type_name("LIST");
-  cmd->add_option("--units", o->units, "Unit of --xyz's plain numbers")
+  cmd->add_option("--units", o->text.units, "Unit of --xyz's plain numbers")
       ->check(CLI::IsMember({"m", "cm", "mm"}));
-  cmd->add_option("--pitch", o->pitch,
+  cmd->add_option("--pitch", o->text.pitch,
                   "For 4-joint arms whose wrist pitches the tool point: the last link's angle "
                   "above the horizontal in the arm's plane; for 5-joint arms whose last joint "
                   "rolls the gripper (the SO-101): the roll axis's (rad, \"30 deg\", or degrees "
                   "with --deg); refused for any other arm")
       ->type_name("ANGLE");
-  cmd->add_option("--roll", o->roll,
+  cmd->add_option("--roll", o->text.roll,
                   "With --pitch on a 5-joint arm: the wrist roll joint's angle (default: --q0's, "
                   "or 0)")
       ->type_name("ANGLE");
-  cmd->add_option("--rpy", o->rpy,
+  cmd->add_option("--rpy", o->text.rpy,
                   "Full pose, for arms of six or more joints: the tool's roll, pitch, yaw in the "
                   "base frame (R = Rz(yaw)·Ry(pitch)·Rx(roll), as a robot's \"tool\"; rad, or "
                   "degrees with --deg)")
       ->type_name("R,P,Y");
-  cmd->add_option("--q0", o->q0, "Current joint values, kept for joints the target leaves free")
+  cmd->add_option("--q0", o->text.q0,
+                  "Current joint values, kept for joints the target leaves free")
       ->type_name("LIST");
   cmd->footer(
       "The closed form is chosen from the joint axes: a vertical waist, shoulder and elbow in\n"

@@ -1,6 +1,5 @@
 // armcap jacobian ROBOT --q LIST : the geometric Jacobian and what it says about the pose.
 
-#include <algorithm>
 #include <iostream>
 
 #include "args.hpp"
@@ -25,46 +24,17 @@ int run_jacobian(const JacobianOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   const JointVector q = parse_joint_list(o.q, robot, g.deg, "--q");
   warn_outside_limits(robot, q, g.deg, "--q");
-  const Jacobian J = o.frame == "tool" ? jacobe(robot, q) : jacob0(robot, q);
-  const JacobianAnalysis a = analyze_jacobian(J);
-  nlohmann::json out = {
-      {"robot", robot.name()},
-      {"frame", o.frame},
-      {"q", vector_json(q)},
-      {"jacobian", matrix_json(J)},
-      {"rank", a.rank},
-      {"position_only", a.position_only},
-      {"singular_values", vector_json(a.singular_values)},
-      {"full_singular_values", vector_json(a.full_singular_values)},
-      {"manipulability", a.manipulability},
-      {"condition_number", std::isfinite(a.condition_number) ? nlohmann::json(a.condition_number)
-                                                             : nlohmann::json(nullptr)},
-      {"singular", a.singular},
-      {"singular_tolerance", kSingularTolerance}};
-  std::optional<Eigen::VectorXd> twist_out;
-  std::optional<TwistSolution> rates;
-  if (!o.qd.empty()) {
-    const JointVector qd = parse_joint_list(o.qd, robot, g.deg, "--qd", JointQuantity::Rate);
-    twist_out = J * qd;
-    out["twist"] = vector_json(*twist_out);
-  }
-  if (!o.twist.empty()) {
-    const double angular = g.deg ? kPi / 180.0 : 1.0;
-    const Dimension v = Dimension::LinearVelocity, w = Dimension::AngularVelocity;
-    // Three values are a linear velocity alone, six add the angular rates.
-    const bool linear_only = std::count(o.twist.begin(), o.twist.end(), ',') == 2;
-    const Eigen::VectorXd twist = linear_only
-                                      ? parse_quantity_list(o.twist, {v, v, v}, "--twist")
-                                      : parse_quantity_list(o.twist, {v, v, v, w, w, w}, "--twist",
-                                                            {1, 1, 1, angular, angular, angular});
-    rates = resolved_rates(J, twist);
-    out["qd"] = vector_json(rates->qd);
-    out["achieved_twist"] = vector_json(rates->achieved);
-    out["residual"] = vector_json(rates->residual);
-    out["damping"] = rates->damping;
-  }
+  std::optional<JointVector> qd;
+  if (!o.qd.empty()) qd = parse_joint_list(o.qd, robot, g.deg, "--qd", JointQuantity::Rate);
+  std::optional<Eigen::VectorXd> twist;
+  if (!o.twist.empty()) twist = parse_twist_argument(o.twist, g.deg, "--twist");
+  const JacobianAnswer answer = jacobian_answer(robot, q, o.frame, qd, twist);
+  const Jacobian& J = answer.jacobian;
+  const JacobianAnalysis& a = answer.analysis;
+  const std::optional<Eigen::VectorXd>& twist_out = answer.twist;
+  const std::optional<TwistSolution>& rates = answer.rates;
   if (g.json) {
-    print_json(out);
+    print_json(jacobian_document(robot, answer));
     return 0;
   }
   std::cout << "Geometric Jacobian of " << robot.name() << " (" << o.frame

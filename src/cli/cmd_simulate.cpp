@@ -1,7 +1,6 @@
 // armcap simulate ROBOT --torque L --duration S : forward dynamics under constant torque.
 
 #include <iostream>
-#include <sstream>
 
 #include "args.hpp"
 #include "armcap/core/error.hpp"
@@ -14,71 +13,24 @@ namespace {
 
 struct SimulateCommandOptions {
   RobotArgument robot;
-  std::string torque, q0, qd0, duration = "1 s", dt = "0.01 s", step = "0.1 ms", out,
-                               integrator = "dopri5";
-  double rtol = 1e-10, atol = 1e-10;
-  bool stop_at_limits = false;
+  SimulateText text;
+  std::string out;
 };
 
 int run_simulate(const SimulateCommandOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
+  const SimulateQuestion question = simulate_question(robot, o.text, g.deg, "--");
+  warn_outside_limits(robot, question.q0, g.deg, "--q0");
+  const SimulationResult r = simulate_answer(robot, question);
   const int n = robot.dof();
-  const JointVector tau =
-      parse_joint_list(o.torque, robot, g.deg, "--torque", JointQuantity::Effort);
-  const JointVector q0 =
-      o.q0.empty() ? JointVector::Zero(n) : parse_joint_list(o.q0, robot, g.deg, "--q0");
-  warn_outside_limits(robot, q0, g.deg, "--q0");
-  const JointVector qd0 = o.qd0.empty()
-                              ? JointVector::Zero(n)
-                              : parse_joint_list(o.qd0, robot, g.deg, "--qd0", JointQuantity::Rate);
-  SimulationOptions options;
-  options.duration = parse_quantity_argument(o.duration, Dimension::Time, "--duration");
-  options.output_interval = parse_quantity_argument(o.dt, Dimension::Time, "--dt");
-  options.fixed_step = parse_quantity_argument(o.step, Dimension::Time, "--step");
-  options.integrator =
-      o.integrator == "rk4" ? Integrator::RungeKutta4 : Integrator::DormandPrince45;
-  options.relative_tolerance = o.rtol;
-  options.absolute_tolerance = o.atol;
-  options.stop_at_limits = o.stop_at_limits;
-  const DynamicsModel model(robot);
-  const SimulationResult r = simulate(model, q0, qd0, constant_torque(tau), options);
-
-  if (!o.out.empty()) {
-    std::ostringstream csv;
-    csv.precision(12);
-    csv << "t_s";
-    for (int i = 0; i < n; ++i) csv << ",q" << i + 1;
-    for (int i = 0; i < n; ++i) csv << ",qd" << i + 1;
-    csv << '\n';
-    for (std::size_t k = 0; k < r.t.size(); ++k) {
-      csv << r.t[k];
-      for (int i = 0; i < n; ++i) csv << ',' << r.q[k](i);
-      for (int i = 0; i < n; ++i) csv << ',' << r.qd[k](i);
-      csv << '\n';
-    }
-    write_file_atomically(o.out, csv.str());
-  }
+  if (!o.out.empty()) write_file_atomically(o.out, simulation_csv(r));
   if (g.json) {
-    nlohmann::json out = {{"robot", robot.name()},
-                          {"integrator", o.integrator},
-                          {"steps", r.steps},
-                          {"stopped_at_limit", r.stopped_at_limit},
-                          {"stop_reason", r.stop_reason},
-                          {"t", r.t}};
-    out["q"] = nlohmann::json::array();
-    out["qd"] = nlohmann::json::array();
-    for (std::size_t k = 0; k < r.t.size(); ++k) {
-      out["q"].push_back(vector_json(r.q[k]));
-      out["qd"].push_back(vector_json(r.qd[k]));
-    }
-    out["final"] = {
-        {"t", r.t.back()}, {"q", vector_json(r.q.back())}, {"qd", vector_json(r.qd.back())}};
-    print_json(out);
+    print_json(simulate_document(robot, o.text.integrator, r));
     return 0;
   }
   std::cout << robot.name() << ": " << fixed(r.t.back(), 3) << " s under constant torque ("
-            << (o.integrator == "rk4" ? "RK4, fixed step" : "Dormand-Prince 5(4), adaptive") << ", "
-            << r.steps << " steps)\n";
+            << (o.text.integrator == "rk4" ? "RK4, fixed step" : "Dormand-Prince 5(4), adaptive")
+            << ", " << r.steps << " steps)\n";
   if (r.stopped_at_limit) std::cout << "stopped: " << r.stop_reason << "\n";
   std::cout << '\n';
   std::vector<std::string> header = {"t (s)"};
@@ -105,25 +57,27 @@ void add_simulate_command(CLI::App& app, const GlobalOptions& global, Action& ru
   CLI::App* cmd =
       app.add_subcommand("simulate", "Forward dynamics: the motion under constant joint torques");
   o->robot.add_to(*cmd);
-  cmd->add_option("--torque", o->torque,
+  cmd->add_option("--torque", o->text.torque,
                   "Constant joint torques (N·m, N for prismatic joints; or \"15 kgf*cm\")")
       ->required()
       ->type_name("LIST");
-  cmd->add_option("--duration", o->duration, "Simulated time (\"5 s\" or seconds)")
+  cmd->add_option("--duration", o->text.duration, "Simulated time (\"5 s\" or seconds)")
       ->capture_default_str();
-  cmd->add_option("--q0", o->q0, "Initial joint positions (rad, or degrees with --deg; default 0)")
+  cmd->add_option("--q0", o->text.q0,
+                  "Initial joint positions (rad, or degrees with --deg; default 0)")
       ->type_name("LIST");
-  cmd->add_option("--qd0", o->qd0, "Initial joint rates (rad/s, or deg/s with --deg; default 0)")
+  cmd->add_option("--qd0", o->text.qd0,
+                  "Initial joint rates (rad/s, or deg/s with --deg; default 0)")
       ->type_name("LIST");
-  cmd->add_option("--dt", o->dt, "Output sample interval")->capture_default_str();
-  cmd->add_option("--integrator", o->integrator,
+  cmd->add_option("--dt", o->text.dt, "Output sample interval")->capture_default_str();
+  cmd->add_option("--integrator", o->text.integrator,
                   "dopri5 (adaptive, error-controlled) or rk4 (fixed step)")
       ->check(CLI::IsMember({"dopri5", "rk4"}))
       ->capture_default_str();
-  cmd->add_option("--step", o->step, "RK4 step")->capture_default_str();
-  cmd->add_option("--rtol", o->rtol, "dopri5 relative tolerance")->capture_default_str();
-  cmd->add_option("--atol", o->atol, "dopri5 absolute tolerance")->capture_default_str();
-  cmd->add_flag("--stop-at-limits", o->stop_at_limits,
+  cmd->add_option("--step", o->text.step, "RK4 step")->capture_default_str();
+  cmd->add_option("--rtol", o->text.rtol, "dopri5 relative tolerance")->capture_default_str();
+  cmd->add_option("--atol", o->text.atol, "dopri5 absolute tolerance")->capture_default_str();
+  cmd->add_flag("--stop-at-limits", o->text.stop_at_limits,
                 "End the run when a joint reaches a position limit");
   cmd->add_option("--out", o->out, "Write every sample to a CSV file")->type_name("F.csv");
   cmd->footer(

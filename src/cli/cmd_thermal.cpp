@@ -1,20 +1,16 @@
 // armcap thermal ROBOT TASK : how hot each servo gets when the task is repeated, and the payload
 // heat allows; armcap thermal --fit LOG.csv --actuator NAME : a servo's network from a log.
 
-#include <cmath>
+#include <algorithm>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "args.hpp"
 #include "armcap/core/error.hpp"
-#include "armcap/io/catalog_file.hpp"
 #include "armcap/io/output_file.hpp"
 #include "armcap/io/task_file.hpp"
-#include "armcap/io/thermal_log.hpp"
 #include "armcap/report/command_answers.hpp"
 #include "armcap/report/plots.hpp"
-#include "armcap/report/result_json.hpp"
 #include "armcap/sizing/thermal.hpp"
 #include "armcap/sizing/thermal_fit.hpp"
 #include "table.hpp"

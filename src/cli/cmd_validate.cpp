@@ -1,13 +1,10 @@
 // armcap validate FILE... : is each robot / task / catalog file well formed.
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "args.hpp"
-#include "armcap/dynamics/robot_lint.hpp"
-#include "armcap/io/catalog_file.hpp"
-#include "armcap/io/robot_file.hpp"
 #include "armcap/io/validate.hpp"
 #include "command.hpp"
 #include "table.hpp"
@@ -25,45 +22,13 @@ struct ValidateOptions {
 };
 
 int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
-  std::unique_ptr<ActuatorCatalog> catalog;
-  if (!options.catalog.empty())
-    catalog = std::make_unique<ActuatorCatalog>(load_catalog(options.catalog));
-  std::unique_ptr<Robot> robot;
-  std::unique_ptr<ActuatorCatalog> robot_catalog;  // beside --robot, for its tasks' supplies
-  if (!options.robot.empty()) {
-    robot =
-        std::make_unique<Robot>(load_robot(options.robot, catalog.get(), nullptr, options.chain));
-    RobotArgument named;
-    named.file = options.robot;
-    if (!catalog) robot_catalog = std::make_unique<ActuatorCatalog>(named.catalog_if_any());
-  }
-
-  std::vector<ValidationResult> results;
-  for (const auto& f : options.files) {
-    ValidationResult r =
-        validate_file(f, catalog.get(), robot.get(), options.chain, robot_catalog.get());
-    if (r.robot)
-      for (const std::string& w : lint_robot(*r.robot)) r.warnings.push_back(f + ": " + w);
-    if (options.strict && !r.warnings.empty()) {
-      r.errors.insert(r.errors.end(), r.warnings.begin(), r.warnings.end());
-      r.warnings.clear();
-      r.ok = false;
-    }
-    results.push_back(std::move(r));
-  }
+  const std::vector<ValidationResult> results = validate_answer(
+      {options.files, options.catalog, options.robot, options.chain, options.strict});
   const bool all_ok =
       std::all_of(results.begin(), results.end(), [](const auto& r) { return r.ok; });
 
   if (global.json) {
-    nlohmann::json out = {{"files", nlohmann::json::array()}};
-    for (const auto& r : results)
-      out["files"].push_back({{"file", r.file},
-                              {"kind", file_kind_name(r.kind)},
-                              {"ok", r.ok},
-                              {"errors", r.errors},
-                              {"warnings", r.warnings},
-                              {"lumped", r.lumped}});
-    print_json(out);
+    print_json(validate_document(results));
   } else {
     Table table({"file", "kind", "result"});
     for (const auto& r : results) {

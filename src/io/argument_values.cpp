@@ -2,6 +2,7 @@
 
 #include "armcap/io/argument_values.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
@@ -115,6 +116,25 @@ double parse_joint_value(const std::string& text, JointType type, bool degrees, 
 double parse_quantity_argument(const std::string& text, Dimension dim, const char* option) {
   if (const auto n = plain_number(text, option)) return in_range(*n, dim, option);
   return quantity_text(text, {dim}, option);
+}
+
+JointVector parse_joint_resolution(const std::string& text, const Robot& robot, bool degrees,
+                                   const char* option) {
+  if (text.find(',') != std::string::npos) return parse_joint_list(text, robot, degrees, option);
+  JointVector resolution(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i)
+    resolution(i) = parse_joint_value(text, robot.joint(i).type, degrees, option);
+  return resolution;
+}
+
+Eigen::VectorXd parse_twist_argument(const std::string& text, bool degrees, const char* option) {
+  const double angular = degrees ? kPi / 180.0 : 1.0;
+  const Dimension v = Dimension::LinearVelocity, w = Dimension::AngularVelocity;
+  // Three values are a linear velocity alone, six add the angular rates.
+  if (std::count(text.begin(), text.end(), ',') == 2)
+    return parse_quantity_list(text, {v, v, v}, option);
+  return parse_quantity_list(text, {v, v, v, w, w, w}, option,
+                             {1, 1, 1, angular, angular, angular});
 }
 
 double parse_payload_argument(const std::string& text, const char* option) {

@@ -14,6 +14,8 @@
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/output_file.hpp"
 #include "armcap/io/robot_file.hpp"
+#include "armcap/kinematics/accuracy.hpp"
+#include "armcap/kinematics/inverse_kinematics.hpp"
 #include "armcap/model/joint_limits.hpp"
 #include "armcap/report/command_answers.hpp"
 #include "armcap/report/datasheet_tables.hpp"
@@ -25,6 +27,8 @@
 namespace armcap::python {
 
 namespace {
+
+constexpr double kHuge = 1e308;
 
 // --time-scale, --timing and --grid: the motion an analysis takes.
 MotionChoice motion_choice(const py::handle& time_scale, const py::handle& timing,
@@ -65,6 +69,141 @@ std::optional<std::string> optional_path(const py::handle& value, const char* ke
 
 void add_analyses(py::module_& m) {
   using py::arg;
+
+  m.def(
+      "validate",
+      [](const py::object& files, const py::object& catalog, const py::object& robot,
+         const py::object& tip, const py::object& base, bool strict) {
+        ValidateQuery query;
+        query.files = path_list(files, "files");
+        if (!catalog.is_none()) query.catalog = path_text(catalog, "catalog");
+        if (!robot.is_none()) query.robot = path_text(robot, "robot");
+        if (!tip.is_none()) query.chain.tip = py::str(tip).cast<std::string>();
+        if (!base.is_none()) query.chain.base = py::str(base).cast<std::string>();
+        query.strict = strict;
+        return answered([&] { return validate_document(validate_answer(query)); });
+      },
+      arg("files"), py::kw_only(), arg("catalog") = py::none(), arg("robot") = py::none(),
+      arg("tip") = py::none(), arg("base") = py::none(), arg("strict") = false,
+      "Checks robot, task, catalog and sweep files (one path or a list): armcap validate\n"
+      "FILE... --json, as a dict, each file's kind, errors and warnings (a bad file is reported\n"
+      "there, not raised). catalog: for robot files; robot: to check tasks against; strict:\n"
+      "warnings are errors.");
+
+  m.def(
+      "fk",
+      [](const py::object& robot, const py::object& q, bool frames, bool deg) {
+        const auto r = robot_argument(robot);
+        const JointVector q0 = parse_joint_list(option_text(q, "q"), r->robot, deg, "q");
+        warn_outside_limits(r->robot, q0, deg, "q");
+        return to_python(fk_document(r->robot, fk_answer(r->robot, q0, frames)));
+      },
+      arg("robot"), py::kw_only(), arg("q"), arg("frames") = false, arg("deg") = false,
+      "The tool pose for joint values q: armcap fk ROBOT --q Q --json, as a dict (position m,\n"
+      "rotation, rpy rad, transform; every link frame with frames=True). For arrays of states,\n"
+      "Robot.fk.");
+
+  m.def(
+      "jacobian",
+      [](const py::object& robot, const py::object& q, const py::object& frame,
+         const py::object& qd, const py::object& twist, bool deg) {
+        const auto r = robot_argument(robot);
+        const JointVector q0 = parse_joint_list(option_text(q, "q"), r->robot, deg, "q");
+        warn_outside_limits(r->robot, q0, deg, "q");
+        std::optional<JointVector> rates;
+        if (const auto text = optional_text(qd, "qd"))
+          rates = parse_joint_list(*text, r->robot, deg, "qd", JointQuantity::Rate);
+        std::optional<Eigen::VectorXd> wanted;
+        if (const auto text = optional_text(twist, "twist"))
+          wanted = parse_twist_argument(*text, deg, "twist");
+        const std::string f = choice_option(frame, "frame", {"base", "tool"});
+        return to_python(
+            jacobian_document(r->robot, jacobian_answer(r->robot, q0, f, rates, wanted)));
+      },
+      arg("robot"), py::kw_only(), arg("q"), arg("frame") = "base", arg("qd") = py::none(),
+      arg("twist") = py::none(), arg("deg") = false,
+      "The geometric Jacobian at q, its rank, singular values, manipulability and condition\n"
+      "number: armcap jacobian ROBOT --q Q --json, as a dict. frame: \"base\" or \"tool\"; qd:\n"
+      "joint rates, for the tool twist J·q̇; twist: vx,vy,vz[,wx,wy,wz] (m/s, rad/s), for the\n"
+      "joint rates that give it. For arrays of states, Robot.jacobian.");
+
+  m.def(
+      "ik",
+      [](const py::object& robot, const py::object& xyz, const py::object& units,
+         const py::object& pitch, const py::object& roll, const py::object& rpy,
+         const py::object& q0, bool deg) {
+        const auto r = robot_argument(robot);
+        IkText text;
+        text.xyz = option_text(xyz, "xyz");
+        text.units = choice_option(units, "units", {"m", "cm", "mm"});
+        text.pitch = optional_text(pitch, "pitch").value_or("");
+        text.roll = optional_text(roll, "roll").value_or("");
+        text.rpy = optional_text(rpy, "rpy").value_or("");
+        text.q0 = optional_text(q0, "q0").value_or("");
+        const IkQuestion q = ik_question(r->robot, text, deg, "");
+        return answered([&] {
+          return ik_document(r->robot, q.target, q.options,
+                             inverse_kinematics(r->robot, q.target, q.options));
+        });
+      },
+      arg("robot"), py::kw_only(), arg("xyz"), arg("units") = "m", arg("pitch") = py::none(),
+      arg("roll") = py::none(), arg("rpy") = py::none(), arg("q0") = py::none(), arg("deg") = false,
+      "Every joint solution reaching the tool point xyz (base frame; plain numbers in units):\n"
+      "armcap ik ROBOT --xyz X,Y,Z --json, as a dict. pitch, roll: the wrist's (rad, or\n"
+      "degrees with deg=True); rpy: the tool's orientation for a full pose; q0: the current\n"
+      "joint values, kept for joints the target leaves free. Raises NoAnswer out of reach.");
+
+  m.def(
+      "accuracy",
+      [](const py::object& robot, const py::object& q, const py::object& resolution, bool deg) {
+        const auto r = robot_argument(robot);
+        const JointVector q0 = parse_joint_list(option_text(q, "q"), r->robot, deg, "q");
+        const JointVector res = parse_joint_resolution(option_text(resolution, "resolution"),
+                                                       r->robot, deg, "resolution");
+        return answered([&] {
+          return accuracy_document(r->robot, q0, res, position_accuracy(r->robot, q0, res));
+        });
+      },
+      arg("robot"), py::kw_only(), arg("q"), arg("resolution"), arg("deg") = false,
+      "How far off the tool point lands when every joint is off by up to ±resolution (one value\n"
+      "for all joints or one each; rad or m, degrees with deg=True): armcap accuracy ROBOT --q Q\n"
+      "--resolution R --json, as a dict (m).");
+
+  m.def(
+      "simulate",
+      [](const py::object& robot, const py::object& torque, const py::object& q0,
+         const py::object& qd0, const py::object& duration, const py::object& dt,
+         const py::object& step, const py::object& integrator, const py::object& rtol,
+         const py::object& atol, bool stop_at_limits, const py::object& out, bool deg) {
+        const auto r = robot_argument(robot);
+        SimulateText text;
+        text.torque = option_text(torque, "torque");
+        text.q0 = optional_text(q0, "q0").value_or("");
+        text.qd0 = optional_text(qd0, "qd0").value_or("");
+        text.duration = option_text(duration, "duration");
+        text.dt = option_text(dt, "dt");
+        text.step = option_text(step, "step");
+        text.integrator = choice_option(integrator, "integrator", {"dopri5", "rk4"});
+        // Their ranges are the simulator's (ArgumentError "rtol", "atol").
+        text.rtol = number_option(rtol, "rtol", -kHuge, kHuge);
+        text.atol = number_option(atol, "atol", -kHuge, kHuge);
+        text.stop_at_limits = stop_at_limits;
+        const SimulateQuestion q = simulate_question(r->robot, text, deg, "");
+        warn_outside_limits(r->robot, q.q0, deg, "q0");
+        const std::optional<std::string> csv = optional_path(out, "out");
+        return answered([&] {
+          const SimulationResult result = simulate_answer(r->robot, q);
+          if (csv) write_file_atomically(*csv, simulation_csv(result));
+          return simulate_document(r->robot, text.integrator, result);
+        });
+      },
+      arg("robot"), py::kw_only(), arg("torque"), arg("q0") = py::none(), arg("qd0") = py::none(),
+      arg("duration") = "1 s", arg("dt") = "0.01 s", arg("step") = "0.1 ms",
+      arg("integrator") = "dopri5", arg("rtol") = 1e-10, arg("atol") = 1e-10,
+      arg("stop_at_limits") = false, arg("out") = py::none(), arg("deg") = false,
+      "The motion under constant joint torques (N·m) from q0, qd0 (default at rest at 0):\n"
+      "armcap simulate ROBOT --torque T --json, as a dict (t s, q rad, qd rad/s every dt).\n"
+      "integrator: \"dopri5\" (adaptive, rtol and atol) or \"rk4\" (fixed step); out: CSV.");
 
   m.def(
       "payload",

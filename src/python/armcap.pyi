@@ -121,6 +121,67 @@ def load_robot(
 def load_task(path: Path, robot: Robot | Path | None = None) -> Task:
     """A task file, checked against `robot` (default: the robot the task names)."""
 
+def validate(
+    files: Path | Sequence[Path],
+    *,
+    catalog: Path | None = None,
+    robot: Path | None = None,
+    tip: str | None = None,
+    base: str | None = None,
+    strict: bool = False,
+) -> Document:
+    """armcap validate FILE... --json: each file's kind, errors and warnings."""
+
+def fk(robot: Robot | Path, *, q: JointValues, frames: bool = False, deg: bool = False) -> Document:
+    """armcap fk ROBOT --q Q --json: the tool pose (m, rad)."""
+
+def jacobian(
+    robot: Robot | Path,
+    *,
+    q: JointValues,
+    frame: Literal["base", "tool"] = "base",
+    qd: JointValues | None = None,
+    twist: Sequence[Quantity] | str | None = None,
+    deg: bool = False,
+) -> Document:
+    """armcap jacobian ROBOT --q Q --json: the Jacobian, its rank and singular values."""
+
+def ik(
+    robot: Robot | Path,
+    *,
+    xyz: Sequence[Quantity] | str,
+    units: Literal["m", "cm", "mm"] = "m",
+    pitch: Quantity | None = None,
+    roll: Quantity | None = None,
+    rpy: Sequence[Quantity] | str | None = None,
+    q0: JointValues | None = None,
+    deg: bool = False,
+) -> Document:
+    """armcap ik ROBOT --xyz X,Y,Z --json: every joint solution reaching the point."""
+
+def accuracy(
+    robot: Robot | Path, *, q: JointValues, resolution: JointValues | Quantity, deg: bool = False
+) -> Document:
+    """armcap accuracy ROBOT --q Q --resolution R --json: the tool's error (m)."""
+
+def simulate(
+    robot: Robot | Path,
+    *,
+    torque: JointValues,
+    q0: JointValues | None = None,
+    qd0: JointValues | None = None,
+    duration: Quantity = "1 s",
+    dt: Quantity = "0.01 s",
+    step: Quantity = "0.1 ms",
+    integrator: Literal["dopri5", "rk4"] = "dopri5",
+    rtol: float = 1e-10,
+    atol: float = 1e-10,
+    stop_at_limits: bool = False,
+    out: Path | None = None,
+    deg: bool = False,
+) -> Document:
+    """armcap simulate ROBOT --torque T --json: the motion under constant torques."""
+
 def payload(
     robot: Robot | Path,
     task: Task | Path,

@@ -15,6 +15,8 @@
 #include "armcap/dynamics/crba.hpp"
 #include "armcap/dynamics/gearbox_balance.hpp"
 #include "armcap/dynamics/rnea.hpp"
+#include "armcap/dynamics/robot_lint.hpp"
+#include "armcap/io/argument_values.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/output_file.hpp"
@@ -59,6 +61,229 @@ Robot robot_for_task(const Robot& robot, const Task& task, const ActuatorCatalog
   if (!task.supply && !robot.description().supply) return robot;
   if (wired) return robot_on_its_wiring(robot, task, catalog);
   return in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); });
+}
+
+// ---- validate --------------------------------------------------------------------------
+
+std::vector<ValidationResult> validate_answer(const ValidateQuery& query) {
+  std::unique_ptr<ActuatorCatalog> catalog;
+  if (!query.catalog.empty())
+    catalog = std::make_unique<ActuatorCatalog>(load_catalog(query.catalog));
+  std::unique_ptr<Robot> robot;
+  std::unique_ptr<ActuatorCatalog> robot_catalog;  // beside the robot, for its tasks' supplies
+  if (!query.robot.empty()) {
+    robot = std::make_unique<Robot>(load_robot(query.robot, catalog.get(), nullptr, query.chain));
+    if (!catalog)
+      robot_catalog = std::make_unique<ActuatorCatalog>(catalog_if_any(query.robot, ""));
+  }
+  std::vector<ValidationResult> results;
+  for (const auto& f : query.files) {
+    ValidationResult r =
+        validate_file(f, catalog.get(), robot.get(), query.chain, robot_catalog.get());
+    if (r.robot)
+      for (const std::string& w : lint_robot(*r.robot)) r.warnings.push_back(f + ": " + w);
+    if (query.strict && !r.warnings.empty()) {
+      r.errors.insert(r.errors.end(), r.warnings.begin(), r.warnings.end());
+      r.warnings.clear();
+      r.ok = false;
+    }
+    results.push_back(std::move(r));
+  }
+  return results;
+}
+
+nlohmann::json validate_document(const std::vector<ValidationResult>& results) {
+  nlohmann::json out = {{"files", nlohmann::json::array()}};
+  for (const auto& r : results)
+    out["files"].push_back({{"file", r.file},
+                            {"kind", file_kind_name(r.kind)},
+                            {"ok", r.ok},
+                            {"errors", r.errors},
+                            {"warnings", r.warnings},
+                            {"lumped", r.lumped}});
+  return out;
+}
+
+// ---- fk, jacobian, ik, accuracy --------------------------------------------------------
+
+FkAnswer fk_answer(const Robot& robot, const JointVector& q, bool frames) {
+  return {q, fkine(robot, q), frames ? link_frames(robot, q) : std::vector<Eigen::Isometry3d>{}};
+}
+
+nlohmann::json fk_document(const Robot& robot, const FkAnswer& a) {
+  nlohmann::json out = {{"robot", robot.name()},
+                        {"q", vector_json(a.q)},
+                        {"position", vector_json(a.tool.translation())},
+                        {"rotation", matrix_json(a.tool.linear())},
+                        {"rpy", vector_json(rotation_to_rpy(a.tool.linear()))},
+                        {"transform", matrix_json(a.tool.matrix())}};
+  if (!a.frames.empty()) {
+    out["frames"] = nlohmann::json::array();
+    for (const auto& f : a.frames) out["frames"].push_back(matrix_json(f.matrix()));
+  }
+  return out;
+}
+
+JacobianAnswer jacobian_answer(const Robot& robot, const JointVector& q, const std::string& frame,
+                               const std::optional<JointVector>& qd,
+                               const std::optional<Eigen::VectorXd>& twist) {
+  if (frame != "base" && frame != "tool")
+    throw ArgumentError("frame", "must be base or tool, got " + quoted_value(frame));
+  JacobianAnswer a{frame, q, frame == "tool" ? jacobe(robot, q) : jacob0(robot, q), {}, {}, {}};
+  a.analysis = analyze_jacobian(a.jacobian);
+  if (qd) {
+    robot.check_joint_vector(*qd, "qd");
+    a.twist = a.jacobian * *qd;
+  }
+  if (twist) a.rates = resolved_rates(a.jacobian, *twist);
+  return a;
+}
+
+nlohmann::json jacobian_document(const Robot& robot, const JacobianAnswer& a) {
+  const JacobianAnalysis& j = a.analysis;
+  nlohmann::json out = {{"robot", robot.name()},
+                        {"frame", a.frame},
+                        {"q", vector_json(a.q)},
+                        {"jacobian", matrix_json(a.jacobian)},
+                        {"rank", j.rank},
+                        {"position_only", j.position_only},
+                        {"singular_values", vector_json(j.singular_values)},
+                        {"full_singular_values", vector_json(j.full_singular_values)},
+                        {"manipulability", j.manipulability},
+                        {"condition_number", optional_number(j.condition_number)},
+                        {"singular", j.singular},
+                        {"singular_tolerance", kSingularTolerance}};
+  if (a.twist) out["twist"] = vector_json(*a.twist);
+  if (a.rates) {
+    out["qd"] = vector_json(a.rates->qd);
+    out["achieved_twist"] = vector_json(a.rates->achieved);
+    out["residual"] = vector_json(a.rates->residual);
+    out["damping"] = a.rates->damping;
+  }
+  return out;
+}
+
+IkQuestion ik_question(const Robot& robot, const IkText& text, bool degrees,
+                       const std::string& prefix) {
+  const auto name = [&](const char* option) { return prefix + option; };
+  if (text.units != "m" && text.units != "cm" && text.units != "mm")
+    throw InputError("", name("units"), "must be m, cm or mm, got " + quoted_value(text.units));
+  const double scale = text.units == "mm" ? 1e-3 : text.units == "cm" ? 1e-2 : 1.0;
+  IkQuestion q{parse_quantity_list(text.xyz, Dimension::Length, 3, name("xyz").c_str(), scale), {}};
+  if (!text.pitch.empty())
+    q.options.wrist_pitch =
+        parse_joint_value(text.pitch, JointType::Revolute, degrees, name("pitch").c_str());
+  if (!text.roll.empty())
+    q.options.wrist_roll =
+        parse_joint_value(text.roll, JointType::Revolute, degrees, name("roll").c_str());
+  if (!text.rpy.empty())  // angles as for the pitch: radians, degrees, or with their unit
+    q.options.orientation = rpy_to_rotation(parse_quantity_list(
+        text.rpy, Dimension::Angle, 3, name("rpy").c_str(), degrees ? kPi / 180.0 : 1.0));
+  if (!text.q0.empty())
+    q.options.current = parse_joint_list(text.q0, robot, degrees, name("q0").c_str());
+  return q;
+}
+
+nlohmann::json ik_document(const Robot& robot, const Eigen::Vector3d& target,
+                           const IkOptions& options, const IkResult& result) {
+  nlohmann::json out = {{"robot", robot.name()},
+                        {"target", vector_json(target)},
+                        {"method", result.method},
+                        {"notes", result.notes}};
+  out["solutions"] = nlohmann::json::array();
+  for (const auto& s : result.solutions) {
+    out["solutions"].push_back({{"q", vector_json(s.q)},
+                                {"residual", s.residual},
+                                {"within_limits", s.within_limits},
+                                {"branch", s.branch}});
+    if (options.orientation || options.wrist_pitch)
+      out["solutions"].back()["orientation_residual"] = s.orientation_residual;
+  }
+  return out;
+}
+
+nlohmann::json accuracy_document(const Robot& robot, const JointVector& q,
+                                 const JointVector& resolution, const AccuracyResult& r) {
+  const auto axes = [](const Eigen::Vector3d& v, double norm) {
+    return nlohmann::json{{"x", v.x()}, {"y", v.y()}, {"z", v.z()}, {"norm", norm}};
+  };
+  return {{"robot", robot.name()},
+          {"q", vector_json(q)},
+          {"resolution", vector_json(resolution)},
+          {"nominal", vector_json(r.nominal)},
+          {"corners", r.corners},
+          {"worst", axes(r.worst_axis, r.worst_norm)},
+          {"worst_corner", vector_json(r.worst_corner)},
+          {"rms", axes(r.rms_axis, r.rms_norm)},
+          {"linear_estimate", axes(r.linear_axis, r.linear_norm)}};
+}
+
+// ---- simulate --------------------------------------------------------------------------
+
+SimulateQuestion simulate_question(const Robot& robot, const SimulateText& text, bool degrees,
+                                   const std::string& prefix) {
+  const auto name = [&](const char* option) { return prefix + option; };
+  const int n = robot.dof();
+  SimulateQuestion q;
+  q.torque =
+      parse_joint_list(text.torque, robot, degrees, name("torque").c_str(), JointQuantity::Effort);
+  q.q0 = text.q0.empty() ? JointVector::Zero(n)
+                         : parse_joint_list(text.q0, robot, degrees, name("q0").c_str());
+  q.qd0 = text.qd0.empty() ? JointVector::Zero(n)
+                           : parse_joint_list(text.qd0, robot, degrees, name("qd0").c_str(),
+                                              JointQuantity::Rate);
+  if (text.integrator != "dopri5" && text.integrator != "rk4")
+    throw InputError("", name("integrator"),
+                     "must be dopri5 or rk4, got " + quoted_value(text.integrator));
+  SimulationOptions& o = q.options;
+  o.duration = parse_quantity_argument(text.duration, Dimension::Time, name("duration").c_str());
+  o.output_interval = parse_quantity_argument(text.dt, Dimension::Time, name("dt").c_str());
+  o.fixed_step = parse_quantity_argument(text.step, Dimension::Time, name("step").c_str());
+  o.integrator = text.integrator == "rk4" ? Integrator::RungeKutta4 : Integrator::DormandPrince45;
+  o.relative_tolerance = text.rtol;
+  o.absolute_tolerance = text.atol;
+  o.stop_at_limits = text.stop_at_limits;
+  return q;
+}
+
+SimulationResult simulate_answer(const Robot& robot, const SimulateQuestion& q) {
+  return simulate(DynamicsModel(robot), q.q0, q.qd0, constant_torque(q.torque), q.options);
+}
+
+nlohmann::json simulate_document(const Robot& robot, const std::string& integrator,
+                                 const SimulationResult& r) {
+  nlohmann::json out = {{"robot", robot.name()},
+                        {"integrator", integrator},
+                        {"steps", r.steps},
+                        {"stopped_at_limit", r.stopped_at_limit},
+                        {"stop_reason", r.stop_reason},
+                        {"t", r.t}};
+  out["q"] = nlohmann::json::array();
+  out["qd"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.t.size(); ++k) {
+    out["q"].push_back(vector_json(r.q[k]));
+    out["qd"].push_back(vector_json(r.qd[k]));
+  }
+  out["final"] = {
+      {"t", r.t.back()}, {"q", vector_json(r.q.back())}, {"qd", vector_json(r.qd.back())}};
+  return out;
+}
+
+std::string simulation_csv(const SimulationResult& r) {
+  const Eigen::Index n = r.q.empty() ? 0 : r.q.front().size();
+  std::ostringstream csv;
+  csv.precision(12);
+  csv << "t_s";
+  for (Eigen::Index i = 0; i < n; ++i) csv << ",q" << i + 1;
+  for (Eigen::Index i = 0; i < n; ++i) csv << ",qd" << i + 1;
+  csv << '\n';
+  for (std::size_t k = 0; k < r.t.size(); ++k) {
+    csv << r.t[k];
+    for (Eigen::Index i = 0; i < n; ++i) csv << ',' << r.q[k](i);
+    for (Eigen::Index i = 0; i < n; ++i) csv << ',' << r.qd[k](i);
+    csv << '\n';
+  }
+  return csv.str();
 }
 
 // ---- dynamics ---------------------------------------------------------------------------

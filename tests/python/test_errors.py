@@ -103,6 +103,17 @@ def test_an_error_names_file_and_pointer(armcap):
      "must be K/N"),
     (lambda a: a.thermal_fit("tests/data/thermal/sts3215_hold.csv", "NO-SUCH-SERVO"), "actuator",
      "no actuator"),
+    (lambda a: a.simulate("robots/ipn_anthropomorphic_4dof.json", torque=[0.1, 0.3, 0.1, 0.2],
+                          rtol=1e300), "rtol", "must be between 1e-13 and 0.1"),
+    (lambda a: a.simulate("robots/ipn_anthropomorphic_4dof.json", torque=[0.1, 0.3, 0.1, 0.2],
+                          integrator="euler"), "integrator", "must be one of dopri5, rk4"),
+    (lambda a: a.ik("robots/sainsmart_s5.json", xyz=[1, 2, 3], units="km"), "units",
+     "must be one of m, cm, mm"),
+    (lambda a: a.ik("robots/sainsmart_s5.json", xyz=[1, 2]), "xyz", "needs 3"),
+    (lambda a: a.jacobian("robots/sainsmart_s5.json", q=[0] * 4, frame="world"), "frame",
+     "must be one of base, tool"),
+    (lambda a: a.accuracy("robots/sainsmart_s5.json", q=[0] * 4, resolution="1 kg"), "resolution",
+     ""),
 ])
 def test_a_bad_keyword_is_an_input_error_naming_it(armcap, call, keyword, words):
     with pytest.raises(armcap.InputError) as caught:
@@ -126,6 +137,16 @@ def test_a_question_without_answer_is_no_answer(armcap):
         armcap.timing("robots/sainsmart_s5.json", "robots/tasks/sainsmart_pick_place.json",
                       payload="5 kg")
     assert "cannot hold" in str(caught.value) or "no timing" in str(caught.value)
+    with pytest.raises(armcap.NoAnswer) as caught:
+        armcap.ik("robots/sainsmart_s5.json", xyz=[1, 0, 0])
+    assert "out of reach" in str(caught.value)
+
+
+def test_a_bad_file_is_validates_answer_not_an_exception(armcap):
+    doc = armcap.validate([str(BAD / "duplicate_key.json"), "robots/so101.json"])
+    bad, good = doc["files"]
+    assert not bad["ok"] and 'the key "mass" appears twice' in bad["errors"][0]
+    assert good["ok"] and good["kind"] == "robot"
 
 
 SEEDS = sorted(p for d in ("tests/fuzz/seeds", "tests/bad_inputs", "tests/data", "robots",

@@ -37,6 +37,15 @@ JointVector parse_joint_list(const std::string& text, const Robot& robot, bool d
 /// A single quantity: a plain SI number or "VALUE UNIT".
 double parse_quantity_argument(const std::string& text, Dimension dim, const char* option);
 
+/// One value for every joint (an angle for a revolute joint, a length for a prismatic one, as
+/// parse_joint_value reads it) or a list of one per joint: an accuracy's joint resolution.
+JointVector parse_joint_resolution(const std::string& text, const Robot& robot, bool degrees,
+                                   const char* option);
+
+/// A tool twist: vx,vy,vz (m/s) alone, or with ωx,ωy,ωz (rad/s; deg/s with `degrees`); each may
+/// carry its unit ("5 cm/s").
+Eigen::VectorXd parse_twist_argument(const std::string& text, bool degrees, const char* option);
+
 /// A payload's mass: a plain number of kg or "VALUE UNIT", from 0 to 10^4 kg.
 double parse_payload_argument(const std::string& text, const char* option);
 

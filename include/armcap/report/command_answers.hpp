@@ -12,6 +12,12 @@
 #include "armcap/capacity/payload_methods.hpp"
 #include "armcap/capacity/payload_problem.hpp"
 #include "armcap/dynamics/model.hpp"
+#include "armcap/dynamics/simulate.hpp"
+#include "armcap/io/urdf_file.hpp"
+#include "armcap/io/validate.hpp"
+#include "armcap/kinematics/accuracy.hpp"
+#include "armcap/kinematics/inverse_kinematics.hpp"
+#include "armcap/kinematics/kinematics.hpp"
 #include "armcap/kinematics/workspace.hpp"
 #include "armcap/model/actuator.hpp"
 #include "armcap/model/robot.hpp"
@@ -50,6 +56,88 @@ std::string motion_text(const MotionChoice& choice, const TrajectorySamples& mot
 /// (robot_on_its_wiring); unchanged without a supply.
 Robot robot_for_task(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
                      bool wired);
+
+// ---- validate --------------------------------------------------------------------------
+
+struct ValidateQuery {
+  std::vector<std::string> files;
+  std::string catalog;  // for robot files; empty: the catalog beside each
+  std::string robot;    // to check task files against; empty: the robot each names
+  UrdfChain chain;      // of URDF and MJCF robots
+  bool strict = false;  // warnings are errors
+};
+/// Each file checked (validate_file) and each robot linted (lint_robot); never throws for a bad
+/// file, only for a bad `catalog` or `robot`.
+std::vector<ValidationResult> validate_answer(const ValidateQuery& query);
+nlohmann::json validate_document(const std::vector<ValidationResult>& results);
+
+// ---- fk, jacobian, ik, accuracy --------------------------------------------------------
+
+struct FkAnswer {
+  JointVector q;
+  Eigen::Isometry3d tool;                 // fkine's pose of the tool point
+  std::vector<Eigen::Isometry3d> frames;  // every link frame, base to tool, where asked
+};
+FkAnswer fk_answer(const Robot& robot, const JointVector& q, bool frames);
+nlohmann::json fk_document(const Robot& robot, const FkAnswer& a);
+
+struct JacobianAnswer {
+  std::string frame;  // "base" or "tool"
+  JointVector q;
+  Jacobian jacobian;
+  JacobianAnalysis analysis;
+  std::optional<Eigen::VectorXd> twist;  // J·q̇ for the joint rates given
+  std::optional<TwistSolution> rates;    // the joint rates of the tool twist given
+};
+/// The geometric Jacobian in `frame` (jacob0 or jacobe) and its analysis, the tool twist of
+/// joint rates `qd` and the joint rates of a tool twist `twist`, where given.
+JacobianAnswer jacobian_answer(const Robot& robot, const JointVector& q, const std::string& frame,
+                               const std::optional<JointVector>& qd,
+                               const std::optional<Eigen::VectorXd>& twist);
+nlohmann::json jacobian_document(const Robot& robot, const JacobianAnswer& a);
+
+/// ik's options as text, as the program's --xyz, --units ("m", "cm", "mm": of xyz's plain
+/// numbers), --pitch, --roll, --rpy and --q0 give them (empty: not given) and Python's keywords.
+struct IkText {
+  std::string xyz, units = "m", pitch, roll, rpy, q0;
+};
+struct IkQuestion {
+  Eigen::Vector3d target;  // m, base frame
+  IkOptions options;
+};
+/// The question those texts ask of `robot` (angles in degrees with `degrees`); errors name each
+/// option as `prefix` + its name ("--xyz" for the program, "xyz" for a keyword).
+IkQuestion ik_question(const Robot& robot, const IkText& text, bool degrees,
+                       const std::string& prefix);
+nlohmann::json ik_document(const Robot& robot, const Eigen::Vector3d& target,
+                           const IkOptions& options, const IkResult& result);
+nlohmann::json accuracy_document(const Robot& robot, const JointVector& q,
+                                 const JointVector& resolution, const AccuracyResult& r);
+
+// ---- simulate --------------------------------------------------------------------------
+
+/// simulate's options as text (--torque, --q0, --qd0, --duration, --dt, --step, --integrator;
+/// empty q0, qd0: at rest at 0) and its numbers.
+struct SimulateText {
+  std::string torque, q0, qd0, duration = "1 s", dt = "0.01 s", step = "0.1 ms",
+                               integrator = "dopri5";
+  double rtol = 1e-10, atol = 1e-10;
+  bool stop_at_limits = false;
+};
+struct SimulateQuestion {
+  JointVector torque, q0, qd0;
+  SimulationOptions options;
+};
+/// The question those texts ask of `robot`, errors naming options as ik_question's do.
+SimulateQuestion simulate_question(const Robot& robot, const SimulateText& text, bool degrees,
+                                   const std::string& prefix);
+/// The motion under the question's constant torques.
+SimulationResult simulate_answer(const Robot& robot, const SimulateQuestion& q);
+/// `integrator` as the command names it ("dopri5", "rk4").
+nlohmann::json simulate_document(const Robot& robot, const std::string& integrator,
+                                 const SimulationResult& r);
+/// The samples as CSV: t_s, q1.., qd1...
+std::string simulation_csv(const SimulationResult& r);
 
 // ---- dynamics ---------------------------------------------------------------------------
 
