@@ -426,8 +426,14 @@ TEST_CASE(
     task.peak_factor = 1e6;
     const PayloadProblem p(robot, task);
     const TaskRequirements r = task_requirements(p.model, p.samples, nullptr);
+    // A sample a payload brings back within the limit (its weight helping the motion) does not
+    // settle it: the first that a gram of payload pushes further out does.
+    const Payload gram = scaled_payload(p.unit, 1e-3);
+    const TaskRequirements heavier = task_requirements(p.model, p.samples, &gram);
     Eigen::Index first = 0;
-    while (std::abs(r.torque(0, first)) <= p.limits.peak(0, p.samples.qd(0, first))) ++first;
+    while (std::abs(r.torque(0, first)) <= p.limits.peak(0, p.samples.qd(0, first)) ||
+           std::abs(heavier.torque(0, first)) < std::abs(r.torque(0, first)))
+      ++first;
     const double need = std::abs(r.torque(0, first));
     CHECK(std::abs(stated(p, " needs ") - need) <= 1e-5 * need);
   }

@@ -264,8 +264,18 @@ double largest_utilization(const Robot& moving, const Task& task, const TimeOpti
   double worst = 0.0;
   for (Eigen::Index k = 0; k < r.motion.t.size(); ++k) {
     const JointVector q = r.motion.q.col(k), qd = r.motion.qd.col(k), qdd = r.motion.qdd.col(k);
+    // A joint at rest at a sample is judged by the way it moves next, or else by the way it
+    // arrived (a waypoint carries the acceleration leaving it, the motion's end the arriving one).
+    JointVector heading = JointVector::Zero(moving.dof());
+    for (int j = 0; j < moving.dof(); ++j) {
+      if (qd(j) != 0.0) continue;
+      const double next = k + 1 < r.motion.t.size() ? r.motion.qd(j, k + 1) : 0.0;
+      const double before = k > 0 ? r.motion.qd(j, k - 1) : 0.0;
+      heading(j) = next != 0.0 ? (next > 0.0 ? 1.0 : -1.0) : (before > 0.0) - (before < 0.0);
+    }
     // The servos' torques: through their gearbox friction, where BAM gives it.
-    const JointVector tau = motor_torques(model, qd, qdd, rnea(model, data, q, qd, qdd, payload));
+    const JointVector tau =
+        motor_torques(model, qd, qdd, rnea(model, data, q, qd, qdd, payload), nullptr, &heading);
     for (int j = 0; j < moving.dof(); ++j) {
       if (limits.checked(j))
         worst = std::max(worst, utilization_ratio(tau(j), limits.peak(j, qd(j))));

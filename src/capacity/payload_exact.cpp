@@ -220,11 +220,54 @@ struct GearboxRating {
   MeanSquareBound bound;
 };
 
+// A sample beyond its peak limit unloaded, which the payload brings back within it (its torque
+// pushed the other way: a payload whose weight helps the motion): the payloads from `lowest`,
+// where it comes within the limit, to `highest`, where it leaves on the other side.
+struct RecoveringSample {
+  int joint = 0;
+  Eigen::Index sample = 0;
+  double lowest = 0.0, highest = 0.0;
+};
+
+// The payloads at which |τm(m)| ≤ L on a sample where it is not at m = 0 and τm moves towards
+// zero with m (BAM's τm rises with τj): by bisection on the balance itself, as few samples are
+// (a motion timed to its limits for a payload whose weight helps it has some).
+RecoveringSample recover_by_payload(const PayloadTorques& torques, int j, Eigen::Index k,
+                                    double L) {
+  const auto within = [&](double m) { return std::abs(torques.servo_torque(j, k, m).torque) <= L; };
+  const auto beyond_side = [&](double m) {  // past the limit on the side the payload pushes to
+    return torques.servo_torque(j, k, m).torque * std::copysign(1.0, torques.tau1(j, k)) > L;
+  };
+  RecoveringSample r{j, k, 0.0, std::numeric_limits<double>::infinity()};
+  // The first payload within the limit: the frictionless one is a start, doubled until it holds.
+  double hi = std::max(1e-9, (std::abs(torques.tau0(j, k)) - L) / std::abs(torques.tau1(j, k)));
+  while (!within(hi) && !beyond_side(hi) && hi < 1e7) hi *= 2.0;
+  if (!within(hi)) {  // jumped over the band, or none within 10⁷ kg: no payload holds
+    r.lowest = r.highest = std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
+  double lo = 0.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i)
+    (within(0.5 * (lo + hi)) ? hi : lo) = 0.5 * (lo + hi);
+  r.lowest = hi;
+  // The last payload within it, beyond which the torque leaves on the other side.
+  double top = 2.0 * hi;
+  while (!beyond_side(top) && top < 1e7) top *= 2.0;
+  if (!beyond_side(top)) return r;
+  lo = hi;
+  for (int i = 0; i < 200 && top - lo > 1e-15 * top; ++i)
+    (beyond_side(0.5 * (lo + top)) ? top : lo) = 0.5 * (lo + top);
+  r.highest = lo;
+  return r;
+}
+
 // Gearbox joint j's peak-limit lower bounds (payload_at_motor_limit_lower_bound) at every sample
-// into row j of `lower` (inf where the payload is not felt), having checked that the arm holds
-// unloaded; returns the payload at the least of them, the balance solved there.
+// into row j of `lower` (inf where the payload is not felt, or where the sample is beyond its
+// limit unloaded and the payload brings it back: `recovering`, with its payloads); returns the
+// payload at the least of them, the balance solved there.
 double gearbox_lower_bounds(const PayloadTorques& torques, const TrajectorySamples& samples,
-                            const TorqueLimits& limits, int j, Eigen::MatrixXd& lower) {
+                            const TorqueLimits& limits, int j, Eigen::MatrixXd& lower,
+                            std::vector<RecoveringSample>& recovering) {
   const Eigen::Index count = samples.t.size();
   if (lower.size() == 0)
     lower.setConstant(limits.dof(), count, std::numeric_limits<double>::infinity());
@@ -234,21 +277,25 @@ double gearbox_lower_bounds(const PayloadTorques& torques, const TrajectorySampl
   for (Eigen::Index k = 0; k < count; ++k) {
     const double L = limits.peak(j, samples.qd(j, k));
     const GearboxMotion& motion = motions[static_cast<std::size_t>(k)];
-    const double t0 = torques.tau0(j, k);
+    const double t0 = torques.tau0(j, k), t1 = torques.tau1(j, k);
     // The balance unloaded is solved only where the bound on it does not settle the check.
     if (!(torques.bounds[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)].u0 <= L)) {
-      const double unloaded = std::abs(motor_torque(f, motion, t0).torque);
-      if (unloaded > L * (1.0 + kAtLimit))
-        throw NoAnswerError(cannot_hold(limits, j, samples.t(k), samples.qd(j, k), unloaded, L));
+      const double unloaded = motor_torque(f, motion, t0).torque;
+      if (std::abs(unloaded) > L * (1.0 + kAtLimit)) {
+        if (!payload_felt(t1, L) || unloaded * t1 > 0.0)
+          throw NoAnswerError(
+              cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(unloaded), L));
+        recovering.push_back(recover_by_payload(torques, j, k, L));
+        continue;
+      }
       // At the limit already, within kAtLimit (a motion timed to it): no payload, which the scan
       // takes from the mark kAtLimitUnloaded.
-      if (unloaded > L) {
+      if (std::abs(unloaded) > L) {
         lower(j, k) = kAtLimitUnloaded;
         least = k;
         continue;
       }
     }
-    const double t1 = torques.tau1(j, k);
     if (!payload_felt(t1, L)) continue;
     lower(j, k) = payload_at_motor_limit_lower_bound(f, motion, t0, t1, L);
     if (least < 0 || lower(j, k) < lower(j, least)) least = k;
@@ -339,8 +386,25 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
   // The least bound, the first sample's among equals in joint order, whatever the order the
   // bounds are found in.
   const auto take = [&](double bound, int j, Eigen::Index k) {
-    if (bound < best.payload_kg || (bound == best.payload_kg && j < best.joint))
+    if (bound < best.payload_kg || (bound == best.payload_kg && j < best.joint)) {
+      const PayloadLimit::Least least = best.least;
       best = {bound, j, static_cast<std::size_t>(k), samples.t(k), false, "", false};
+      best.least = least;
+    }
+  };
+  // Samples beyond their limit unloaded that a payload brings back (its weight helping the
+  // motion: a motion timed to its limits for a payload has them): the payloads that hold are
+  // then an interval, from the largest of their lowest payloads.
+  std::vector<RecoveringSample> recovering;
+  const auto recover = [&](const RecoveringSample& r) {
+    if (std::isnan(r.lowest))
+      throw NoAnswerError(cannot_hold(limits, r.joint, samples.t(r.sample),
+                                      samples.qd(r.joint, r.sample),
+                                      std::abs(torques.tau0(r.joint, r.sample)),
+                                      limits.peak(r.joint, samples.qd(r.joint, r.sample))));
+    take(r.highest, r.joint, r.sample);
+    if (r.lowest > best.least.kg)
+      best.least = {r.lowest, r.joint, static_cast<std::size_t>(r.sample), samples.t(r.sample)};
   };
   // A gearbox joint's balance is solved only where its answer could be below the best so far:
   // every sample's cheap lower bound first (gearbox_lower_bounds), then the scan, with the
@@ -351,21 +415,28 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
   for (int j = 0; j < limits.dof(); ++j) {
     if (!limits.checked(j)) continue;
     if (torques.gearbox[static_cast<std::size_t>(j)]) {
-      cap = std::min(cap, gearbox_lower_bounds(torques, samples, limits, j, lower));
+      cap = std::min(cap, gearbox_lower_bounds(torques, samples, limits, j, lower, recovering));
       continue;
     }
     for (Eigen::Index k = 0; k < count; ++k) {
       const double L = limits.peak(j, samples.qd(j, k));
       const double t0 = torques.tau0(j, k), t1 = torques.tau1(j, k);
-      if (std::abs(t0) > L * (1.0 + kAtLimit))
-        throw NoAnswerError(
-            cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(t0), L));
-      if (!payload_felt(t1, L)) continue;
+      const bool felt = payload_felt(t1, L);
+      if (std::abs(t0) > L * (1.0 + kAtLimit)) {
+        if (!felt || t0 * t1 > 0.0)
+          throw NoAnswerError(
+              cannot_hold(limits, j, samples.t(k), samples.qd(j, k), std::abs(t0), L));
+        // |t0 + m·t1| = L from outside, and on the payload's side.
+        recovering.push_back({j, k, (std::abs(t0) - L) / std::abs(t1), payload_bound(t0, t1, L)});
+        continue;
+      }
+      if (!felt) continue;
       // Within kAtLimit above the limit unloaded (a motion timed to the limit): no payload.
       const double bound = payload_bound(t0, t1, L);
       take(std::abs(t0) > L ? std::max(bound, 0.0) : bound, j, k);
     }
   }
+  for (const RecoveringSample& r : recovering) recover(r);
   for (int j = 0; j < limits.dof(); ++j) {
     const auto& gearbox = torques.gearbox[static_cast<std::size_t>(j)];
     if (!limits.checked(j) || !gearbox) continue;
@@ -380,6 +451,18 @@ PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySam
                torques.tau0(j, k), torques.tau1(j, k), limits.peak(j, samples.qd(j, k))),
            j, k);
     }
+  }
+  // The interval is empty (within kAtLimit of the least payload, the rounding of a motion timed
+  // to its limits): no payload holds.
+  if (best.least.kg > best.payload_kg * (1.0 + kAtLimit) + kAtLimit) {
+    std::ostringstream msg;
+    msg.precision(6);
+    msg << "no payload is within the peak limits along the motion: "
+        << limits.joint_label(best.least.joint) << " needs at least " << best.least.kg
+        << " kg (at t = " << best.least.time << " s; less is beyond its limit), "
+        << limits.joint_label(best.joint) << " allows at most " << best.payload_kg
+        << " kg (at t = " << best.time << " s); time the motion with armcap timing";
+    throw NoAnswerError(msg.str());
   }
   return best;
 }
@@ -598,9 +681,11 @@ PeakUtilization peak_utilization(const DynamicsModel& model, DynamicsData& data,
   const CycleWeights w = cycle_weights(samples);
   JointVector mean_square = JointVector::Zero(n);
   for (Eigen::Index k = 0; k < count; ++k) {
+    const JointVector heading = sample_headings(samples.qd, k);
     const JointVector tau = motor_torques(
         model, samples.qd.col(k), samples.qdd.col(k),
-        rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k), payload));
+        rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k), payload),
+        nullptr, &heading);
     for (int j = 0; j < n; ++j) {
       if (!limits.checked(j)) continue;
       mean_square(j) += w.samples(k) * tau(j) * tau(j);

@@ -39,6 +39,11 @@ void print_limits(std::ostream& out, const PayloadProblem& p, const PayloadLimit
   if (peak_at_current_limit(p, l.peak))
     out << "; there its servo's current limit (" << fixed(*p.limits.current_limit(l.peak.joint), 3)
         << " A) is below its envelope and governs";
+  if (l.peak.least.joint >= 0)
+    out << "\n    and at least " << kg(l.peak.least.kg) << ": lighter, "
+        << p.limits.joint_label(l.peak.least.joint)
+        << " is beyond its limit at t = " << fixed(l.peak.least.time, 4)
+        << " s (the payload's weight helps the motion there)";
   if (l.overload_checked)
     out << "\n  overload limit (a servo above its overload threshold for its protection time): "
         << limit_text(p, l.overload);

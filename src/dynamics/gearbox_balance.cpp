@@ -211,9 +211,11 @@ double sign_of(double v) {
   return (v > 0.0) - (v < 0.0);
 }
 
-// The balance's sign s: that of q̇, of q̈ when the joint starts from rest, 0 at rest.
+// The balance's sign s: that of q̇; where q̇ = 0, of the path's direction, else of q̈ (the joint
+// starting from rest); 0 at rest.
 double moving_sign(const GearboxMotion& motion) {
-  return sign_of(motion.speed != 0.0 ? motion.speed : motion.acceleration);
+  if (motion.speed != 0.0) return sign_of(motion.speed);
+  return motion.heading != 0.0 ? sign_of(motion.heading) : sign_of(motion.acceleration);
 }
 
 // The motor torque at a limit, for a payload pushing the joint torque by t1 per kg: τm rises
@@ -234,6 +236,18 @@ GearboxMotion gearbox_motion(const GearboxFriction& f, double armature_torque, d
   return {speed, acceleration, armature_torque, f.stribeck_coefficient(speed)};
 }
 
+double sample_heading(const SampleRow& speed, Eigen::Index k) {
+  if (speed(k) != 0.0) return 0.0;
+  if (k + 1 < speed.size() && speed(k + 1) != 0.0) return sign_of(speed(k + 1));
+  return k > 0 ? sign_of(speed(k - 1)) : 0.0;
+}
+
+JointVector sample_headings(const Eigen::MatrixXd& speeds, Eigen::Index k) {
+  JointVector heading(speeds.rows());
+  for (Eigen::Index j = 0; j < speeds.rows(); ++j) heading(j) = sample_heading(speeds.row(j), k);
+  return heading;
+}
+
 void gearbox_motions(const GearboxFriction& f, double armature, const SampleRow& speed,
                      const SampleRow& acceleration, std::vector<GearboxMotion>& out) {
   out.resize(static_cast<std::size_t>(speed.size()));
@@ -244,6 +258,7 @@ void gearbox_motions(const GearboxFriction& f, double armature, const SampleRow&
     m.acceleration = acceleration(k);
     m.armature_torque = armature * acceleration(k);
     m.stribeck = stribeck ? f.stribeck_log(speed(k)) : 0.0;
+    m.heading = sample_heading(speed, k);
   }
   if (!stribeck) return;
   for (GearboxMotion& m : out) m.stribeck = f.stribeck_power(m.stribeck);
@@ -404,7 +419,8 @@ JointVector gearbox_friction_torques(const DynamicsModel& model, const JointVect
 }
 
 JointVector motor_torques(const DynamicsModel& model, const JointVector& qd, const JointVector& qdd,
-                          const JointVector& joint_torque, JointVector* slope) {
+                          const JointVector& joint_torque, JointVector* slope,
+                          const JointVector* heading) {
   const detail::DynamicsConstants& k = detail::constants(model);
   if (slope) *slope = JointVector::Ones(joint_torque.size());
   if (!k.has_gearbox_friction) return joint_torque;
@@ -413,8 +429,9 @@ JointVector motor_torques(const DynamicsModel& model, const JointVector& qd, con
     const auto& f = k.gearbox[static_cast<std::size_t>(j)];
     if (!f) continue;
     const double armature = k.body(j).reflected_inertia * qdd(j);
-    const MotorTorque m =
-        motor_torque(*f, gearbox_motion(*f, armature, qd(j), qdd(j)), joint_torque(j));
+    GearboxMotion motion = gearbox_motion(*f, armature, qd(j), qdd(j));
+    if (heading) motion.heading = (*heading)(j);
+    const MotorTorque m = motor_torque(*f, motion, joint_torque(j));
     tau(j) = m.torque;
     if (slope) (*slope)(j) = m.slope;
   }

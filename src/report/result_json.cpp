@@ -51,6 +51,12 @@ json limit_json(const PayloadProblem& p, const PayloadLimit& l) {
 // The exact peak and continuous limits every method reports beside its own answer.
 void add_limits(json& out, const PayloadProblem& p, const PayloadLimits& l) {
   out["peak"] = limit_json(p, l.peak);
+  // The least payload the peak limit holds with: above 0 where a lighter one is beyond a limit.
+  out["peak"]["least_kg"] = l.peak.least.kg;
+  if (l.peak.least.joint >= 0) {
+    out["peak"]["least_joint"] = l.peak.least.joint + 1;
+    out["peak"]["least_time_s"] = l.peak.least.time;
+  }
   out["continuous"] = limit_json(p, l.continuous);
   out["continuous"]["checked"] = l.continuous_checked;
   out["continuous"]["basis"] = l.continuous.thermal ? "thermal" : "rms_rating";

@@ -20,8 +20,9 @@ TaskRequirements task_requirements(const DynamicsModel& model, const TrajectoryS
   for (Eigen::Index k = 0; k < count; ++k) {
     out.joint_torque.col(k) =
         rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k), payload);
-    out.torque.col(k) =
-        motor_torques(model, samples.qd.col(k), samples.qdd.col(k), out.joint_torque.col(k));
+    const JointVector heading = sample_headings(samples.qd, k);
+    out.torque.col(k) = motor_torques(model, samples.qd.col(k), samples.qdd.col(k),
+                                      out.joint_torque.col(k), nullptr, &heading);
   }
   out.weights = cycle_weights(samples);
   const JointVector rest = JointVector::Zero(n);
@@ -66,11 +67,13 @@ ServoTorques servo_torques(const Actuator& a, int joint, const TrajectorySamples
     const double qd = samples.qd(joint, k), qdd = samples.qdd(joint, k);
     const double tau = requirements.joint_torque(joint, k) + (armature - own) * qdd + viscous * qd +
                        coulomb * ((qd > 0.0) - (qd < 0.0));
-    out.torque(k) =
-        a.friction
-            ? motor_torque(*a.friction, gearbox_motion(*a.friction, armature * qdd, qd, qdd), tau)
-                  .torque
-            : tau;
+    if (!a.friction) {
+      out.torque(k) = tau;
+      continue;
+    }
+    GearboxMotion motion = gearbox_motion(*a.friction, armature * qdd, qd, qdd);
+    motion.heading = sample_heading(samples.qd.row(joint), k);
+    out.torque(k) = motor_torque(*a.friction, motion, tau).torque;
   }
   const double hold = requirements.joint_hold(joint);
   out.hold =

@@ -469,9 +469,10 @@ double hold_motor_torque(const DynamicsModel& model, const Payload* payload, con
     double u[2] = {u_after, u_before};
     for (int side = 0; side < 2; ++side) {
       const JointVector acc = piece.dq.col(k) * u[side] + piece.ddq.col(k) * x;
+      const JointVector heading = piece.dq.col(k);
       motor[side] =
           motor_torques(model, v, acc, rnea(model, data, piece.path.q.col(i), v, acc, payload),
-                        side == 0 ? &slope : nullptr);
+                        side == 0 ? &slope : nullptr, &heading);
     }
     for (int j = 0; j < n; ++j) {
       if (pb.envelopes[static_cast<std::size_t>(j)].lines.empty()) continue;
@@ -585,17 +586,23 @@ TimeOptimalTiming time_optimal_timing(const DynamicsModel& model, const Trajecto
         acc = piece.dq.col(k) * u + piece.ddq.col(k) * (y * y);
       }
       // The servos' torques: through their gearbox friction, where BAM gives it.
+      // A joint at rest at the sample (a waypoint) is judged by the way it arrives or leaves, as
+      // the path dynamics judge it.
+      const JointVector heading = piece.dq.col(k);
       const JointVector tau = dynamics ? rnea(model, data, qi, v, acc, payload) : zero;
-      ActiveLimit worst =
-          worst_limit(pb, dynamics ? motor_torques(model, v, acc, tau) : tau, v, acc);
+      ActiveLimit worst = worst_limit(
+          pb, dynamics ? motor_torques(model, v, acc, tau, nullptr, &heading) : tau, v, acc);
       if (!piece.hold && i > 0 && i < N) {
         // The grid point also ends the interval before, at its p̈: inverse dynamics is linear in
         // q̈, and q̈ differs by q'·Δp̈, so τ differs by exactly a·Δp̈ (a = M q', rotors included).
         const double du = timing.profile.u(i - 1) - u;
         const JointVector acc_before = acc + piece.dq.col(k) * du;
         const ActiveLimit before = worst_limit(
-            pb, dynamics ? motor_torques(model, v, acc_before, tau + joint_a.col(k) * du) : tau, v,
-            acc_before);
+            pb,
+            dynamics
+                ? motor_torques(model, v, acc_before, tau + joint_a.col(k) * du, nullptr, &heading)
+                : tau,
+            v, acc_before);
         if (before.utilization > worst.utilization) worst = before;
       }
       piece_active.push_back(worst);

@@ -93,12 +93,24 @@ struct PayloadLimit {
   std::string reason;      // why there is no finite answer, when there is none
   bool overload = false;   // the servo's overload protection trips
   bool thermal = false;    // a continuous limit from the servo's heat, not its RMS rating
+  /// The least payload the limit holds with (a peak limit only): above 0 kg where the motion is
+  /// beyond a limit unloaded and the payload's weight brings it back (a motion timed to its
+  /// limits for a payload), so that the payloads that hold are [least.kg, payload_kg].
+  struct Least {
+    double kg = 0.0;
+    int joint = -1;
+    std::size_t sample = 0;
+    double time = 0.0;  // s
+  };
+  Least least = {};
   bool bounded() const { return joint >= 0 && std::isfinite(payload_kg); }
 };
 
 /// The peak limit: every checked joint's |τ| within its peak limit (the torque-speed envelope at
-/// the joint's speed, or the task's limit) at every sample. Throws NoAnswerError, saying which
-/// joint, when and by how much, when even zero payload exceeds it.
+/// the joint's speed, or the task's limit) at every sample. The payloads that hold are an
+/// interval (each servo's torque is monotone in the payload); where zero payload is beyond a
+/// limit that a heavier one brings back, `least` is its lower end. Throws NoAnswerError, saying
+/// which joint, when and by how much, when no payload holds.
 PayloadLimit exact_peak_limit(const PayloadTorques& torques, const TrajectorySamples& samples,
                               const TorqueLimits& limits);
 

@@ -6,7 +6,9 @@
 //
 //   armature·q̈ = τm + τe − s·(F(τm, τe, q̇) + d·|q̇|),  i.e.  τm = τj + d·q̇ + s·F(τm, τe, q̇),
 //
-// s the sign of q̇, of q̈ when the joint starts from rest. At rest (q̇ = q̈ = 0) the friction holds
+// s the sign of q̇; where q̇ = 0 on a path, that of the path's direction (a joint arriving at rest
+// keeps the friction of its arrival, one leaving takes that of its departure); otherwise that of
+// q̈, the joint starting from rest. At rest (q̇ = q̈ = 0) the friction holds
 // what it can: τm is the smallest |τm| with |τm + τe| ≤ F(τm, τe, 0). F is BAM's budget, linear
 // or quadratic on each piece of the (τm, τe) plane, so the balance is solved piece by piece,
 // exactly: no iteration.
@@ -43,6 +45,9 @@ struct GearboxMotion {
   double speed = 0.0, acceleration = 0.0;  // q̇, q̈
   double armature_torque = 0.0;            // armature·q̈: what drives the servo's own rotor
   double stribeck = 0.0;                   // BAM's Stribeck coefficient at the speed
+  // Where q̇ = 0 on a path: the sign of its tangent q' (the way the joint arrives or leaves),
+  // which sets the friction's direction before q̈'s does. 0 off a path.
+  double heading = 0.0;
 };
 GearboxMotion gearbox_motion(const GearboxFriction& f, double armature_torque, double speed,
                              double acceleration);
@@ -52,6 +57,15 @@ GearboxMotion gearbox_motion(const GearboxFriction& f, double armature_torque, d
 using SampleRow = Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>;
 void gearbox_motions(const GearboxFriction& f, double armature, const SampleRow& speed,
                      const SampleRow& acceleration, std::vector<GearboxMotion>& out);
+
+/// The heading (GearboxMotion::heading) of a joint at sample k of a motion sampled in time, from
+/// its speeds: where q̇ = 0 there, the sign of the speed at the next sample (the joint leaving)
+/// or else at the one before (arriving at the motion's end or at a hold); 0 where neither moves.
+/// A motion's waypoint sample carries the acceleration leaving it, its last the one arriving,
+/// as the fastest timing's do, so that every command judges a waypoint as the timing did.
+double sample_heading(const SampleRow& speed, Eigen::Index k);
+/// sample_heading of every joint at sample k (speeds: joints × samples).
+JointVector sample_headings(const Eigen::MatrixXd& speeds, Eigen::Index k);
 
 /// The motor torque for joint torque `joint_torque` (which includes the armature torque).
 /// `near`: an answer nearby (the same motion at a nearby joint torque, or the instant before),
@@ -94,7 +108,11 @@ JointVector gearbox_friction_torques(const DynamicsModel& model, const JointVect
 /// The motor torques of every joint: joint_torque where the joint's servo gives no gearbox
 /// friction (the robot file's Coulomb-viscous friction is then in joint_torque already).
 /// `slope`, when given: each joint's dτm/dτj (1 where there is no gearbox friction).
+/// `heading`, when given: the path's tangent q' at the state (GearboxMotion::heading), so that a
+/// joint momentarily at rest on a moving path is judged as the time-optimal planner's path
+/// dynamics judge it.
 JointVector motor_torques(const DynamicsModel& model, const JointVector& qd, const JointVector& qdd,
-                          const JointVector& joint_torque, JointVector* slope = nullptr);
+                          const JointVector& joint_torque, JointVector* slope = nullptr,
+                          const JointVector* heading = nullptr);
 
 }  // namespace armcap
