@@ -71,6 +71,7 @@
 #include "armcap/capacity/tool_capability.hpp"
 
 #include "armcap/sizing/datasheet.hpp"
+#include "armcap/sizing/operating_point.hpp"
 #include "armcap/sizing/power.hpp"
 #include "armcap/sizing/requirements.hpp"
 #include "armcap/sizing/sizing.hpp"

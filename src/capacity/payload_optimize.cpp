@@ -11,6 +11,7 @@
 
 #include "armcap/core/error.hpp"
 #include "armcap/core/number_text.hpp"
+#include "armcap/dynamics/gearbox_balance.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/model/joint_text.hpp"
 #include "dynamics/detail.hpp"
@@ -77,13 +78,22 @@ double static_limit_in_body(const DynamicsModel& model, DynamicsData& data, cons
                             int* joint, HoldRating rating) {
   const JointVector g0 = gravity_torque(model, data, q);
   const JointVector g1 = detail::payload_torque(model, data, unit);
+  const auto& gearbox = detail::constants(model).gearbox;
   double best = kInf;
   for (int j = 0; j < model.dof(); ++j) {
     if (!limits.checked(j) || (rating == HoldRating::Continuous && !limits.has_rating(j))) continue;
     const double limit =
         rating == HoldRating::Peak ? limits.peak(j, 0.0) : limits.continuous_hold(j);
     if (!payload_felt(g1(j), limit)) continue;
-    const double bound = payload_bound(g0(j), g1(j), limit);
+    double bound = payload_bound(g0(j), g1(j), limit);
+    if (const auto& f = gearbox[static_cast<std::size_t>(j)]) {
+      // Held still, a servo with BAM's gearbox friction gives the smallest |τm| that holds (its
+      // friction helping), as in every command: the payload at which that reaches the limit.
+      const GearboxMotion rest = gearbox_motion(*f, 0.0, 0.0, 0.0);
+      const double unloaded = std::abs(motor_torque(*f, rest, g0(j)).torque);
+      bound = unloaded > limit ? -(unloaded - limit) / std::abs(g1(j))
+                               : payload_at_motor_limit(*f, rest, g0(j), g1(j), limit);
+    }
     if (bound < best) {
       best = bound;
       if (joint) *joint = j;

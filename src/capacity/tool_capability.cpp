@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "armcap/dynamics/gearbox_balance.hpp"
 #include "armcap/kinematics/zonotope.hpp"
+#include "dynamics/detail.hpp"
 
 namespace armcap {
 
@@ -24,13 +26,23 @@ Eigen::Vector3d axis_direction(int k) {
 }
 
 DirectionalForce tool_force_along(const Jacobian& J, const JointVector& g,
-                                  const TorqueLimits& limits, const Eigen::Vector3d& d) {
+                                  const TorqueLimits& limits, const Eigen::Vector3d& d,
+                                  const DynamicsModel* model) {
   const JointVector c = J.topRows<3>().transpose() * d;
   DirectionalForce out{std::numeric_limits<double>::infinity(), -1};
   for (int j = 0; j < static_cast<int>(c.size()); ++j) {
     if (!limits.checked(j) || !lever_felt(c(j))) continue;
-    const double room = limits.peak(j, 0.0) - g(j) * (c(j) > 0.0 ? 1.0 : -1.0);
-    const double lambda = std::max(room, 0.0) / std::abs(c(j));
+    const double limit = limits.peak(j, 0.0);
+    const double room = limit - g(j) * (c(j) > 0.0 ? 1.0 : -1.0);
+    double lambda = std::max(room, 0.0) / std::abs(c(j));
+    if (const auto* f =
+            model ? &detail::constants(*model).gearbox[static_cast<std::size_t>(j)] : nullptr;
+        f && *f) {
+      const GearboxMotion rest = gearbox_motion(**f, 0.0, 0.0, 0.0);
+      lambda = std::abs(motor_torque(**f, rest, g(j)).torque) > limit
+                   ? 0.0
+                   : payload_at_motor_limit(**f, rest, g(j), c(j), limit);
+    }
     if (lambda < out.newtons) out = {lambda, j};
   }
   return out;

@@ -36,14 +36,16 @@ TimingOptions MotionChoice::options() const {
   return o;
 }
 
-TrajectorySamples chosen_motion(const Robot& robot, const Task& task, const MotionChoice& choice) {
+TrajectorySamples chosen_motion(const Robot& robot, const Task& task, const MotionChoice& choice,
+                                const ActuatorCatalog& catalog) {
   if (!choice.optimal)
     return in_file(task.file,
                    [&] { return sample_trajectory(task.trajectory, &robot, choice.time_scale); });
   if (choice.time_scale != 1.0)
     throw ArgumentError("time_scale",
                         "stretches the task's own timing, which --timing optimal replaces");
-  return fastest_motion(robot, task, task.payload.body.mass, choice.options()).motion;
+  return fastest_motion_on_wiring(robot, task, catalog, task.payload.body.mass, choice.options())
+      .timing.motion;
 }
 
 std::string motion_text(const MotionChoice& choice, const TrajectorySamples& motion) {
@@ -54,13 +56,6 @@ std::string motion_text(const MotionChoice& choice, const TrajectorySamples& mot
          (choice.time_scale != 1.0 ? std::string(", stretched by ") + fixed(choice.time_scale, 3)
                                    : std::string()) +
          ", " + fixed(motion.duration, 4) + " s";
-}
-
-Robot robot_for_task(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
-                     bool wired) {
-  if (!task.supply && !robot.description().supply) return robot;
-  if (wired) return robot_on_its_wiring(robot, task, catalog);
-  return in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); });
 }
 
 // ---- validate --------------------------------------------------------------------------
@@ -444,8 +439,12 @@ nlohmann::json workspace_document(const Robot& robot, const WorkspaceAnswer& a) 
 
 SizeAnswer size_answer(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
                        SizingObjective objective, const MotionChoice& timing) {
-  SizeAnswer a{robot_for_task(robot, task, catalog, false), task, timing, {}, {}};
-  a.samples = chosen_motion(a.robot, task, timing);
+  const TrajectorySamples motion = chosen_motion(robot, task, timing, catalog);
+  SizeAnswer a{robot_on_wiring(robot, task, catalog, motion, task.payload.body.mass),
+               task,
+               timing,
+               motion,
+               {}};
   a.sizing = size_task(a.robot, task, a.samples, catalog, objective);
   return a;
 }
@@ -463,7 +462,7 @@ nlohmann::json size_document(const SizeAnswer& a) {
 
 PowerAnswer power_answer(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
                          const MotionChoice& timing) {
-  PowerAnswer a{robot, task, timing, chosen_motion(robot, task, timing), {}};
+  PowerAnswer a{robot, task, timing, chosen_motion(robot, task, timing, catalog), {}};
   a.result = in_file(task.file, [&] { return power_analysis(robot, task, a.samples, catalog); });
   return a;
 }
@@ -484,7 +483,7 @@ ThermalAnswer thermal_answer(const Robot& robot, Task task, const ActuatorCatalo
                              const ThermalOptions& options, const MotionChoice& timing,
                              std::optional<double> payload_kg) {
   if (payload_kg) task.payload.body.mass = *payload_kg;
-  ThermalAnswer a{robot, task, timing, chosen_motion(robot, task, timing), {}};
+  ThermalAnswer a{robot, task, timing, chosen_motion(robot, task, timing, catalog), {}};
   a.result = in_file(task.file,
                      [&] { return thermal_analysis(robot, a.task, a.samples, catalog, options); });
   return a;
@@ -562,12 +561,9 @@ std::string spec_plot_path(const std::string& markdown) {
 
 TimingAnswer timing_answer(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
                            std::optional<double> payload_kg, const TimingOptions& options) {
-  TimingAnswer a{robot_for_task(robot, task, catalog, true),
-                 task,
-                 payload_kg.value_or(task.payload.body.mass),
-                 {},
-                 0.0};
-  a.result = fastest_motion(a.robot, task, a.payload_kg, options);
+  const double kg = payload_kg.value_or(task.payload.body.mass);
+  WiredTiming wired = fastest_motion_on_wiring(robot, task, catalog, kg, options);
+  TimingAnswer a{std::move(wired.robot), task, kg, std::move(wired.timing), 0.0};
   a.grid_error = grid_error_estimate(a.robot, task, a.payload_kg, options, a.result);
   return a;
 }
@@ -604,10 +600,10 @@ std::string timing_csv(const TimeOptimalTiming& r) {
 std::shared_ptr<const PayloadProblem> payload_problem(const Robot& robot, Task task,
                                                       const ActuatorCatalog& catalog,
                                                       const PayloadQuery& query) {
-  const Robot wired = robot_for_task(robot, task, catalog, true);
   if (query.reading) task.search.paper_reading = *query.reading;
-  return std::make_shared<const PayloadProblem>(wired, task,
-                                                chosen_motion(wired, task, query.timing));
+  return payload_problem_at_operating_point(robot, task, catalog,
+                                            chosen_motion(robot, task, query.timing, catalog))
+      .problem;
 }
 
 PayloadAnswer payload_answer(std::shared_ptr<const PayloadProblem> problem,

@@ -341,7 +341,8 @@ nlohmann::json datasheet_json(const Datasheet& s) {
         {"dynamic_kg", figure_json(p.dynamic)},
         {"safety_factor", {{"peak", p.peak_factor}, {"continuous", p.continuous_factor}}},
         {"quoted", {{"kg", figure_json(p.quoted)}, {"definition", p.quoted_definition}}},
-        {"gap", payload_gap(p)}}},
+        {"gap", payload_gap(p)},
+        {"payload_com", vector_json(p.com)}}},
       {"force", s.force_reason.empty()
                     ? nlohmann::json{{"pose", vector_json(s.force_pose)},
                                      {"max_N", forces_json(s.force_max)},

@@ -53,16 +53,20 @@ Report build_report(const Robot& robot, const Task& task, const ActuatorCatalog&
     if (progress) progress(f);
   };
   Report r;
-  // The servos at the supply's voltage, less what its wiring drops, as every analysis of the task
-  // sees them.
-  const Robot at_supply = robot_on_its_wiring(robot, task, catalog);
-  r.fastest = attempt<TimeOptimalTiming>(
-      [&] { return fastest_motion(at_supply, task, task.payload.body.mass, settings.timing); });
+  // The arm at its operating point, as every command sees it: the fastest timing on the
+  // voltages its own motion leaves the servos, and the payload analyses on the voltages the
+  // payload limit leaves them along the motion analysed.
+  r.fastest = attempt<TimeOptimalTiming>([&] {
+    return fastest_motion_on_wiring(robot, task, catalog, task.payload.body.mass, settings.timing)
+        .timing;
+  });
   r.fastest_timing = settings.fastest_timing;
   if (settings.fastest_timing && !r.fastest.value) throw NoAnswerError(r.fastest.error);
-  r.problem = settings.fastest_timing
-                  ? std::make_shared<const PayloadProblem>(at_supply, task, r.fastest.value->motion)
-                  : std::make_shared<const PayloadProblem>(at_supply, task);
+  const TrajectorySamples motion =
+      settings.fastest_timing
+          ? r.fastest.value->motion
+          : in_file(task.file, [&] { return sample_trajectory(task.trajectory, &robot); });
+  r.problem = payload_problem_at_operating_point(robot, task, catalog, motion).problem;
   r.catalog = std::make_shared<const ActuatorCatalog>(catalog);
   const PayloadProblem& p = *r.problem;
   // The datasheet reads nothing the other analyses write: it runs beside them on another core
@@ -108,7 +112,7 @@ Report build_report(const Robot& robot, const Task& task, const ActuatorCatalog&
   if (std::isfinite(r.holding_limit_kg) && r.holding_limit_kg > 0.0) {
     std::vector<double> payloads;
     for (const double f : kCycleTimeFractions) payloads.push_back(f * r.holding_limit_kg);
-    r.cycle_times = cycle_time_vs_payload(at_supply, task, payloads, settings.timing);
+    r.cycle_times = cycle_time_vs_payload(p.robot, task, payloads, settings.timing);
   }
   step(0.8);
   WorkspaceOptions ws;

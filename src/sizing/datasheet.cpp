@@ -1,4 +1,5 @@
 #include "armcap/sizing/datasheet.hpp"
+#include "armcap/sizing/operating_point.hpp"
 
 #include <cmath>
 #include <unordered_set>
@@ -145,7 +146,8 @@ void force_table(const SheetSetup& s, const DatasheetOptions& o, Datasheet& out)
   const Jacobian J = jacob0(s.robot, out.force_pose);
   const JointVector g = gravity_torque(s.model, data, out.force_pose);
   for (std::size_t k = 0; k < 6; ++k) {
-    out.force_max[k] = tool_force_along(J, g, s.limits, axis_direction(static_cast<int>(k)));
+    out.force_max[k] =
+        tool_force_along(J, g, s.limits, axis_direction(static_cast<int>(k)), &s.model);
     if (out.force_max[k].newtons < out.force_guaranteed[k].newtons) {
       out.force_guaranteed[k] = out.force_max[k];
       out.force_guaranteed_pose[k] = out.force_pose;
@@ -157,13 +159,7 @@ void force_table(const SheetSetup& s, const DatasheetOptions& o, Datasheet& out)
 // stalled, and, `along_task`, the mean and peak along the task.
 SheetPower power_sheet(const Robot& robot, const ActuatorCatalog& catalog, const Task& task,
                        const JointVector& pose, bool along_task) {
-  Task hold = task;
-  hold.trajectory = TrajectorySpec{};
-  const std::vector<double> at(pose.data(), pose.data() + pose.size());
-  hold.trajectory.waypoints = {at, at};
-  hold.trajectory.durations = {1.0};
-  hold.trajectory.samples_per_segment = 2;
-  hold.payload = PayloadSpec{};
+  const Task hold = holding_task(task, pose, Payload{}, 0.0);
   const PowerResult held =
       power_analysis(robot, hold, sample_trajectory(hold.trajectory, &robot), catalog);
   SheetPower s;
@@ -184,6 +180,38 @@ SheetPower power_sheet(const Robot& robot, const ActuatorCatalog& catalog, const
   return s;
 }
 
+// On a wired supply the servos hold at the voltages that holding the rated payload at its worst
+// pose leaves them: the rated payload is that fixed point (payload_fixed_point), and every figure
+// of the sheet is taken at those voltages. The supply's own voltages where the arm cannot hold
+// itself (the sheet then says why).
+Robot robot_holding_rated_payload(const Robot& robot_in, const Robot& at_supply, const Task& task,
+                                  const ActuatorCatalog& catalog, const Payload& unit) {
+  if (!supply_is_wired(robot_in, task) || !TorqueLimits::any_given(at_supply, task))
+    return at_supply;
+  const PoseRegion box = joint_limit_region(at_supply);
+  JointVector pose = 0.5 * (box.lower + box.upper);  // each round's worst pose, for the next
+  Robot last = at_supply;
+  int rounds = 0;
+  try {
+    payload_fixed_point(
+        0.0,
+        [&](double m) {
+          const Task hold = holding_task(task, pose, unit, m);
+          last = robot_on_wiring(robot_in, hold, catalog,
+                                 sample_trajectory(hold.trajectory, &at_supply), m);
+          const Robot moving = with_own_actuator_masses(last);
+          const RatedPayload r =
+              rated_payload(DynamicsModel(moving), unit, TorqueLimits(moving, task), box);
+          if (r.joint >= 0) pose = r.pose;
+          return r.payload_kg;
+        },
+        rounds);
+  } catch (const NoAnswerError&) {
+    return at_supply;
+  }
+  return last;
+}
+
 }  // namespace
 
 std::optional<double> rated_figure(const std::optional<RatedPayload>& rated) {
@@ -196,7 +224,16 @@ Datasheet datasheet(const Robot& robot_in, const ActuatorCatalog& catalog,
   Datasheet out;
   const Task task = limits_task(robot_in, o);
   const Robot at_supply = robot_at_supply(robot_in, task, catalog);
-  const Robot robot = with_own_actuator_masses(at_supply);
+  // The task's payload shape, else a point mass at the tool point.
+  Payload unit;
+  if (o.task) {
+    unit = unit_payload(o.task->payload.body);
+  } else {
+    unit.mass = 1.0;
+    unit.com = at_supply.tool_point_in_payload_frame();
+  }
+  const Robot robot = with_own_actuator_masses(
+      robot_holding_rated_payload(robot_in, at_supply, task, catalog, unit));
   out.robot = robot.name();
   out.dof = robot.dof();
   masses(at_supply, out);
@@ -208,14 +245,7 @@ Datasheet datasheet(const Robot& robot_in, const ActuatorCatalog& catalog,
   const bool limited = TorqueLimits::any_given(robot, task);
   const TorqueLimits limits = limited ? TorqueLimits(robot, task) : TorqueLimits::none(robot);
   const DynamicsModel model(robot);
-  // The task's payload shape, else a point mass at the tool point.
-  Payload unit;
-  if (o.task) {
-    unit = unit_payload(o.task->payload.body);
-  } else {
-    unit.mass = 1.0;
-    unit.com = robot.tool().translation();
-  }
+  out.payload.com = unit.com;
   const SheetSetup setup{robot, limits, model, unit, limited, o.survey_poses};
   out.payload.peak_factor = task.peak_factor;
   out.payload.continuous_factor = task.continuous_factor;
@@ -234,7 +264,8 @@ Datasheet datasheet(const Robot& robot_in, const ActuatorCatalog& catalog,
     out.notes.push_back(
         "the servos' masses are added at their joints (the file's links exclude them)");
   out.notes.push_back(
-      "held still and from rest the servos' gearbox friction is not counted; it helps them hold");
+      "held still, a servo with BAM's gearbox friction gives the least torque that holds (the "
+      "friction helping); from rest (the accelerations) its friction is not counted");
   return out;
 }
 

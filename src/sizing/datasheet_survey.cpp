@@ -144,7 +144,7 @@ void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
           }
           for (std::size_t k = 0; k < 6; ++k) {
             const DirectionalForce f =
-                tool_force_along(J, g, s.limits, axis_direction(static_cast<int>(k)));
+                tool_force_along(J, g, s.limits, axis_direction(static_cast<int>(k)), &s.model);
             if (f.newtons < out.force_guaranteed[k].newtons || visited == 0) {
               out.force_guaranteed[k] = f;
               out.force_guaranteed_pose[k] = q;

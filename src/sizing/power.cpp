@@ -176,18 +176,4 @@ PowerResult power_analysis(const Robot& robot_as_named, const Task& task,
   return out;
 }
 
-Robot robot_on_its_wiring(const Robot& robot, const Task& task, const ActuatorCatalog& catalog) {
-  const Robot at_supply = in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); });
-  const std::optional<Supply>& supply = task.supply ? task.supply : robot.description().supply;
-  if (!supply || !supply->wired()) return at_supply;
-  const PowerResult power =
-      power_analysis(robot, task, sample_trajectory(task.trajectory, &at_supply), catalog);
-  RobotDescription d = at_supply.description();
-  for (std::size_t j = 0; j < d.joints.size(); ++j)
-    if (d.joints[j].actuator)
-      d.joints[j].actuator = actuator_at_lower_voltage(*d.joints[j].actuator, supply->voltage,
-                                                       power.joints[j].voltage_min);
-  return Robot(d);
-}
-
 }  // namespace armcap

@@ -54,3 +54,40 @@ def test_a_motion_timed_for_a_payload_carries_it(armcap, robot, task):
     peak = payload["peak"]
     assert peak["payload_kg"] == pytest.approx(timing["payload_kg"], rel=1e-4, abs=1e-6)
     assert peak["least_kg"] <= peak["payload_kg"] * (1.0 + AT_LIMIT) + AT_LIMIT
+
+
+ROBOT_FILES = sorted(str(p.relative_to(ROBOTS.parent)) for p in ROBOTS.glob("*.json")
+                     if json.loads(p.read_text()).get("schema", "").startswith("armcap.robot"))
+
+
+def hold_task(tmp_path, pose, com, robot):
+    """A task holding `pose` still for a second with a point mass at `com` (payload frame)."""
+    path = tmp_path / "hold.json"
+    path.write_text(json.dumps({
+        "schema": "armcap.task/1", "name": "hold the rated payload's worst pose",
+        "robot": str((ROBOTS.parent / robot).resolve()),
+        "trajectory": {"space": "joint", "profile": "cubic", "waypoints": [pose, pose],
+                       "durations": [1.0], "samples_per_segment": 2},
+        "payload": {"mass": 0.0, "com": com}}))
+    return str(path)
+
+
+@pytest.mark.parametrize("robot", ROBOT_FILES)
+def test_the_rated_payload_is_what_a_hold_at_its_worst_pose_carries(armcap, tmp_path, robot):
+    sheet = armcap.spec(robot)
+    rated = sheet["payload"]["rated"]
+    if rated["peak_kg"] is None:
+        pytest.skip("no rated payload: " + sheet["payload"].get("gap", ""))
+    task = hold_task(tmp_path, rated["worst_pose"], sheet["payload"]["payload_com"], robot)
+    # The same servo torque at rest in both (BAM's smallest |τm| that holds): the hold carries
+    # the rated payload, to the rounding of one balance (1e-9 relative).
+    held = armcap.payload(robot, task)
+    assert held["peak"]["payload_kg"] == pytest.approx(rated["peak_kg"], rel=1e-9)
+    # With a task whose payload is that point mass, spec rates the same payload: the same
+    # search over the same poses (1e-9: DIRECT and BOBYQA stop on the same iterates).
+    with_task = armcap.spec(robot, task=task)
+    assert with_task["payload"]["rated"]["peak_kg"] == pytest.approx(rated["peak_kg"], rel=1e-9)
+    # The +z force at the rated pose holds the rated mass against gravity: g·m, to rounding
+    # (where gravity is along -z: the lever bench's structure carries a vertical force).
+    if sheet["force"]["max_N"] is not None and sheet["force"]["max_N"]["+z"] is not None:
+        assert sheet["force"]["max_N"]["+z"] == pytest.approx(9.81 * rated["peak_kg"], rel=1e-9)

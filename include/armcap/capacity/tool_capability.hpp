@@ -28,9 +28,12 @@ struct DirectionalForce {
 /// The largest force f = λ·d (N) the tool exerts on what it pushes, held still at the pose
 /// whose Jacobian is J and whose gravity torques are g (the arm's own weight): the joints need
 /// τ = g + J_vᵀ·f, so λ = minⱼ (τ̄ⱼ − gⱼ·sign(cⱼ)) / |cⱼ| with c = J_vᵀ·d over the checked joints,
-/// τ̄ⱼ the peak limit at rest. 0 where the arm cannot hold itself there.
+/// τ̄ⱼ the peak limit at rest. 0 where the arm cannot hold itself there. With `model`, a joint
+/// whose servo gives BAM's gearbox friction is held by the smallest |τm| that holds (its
+/// friction helping, as everywhere at rest): λ where that reaches τ̄ⱼ.
 DirectionalForce tool_force_along(const Jacobian& J, const JointVector& g,
-                                  const TorqueLimits& limits, const Eigen::Vector3d& d);
+                                  const TorqueLimits& limits, const Eigen::Vector3d& d,
+                                  const DynamicsModel* model = nullptr);
 
 /// Each joint's largest acceleration from rest, moving alone while the others hold still, in
 /// its weaker direction (rad/s², m/s²): τ = M·eᵢ·a + g within the limits, so

@@ -166,6 +166,11 @@ class Robot {
   const Eigen::Isometry3d& tool() const { return tool_; }
   /// Last link frame -> the frame payloads are given in.
   const Eigen::Isometry3d& payload_frame() const { return payload_frame_; }
+  /// The tool point in the payload frame: where a payload's center of mass goes to sit at the
+  /// tool point (a URDF chain's payload frame is its tip link, not the last link frame).
+  Eigen::Vector3d tool_point_in_payload_frame() const {
+    return payload_frame_.inverse() * tool_.translation();
+  }
   /// Checks a joint vector has dof() finite entries; throws InputError naming `what`.
   void check_joint_vector(const JointVector& v, const char* what) const;
 

@@ -24,6 +24,7 @@
 #include "armcap/model/sweep.hpp"
 #include "armcap/model/task.hpp"
 #include "armcap/sizing/datasheet.hpp"
+#include "armcap/sizing/operating_point.hpp"
 #include "armcap/sizing/power.hpp"
 #include "armcap/sizing/sizing.hpp"
 #include "armcap/sizing/sizing_report.hpp"
@@ -45,17 +46,14 @@ struct MotionChoice {
   TimingOptions options() const;
 };
 
-/// The motion `robot` makes of `task` as `choice` times it. ArgumentError ("time_scale") where
-/// a time scale is asked of the fastest timing, which replaces the task's own.
-TrajectorySamples chosen_motion(const Robot& robot, const Task& task, const MotionChoice& choice);
+/// The motion `robot` makes of `task` as `choice` times it: the fastest timing at its operating
+/// point (fastest_motion_on_wiring, the servos of `catalog` at the task's supply). ArgumentError
+/// ("time_scale") where a time scale is asked of the fastest timing, which replaces the task's
+/// own.
+TrajectorySamples chosen_motion(const Robot& robot, const Task& task, const MotionChoice& choice,
+                                const ActuatorCatalog& catalog);
 /// One line for people saying which timing the motion has.
 std::string motion_text(const MotionChoice& choice, const TrajectorySamples& motion);
-
-/// The robot as `task` runs it: each actuator taken at the task's or the robot's supply voltage
-/// from `catalog` (robot_at_supply), or (`wired`) at the voltage the supply's wiring leaves it
-/// (robot_on_its_wiring); unchanged without a supply.
-Robot robot_for_task(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
-                     bool wired);
 
 // ---- validate --------------------------------------------------------------------------
 

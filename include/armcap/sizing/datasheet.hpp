@@ -55,6 +55,9 @@ struct SheetPayload {
   double peak_factor = 1.0, continuous_factor = 1.0;  // the safety factors they include
   SheetFigure quoted;
   std::string quoted_definition;  // "rated (peak)"
+  /// Where the payloads sit, in the robot's payload frame (m): the task's center of mass, or
+  /// the tool point.
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
 };
 
 /// A rated payload's figure (kg): none where there is no rated payload or no joint bounds it.

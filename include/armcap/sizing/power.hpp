@@ -80,11 +80,4 @@ struct PowerResult {
 PowerResult power_analysis(const Robot& robot, const Task& task, const TrajectorySamples& samples,
                            const ActuatorCatalog& catalog);
 
-/// The robot as its wiring feeds it: each servo at the supply's voltage (robot_at_supply), and,
-/// where the supply gives its output resistance or a daisy chain, at the lowest voltage the
-/// wiring leaves it along the task's own motion with the task's payload
-/// (actuator_at_lower_voltage), its envelope scaled with it: what payload and timing hold each
-/// joint to. Throws as power_analysis does.
-Robot robot_on_its_wiring(const Robot& robot, const Task& task, const ActuatorCatalog& catalog);
-
 }  // namespace armcap

@@ -1,0 +1,150 @@
+// The arm at its operating point: the servos at the voltages their wiring leaves them, the
+// payload limit and the fastest timing as fixed points of that.
+
+#include "armcap/sizing/operating_point.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "armcap/capacity/fastest_motion.hpp"
+#include "armcap/capacity/payload_exact.hpp"
+#include "armcap/core/error.hpp"
+#include "armcap/model/supply_voltage.hpp"
+#include "armcap/sizing/power.hpp"
+
+namespace armcap {
+
+Task task_carrying(const Task& task, double kg) {
+  Task out = task;
+  RigidBody& body = out.payload.body;
+  body.inertia =
+      body.mass > 0.0 ? Eigen::Matrix3d(body.inertia * (kg / body.mass)) : Eigen::Matrix3d::Zero();
+  body.mass = kg;
+  return out;
+}
+
+Task holding_task(const Task& task, const JointVector& pose, const Payload& unit, double kg) {
+  Task hold = task;
+  hold.trajectory = TrajectorySpec{};
+  const std::vector<double> at(pose.data(), pose.data() + pose.size());
+  hold.trajectory.waypoints = {at, at};
+  hold.trajectory.durations = {1.0};
+  hold.trajectory.samples_per_segment = 2;
+  hold.payload = PayloadSpec{};
+  hold.payload.body.mass = kg;
+  hold.payload.body.com = unit.com;
+  hold.payload.body.inertia = unit.inertia * kg;
+  return hold;
+}
+
+bool supply_is_wired(const Robot& robot, const Task& task) {
+  const std::optional<Supply>& supply = task.supply ? task.supply : robot.description().supply;
+  return supply && supply->wired();
+}
+
+Robot robot_on_wiring(const Robot& robot, const Task& task, const ActuatorCatalog& catalog,
+                      const TrajectorySamples& motion, double payload_kg) {
+  const Robot at_supply = in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); });
+  if (!supply_is_wired(robot, task)) return at_supply;
+  const double supply_voltage = (task.supply ? task.supply : robot.description().supply)->voltage;
+  const PowerResult power = power_analysis(robot, task_carrying(task, payload_kg), motion, catalog);
+  RobotDescription d = at_supply.description();
+  for (std::size_t j = 0; j < d.joints.size(); ++j)
+    if (d.joints[j].actuator)
+      d.joints[j].actuator = actuator_at_lower_voltage(*d.joints[j].actuator, supply_voltage,
+                                                       power.joints[j].voltage_min);
+  return Robot(d);
+}
+
+namespace {
+
+bool settled(double before, double now) {
+  return std::abs(now - before) <= kOperatingPointTolerance * std::max(std::abs(now), 1.0) + 1e-15;
+}
+
+[[noreturn]] void unsettled(const char* what) {
+  std::ostringstream msg;
+  msg << "the " << what << " does not settle on the supply's wiring within "
+      << kOperatingPointRounds
+      << " rounds: the voltage it drops moves the servos' limits more than the " << what
+      << " moves it back; check the supply's output_resistance and chain";
+  throw NoAnswerError(msg.str());
+}
+
+}  // namespace
+
+double payload_fixed_point(double m0, const std::function<double(double)>& limit_at, int& rounds) {
+  const auto gap = [&](double m) {  // h(m) = limit_at(m) − m, decreasing
+    ++rounds;
+    return limit_at(m) - m;
+  };
+  double h0 = gap(m0);
+  if (!std::isfinite(h0)) return m0 + h0;
+  // Each round ends at the robot of its own payload, so the last call is the answer's.
+  double m1 = m0 + h0, h1 = gap(m1);
+  while (!settled(m1, m1 + h1)) {
+    if (rounds >= kOperatingPointRounds) unsettled("payload limit");
+    const double slope = (h1 - h0) / (m1 - m0);
+    const double next = std::isfinite(slope) && slope < 0.0 ? m1 - h1 / slope : m1 + h1;
+    m0 = m1, h0 = h1;
+    m1 = std::max(0.0, next), h1 = gap(m1);
+  }
+  return m1 + h1;
+}
+
+WiredPayload payload_fixed_point(const Robot& robot, const Task& task,
+                                 const ActuatorCatalog& catalog, const TrajectorySamples& motion,
+                                 const std::function<double(const Robot&)>& limit) {
+  WiredPayload out;
+  const auto limit_at = [&](double m) {
+    return limit(robot_on_wiring(robot, task, catalog, motion, m));
+  };
+  if (!supply_is_wired(robot, task)) {
+    out.rounds = 1;
+    out.payload_kg = limit_at(task.payload.body.mass);
+    return out;
+  }
+  out.payload_kg = payload_fixed_point(task.payload.body.mass, limit_at, out.rounds);
+  return out;
+}
+
+OperatingPayload payload_problem_at_operating_point(const Robot& robot, const Task& task,
+                                                    const ActuatorCatalog& catalog,
+                                                    const TrajectorySamples& motion) {
+  OperatingPayload out;
+  if (!supply_is_wired(robot, task)) {
+    const Robot at_supply =
+        in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); });
+    out.problem = std::make_shared<const PayloadProblem>(at_supply, task, motion);
+    return out;
+  }
+  // Each round's problem is kept: the last one is the robot of the payload it answers.
+  out.limit = payload_fixed_point(robot, task, catalog, motion, [&](const Robot& wired) {
+    out.problem = std::make_shared<const PayloadProblem>(wired, task, motion);
+    const PayloadProblem& p = *out.problem;
+    return exact_payload_limits(p.torques, p.samples, p.limits).governing().payload_kg;
+  });
+  return out;
+}
+
+WiredTiming fastest_motion_on_wiring(const Robot& robot, const Task& task,
+                                     const ActuatorCatalog& catalog, double payload_kg,
+                                     const TimingOptions& options) {
+  const Robot at_supply = in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); });
+  WiredTiming out{at_supply, fastest_motion(at_supply, task, payload_kg, options), 1};
+  if (!supply_is_wired(robot, task)) return out;
+  // Faster motions draw more current and drop more voltage, which slows them: from the supply's
+  // voltages the durations rise to the motion whose own drop it was timed at.
+  for (;;) {
+    if (out.rounds >= kOperatingPointRounds) unsettled("fastest timing");
+    Robot next = robot_on_wiring(robot, task, catalog, out.timing.motion, payload_kg);
+    TimeOptimalTiming timing = fastest_motion(next, task, payload_kg, options);
+    ++out.rounds;
+    const bool done = settled(out.timing.duration, timing.duration);
+    out.robot = std::move(next);
+    out.timing = std::move(timing);
+    if (done) return out;
+  }
+}
+
+}  // namespace armcap
