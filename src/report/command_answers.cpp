@@ -474,6 +474,7 @@ nlohmann::json power_document(const PowerAnswer& a) {
   out["time_scale"] = a.timing.time_scale;
   out["timing"] = a.timing.name();
   out["payload_kg"] = a.task.payload.body.mass;
+  out["motion_s"] = a.samples.duration;  // the motion alone; cycle_s adds the task's rest
   return out;
 }
 
@@ -491,6 +492,7 @@ ThermalAnswer thermal_answer(const Robot& robot, Task task, const ActuatorCatalo
 
 nlohmann::json thermal_document(const ThermalAnswer& a) {
   nlohmann::json out = thermal_json(a.result, a.robot);
+  out["motion_s"] = a.samples.duration;  // the motion alone; cycle_s adds the task's rest
   out["robot"] = a.robot.name();
   out["task"] = a.task.name;
   return out;

@@ -3,6 +3,7 @@ answers it, on every bundled robot with every bundled task (both SO-101 voltages
 answers are compared. Each tolerance says why it is not zero."""
 
 import json
+import pathlib
 
 import pytest
 
@@ -91,3 +92,62 @@ def test_the_rated_payload_is_what_a_hold_at_its_worst_pose_carries(armcap, tmp_
     # (where gravity is along -z: the lever bench's structure carries a vertical force).
     if sheet["force"]["max_N"] is not None and sheet["force"]["max_N"]["+z"] is not None:
         assert sheet["force"]["max_N"]["+z"] == pytest.approx(9.81 * rated["peak_kg"], rel=1e-9)
+
+
+def task_variant(tmp_path, task, **changes):
+    """The task file with its payload's mass (kg) or other top-level keys changed, its robot
+    path kept pointing at the same file."""
+    doc = json.loads((ROBOTS.parent / task).read_text())
+    doc["robot"] = str((ROBOTS.parent / task).parent.joinpath(doc["robot"]).resolve())
+    if "mass" in changes:
+        doc.setdefault("payload", {})["mass"] = changes.pop("mass")
+    doc.update(changes)
+    path = tmp_path / pathlib.Path(task).name
+    path.write_text(json.dumps(doc))
+    return str(path)
+
+
+@pytest.mark.parametrize("robot,task", PAIRS, ids=IDS)
+def test_the_servos_at_the_payload_limit_are_at_their_limit_in_size(armcap, tmp_path, robot, task):
+    try:
+        limit = armcap.payload(robot, task)
+    except armcap.NoAnswer as e:
+        pytest.skip(f"the task's own timing is beyond the arm: {e}")
+    if limit["governs"] != "peak" or limit["limiting_joint"] is None:
+        pytest.skip("the limit is not a peak torque's")
+    limiting = limit["joints"][limit["limiting_joint"] - 1]
+    if limiting["limit_source"] == "task":
+        pytest.skip("the task sets the limit itself (its torque_limits), not the servo size judges")
+    at_limit = task_variant(tmp_path, task, mass=limit["payload_kg"])
+    sized = armcap.size(robot, at_limit)
+    joint = sized["joints"][limit["limiting_joint"] - 1]
+    # The robot's own servo carrying the payload limit: at its peak limit, within the exact
+    # method's 1e-6 (a torque that far above its limit counts as at it) and the fixed point's
+    # 1e-9 of the payload on a wired supply.
+    assert joint["given_peak_utilization"] == pytest.approx(1.0, abs=2 * AT_LIMIT)
+    # The same payload through the same motion in payload's own utilization table.
+    assert max(j["peak_utilization"] for j in limit["joints"] if j["checked"]) == \
+        pytest.approx(1.0, abs=2 * AT_LIMIT)
+
+
+@pytest.mark.parametrize("robot,task", PAIRS, ids=IDS)
+def test_every_command_times_the_fastest_motion_alike(armcap, robot, task):
+    timing = armcap.timing(robot, task)
+    # One fastest timing, whichever command asks for it (--timing optimal): the same motion,
+    # to the bit, as every command takes it from one function.
+    duration = timing["duration_s"]
+    assert armcap.payload(robot, task, timing="optimal")["duration_s"] == duration
+    try:
+        power = armcap.power(robot, task, timing="optimal")
+    except armcap.InputError as e:
+        pytest.skip(f"no power analysis of this arm: {e}")
+    assert power["motion_s"] == duration
+    rest = power["cycle_s"] - power["motion_s"]
+    assert rest >= 0.0
+    try:
+        thermal = armcap.thermal(robot, task, timing="optimal")
+    except armcap.InputError:
+        thermal = None  # no servo of the arm gives thermal data
+    if thermal is not None:
+        assert thermal["motion_s"] == duration
+        assert thermal["cycle_s"] == power["cycle_s"]
