@@ -97,6 +97,9 @@ TEST_CASE("Cartesian lines: the SainSmart arm (the wrist roll held) and the IPN 
 
   const Robot ipn = load_robot(source_path("robots/ipn_anthropomorphic_4dof.json"));
   TrajectorySpec reach = line({{0.30, -0.05, 0.10}, {0.25, 0.05, 0.05}}, {1.0}, 10001);
+  // The line takes the IPN arm's elbow 1e-4 rad past its -90° limit: the lines' accuracy is the
+  // question here, so the motion is allowed outside the limits.
+  reach.allow_outside_limits = true;
   reach.wrist_pitch = -30.0 * kPi / 180.0;
   check_line(ipn, reach);
   const TrajectorySamples s = sample_trajectory(reach, &ipn);

@@ -82,11 +82,22 @@ TEST_CASE("joint values outside their limits are warned about, with --deg sugges
   CHECK(negative.output.find("add --deg") == std::string::npos);
 }
 
-TEST_CASE("validate warns about task waypoints outside the robot's limits") {
+TEST_CASE("task waypoints outside the robot's limits: refused, or allowed and warned about") {
   ScratchDir dir;
   json task = json::parse(std::ifstream(source_path("robots/tasks/cardoso_table8_link2.json")));
   task["robot"] = kS5;
   task["trajectory"]["waypoints"] = {{0, 0, 90, 0}, {0, 90, 90, 0}};  // degrees meant, unitless
+  const std::string refused = dir.write_json("refused.json", task);
+  // Every analysis refuses the motion (exit 2), naming the first value and the likely slip.
+  for (const std::string& command : {std::string("validate"), "payload " + kS5, "timing " + kS5}) {
+    const auto r = run_cli(command + " " + refused);
+    CAPTURE(r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("refused.json: /trajectory/waypoints/0/2: joint 3 (elbow) at 90 rad") !=
+          std::string::npos);
+    CHECK(r.output.find("were degrees meant (\"90 deg\")?; and 2 more") != std::string::npos);
+  }
+  task["allow_outside_limits"] = true;
   const std::string file = dir.write_json("task.json", task);
   const auto r = run_cli("validate --json " + file);
   REQUIRE(r.exit_code == 0);

@@ -203,6 +203,15 @@ TEST_CASE("sampling by step, limit checks, and refusals") {
   s.samples_per_segment.reset();
   s.dt = 0.001;
   const Robot s5 = load_robot(test::source_path("robots/sainsmart_s5.json"));
+  // Leaving the position limits is refused unless the task allows it.
+  try {
+    sample_trajectory(s, &s5);
+    FAIL("a motion past the shoulder's 180° was sampled");
+  } catch (const InputError& e) {
+    CHECK(e.path() == "/trajectory");
+    CHECK(std::string(e.what()).find("joint 2 (shoulder)") != std::string::npos);
+  }
+  s.allow_outside_limits = true;
   const TrajectorySamples t = sample_trajectory(s, &s5);
   CHECK(t.t.size() == 2001);
   CHECK(t.t(2000) == doctest::Approx(2.0));

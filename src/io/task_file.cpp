@@ -218,22 +218,28 @@ TrajectorySpec trajectory(const JsonNode& node, JointContext& ctx) {
   return t;
 }
 
-// Each joint-space waypoint value outside the robot's position limits, with its JSON Pointer.
-void warn_waypoints_outside_limits(const JsonNode& trajectory, const TrajectorySpec& spec,
-                                   const Robot& robot, Warnings& warnings) {
-  if (spec.space != TrajectorySpace::Joint) return;
+// Each joint-space waypoint value outside the robot's position limits: its JSON Pointer and why.
+struct OutsideWaypoint {
+  std::string pointer, why;
+};
+std::vector<OutsideWaypoint> waypoints_outside_limits(const JsonNode& trajectory,
+                                                      const TrajectorySpec& spec,
+                                                      const Robot& robot) {
+  std::vector<OutsideWaypoint> out;
+  if (spec.space != TrajectorySpace::Joint) return out;
   for (std::size_t w = 0; w < spec.waypoints.size(); ++w) {
     const std::vector<double>& values = spec.waypoints[w];
     const JointVector q =
         Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
     for (const OutsideLimits& o : joints_outside_limits(robot, q)) {
       const JsonNode node = trajectory.at("waypoints").at(w).at(static_cast<std::size_t>(o.joint));
-      std::string text = node.file() + ": " + node.path() + ": " + outside_limits_text(robot, o);
+      std::string text = outside_limits_text(robot, o);
       if (o.degrees_likely && node.json().is_number())
         text += "; a plain number is radians: were degrees meant (\"" + node.shown() + " deg\")?";
-      warnings.push_back(text);
+      out.push_back({node.path(), text});
     }
   }
+  return out;
 }
 
 }  // namespace
@@ -244,7 +250,8 @@ Task load_task(const std::string& path, const Robot* robot, Warnings* warnings) 
   detail::expect_schema(root, kTaskSchema);
   root.expect_object({"schema", "name", "source", "robot", "trajectory", "payload", "torque_limits",
                       "check_joints", "safety_factor", "peak_factor", "continuous_factor",
-                      "check_rms", "search", "cycle", "supply", "ambient_temperature"});
+                      "check_rms", "search", "cycle", "supply", "ambient_temperature",
+                      "allow_outside_limits"});
   Task task;
   task.file = path;
   task.name = root.at("name").name();
@@ -260,8 +267,24 @@ Task load_task(const std::string& path, const Robot* robot, Warnings* warnings) 
   }
   JointContext ctx{robot, robot ? static_cast<std::size_t>(robot->dof()) : 0};
   task.trajectory = trajectory(root.at("trajectory"), ctx);
-  if (warnings && robot)
-    warn_waypoints_outside_limits(root.at("trajectory"), task.trajectory, *robot, *warnings);
+  if (const auto a = root.find("allow_outside_limits"))
+    task.trajectory.allow_outside_limits = a->boolean();
+  if (robot) {
+    const std::vector<OutsideWaypoint> outside =
+        waypoints_outside_limits(root.at("trajectory"), task.trajectory, *robot);
+    // A waypoint outside the limits is refused where it is written (the sampled motion is
+    // checked too, for what an interpolation overshoots), unless the task allows it.
+    if (!outside.empty() && !task.trajectory.allow_outside_limits)
+      throw InputError(path, outside.front().pointer,
+                       outside.front().why +
+                           (outside.size() > 1 ? "; and " + std::to_string(outside.size() - 1) +
+                                                     " more waypoint value(s) outside"
+                                               : std::string()) +
+                           " (\"allow_outside_limits\": true analyses such a motion anyway)");
+    if (warnings)
+      for (const OutsideWaypoint& o : outside)
+        warnings->push_back(path + ": " + o.pointer + ": " + o.why);
+  }
   if (const auto c = root.find("cycle")) {
     c->expect_object({"rest"});
     task.trajectory.rest = detail::non_negative(c->at("rest"), Dimension::Time);

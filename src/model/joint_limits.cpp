@@ -30,7 +30,9 @@ std::vector<OutsideLimits> joints_outside_limits(const Robot& robot, const Joint
   for (int i = 0; i < robot.dof() && i < q.size(); ++i) {
     const JointLimits& l = robot.joint(i).limits;
     const double v = q(i);
-    if (l.continuous || (v >= l.lower && v <= l.upper)) continue;
+    // Within the rounding of a value written out and read back (1e-12 rad or m), as the
+    // sampled motion is checked (trajectory's check_joint_limits).
+    if (l.continuous || (v >= l.lower - 1e-12 && v <= l.upper + 1e-12)) continue;
     const double as_degrees = v * kPi / 180.0;
     const bool revolute = robot.joint(i).type == JointType::Revolute;
     out.push_back(

@@ -71,7 +71,7 @@ void sample_blended(const TrajectorySpec& spec, const Robot* robot, double time_
       out.qdd(j, s) = p.qdd;
     }
   }
-  if (robot) check_joint_limits(*robot, out);
+  if (robot) check_joint_limits(*robot, spec, out);
 }
 
 }  // namespace armcap::detail

@@ -182,7 +182,7 @@ void sample_cartesian(const TrajectorySpec& spec, const Robot& robot, double tim
     out.qdd.col(k) = svd.solve(b);
     previous = q;
   }
-  check_joint_limits(robot, out);
+  check_joint_limits(robot, spec, out);
 }
 
 }  // namespace armcap::detail

@@ -6,7 +6,10 @@
 namespace armcap::detail {
 
 /// Records the first sample beyond a joint's position or velocity limit.
-void check_joint_limits(const Robot& robot, TrajectorySamples& out);
+/// Records the samples' first step outside the robot's position or velocity limits; throws an
+/// InputError at /trajectory where the motion leaves the position limits and `spec` does not
+/// allow it (a plain number read as radians where degrees were meant, usually).
+void check_joint_limits(const Robot& robot, const TrajectorySpec& spec, TrajectorySamples& out);
 
 /// Linear segments through via points with parabolic blends (blended_trajectory.cpp); the
 /// caller has checked the waypoints' length against the robot.

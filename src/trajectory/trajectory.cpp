@@ -5,6 +5,7 @@
 
 #include "armcap/core/error.hpp"
 #include "armcap/core/number_text.hpp"
+#include "armcap/model/joint_limits.hpp"
 #include "trajectory/detail.hpp"
 
 namespace armcap {
@@ -170,7 +171,7 @@ void sample_times(const TrajectorySpec& spec, const std::vector<double>& duratio
   }
 }
 
-void check_joint_limits(const Robot& robot, TrajectorySamples& out) {
+void check_joint_limits(const Robot& robot, const TrajectorySpec& spec, TrajectorySamples& out) {
   const int n = robot.dof();
   for (Eigen::Index k = 0; k < out.t.size() && !out.first_violation; ++k)
     for (int j = 0; j < n && !out.first_violation; ++j) {
@@ -184,6 +185,15 @@ void check_joint_limits(const Robot& robot, TrajectorySamples& out) {
         out.first_violation =
             LimitViolation{static_cast<std::size_t>(k), out.t(k), j, "velocity", v, *l.velocity};
     }
+  const auto& v = out.first_violation;
+  if (!v || v->what != "position" || spec.allow_outside_limits) return;
+  std::string why =
+      "the motion leaves the joints' position limits: at t = " + fixed(v->t, 4) + " s";
+  for (const OutsideLimits& o :
+       joints_outside_limits(robot, out.q.col(static_cast<Eigen::Index>(v->sample))))
+    if (o.joint == v->joint) why += ", " + outside_limits_text(robot, o);
+  throw InputError("", "/trajectory",
+                   why + " (\"allow_outside_limits\": true analyses such a motion anyway)");
 }
 
 // A motion whose speed or acceleration is beyond what armcap computes with (README, "Accepted
@@ -323,7 +333,7 @@ void sample_path(const TrajectorySpec& spec, const Robot* robot, double time_sca
       out.qdd(j, k) = p.qdd;
     }
   }
-  if (robot) detail::check_joint_limits(*robot, out);
+  if (robot) detail::check_joint_limits(*robot, spec, out);
 }
 
 }  // namespace detail

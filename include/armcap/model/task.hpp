@@ -54,6 +54,9 @@ struct TrajectorySpec {
   /// How the motion repeats (the task's "cycle"): after it the arm holds its last pose at rest
   /// for this long (s), which RMS torques and currents over the cycle count. Not time scaled.
   double rest = 0.0;
+  /// The task's "allow_outside_limits": a motion leaving the joints' position limits is
+  /// analysed (with a note) instead of refused (speed limits are checked as ever).
+  bool allow_outside_limits = false;
 };
 
 /// The fastest rest-to-rest trapezoid over a distance within |q̇| ≤ vmax, |q̈| ≤ amax
