@@ -9,9 +9,12 @@
 #include "armcap/dynamics/model.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/io/catalog_file.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/io/task_file.hpp"
 #include "armcap/kinematics/kinematics.hpp"
 #include "armcap/kinematics/workspace.hpp"
 #include "armcap/sizing/datasheet.hpp"
+#include "armcap/sizing/operating_point.hpp"
 #include "armcap/sizing/sweep.hpp"
 #include "armcap/sizing/thermal.hpp"
 #include "armcap/trajectory/time_optimal.hpp"
@@ -392,6 +395,33 @@ Runner datasheet_runner(const Robot& robot) {
   };
 }
 
+// One call = what `payload` computes of the bundled 12 V SO-101's lift, hold and lower: the
+// payload problem at its operating point (sizing/operating_point: its daisy chain's drop at the
+// payload limit, the secant method's rounds of power analysis and governing limit) and every
+// exact limit on it, or, `wired` false, the same of the arm and task with the supply's wiring
+// left out: the fixed point's cost. The robot named is not used: the wiring is that arm's.
+Runner operating_point_runner(bool wired) {
+  const std::string dir = ARMCAP_ROBOTS_DIR;
+  const ActuatorCatalog catalog = load_catalog(dir + "/actuators.json");
+  RobotDescription d = load_robot(dir + "/so101_12v.json", &catalog).description();
+  if (!wired) d.supply->output_resistance = 0.0, d.supply->chain.clear();
+  auto robot = std::make_shared<Robot>(d);
+  auto task =
+      std::make_shared<Task>(load_task(dir + "/tasks/so101_12v_lift_hold_lower.json", robot.get()));
+  auto samples =
+      std::make_shared<TrajectorySamples>(sample_trajectory(task->trajectory, robot.get()));
+  return [robot, task, samples, catalog](long long calls) {
+    double sum = 0.0;
+    for (long long c = 0; c < calls; ++c) {
+      const OperatingPayload op =
+          payload_problem_at_operating_point(*robot, *task, catalog, *samples);
+      const PayloadProblem& p = *op.problem;
+      sum += exact_payload_limits(p.torques, p.samples, p.limits).governing().payload_kg;
+    }
+    return sum;
+  };
+}
+
 }  // namespace
 
 std::vector<JointVector> random_states(const Robot& robot, std::size_t count, unsigned seed) {
@@ -442,6 +472,10 @@ const std::vector<Kernel>& kernels() {
       {"thermal_payload", "the same and its thermal payload (bisection)",
        [](const Robot& r) { return thermal_runner(r, true); }, 10},
       {"datasheet", "the datasheet (spec) with its 20,000-pose survey", datasheet_runner, 3},
+      {"payload_wired", "payload at its operating point, the 12 V SO-101's daisy chain",
+       [](const Robot&) { return operating_point_runner(true); }, 20},
+      {"payload_unwired", "the same arm and task without the wiring",
+       [](const Robot&) { return operating_point_runner(false); }, 20},
   };
   return all;
 }

@@ -643,22 +643,32 @@ const PayloadLimit& PayloadLimits::governing() const {
   return *best;
 }
 
-PayloadLimits exact_payload_limits(const PayloadTorques& torques, const TrajectorySamples& samples,
-                                   const TorqueLimits& limits) {
+namespace {
+
+// The limits side by side; the continuous one only where the task checks it, when `all` is
+// false (it cannot govern otherwise, and a servo's heat makes it the costliest).
+PayloadLimits exact_limits(const PayloadTorques& torques, const TrajectorySamples& samples,
+                           const TorqueLimits& limits, bool all) {
   bool overload = false;
   for (int j = 0; j < limits.dof(); ++j) overload = overload || limits.overload(j).has_value();
-  PayloadLimits out{exact_peak_limit(torques, samples, limits),
-                    exact_continuous_limit(torques, samples, limits),
-                    limits.checks_rms(),
-                    {},
+  PayloadLimits out{exact_peak_limit(torques, samples, limits), {}, limits.checks_rms(), {},
                     overload};
+  if (all || out.continuous_checked)
+    out.continuous = exact_continuous_limit(torques, samples, limits);
   if (overload) out.overload = exact_overload_limit(torques, samples, limits);
   return out;
 }
 
+}  // namespace
+
+PayloadLimits exact_payload_limits(const PayloadTorques& torques, const TrajectorySamples& samples,
+                                   const TorqueLimits& limits) {
+  return exact_limits(torques, samples, limits, true);
+}
+
 PayloadLimit exact_payload_limit(const PayloadTorques& torques, const TrajectorySamples& samples,
                                  const TorqueLimits& limits) {
-  return exact_payload_limits(torques, samples, limits).governing();
+  return exact_limits(torques, samples, limits, false).governing();
 }
 
 Eigen::MatrixXd torque_utilization(const PayloadTorques& torques, const TrajectorySamples& samples,

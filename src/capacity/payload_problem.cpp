@@ -42,6 +42,16 @@ PayloadProblem::PayloadProblem(const Robot& robot_in, const Task& task_in, Traje
       unit(unit_payload(task.payload.body)),
       torques(decompose(model, samples, unit)) {}
 
+PayloadProblem::PayloadProblem(const Robot& robot_in, const PayloadProblem& same_motion)
+    : robot(with_own_actuator_masses(robot_in)),
+      task(same_motion.task),
+      time_scale(same_motion.time_scale),
+      samples(same_motion.samples),
+      limits(in_file(task.file, [&] { return TorqueLimits(robot, task); })),
+      model(robot),
+      unit(same_motion.unit),
+      torques(same_motion.torques) {}
+
 bool peak_at_current_limit(const PayloadProblem& p, const PayloadLimit& peak) {
   return peak.bounded() &&
          p.limits.current_limited(peak.joint,

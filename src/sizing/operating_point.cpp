@@ -9,6 +9,7 @@
 #include "armcap/capacity/fastest_motion.hpp"
 #include "armcap/capacity/payload_exact.hpp"
 #include "armcap/core/error.hpp"
+#include "armcap/model/actuator_masses.hpp"
 #include "armcap/model/supply_voltage.hpp"
 #include "armcap/sizing/power.hpp"
 
@@ -112,18 +113,21 @@ OperatingPayload payload_problem_at_operating_point(const Robot& robot, const Ta
                                                     const ActuatorCatalog& catalog,
                                                     const TrajectorySamples& motion) {
   OperatingPayload out;
-  if (!supply_is_wired(robot, task)) {
-    const Robot at_supply =
-        in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); });
-    out.problem = std::make_shared<const PayloadProblem>(at_supply, task, motion);
-    return out;
-  }
-  // Each round's problem is kept: the last one is the robot of the payload it answers.
+  const Robot at_supply = in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); });
+  out.problem = std::make_shared<const PayloadProblem>(at_supply, task, motion);
+  if (!supply_is_wired(robot, task)) return out;
+  // The wiring moves the servos' voltages, so their limits, not the torques the motion needs:
+  // each round judges the same torques against the limits at its payload's voltages.
+  const PayloadProblem& at_full_voltage = *out.problem;
+  Robot last = at_supply;
   out.limit = payload_fixed_point(robot, task, catalog, motion, [&](const Robot& wired) {
-    out.problem = std::make_shared<const PayloadProblem>(wired, task, motion);
-    const PayloadProblem& p = *out.problem;
-    return exact_payload_limits(p.torques, p.samples, p.limits).governing().payload_kg;
+    last = wired;
+    const TorqueLimits limits =
+        in_file(task.file, [&] { return TorqueLimits(with_own_actuator_masses(wired), task); });
+    return exact_payload_limit(at_full_voltage.torques, at_full_voltage.samples, limits)
+        .payload_kg;
   });
+  out.problem = std::make_shared<const PayloadProblem>(last, at_full_voltage);
   return out;
 }
 

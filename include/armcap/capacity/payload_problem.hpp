@@ -25,6 +25,10 @@ class PayloadProblem {
   /// The same on a given motion of the task's path (its fastest timing, fastest_motion), at time
   /// scale 1.
   PayloadProblem(const Robot& robot, const Task& task, TrajectorySamples motion);
+  /// The same task and motion as `same_motion` on `robot`, whose servos differ from its only in
+  /// the voltage they run at (their envelopes and currents, not their masses, armature or
+  /// friction): the torques are the same, copied rather than computed again.
+  PayloadProblem(const Robot& robot, const PayloadProblem& same_motion);
   PayloadProblem(const PayloadProblem&) = delete;
   PayloadProblem& operator=(const PayloadProblem&) = delete;
 
