@@ -12,6 +12,7 @@
 #include "armcap/core/number_text.hpp"
 #include "armcap/model/electrical.hpp"
 #include "armcap/model/joint_text.hpp"
+#include "armcap/model/supply_voltage.hpp"
 #include "armcap/model/thermal_cycle.hpp"
 #include "armcap/model/torque_limits.hpp"
 
@@ -82,6 +83,37 @@ JointSizing choose(const Robot& robot, int j, const TrajectorySamples& samples,
                          who + " has one");
   out.chosen = *best;
   return out;
+}
+
+// The candidates: every catalog entry as described, or, where the task's supply (else the
+// robot's) sets one voltage for the arm, each servo family once at that voltage, its entry
+// there or linear between two (actuator_at_voltage), a family the catalog does not describe
+// around it left out, as the sweep leaves it out: no servo is judged at a voltage it does not
+// run at.
+CatalogEntries candidates_at_supply(const Robot& robot, const Task& task,
+                                    const ActuatorCatalog& catalog) {
+  CatalogEntries entries;
+  const std::optional<Supply>& supply = task.supply ? task.supply : robot.description().supply;
+  std::vector<std::string> families;
+  for (const Actuator& a : catalog.actuators) {
+    if (!supply) {
+      entries.push_back(std::make_shared<const Actuator>(a));
+      continue;
+    }
+    const std::string family = a.name.substr(0, a.name.rfind('@'));
+    if (std::find(families.begin(), families.end(), family) != families.end()) continue;
+    families.push_back(family);
+    try {
+      entries.push_back(
+          std::make_shared<const Actuator>(actuator_at_voltage(a, supply->voltage, catalog, "")));
+    } catch (const InputError&) {  // not described around the supply's voltage
+    }
+  }
+  if (entries.empty())
+    throw InputError(
+        catalog.file, "/actuators",
+        "no servo of the catalog is described at the supply's " + fixed(supply->voltage, 2) + " V");
+  return entries;
 }
 
 }  // namespace
@@ -165,9 +197,7 @@ SizingResult size_actuators(const Robot& robot, const TrajectorySamples& samples
   SizingResult out;
   out.actuator_masses_added = !robot.description().link_masses_include_actuators;
   out.joints.resize(static_cast<std::size_t>(n));
-  CatalogEntries entries;
-  for (const Actuator& a : catalog.actuators)
-    entries.push_back(std::make_shared<const Actuator>(a));
+  const CatalogEntries entries = candidates_at_supply(robot, task, catalog);
   std::vector<const Actuator*> chosen(static_cast<std::size_t>(n), nullptr);
   // The requirements of the arm as it is now: recomputed only when a chosen actuator's mass has
   // changed the arm (never when the link masses already include the actuators).

@@ -151,3 +151,34 @@ def test_every_command_times_the_fastest_motion_alike(armcap, robot, task):
     if thermal is not None:
         assert thermal["motion_s"] == duration
         assert thermal["cycle_s"] == power["cycle_s"]
+
+
+def volts(text):
+    return float(str(text).split()[0])
+
+
+def described_voltages():
+    """Each servo family of the bundled catalog and the voltages its entries are described at."""
+    families = {}
+    for a in json.loads((ROBOTS / "actuators.json").read_text())["actuators"]:
+        families.setdefault(a["name"].split("@")[0], []).append(volts(a["voltage"]))
+    return families
+
+
+@pytest.mark.parametrize("robot,task", PAIRS, ids=IDS)
+def test_size_judges_candidates_at_a_voltage_they_are_described_at(armcap, robot, task):
+    supply = (json.loads((ROBOTS.parent / task).read_text()).get("supply")
+              or json.loads((ROBOTS.parent / robot).read_text()).get("supply"))
+    if not supply:
+        pytest.skip("no supply: each candidate keeps its own voltage")
+    voltage = volts(supply["voltage"])
+    try:
+        sized = armcap.size(robot, task)
+    except armcap.NoAnswer as e:
+        pytest.skip(f"nothing fits: {e}")
+    families = described_voltages()
+    for joint in sized["joints"]:
+        described = families[joint["actuator"].split("@")[0]]
+        # The catalog's own figures: the family is described at the supply's voltage, or on
+        # both sides of it (armcap takes it linear between them), as sweep requires.
+        assert min(described) - 1e-9 <= voltage <= max(described) + 1e-9, joint["actuator"]
