@@ -651,8 +651,8 @@ PayloadLimits exact_limits(const PayloadTorques& torques, const TrajectorySample
                            const TorqueLimits& limits, bool all) {
   bool overload = false;
   for (int j = 0; j < limits.dof(); ++j) overload = overload || limits.overload(j).has_value();
-  PayloadLimits out{exact_peak_limit(torques, samples, limits), {}, limits.checks_rms(), {},
-                    overload};
+  PayloadLimits out{
+      exact_peak_limit(torques, samples, limits), {}, limits.checks_rms(), {}, overload};
   if (all || out.continuous_checked)
     out.continuous = exact_continuous_limit(torques, samples, limits);
   if (overload) out.overload = exact_overload_limit(torques, samples, limits);

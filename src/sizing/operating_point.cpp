@@ -124,8 +124,7 @@ OperatingPayload payload_problem_at_operating_point(const Robot& robot, const Ta
     last = wired;
     const TorqueLimits limits =
         in_file(task.file, [&] { return TorqueLimits(with_own_actuator_masses(wired), task); });
-    return exact_payload_limit(at_full_voltage.torques, at_full_voltage.samples, limits)
-        .payload_kg;
+    return exact_payload_limit(at_full_voltage.torques, at_full_voltage.samples, limits).payload_kg;
   });
   out.problem = std::make_shared<const PayloadProblem>(last, at_full_voltage);
   return out;
