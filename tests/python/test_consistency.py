@@ -182,3 +182,21 @@ def test_size_judges_candidates_at_a_voltage_they_are_described_at(armcap, robot
         # The catalog's own figures: the family is described at the supply's voltage, or on
         # both sides of it (armcap takes it linear between them), as sweep requires.
         assert min(described) - 1e-9 <= voltage <= max(described) + 1e-9, joint["actuator"]
+
+
+@pytest.mark.parametrize("robot,task", PAIRS, ids=IDS)
+def test_the_fastest_motion_draws_what_its_wiring_can_deliver(armcap, robot, task):
+    if "torque_limits" in json.loads((ROBOTS.parent / task).read_text()):
+        pytest.skip("the task times the motion to its own torque limits, not the servos'")
+    try:
+        power = armcap.power(robot, task, timing="optimal")
+    except armcap.InputError as e:
+        pytest.skip(f"no power analysis of this arm: {e}")
+    for joint in power["joints"]:
+        # A PWM drive draws from the supply its duty (at most 1) times the motor current.
+        assert joint["current_peak_A"] <= joint["motor_current_peak_A"] * (1 + 1e-9)
+        # The motor current within what the lowest voltage the wiring leaves can drive through
+        # the winding (V/R, the stall current there): the timing was solved at those voltages,
+        # to the fixed point's 1e-9 and the exact limits' 1e-6.
+        drivable = joint["voltage_min_V"] / joint["resistance_ohm"]
+        assert joint["motor_current_peak_A"] <= drivable * (1 + 2 * AT_LIMIT)
