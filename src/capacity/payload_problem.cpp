@@ -1,5 +1,7 @@
 #include "armcap/capacity/payload_problem.hpp"
 
+#include "armcap/capacity/payload_thermal.hpp"
+
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -70,10 +72,28 @@ std::vector<JointUtilization> joint_utilization(const PayloadProblem& p, double 
     for (Eigen::Index i = 0; i < tau.size(); ++i) tau(i) = p.torques.servo_torque(j, i, m).torque;
     const double peak_torque = tau.cwiseAbs().maxCoeff(&t);
     const double rms = w.rms(tau, p.torques.servo_hold(j, m).torque);
-    out.push_back({j, peak_torque, static_cast<std::size_t>(t), peak, static_cast<std::size_t>(k),
-                   std::abs(tau(k)), u.row(j).transpose(), rms,
-                   p.limits.has_rating(j) ? rms / p.limits.rms(j)
-                                          : std::numeric_limits<double>::quiet_NaN()});
+    JointUtilization joint{
+        j,
+        peak_torque,
+        static_cast<std::size_t>(t),
+        peak,
+        static_cast<std::size_t>(k),
+        std::abs(tau(k)),
+        u.row(j).transpose(),
+        rms,
+        p.limits.has_rating(j) ? rms / p.limits.rms(j) : std::numeric_limits<double>::quiet_NaN(),
+        false};
+    if (const auto& heat = p.limits.heat(j)) {
+      // The basis the continuous limit has (exact_continuous_limit): the heat, its torques
+      // times the continuous factor.
+      const double ambient = p.limits.ambient(), room = heat->network.limit - ambient;
+      const double hottest = steady_state_peak(p.torques, p.samples, j, *heat, ambient, m,
+                                               p.limits.continuous_factor());
+      joint.rms_utilization =
+          room > 0.0 ? (hottest - ambient) / room : std::numeric_limits<double>::infinity();
+      joint.thermal = true;
+    }
+    out.push_back(std::move(joint));
   }
   return out;
 }

@@ -47,10 +47,7 @@ void print_limits(std::ostream& out, const PayloadProblem& p, const PayloadLimit
   if (l.overload_checked)
     out << "\n  overload limit (a servo above its overload threshold for its protection time): "
         << limit_text(p, l.overload);
-  out << "\n  continuous limit ("
-      << (l.continuous.thermal
-              ? "the servo's heat: its winding within its temperature limit, the cycle repeated"
-              : "RMS over the cycle against the continuous rating")
+  out << "\n  continuous limit (" << continuous_basis_text(l.continuous.thermal)
       << "): " << limit_text(p, l.continuous) << "\n  governing: the " << l.governing_name()
       << " limit"
       << (l.continuous_checked
@@ -83,7 +80,8 @@ void print_utilization(std::ostream& out, const PayloadProblem& p,
                    std::isfinite(j.peak_utilization) ? utilization_text(j.peak_utilization)
                                                      : "beyond no-load speed !",
                    fixed(j.torque_at_peak_utilization, 4) + " N·m", at(j.peak_sample),
-                   fixed(j.rms_torque, 4) + " N·m", utilization_text(j.rms_utilization)});
+                   fixed(j.rms_torque, 4) + " N·m",
+                   utilization_text(j.rms_utilization) + (j.thermal ? " heat" : "")});
   out << "\nwith " << kg(std::isfinite(payload_kg) ? payload_kg : 0.0) << " along the motion:\n";
   table.print(out);
   const bool over = std::any_of(u.begin(), u.end(), [](const JointUtilization& j) {

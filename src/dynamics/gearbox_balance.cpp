@@ -211,10 +211,12 @@ double sign_of(double v) {
   return (v > 0.0) - (v < 0.0);
 }
 
-// The balance's sign s: that of q̇; where q̇ = 0, of the path's direction, else of q̈ (the joint
-// starting from rest); 0 at rest.
+// The balance's sign s: that of q̇; where q̇ = 0 and q̈ ≠ 0 (arriving or leaving), of the path's
+// direction, else of q̈ (the joint starting from rest); 0 at rest (q̇ = q̈ = 0), where the
+// friction holds.
 double moving_sign(const GearboxMotion& motion) {
   if (motion.speed != 0.0) return sign_of(motion.speed);
+  if (motion.acceleration == 0.0) return 0.0;
   return motion.heading != 0.0 ? sign_of(motion.heading) : sign_of(motion.acceleration);
 }
 

@@ -335,10 +335,9 @@ void payload_section(std::ostringstream& md, const Report& r) {
       return num(x.payload_kg, 4, "kg") + ", joint " + std::to_string(x.joint + 1);
     };
     md << "Peak limit (the torque-speed envelope at every instant): " << limit(l.peak)
-       << "; continuous limit (the RMS torque over the cycle"
+       << "; continuous limit (" << continuous_basis_text(l.continuous.thermal)
        << (p.samples.rest > 0.0 ? ", " + num(p.samples.rest, 3, "s") + " of rest included" : "")
-       << ", against the continuous rating): " << limit(l.continuous) << ". The "
-       << l.governing_name() << " limit governs"
+       << "): " << limit(l.continuous) << ". The " << l.governing_name() << " limit governs"
        << (l.continuous_checked ? " (the task checks both)."
                                 : " (the task checks peak torques only, check_rms false).")
        << "\n\n";

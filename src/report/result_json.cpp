@@ -173,6 +173,7 @@ json utilization_json(const PayloadProblem& p, const std::vector<JointUtilizatio
          {"torque_at_peak_utilization_Nm", j.torque_at_peak_utilization},
          {"rms_torque_Nm", j.rms_torque},
          {"rms_utilization", optional_number(j.rms_utilization)},
+         {"continuous_basis", j.thermal ? "thermal" : "rms_rating"},
          {"utilization", vector_json(j.utilization)}});
   return joints;
 }

@@ -200,3 +200,27 @@ def test_the_fastest_motion_draws_what_its_wiring_can_deliver(armcap, robot, tas
         # to the fixed point's 1e-9 and the exact limits' 1e-6.
         drivable = joint["voltage_min_V"] / joint["resistance_ohm"]
         assert joint["motor_current_peak_A"] <= drivable * (1 + 2 * AT_LIMIT)
+
+
+@pytest.mark.parametrize("robot,task", PAIRS, ids=IDS)
+def test_heat_gives_one_continuous_verdict(armcap, robot, task):
+    try:
+        limit = armcap.payload(robot, task)
+    except armcap.NoAnswer as e:
+        pytest.skip(f"the task's own timing is beyond the arm: {e}")
+    if limit["continuous"]["basis"] != "thermal":
+        pytest.skip("no servo of the arm gives thermal data")
+    # thermal's payload and payload's continuous limit: one bisection of one heat model on the
+    # same motion, to the bit.
+    assert armcap.thermal(robot, task)["thermal_payload_kg"] == limit["continuous"]["payload_kg"]
+    # payload's table judges each servo at the payload limit on that basis: its heat beyond
+    # its limit exactly when the payload is above the continuous limit (the bisection's 1e-6 of
+    # the payload moves the heat by less than 1e-5 of its rise).
+    heat = limit["continuous"]["payload_kg"]
+    checked = [j for j in limit["joints"] if j["checked"]]
+    assert all(j["continuous_basis"] == "thermal" for j in checked)
+    hottest = max(j["rms_utilization"] for j in checked)
+    if limit["payload_kg"] <= heat * (1 - 1e-5):
+        assert hottest <= 1.0
+    elif limit["payload_kg"] >= heat * (1 + 1e-5):
+        assert hottest > 1.0

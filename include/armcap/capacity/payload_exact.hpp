@@ -131,6 +131,13 @@ PayloadLimit exact_continuous_limit(const PayloadTorques& torques, const Traject
 PayloadLimit exact_overload_limit(const PayloadTorques& torques, const TrajectorySamples& samples,
                                   const TorqueLimits& limits);
 
+/// What a continuous limit holds the servos to, for people, in every command and the report:
+/// the heat where a servo's thermal data judged it (PayloadLimit::thermal), else its RMS rating.
+inline const char* continuous_basis_text(bool thermal) {
+  return thermal ? "the servo's heat: its winding within its temperature limit, the cycle repeated"
+                 : "the RMS torque over the cycle against the continuous rating";
+}
+
 /// Both limits side by side, and the one the task's checks ask for: the peak, or the lower of
 /// the two when the task checks RMS (check_rms).
 struct PayloadLimits {

@@ -56,9 +56,13 @@ struct JointUtilization {
   double torque_at_peak_utilization = 0.0;  // |τ| there, N·m (N): the limit is speed-dependent
   Eigen::VectorXd utilization;              // at every sample
   double rms_torque = 0.0;                  // over the cycle (the rest included), N·m (N)
-  /// rms_torque against the continuous rating over the continuous factor, whether or not the
-  /// task checks it (above 1 the servo overheats on a repeating cycle); NaN without a rating.
+  /// The continuous utilization, whether or not the task checks it (above 1 the servo
+  /// overheats on a repeating cycle), on the basis its continuous limit has: where the servo
+  /// gives thermal data (`thermal`), the winding's rise in the periodic steady state over the
+  /// rise its limit allows, as size judges it; else rms_torque against the continuous rating
+  /// over the continuous factor. NaN without either.
   double rms_utilization = 0.0;
+  bool thermal = false;
 };
 
 /// Every joint's utilization along the motion with `payload_kg` (an unbounded payload is shown

@@ -6,9 +6,9 @@
 //
 //   armature·q̈ = τm + τe − s·(F(τm, τe, q̇) + d·|q̇|),  i.e.  τm = τj + d·q̇ + s·F(τm, τe, q̇),
 //
-// s the sign of q̇; where q̇ = 0 on a path, that of the path's direction (a joint arriving at rest
-// keeps the friction of its arrival, one leaving takes that of its departure); otherwise that of
-// q̈, the joint starting from rest. At rest (q̇ = q̈ = 0) the friction holds
+// s the sign of q̇; where q̇ = 0 and q̈ ≠ 0 on a path, that of the path's direction (a joint
+// arriving at rest keeps the friction of its arrival, one leaving takes that of its departure);
+// otherwise that of q̈, the joint starting from rest. At rest (q̇ = q̈ = 0) the friction holds
 // what it can: τm is the smallest |τm| with |τm + τe| ≤ F(τm, τe, 0). F is BAM's budget, linear
 // or quadratic on each piece of the (τm, τe) plane, so the balance is solved piece by piece,
 // exactly: no iteration.
@@ -45,8 +45,9 @@ struct GearboxMotion {
   double speed = 0.0, acceleration = 0.0;  // q̇, q̈
   double armature_torque = 0.0;            // armature·q̈: what drives the servo's own rotor
   double stribeck = 0.0;                   // BAM's Stribeck coefficient at the speed
-  // Where q̇ = 0 on a path: the sign of its tangent q' (the way the joint arrives or leaves),
-  // which sets the friction's direction before q̈'s does. 0 off a path.
+  // Where q̇ = 0 and q̈ ≠ 0 on a path: the sign of its tangent q' (the way the joint arrives or
+  // leaves), which sets the friction's direction before q̈'s does; at rest (q̇ = q̈ = 0) the
+  // friction holds whatever it is. 0 off a path.
   double heading = 0.0;
 };
 GearboxMotion gearbox_motion(const GearboxFriction& f, double armature_torque, double speed,
