@@ -8,6 +8,7 @@
 #include "armcap/dynamics/model.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/model/joint_text.hpp"
+#include "armcap/model/supply_voltage.hpp"
 
 namespace armcap {
 
@@ -98,6 +99,7 @@ std::vector<std::string> lint_robot(const Robot& robot) {
                       fixed(std::abs(hold(i)), 3) + effort_unit(robot.joint(i)) +
                       ", more than its limit of " + fixed(*limit, 3) + effort_unit(robot.joint(i)));
   }
+  if (const auto w = mixed_voltages_warning(robot)) found.push_back(*w);
   return found;
 }
 

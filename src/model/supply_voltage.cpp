@@ -72,6 +72,31 @@ Actuator actuator_at_voltage(const Actuator& actuator, double voltage,
                                 : ""));
 }
 
+std::optional<std::string> mixed_voltages_warning(const Robot& robot) {
+  if (robot.description().supply) return std::nullopt;
+  std::vector<std::pair<double, std::string>> groups;  // voltage, its joints (from 1)
+  for (int j = 0; j < robot.dof(); ++j) {
+    const auto& a = robot.joint(j).actuator;
+    if (!a) continue;
+    const auto same = [&](const auto& g) {
+      return std::abs(g.first - a->voltage) <= 1e-9 * g.first;
+    };
+    auto g = std::find_if(groups.begin(), groups.end(), same);
+    if (g == groups.end()) g = groups.insert(groups.end(), {a->voltage, ""});
+    g->second += (g->second.empty() ? "" : ", ") + std::to_string(j + 1);
+  }
+  if (groups.size() < 2) return std::nullopt;
+  std::sort(groups.begin(), groups.end());
+  std::string list;
+  for (const auto& [v, joints] : groups)
+    list += (list.empty() ? "" : "; ") + fixed(v, 2) + " V: joint" +
+            (joints.find(',') == std::string::npos ? " " : "s ") + joints;
+  return "the servos are described at different voltages (" + list +
+         ") and the robot gives no supply, so each is analysed at its own voltage, a bus no arm "
+         "has: give a \"supply\" (which takes every servo at its voltage, or says which the "
+         "catalog does not describe there)";
+}
+
 Robot robot_at_supply(const Robot& robot, const Task& task, const ActuatorCatalog& catalog) {
   const std::optional<Supply>& supply = task.supply ? task.supply : robot.description().supply;
   if (!supply) return robot;

@@ -224,3 +224,21 @@ def test_heat_gives_one_continuous_verdict(armcap, robot, task):
         assert hottest <= 1.0
     elif limit["payload_kg"] >= heat * (1 + 1e-5):
         assert hottest > 1.0
+
+
+def test_servos_of_several_voltages_without_a_supply_are_said_so(armcap, tmp_path):
+    import subprocess
+    from conftest import program
+    doc = json.loads((ROBOTS / "so101.json").read_text())
+    doc["urdf"] = str((ROBOTS / doc["urdf"]).resolve())
+    doc["actuators"]["wrist_roll"] = "XM430-W350"  # 12 V among the 7.4 V STS3215-C001s
+    path = tmp_path / "mixed.json"
+    path.write_text(json.dumps(doc))
+    said = "described at different voltages (7.40 V: joints 1, 2, 3, 4; 12.00 V: joint 5)"
+    done = subprocess.run([program(), "validate", str(path), "--catalog",
+                           str(ROBOTS / "actuators.json")], capture_output=True, text=True,
+                          check=False)
+    assert said in done.stdout + done.stderr
+    # The module's validate gives the same warning.
+    files = armcap.validate([str(path)], catalog=str(ROBOTS / "actuators.json"))["files"]
+    assert any(said in w for w in files[0]["warnings"])

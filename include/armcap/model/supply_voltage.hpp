@@ -2,6 +2,7 @@
 // Servos at a supply's voltage: a catalog describes a servo at one or more voltages, and the
 // supply an arm runs from picks the figures every analysis uses.
 
+#include <optional>
 #include <string>
 
 #include "armcap/model/actuator.hpp"
@@ -21,6 +22,12 @@ Actuator actuator_at_voltage(const Actuator& actuator, double voltage,
 /// task's supply, else the robot's; the robot unchanged when neither gives one. What every
 /// analysis of the task runs on, so payload, size and power see the same servos.
 Robot robot_at_supply(const Robot& robot, const Task& task, const ActuatorCatalog& catalog);
+
+/// Where the robot gives no supply and its servos are described at different voltages (an
+/// XM430 at 12 V among 7.4 V STS3215s): each is then analysed at its own voltage, a bus no arm
+/// has; the warning says which joints run at which voltage and what to give. None otherwise (a
+/// supply takes every servo at its voltage, or refuses one the catalog does not describe there).
+std::optional<std::string> mixed_voltages_warning(const Robot& robot);
 
 /// The servo `at_supply` (its figures at `supply_voltage`) at the lower `voltage` its wiring
 /// leaves it: the same motor (electrical.hpp: k_t, R, k_e, I₀) with I_stall = V/R, τ_stall =
