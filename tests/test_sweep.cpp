@@ -57,6 +57,26 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
+// The front by brute force over the designs `counts` keeps (a payload among them): a design is
+// on it unless another kept one carries at least as much with at most as much servo mass, and is
+// better in one. Their indices, in the designs' order.
+std::vector<std::size_t> brute_force_front(const std::vector<json>& designs,
+                                           const std::function<bool(const json&)>& counts) {
+  std::vector<std::size_t> expected;
+  for (const json& a : designs) {
+    if (!counts(a)) continue;
+    bool dominated = false;
+    for (const json& b : designs) {
+      if (!counts(b)) continue;
+      const double pa = a["payload_kg"], pb = b["payload_kg"], ma = a["actuator_mass_kg"],
+                   mb = b["actuator_mass_kg"];
+      if (pb >= pa && mb <= ma && (pb > pa || mb < ma)) dominated = true;
+    }
+    if (!dominated) expected.push_back(a["index"]);
+  }
+  return expected;
+}
+
 }  // namespace
 
 TEST_CASE("sweep: shards hold every design once, and threads give the same bytes") {
@@ -98,22 +118,9 @@ TEST_CASE("pareto: the front equals a brute-force one over the sweep's designs")
   // Brute force: a design is on the front unless another carries at least as much with at most
   // as much servo mass, and is better in one; by default among the feasible designs only.
   const auto brute_force = [&](bool all) {
-    std::vector<std::size_t> expected;
-    const auto counts = [&](const json& d) {
+    return brute_force_front(designs, [&](const json& d) {
       return d["payload_kg"].is_number() && (all || d["feasible"].get<bool>());
-    };
-    for (const json& a : designs) {
-      if (!counts(a)) continue;
-      bool dominated = false;
-      for (const json& b : designs) {
-        if (!counts(b)) continue;
-        const double pa = a["payload_kg"], pb = b["payload_kg"], ma = a["actuator_mass_kg"],
-                     mb = b["actuator_mass_kg"];
-        if (pb >= pa && mb <= ma && (pb > pa || mb < ma)) dominated = true;
-      }
-      if (!dominated) expected.push_back(a["index"]);
-    }
-    return expected;
+    });
   };
   const auto feasible = run_cli("--json pareto " + dir.path("d.jsonl"));
   const auto all = run_cli("--json pareto --all " + dir.path("d.jsonl"));
@@ -635,22 +642,9 @@ TEST_CASE("pareto --where and --group-by: the fronts of the designs with those a
   // Brute force over the designs a predicate keeps: feasible, and not dominated in payload up and
   // servo mass down by another kept one.
   const auto front_of = [&](const std::function<bool(const json&)>& keep) {
-    std::vector<std::size_t> expected;
-    const auto counts = [&](const json& d) {
+    return brute_force_front(designs, [&](const json& d) {
       return keep(d) && d["payload_kg"].is_number() && d["feasible"].get<bool>();
-    };
-    for (const json& a : designs) {
-      if (!counts(a)) continue;
-      bool dominated = false;
-      for (const json& b : designs) {
-        if (!counts(b)) continue;
-        const double pa = a["payload_kg"], pb = b["payload_kg"], ma = a["actuator_mass_kg"],
-                     mb = b["actuator_mass_kg"];
-        if (pb >= pa && mb <= ma && (pb > pa || mb < ma)) dominated = true;
-      }
-      if (!dominated) expected.push_back(a["index"]);
-    }
-    return expected;
+    });
   };
   const auto pareto = [&](const std::string& options) {
     const auto r = run_cli("--json pareto " + dir.path("d.jsonl") + " " + options);

@@ -98,7 +98,7 @@ std::optional<std::string> mixed_voltages_warning(const Robot& robot) {
 }
 
 Robot robot_at_supply(const Robot& robot, const Task& task, const ActuatorCatalog& catalog) {
-  const std::optional<Supply>& supply = task.supply ? task.supply : robot.description().supply;
+  const std::optional<Supply>& supply = task_supply(robot, task);
   if (!supply) return robot;
   const std::string where = task.supply ? "/supply" : "supply";
   RobotDescription d = robot.description();

@@ -39,7 +39,7 @@ Task holding_task(const Task& task, const JointVector& pose, const Payload& unit
 }
 
 bool supply_is_wired(const Robot& robot, const Task& task) {
-  const std::optional<Supply>& supply = task.supply ? task.supply : robot.description().supply;
+  const std::optional<Supply>& supply = task_supply(robot, task);
   return supply && supply->wired();
 }
 
@@ -47,7 +47,7 @@ Robot robot_on_wiring(const Robot& robot, const Task& task, const ActuatorCatalo
                       const TrajectorySamples& motion, double payload_kg) {
   const Robot at_supply = in_file(task.file, [&] { return robot_at_supply(robot, task, catalog); });
   if (!supply_is_wired(robot, task)) return at_supply;
-  const double supply_voltage = (task.supply ? task.supply : robot.description().supply)->voltage;
+  const double supply_voltage = task_supply(robot, task)->voltage;
   const PowerResult power = power_analysis(robot, task_carrying(task, payload_kg), motion, catalog);
   RobotDescription d = at_supply.description();
   for (std::size_t j = 0; j < d.joints.size(); ++j)

@@ -23,7 +23,7 @@ PowerResult power_analysis(const Robot& robot_as_named, const Task& task,
   const Robot robot =
       in_file(task.file, [&] { return robot_at_supply(robot_as_named, task, catalog); });
   const int n = robot.dof();
-  out.supply = task.supply ? task.supply : robot.description().supply;
+  out.supply = task_supply(robot, task);
   const std::optional<Supply>& supply = out.supply;
   std::map<std::string, std::vector<int>> without_no_load;  // actuator -> joints (from 1)
   for (int j = 0; j < n; ++j) {

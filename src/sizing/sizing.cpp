@@ -93,7 +93,7 @@ JointSizing choose(const Robot& robot, int j, const TrajectorySamples& samples,
 CatalogEntries candidates_at_supply(const Robot& robot, const Task& task,
                                     const ActuatorCatalog& catalog) {
   CatalogEntries entries;
-  const std::optional<Supply>& supply = task.supply ? task.supply : robot.description().supply;
+  const std::optional<Supply>& supply = task_supply(robot, task);
   std::vector<std::string> families;
   for (const Actuator& a : catalog.actuators) {
     if (!supply) {

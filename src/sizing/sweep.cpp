@@ -40,7 +40,7 @@ SweepEvaluator::SweepEvaluator(const SweepSpec& spec, const Robot& robot, const 
   // One arm runs from one supply: with one, every candidate is taken at its voltage (refused
   // where the catalog does not reach it, as power refuses it); without, each candidate keeps its
   // own voltage, which a design of several voltages cannot have, so the sweep says so.
-  const std::optional<Supply>& supply = task.supply ? task.supply : robot.description().supply;
+  const std::optional<Supply>& supply = task_supply(robot, task);
   std::vector<double> voltages;
   for (int j = 0; j < robot.dof(); ++j) {
     const auto& own = robot.joint(j).actuator;

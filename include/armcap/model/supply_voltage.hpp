@@ -18,6 +18,12 @@ namespace armcap {
 Actuator actuator_at_voltage(const Actuator& actuator, double voltage,
                              const ActuatorCatalog& catalog, const std::string& where);
 
+/// The supply every analysis of the task runs from: the task's, else the robot's; none when
+/// neither gives one.
+inline const std::optional<Supply>& task_supply(const Robot& robot, const Task& task) {
+  return task.supply ? task.supply : robot.description().supply;
+}
+
 /// The robot with each joint's actuator taken at the supply's voltage (actuator_at_voltage): the
 /// task's supply, else the robot's; the robot unchanged when neither gives one. What every
 /// analysis of the task runs on, so payload, size and power see the same servos.
