@@ -53,6 +53,27 @@ class ScratchDir {
   std::filesystem::path dir_;
 };
 
+/// A copy of the bundled catalog in `dir` (with the BAM files it names), each entry passed to
+/// `edit` first; returns its path, for `--catalog`.
+inline std::string edited_catalog(const ScratchDir& dir,
+                                  const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json catalog =
+      nlohmann::json::parse(read_file(source_path("robots/actuators.json")), nullptr, true, true);
+  for (auto& a : catalog["actuators"]) edit(a);
+  if (!std::filesystem::exists(dir.path("bam")))
+    std::filesystem::copy(source_path("robots/bam"), dir.path("bam"),
+                          std::filesystem::copy_options::recursive);
+  return dir.write_json("actuators.json", catalog);
+}
+
+/// The bundled catalog with the STS3215-C001 as its maker describes it, judged over a cycle by
+/// its rated 5 kgf·cm: without the heat network the catalog estimates for it.
+inline std::string catalog_without_c001_heat(const ScratchDir& dir) {
+  return edited_catalog(dir, [](nlohmann::json& a) {
+    if (a["name"] == "STS3215-C001") a.erase("thermal");
+  });
+}
+
 /// Runs `load` and checks it throws an InputError at `path` whose message contains `text`.
 inline void check_input_error(const std::function<void()>& load, const std::string& path,
                               const std::string& text) {

@@ -85,19 +85,21 @@ TEST_CASE("power warns of a stall beyond the supply, and of a no-load current ta
 
 TEST_CASE("payload's peak |τ| is the peak torque, as size finds it, beside |τ| where it limits") {
   // The SO-101's shoulder lift at its payload limit: its peak torque (1.4439 N·m at 0.4523 s)
-  // is not where the speed-derated envelope binds (1.3737 N·m at 0.3528 s).
+  // is not where the speed-derated envelope binds (1.3737 N·m at 0.3528 s). The STS3215-C001
+  // judged over the cycle by its rated torque, not the heat network the catalog estimates.
   const std::string robot = kRobots + "/so101.json";
-  const auto r =
-      run_cli("--json payload " + robot + " " + kRobots + "/tasks/so101_pick_place.json");
+  ScratchDir dir;
+  const std::string catalog = armcap::test::catalog_without_c001_heat(dir);
+  const auto r = run_cli("--json payload " + robot + " " + kRobots +
+                         "/tasks/so101_pick_place.json --catalog " + catalog);
   REQUIRE(r.exit_code == 0);
   const json p = json::parse(r.output);
   // size at that payload: the requirements' peak torque, an independent pass over the motion.
-  ScratchDir dir;
   json task = json::parse(read_file(kRobots + "/tasks/so101_pick_place.json"));
   task["robot"] = robot;
   task["payload"]["mass"] = p["payload_kg"];
   const auto s = run_cli("--json size " + robot + " " + dir.write_json("t.json", task) +
-                         " --catalog " + kRobots + "/actuators.json");
+                         " --catalog " + catalog);
   REQUIRE(s.exit_code == 0);
   const json z = json::parse(s.output);
   for (std::size_t j = 0; j < 5; ++j) {
@@ -121,12 +123,14 @@ TEST_CASE("payload's peak |τ| is the peak torque, as size finds it, beside |τ|
 TEST_CASE("a servo over its continuous rating is marked in every table, whatever the task checks") {
   // The SO-101's own servos on its pick and place with 200 g, what its maker says the 7.4 V arm
   // lifts, a task that checks peaks only: the shoulder and the still elbow run above their rated
-  // 5 kgf·cm over the cycle; size showed their peak utilizations only.
+  // 5 kgf·cm over the cycle; size showed their peak utilizations only. The STS3215-C001 judged
+  // by that rating, not the heat network the catalog estimates.
   ScratchDir scratch;
   json task = json::parse(read_file(kRobots + "/tasks/so101_pick_place.json"));
   task["payload"]["mass"] = "200 g";
-  const std::string args =
-      kRobots + "/so101.json " + scratch.write_json("so101_pick_place_200g.json", task);
+  const std::string args = kRobots + "/so101.json " +
+                           scratch.write_json("so101_pick_place_200g.json", task) + " --catalog " +
+                           armcap::test::catalog_without_c001_heat(scratch);
   const auto text = run_cli("size " + args);
   REQUIRE(text.exit_code == 0);
   const json z = json::parse(run_cli("--json size " + args).output);

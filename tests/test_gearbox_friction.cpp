@@ -347,12 +347,17 @@ TEST_CASE("a servo with BAM's friction is the joint's friction: the file's gives
 namespace {
 
 // The SO-101 with every servo's gearbox friction replaced by the MX-64's load-dependent model
-// `model`: its budget's shares reach the arm's torques, which a Coulomb model's do not.
+// `model`: its budget's shares reach the arm's torques, which a Coulomb model's do not. Judged
+// over a cycle by the RMS against its rating, as the bisection below is: without the heat
+// network the catalog estimates for the STS3215-C001.
 Robot so101_with_friction(int model) {
   const Robot so101 = load_robot(source_path("robots/so101.json"));
   RobotDescription d = so101.description();
   const Actuator servo = mx64(model);
-  for (auto& j : d.joints) j.actuator->friction = servo.friction;
+  for (auto& j : d.joints) {
+    j.actuator->friction = servo.friction;
+    j.actuator->thermal.reset();
+  }
   return Robot(d);
 }
 

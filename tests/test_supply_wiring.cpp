@@ -138,17 +138,18 @@ TEST_CASE("wiring that cannot carry the servos: the bus collapses, exit 3") {
 TEST_CASE("payload at the voltage the wiring leaves: the lever bench's stall torque, by hand") {
   // robots/sts3215_bench.json on a 0.5 ohm lead: holding 1 kg on 15 cm the STS3215-C018 (12 V,
   // 30 kgf·cm at 2.7 A, 0.18 A no load) draws I_m²·R over its own voltage, which the lead lowers
-  // (what power reports for the task's 1 kg).
-  const double stall = 30.0 * 9.80665 * 0.01, r = 12.0 / 2.7, i0 = 0.18;
+  // (what power reports for the task's 1 kg); its gearbox's Coulomb friction f helps the hold
+  // (friction_base of robots/bam/feetech_sts3215_12V/m1.json), so the motor gives τ − f.
+  const double stall = 30.0 * 9.80665 * 0.01, r = 12.0 / 2.7, i0 = 0.18, f = 0.1958711784097532;
   const double kt = stall / (2.7 - i0), lever = 0.15, g = 9.80665, lead = 0.5;
-  const double im = i0 + 1.0 * g * lever / kt, p = im * im * r;
+  const double im = i0 + (1.0 * g * lever - f) / kt, p = im * im * r;
   const double drawn = (12.0 - std::sqrt(144.0 - 4.0 * lead * p)) / (2.0 * lead);
   const double v = 12.0 - lead * drawn;
   // The payload limit is the payload held at the voltage that payload leaves (the fixed point):
   // the motor then stalls at full duty, drawing from the lead what it passes, v/R, so
-  // v* = 12 − lead·v*/R, and holds τ_stall = k_t·(v*/R − I₀).
+  // v* = 12 − lead·v*/R, and holds τ_stall = k_t·(v*/R − I₀) with the friction's f beside it.
   const double v_limit = 12.0 / (1.0 + lead / r);
-  const double kg = kt * (v_limit / r - i0) / (g * lever);
+  const double kg = (kt * (v_limit / r - i0) + f) / (g * lever);
   ScratchDir dir;
   nlohmann::json robot =
       nlohmann::json::parse(test::read_file(test::source_path("robots/sts3215_bench.json")));

@@ -19,11 +19,14 @@ namespace {
 constexpr double kStall = 30.0 * 9.80665 * 0.01, kStallCurrent = 2.7, kNoLoad = 0.18;
 constexpr double kResistance = 12.0 / kStallCurrent,
                  kTorqueConstant = kStall / (kStallCurrent - kNoLoad);
+// Its gearbox's Coulomb friction, which helps a still hold (BAM's rule: the motor gives the
+// smallest torque that holds): friction_base of robots/bam/feetech_sts3215_12V/m1.json.
+constexpr double kHoldFriction = 0.1958711784097532;
 // Its estimated network: the total resistance from winding to air.
-constexpr double kTotal = 0.65 + 1.64, kAlpha = 0.0039, kLever = 0.15, kG = 9.80665;
+constexpr double kTotal = 0.84 + 2.1, kAlpha = 0.0039, kLever = 0.15, kG = 9.80665;
 
 double hold_heat(double kg) {
-  const double i = kNoLoad + kg * kG * kLever / kTorqueConstant;
+  const double i = kNoLoad + (kg * kG * kLever - kHoldFriction) / kTorqueConstant;
   return i * i * kResistance;
 }
 
@@ -43,7 +46,7 @@ TEST_CASE("thermal: a still hold's heat, steady state and thermal payload in clo
        {"temperature_peak_C", "steady_state_peak_C", "time_to_limit_s", "limit_C"})
     CHECK(joint.contains(key));
   CHECK(j.contains("thermal_payload_kg"));
-  // 1 kg on 15 cm: I = 0.18 A + 1.471 N·m / k_t, the heat I²·R.
+  // 1 kg on 15 cm: I = 0.18 A + (1.471 N·m − the friction's 0.196 N·m) / k_t, the heat I²·R.
   const double p = hold_heat(1.0);
   CHECK(joint["heat_mean_W"].get<double>() == doctest::Approx(p).epsilon(1e-9));
   // Constant heat at 25 °C air: θ = P·R_t·(1 + α·θ), so θ = P·R_t / (1 − α·P·R_t); issue #134
@@ -55,9 +58,10 @@ TEST_CASE("thermal: a still hold's heat, steady state and thermal payload in clo
   CHECK(joint["limit_C"].get<double>() == 70.0);
   CHECK(joint["estimated"].get<bool>());
   // The thermal payload holds the winding at 70 °C: a rise of 45 K takes P = 45 / (R_t·(1 + 45α)),
-  // the current √(P/R), the mass (I − I₀)·k_t / (g·L).
+  // the current √(P/R), the mass ((I − I₀)·k_t + the friction) / (g·L).
   const double heat = 45.0 / (kTotal * (1.0 + 45.0 * kAlpha));
-  const double kg = (std::sqrt(heat / kResistance) - kNoLoad) * kTorqueConstant / (kG * kLever);
+  const double kg =
+      ((std::sqrt(heat / kResistance) - kNoLoad) * kTorqueConstant + kHoldFriction) / (kG * kLever);
   CHECK(j["thermal_payload_kg"].get<double>() == doctest::Approx(kg).epsilon(1e-5));
 }
 
@@ -102,10 +106,10 @@ TEST_CASE("thermal --fit recovers the network a log was generated from") {
 TEST_CASE("thermal: what it refuses") {
   const std::string bench = source_path("robots/sts3215_bench.json"),
                     hold = source_path("robots/tasks/sts3215_hold_1kg.json");
-  const auto none = run_cli("thermal " + source_path("robots/so101.json") + " " +
-                            source_path("robots/tasks/so101_lift_hold_lower.json"));
+  const auto none = run_cli("thermal " + source_path("robots/open_manipulator_x.json") + " " +
+                            source_path("robots/tasks/open_manipulator_x_pick_place.json"));
   CHECK(none.exit_code == 2);
-  CHECK(none.output.find("no servo of SO-101 follower arm gives \"thermal\" data") !=
+  CHECK(none.output.find("no servo of OpenManipulator-X gives \"thermal\" data") !=
         std::string::npos);
   const auto both = run_cli("thermal " + bench + " " + hold + " --cycles 3 --duration 1s");
   CHECK(both.exit_code == 2);
@@ -124,11 +128,12 @@ TEST_CASE("thermal: what it refuses") {
 
 namespace {
 
-// The largest load on the bench's lever whose steady state holds the winding at 70 °C, its
-// torque times `factor` (the task's continuous factor): closed form, as above.
+// The largest load on the bench's lever whose steady state holds the winding at 70 °C, the
+// motor's torque times `factor` (the task's continuous factor): closed form, as above.
 double closed_form_thermal_payload(double factor) {
   const double heat = 45.0 / (kTotal * (1.0 + 45.0 * kAlpha));
-  return (std::sqrt(heat / kResistance) - kNoLoad) * kTorqueConstant / (factor * kG * kLever);
+  const double motor = (std::sqrt(heat / kResistance) - kNoLoad) * kTorqueConstant / factor;
+  return (motor + kHoldFriction) / (kG * kLever);
 }
 
 }  // namespace
@@ -169,19 +174,14 @@ TEST_CASE("payload and size: the continuous limit from the heat where the servo 
 
 TEST_CASE("thermal: a runaway past its limit is said so, never an unbounded temperature") {
   test::ScratchDir dir;
-  // The bench's servo shedding its heat through 60 K/W instead of 1.64 K/W: the hold's copper
-  // loss, 9.22 W at 25 °C rising 0.39 %/K, gains k = 0.036 W/K against the network's 1/60.65 K/W
-  // (k·R = 2.2 ≥ 1), so nothing bounds the winding; with its limit at 300 °C it passes it.
-  nlohmann::json catalog = nlohmann::json::parse(
-      test::read_file(source_path("robots/actuators.json")), nullptr, true, true);
-  for (auto& a : catalog["actuators"])
-    if (a["name"] == "STS3215-C018") {
-      a["thermal"]["r_housing_ambient"] = "60 K/W";
-      a["thermal"]["limit"] = "300 degC";
-    }
-  std::filesystem::copy(source_path("robots/bam"), dir.path("bam"),
-                        std::filesystem::copy_options::recursive);
-  const std::string hot = dir.write_json("actuators.json", catalog);
+  // The bench's servo shedding its heat through 60 K/W instead of 2.1 K/W: the hold's copper
+  // loss, 7.19 W at 25 °C rising 0.39 %/K, gains k = 0.028 W/K against the network's 1/60.84 K/W
+  // (k·R = 1.7 ≥ 1), so nothing bounds the winding; with its limit at 300 °C it passes it.
+  const std::string hot = test::edited_catalog(dir, [](nlohmann::json& a) {
+    if (a["name"] != "STS3215-C018") return;
+    a["thermal"]["r_housing_ambient"] = "60 K/W";
+    a["thermal"]["limit"] = "300 degC";
+  });
   const std::string args = source_path("robots/sts3215_bench.json") + " " +
                            source_path("robots/tasks/sts3215_hold_1kg.json") + " --catalog " + hot +
                            " --duration \"100 h\" --out " + dir.path("trace.csv");
@@ -200,9 +200,9 @@ TEST_CASE("thermal: a runaway past its limit is said so, never an unbounded temp
   CHECK(trace.find("e+") == std::string::npos);
   CHECK(trace.substr(trace.rfind('\n', trace.size() - 2) + 1).find(",,,") != std::string::npos);
   // Values no servo has are refused where they are read.
-  for (auto& a : catalog["actuators"])
+  test::edited_catalog(dir, [](nlohmann::json& a) {
     if (a["name"] == "STS3215-C018") a["thermal"]["r_housing_ambient"] = "1e-300 K/W";
-  dir.write_json("actuators.json", catalog);
+  });
   const auto absurd = run_cli("thermal " + args);
   CHECK(absurd.exit_code == 2);
   CHECK(absurd.output.find("thermal/r_housing_ambient: a servo's thermal resistance is 0.001 to "
