@@ -242,3 +242,22 @@ def test_servos_of_several_voltages_without_a_supply_are_said_so(armcap, tmp_pat
     # The module's validate gives the same warning.
     files = armcap.validate([str(path)], catalog=str(ROBOTS / "actuators.json"))["files"]
     assert any(said in w for w in files[0]["warnings"])
+
+
+def test_both_so101_voltages_have_the_same_physics(armcap):
+    # The C001 (7.4 V) and the C018 (12 V) are one servo at two voltages: each has Rhoban's
+    # identified armature and gearbox friction, each its BAM file's values, and each a heat
+    # network, so the two arms' continuous limits are both by heat and their comparison is about
+    # the servos, not about what the catalog happens to know of each.
+    catalog = {a["name"]: a for a in json.loads((ROBOTS / "actuators.json").read_text())["actuators"]}
+    for name, folder in (("STS3215-C001", "feetech_sts3215_7_4V"),
+                         ("STS3215-C018", "feetech_sts3215_12V")):
+        entry = catalog[name]
+        bam = json.loads((ROBOTS / "bam" / folder / "m1.json").read_text())
+        assert entry["friction"] == {"bam": f"bam/{folder}/m1.json"}
+        assert entry["armature"] == f"{bam['armature']!r} kg*m^2"
+        assert "thermal" in entry
+    for robot in ("robots/so101.json", "robots/so101_12v.json"):
+        limit = armcap.payload(robot, "robots/tasks/so101_pick_place.json")
+        assert limit["continuous"]["basis"] == "thermal"
+        assert all(j["continuous_basis"] == "thermal" for j in limit["joints"])
