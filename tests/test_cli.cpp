@@ -183,6 +183,22 @@ TEST_CASE("a servo over its continuous rating is marked in every table, whatever
   CHECK(points.find("stroke-dasharray=\"6,4\"") != std::string::npos);
 }
 
+TEST_CASE("the report's plots draw what its tables judge") {
+  // The 12 V SO-101: size chooses other servos than its STS3215-C018s, each judged on its own
+  // torques (its armature and friction), and every C018 is judged by its heat, not an RMS rating.
+  ScratchDir dir;
+  const std::string args = kRobots + "/so101_12v.json " + kRobots + "/tasks/so101_pick_place.json";
+  REQUIRE(run_cli("report " + args + " --out " + dir.path("r")).exit_code == 0);
+  const json size = json::parse(run_cli("--json size " + args).output);
+  REQUIRE(size["joints"][0]["actuator"] != size["joints"][0]["given_actuator"]);
+  const std::string points = read_file(dir.path("r/operating_points.svg"));
+  CHECK(points.find(">given: operating points</text>") != std::string::npos);
+  CHECK(points.find(">chosen: operating points</text>") != std::string::npos);
+  const std::string torques = read_file(dir.path("r/torques.svg"));
+  CHECK(torques.find(">RMS over the cycle</text>") != std::string::npos);
+  CHECK(torques.find(">continuous rating</text>") == std::string::npos);
+}
+
 TEST_CASE("size: when nothing fits one joint, every joint's requirement, then which one") {
   ScratchDir dir;
   json task = json::parse(read_file(kRobots + "/tasks/sainsmart_pick_place.json"));

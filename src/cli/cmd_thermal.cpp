@@ -66,6 +66,15 @@ void print_thermal(std::ostream& out, const Robot& robot, const ThermalResult& r
       out << "none: even without a payload a winding passes its limit\n";
     else
       out << fixed(*r.thermal_payload, 4) << " kg\n";
+    out << "peak limit of the same motion (the torque-speed envelopes, armcap payload): "
+        << (r.peak_payload ? fixed(*r.peak_payload, 4) + " kg" : "none: " + r.peak_reason) << "\n";
+    const std::string lower = lower_limit(r);
+    if (lower == "peak")
+      out << "the lower: the peak limit (the servos' torque stops the arm before their heat "
+             "does)\n";
+    else if (lower == "heat")
+      out << "the lower: the heat (repeated, the arm carries less than it lifts for an instant; "
+             "payload holds a task to it where the task says \"check_rms\": true)\n";
   }
   if (!estimated.empty()) {
     std::sort(estimated.begin(), estimated.end());

@@ -5,6 +5,7 @@
 #include "armcap/core/number_text.hpp"
 #include "armcap/report/plots.hpp"
 #include "armcap/report/report.hpp"
+#include "armcap/sizing/requirements.hpp"
 
 namespace armcap {
 
@@ -41,7 +42,9 @@ std::map<std::string, std::string> report_plots(const Report& r) {
          {t, lim, "limit (" + p.limits.source(j) + ")", "#d62728", true, false},
          {t, neg, "", "#d62728", true, false},
          {t, std::vector<double>(t.size(), rms), "RMS over the cycle", "#9467bd", true, false}}};
-    if (p.limits.has_rating(j)) {
+    // A servo judged by its heat has no rating its RMS is held to: the heat is not the RMS's.
+    const auto& servo = p.robot.joint(j).actuator;
+    if (p.limits.has_rating(j) && !(servo && servo->thermal)) {
       const double rating = p.limits.rms(j);
       panel_t.series.push_back({{t.front(), t.back()},
                                 {rating, rating},
@@ -54,19 +57,28 @@ std::map<std::string, std::string> report_plots(const Report& r) {
           {{t.front(), t.back()}, {-rating, -rating}, "", "#ff7f0e", false, false, true});
     }
     torques.push_back(panel_t);
-    std::vector<double> speed = row_of(p.samples.qd, j), abs_tau = tau;
+    std::vector<double> speed = row_of(p.samples.qd, j);
     for (auto& v : speed) v = std::abs(v);
-    for (auto& v : abs_tau) v = std::abs(v);
-    ChartPanel panel{"joint " + name,
-                     "|q̇| (rad/s)",
-                     "|τ| (N·m)",
-                     {{speed, abs_tau, "operating points", "#1f77b4", false, true}}};
+    const auto magnitudes = [](const Eigen::VectorXd& torque) {
+      std::vector<double> out(torque.data(), torque.data() + torque.size());
+      for (auto& v : out) v = std::abs(v);
+      return out;
+    };
+    ChartPanel panel{"joint " + name, "|q̇| (rad/s)", "|τ| (N·m)", {}};
     const Actuator* chosen =
         r.sizing.value
             ? r.sizing.value->result.joints[static_cast<std::size_t>(j)].chosen.actuator.get()
             : nullptr;
-    const auto& own = p.robot.joint(j).actuator;
-    const Actuator* given = own ? &*own : nullptr;
+    const Actuator* given = servo ? &*servo : nullptr;
+    // Each servo's operating points are its own torques (its armature and gearbox friction on
+    // the motion), as the sizing judges it: a candidate's differ from the robot's own servo's.
+    panel.series.push_back({speed, magnitudes(r.requirements.torque.row(j).transpose()),
+                            given ? "given: operating points" : "operating points", "#1f77b4",
+                            false, true});
+    if (chosen && (!given || chosen->name != given->name))
+      panel.series.push_back(
+          {speed, magnitudes(servo_torques(*chosen, j, p.samples, r.requirements).torque),
+           "chosen: operating points", "#2ca02c", false, true});
     for (const auto& [key, a, color] :
          {std::tuple{"chosen", chosen, "#2ca02c"}, std::tuple{"given", given, "#7f7f7f"}}) {
       if (!a) continue;
@@ -77,7 +89,9 @@ std::map<std::string, std::string> report_plots(const Report& r) {
       }
       panel.series.push_back({envelope_speed, envelope_torque, std::string(key) + ": " + a->name,
                               color, std::string(key) == "given", false});
-      // What it may deliver continuously, after the continuous factor, up to its no-load speed.
+      // What it may deliver continuously, after the continuous factor, up to its no-load speed;
+      // a servo judged by its heat has no such torque.
+      if (a->thermal) continue;
       const double continuous = a->continuous_torque() / p.task.continuous_factor;
       panel.series.push_back({{0.0, a->no_load_speed},
                               {continuous, continuous},

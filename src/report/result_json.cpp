@@ -331,6 +331,8 @@ json thermal_json(const ThermalResult& r, const Robot& robot) {
           {"payload_kg", r.payload},
           {"joints", joints},
           {"thermal_payload_kg", r.thermal_payload ? json(*r.thermal_payload) : nullptr},
+          {"peak_payload_kg", r.peak_payload ? json(*r.peak_payload) : nullptr},
+          {"lower_limit", lower_limit(r).empty() ? json(nullptr) : json(lower_limit(r))},
           {"over_limit_unloaded", r.over_limit_unloaded},
           {"warnings", r.warnings}};
 }

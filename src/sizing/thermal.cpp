@@ -6,12 +6,14 @@
 #include <cmath>
 #include <limits>
 
+#include "armcap/capacity/payload_exact.hpp"
 #include "armcap/capacity/payload_problem.hpp"
 #include "armcap/capacity/payload_thermal.hpp"
 #include "armcap/core/error.hpp"
 #include "armcap/core/number_text.hpp"
 #include "armcap/model/joint_text.hpp"
 #include "armcap/model/supply_voltage.hpp"
+#include "armcap/sizing/operating_point.hpp"
 
 namespace armcap {
 
@@ -167,8 +169,21 @@ ThermalResult thermal_analysis(const Robot& robot, const Task& task,
     const double kg = thermal_payload(problem, heats, out.ambient);
     out.over_limit_unloaded = std::isnan(kg);
     out.thermal_payload = out.over_limit_unloaded ? 0.0 : kg;
+    // The peak limit `payload` gives for the same motion, from the arm at its operating point.
+    const OperatingPayload op = payload_problem_at_operating_point(robot, task, catalog, samples);
+    try {
+      out.peak_payload =
+          exact_peak_limit(op.problem->torques, op.problem->samples, op.problem->limits).payload_kg;
+    } catch (const NoAnswerError& e) {
+      out.peak_reason = e.what();
+    }
   }
   return out;
+}
+
+std::string lower_limit(const ThermalResult& r) {
+  if (!r.thermal_payload || !r.peak_payload) return "";
+  return *r.peak_payload <= *r.thermal_payload ? "peak" : "heat";
 }
 
 }  // namespace armcap

@@ -212,7 +212,13 @@ def test_heat_gives_one_continuous_verdict(armcap, robot, task):
         pytest.skip("no servo of the arm gives thermal data")
     # thermal's payload and payload's continuous limit: one bisection of one heat model on the
     # same motion, to the bit.
-    assert armcap.thermal(robot, task)["thermal_payload_kg"] == limit["continuous"]["payload_kg"]
+    thermal = armcap.thermal(robot, task)
+    assert thermal["thermal_payload_kg"] == limit["continuous"]["payload_kg"]
+    # thermal says which of the two is lower with payload's peak limit of the same motion, from
+    # the same function on the same operating point: to the bit.
+    assert thermal["peak_payload_kg"] == limit["peak"]["payload_kg"]
+    lower = "peak" if limit["peak"]["payload_kg"] <= limit["continuous"]["payload_kg"] else "heat"
+    assert thermal["lower_limit"] == lower
     # payload's table judges each servo at the payload limit on that basis: its heat beyond
     # its limit exactly when the payload is above the continuous limit (the bisection's 1e-6 of
     # the payload moves the heat by less than 1e-5 of its rise).

@@ -60,6 +60,11 @@ struct ThermalResult {
   /// The largest payload whose periodic steady state keeps every modelled winding within its
   /// limit (kg), capacity's bound per joint (payload_thermal.hpp); nullopt when not asked.
   std::optional<double> thermal_payload;
+  /// The peak limit of the same motion at its operating point, as `payload` finds it (kg), and
+  /// why there is none (no payload keeps the torque-speed envelopes); asked with the thermal
+  /// payload, so the two say which governs.
+  std::optional<double> peak_payload;
+  std::string peak_reason;
   /// Whether even without a payload some winding passes its limit in the steady state.
   bool over_limit_unloaded = false;
   std::vector<ThermalTraceRow> trace;  // when asked; at most kMaxThermalTraceRows rows
@@ -77,6 +82,12 @@ struct ThermalOptions {
 /// grows without bound while the servo's protection would have stopped it (or it burns); "" where
 /// its peak and end temperatures are what the servo reaches.
 std::string runaway_reason(const JointThermal& t);
+
+/// The lower of the run's two limits on the payload of its motion: "peak" where its torque-speed
+/// envelopes stop the servos before their heat does, "heat" where the heat does, "" where either
+/// is not known. (Which of them the task holds the payload to is `payload`'s "governs": the heat
+/// only where the task checks its continuous limit.)
+std::string lower_limit(const ThermalResult& r);
 
 /// The task (with its payload) repeated from cold. Throws InputError when no servo gives
 /// thermal data, when one of them lacks the electrical figures its heat needs, and as
