@@ -395,13 +395,14 @@ TEST_CASE("payload command: the paper's figure, the exact answer, and errors") {
   CHECK(fast.output.find("the motion is too fast even with zero payload: joint 1 (joint1)") !=
         std::string::npos);
   CHECK(fast.output.find("(4.1 N·m at rest)") != std::string::npos);
-  // The same in optimize's duration table (and the report's).
+  // The same in optimize's duration table (and the report's): its 2 s of motion × 0.75 and
+  // the 0.5 s hold at the end, which keeps its length.
   const auto table =
       run_cli("payload " + test::source_path("robots/open_manipulator_x.json") + " " +
               test::source_path("robots/tasks/open_manipulator_x_pick_place.json") +
               " --method optimize --scales 0.75,1");
   CHECK(table.exit_code == 0);
-  CHECK(table.output.find("0.750       1.8750 s  too fast even with zero payload") !=
+  CHECK(table.output.find("0.750       2.0000 s  too fast even with zero payload") !=
         std::string::npos);
 
   nlohmann::json fine = nlohmann::json::parse(std::ifstream(row1));

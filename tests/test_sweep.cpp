@@ -180,7 +180,8 @@ TEST_CASE("pareto: designs equal in every objective are ties, one row, the objec
   const auto with_duration =
       run_cli("pareto " + dir.path("d.jsonl") + " --objectives payload,mass,duration");
   CHECK(with_duration.output.find("duration") != std::string::npos);
-  CHECK(with_duration.output.find("7.600 s") != std::string::npos);  // 3.8 s at time scale 2
+  // 2.8 s of motion at time scale 2 and the 1 s hold at the end, which keeps its length.
+  CHECK(with_duration.output.find("6.600 s") != std::string::npos);
 }
 
 TEST_CASE("sweep: a design's payload is the payload command's on that design's robot") {

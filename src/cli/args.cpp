@@ -34,7 +34,8 @@ void add_task_argument(CLI::App& cmd, std::string& file) {
 
 void TimingArgument::add_to(CLI::App& cmd, bool with_time_scale) {
   if (with_time_scale)
-    cmd.add_option("--time-scale", time_scale, "Stretch the task's timing by this factor")
+    cmd.add_option("--time-scale", time_scale,
+                   "Stretch the task's timing by this factor (a hold keeps its length)")
         ->check(CLI::Range(1e-3, 1e3));
   cmd.add_option("--timing", timing,
                  "task (default): the task's own timing; optimal: its fastest timing within the "

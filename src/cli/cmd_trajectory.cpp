@@ -80,7 +80,8 @@ void add_trajectory_command(CLI::App& app, const GlobalOptions& global, Action& 
   cmd->add_option("--base", o->chain.base, "URDF robots: the chain's first link")
       ->type_name("LINK");
   cmd->add_option("--out", o->out, "Write every sample to a CSV file")->type_name("F.csv");
-  cmd->add_option("--time-scale", o->time_scale, "Stretch every duration by this factor")
+  cmd->add_option("--time-scale", o->time_scale,
+                  "Stretch every duration by this factor (a hold's kept)")
       ->check(CLI::Range(1e-3, 1e3));
   cmd->footer(
       "Profiles: cubic, quintic, trapezoidal (rest to rest at every waypoint) and spline (one "

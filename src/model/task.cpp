@@ -37,10 +37,25 @@ std::vector<double> segment_durations(const TrajectorySpec& spec) {
   return out;
 }
 
+bool stops_at_every_waypoint(const TrajectorySpec& spec) {
+  if (spec.space == TrajectorySpace::Cartesian || spec.profile == TrajectoryProfile::Trapezoidal)
+    return true;
+  return (spec.profile == TrajectoryProfile::Cubic || spec.profile == TrajectoryProfile::Quintic) &&
+         spec.velocities.empty() && spec.accelerations.empty();
+}
+
+std::vector<double> scaled_segment_durations(const TrajectorySpec& spec, double time_scale) {
+  std::vector<double> out = segment_durations(spec);
+  const bool stops = stops_at_every_waypoint(spec);
+  for (std::size_t s = 0; s < out.size(); ++s)
+    if (!(stops && spec.waypoints[s] == spec.waypoints[s + 1])) out[s] *= time_scale;
+  return out;
+}
+
 SamplingPlan sampling_plan(const TrajectorySpec& spec, double time_scale) {
-  const std::vector<double> durations = segment_durations(spec);
+  const std::vector<double> durations = scaled_segment_durations(spec, time_scale);
   SamplingPlan plan;
-  plan.duration = time_scale * std::accumulate(durations.begin(), durations.end(), 0.0);
+  plan.duration = std::accumulate(durations.begin(), durations.end(), 0.0);
   if (spec.profile == TrajectoryProfile::Blended && spec.blend_time)
     plan.duration += time_scale * *spec.blend_time;
   // Counted in doubles first: a tiny step over a long motion must not overflow the count.

@@ -17,15 +17,9 @@ namespace armcap::detail {
 
 namespace {
 
-// Whether every segment stops at its waypoints, and whether segment shapes are straight lines.
-bool rest_to_rest(const TrajectorySpec& spec) {
-  if (spec.space == TrajectorySpace::Cartesian || spec.profile == TrajectoryProfile::Trapezoidal)
-    return true;
-  return (spec.profile == TrajectoryProfile::Cubic || spec.profile == TrajectoryProfile::Quintic) &&
-         spec.velocities.empty() && spec.accelerations.empty();
-}
+// Whether segment shapes are straight lines.
 bool straight(const TrajectorySpec& spec) {
-  return spec.space == TrajectorySpace::Joint && rest_to_rest(spec) &&
+  return spec.space == TrajectorySpace::Joint && stops_at_every_waypoint(spec) &&
          (spec.profile != TrajectoryProfile::Trapezoidal || !spec.durations.empty());
 }
 
@@ -137,7 +131,7 @@ std::vector<PathPiece> path_pieces(const DynamicsModel& model, const TrajectoryS
   const double largest_rate = all.qd.cwiseAbs().maxCoeff();
 
   std::vector<PathPiece> pieces;
-  const bool each_segment = rest_to_rest(spec), lines = straight(spec);
+  const bool each_segment = stops_at_every_waypoint(spec), lines = straight(spec);
   for (int seg = 0; seg < (each_segment ? segments : 1); ++seg) {
     PathPiece piece;
     piece.first_segment = seg;

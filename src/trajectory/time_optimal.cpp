@@ -421,6 +421,9 @@ int limiting_joint(const std::vector<ActiveLimit>& active, Eigen::Index first, E
 // The time of a piece's grid intervals in [first, last] where the path stands still at both
 // ends (a hold inside a path kept in the task's time); the whole duration of a hold piece.
 double still_time(const detail::PathPiece& piece, Eigen::Index first, Eigen::Index last) {
+  // A hold piece is still throughout, its ends included, whatever rounding leaves in the speed
+  // its neighbours end at: measured against its own largest speed, that rounding would move.
+  if (piece.hold) return piece.path.t(last) - piece.path.t(first);
   const auto& qd = piece.path.qd;
   const double largest_rate = qd.cwiseAbs().maxCoeff();
   const auto still = [&](Eigen::Index i) {

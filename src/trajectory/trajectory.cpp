@@ -261,8 +261,7 @@ void sample_path(const TrajectorySpec& spec, const Robot* robot, double time_sca
     return v.size() == 1 ? v[0] : v[static_cast<std::size_t>(j)];
   };
 
-  out.durations = segment_durations(spec);
-  for (double& T : out.durations) T *= time_scale;
+  out.durations = scaled_segment_durations(spec, time_scale);
   out.first_violation.reset();
   std::vector<double> knots = {0.0};
   for (const double T : out.durations) knots.push_back(knots.back() + T);

@@ -267,3 +267,17 @@ def test_both_so101_voltages_have_the_same_physics(armcap):
         limit = armcap.payload(robot, "robots/tasks/so101_pick_place.json")
         assert limit["continuous"]["basis"] == "thermal"
         assert all(j["continuous_basis"] == "thermal" for j in limit["joints"])
+
+
+@pytest.mark.parametrize("robot,task", PAIRS, ids=IDS)
+def test_one_time_scale_gives_one_duration(armcap, robot, task):
+    # The fastest timing's best uniform scaling and the same factor given to payload (as the
+    # report's duration table and sweep's time_scale take it): one duration, a hold keeping its
+    # length in both. 1e-12: the sum of the same segment durations, in another order.
+    timing = armcap.timing(robot, task)
+    scale = timing["uniform_time_scale"]
+    try:
+        scaled = armcap.payload(robot, task, time_scale=scale)
+    except armcap.NoAnswer as e:
+        pytest.skip(f"the scaled motion has no payload limit: {e}")
+    assert scaled["duration_s"] == pytest.approx(timing["uniform_duration_s"], rel=1e-12)

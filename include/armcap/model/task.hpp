@@ -67,6 +67,15 @@ double trapezoid_duration(double distance, double vmax, double amax);
 /// limits, the slowest joint's fastest trapezoid (a segment that does not move takes 1 ms).
 std::vector<double> segment_durations(const TrajectorySpec& spec);
 
+/// Whether every segment of the motion starts and ends at rest: Cartesian lines, trapezoids, and
+/// cubics and quintics without given waypoint velocities or accelerations.
+bool stops_at_every_waypoint(const TrajectorySpec& spec);
+
+/// Each segment's duration with the motion stretched by `time_scale`: a hold (a segment between
+/// equal waypoints of a motion that stops at every waypoint) keeps its length, a wait the task
+/// states rather than a motion to speed up or slow down, as the fastest timing keeps it.
+std::vector<double> scaled_segment_durations(const TrajectorySpec& spec, double time_scale);
+
 /// The motion's duration and sample count with every duration multiplied by `time_scale`,
 /// computed without sampling, so that a request too large is refused before any work.
 struct SamplingPlan {
