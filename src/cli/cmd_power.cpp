@@ -56,12 +56,9 @@ void print_power(std::ostream& out, const Robot& robot, const PowerResult& r) {
                      s.all_stalled ? amps(*s.all_stalled) : "collapses"});
     }
     chain.print(out);
-    double lowest = r.supply->voltage;
-    std::size_t at = 0;
-    for (std::size_t j = 0; j < r.joints.size(); ++j)
-      if (r.joints[j].voltage_min < lowest) lowest = r.joints[(at = j)].voltage_min;
-    out << "lowest servo voltage: " << fixed(lowest, 3) << " V at joint " << at + 1 << " ("
-        << fixed(100.0 * (1.0 - lowest / r.supply->voltage), 1)
+    const LowestVoltage lowest = lowest_servo_voltage(r);
+    out << "lowest servo voltage: " << fixed(lowest.voltage, 3) << " V at joint "
+        << lowest.joint + 1 << " (" << fixed(100.0 * lowest.drop, 1)
         << " % below the supply); BEYOND: a segment's RMS above its rating, or its peak above "
            "twice it\n";
   }

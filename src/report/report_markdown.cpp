@@ -196,34 +196,69 @@ void power_section(std::ostringstream& md, const Outcome<PowerResult>& o, const 
   }
   const PowerResult& r = *o.value;
   md << "The robot's own servos"
-     << (r.supply ? " at the supply's " + num(r.supply->voltage, 2, "V")
+     << (r.supply ? " on the supply's " + num(r.supply->voltage, 2, "V") +
+                        (r.supply->wired() ? " (each at the voltage its wiring leaves it)" : "")
                   : " each at its catalog entry's voltage (no supply given)")
      << ", over a cycle of " << num(r.cycle, 3, "s")
      << ". Motor current is what heats a servo; the supply current is what a PWM drive draws "
         "(the motor's power over the supply voltage).\n\n";
   MarkdownTable t({"joint", "servo", "motor current peak", "motor current RMS",
                    "supply current peak", "supply current RMS", "supply current mean",
-                   "mechanical power peak", "electrical power peak"});
+                   "mechanical power peak", "electrical power peak", "braking"});
   for (std::size_t j = 0; j < r.joints.size(); ++j) {
     const JointPower& p = r.joints[j];
-    t.row({std::to_string(j + 1) + " " + robot.joint(static_cast<int>(j)).name, p.actuator,
-           num(p.motor_current_peak, 3, "A"), num(p.motor_current_rms, 3, "A"),
-           num(p.current_peak, 3, "A"), num(p.current_rms, 3, "A"), num(p.current_mean, 3, "A"),
-           num(p.mechanical_power_peak, 3, "W"), num(p.electrical_power_peak, 3, "W")});
+    t.row({std::to_string(j + 1) + " " + robot.joint(static_cast<int>(j)).name,
+           p.actuator + " at " + num(p.model.voltage, 2, "V"), num(p.motor_current_peak, 3, "A"),
+           num(p.motor_current_rms, 3, "A"), num(p.current_peak, 3, "A"),
+           num(p.current_rms, 3, "A"), num(p.current_mean, 3, "A"),
+           num(p.mechanical_power_peak, 3, "W"), num(p.electrical_power_peak, 3, "W"),
+           num(p.braking_energy, 3, "J")});
   }
   const BusPower& b = r.bus;
-  md << t.out.str() << "\nBus: peak " << num(b.current_peak, 3, "A")
-     << " at t = " << num(b.peak_time, 3, "s") << ", RMS " << num(b.current_rms, 3, "A")
-     << ", mean " << num(b.current_mean, 3, "A") << "; energy per cycle " << num(b.energy, 2, "J")
-     << " (" << num(b.energy / 3600.0, 4, "Wh") << "); all servos stalled "
-     << num(b.all_stalled, 3, "A") << " (what a fuse or supply must survive).";
+  md << t.out.str();
+  if (r.supply && r.supply->wired()) {
+    // What `armcap power` prints of the wiring: each segment of the daisy chain, the voltage
+    // left at each servo, the lowest, and the current of every servo stalled through it.
+    md << "\nThe wiring: the supply's output " << num(r.supply->output_resistance, 3, "ohm")
+       << ", then the daisy chain, each segment carrying every servo beyond it.\n\n";
+    MarkdownTable chain({"segment to", "resistance", "current peak", "current RMS", "rating",
+                         "lowest voltage there", "all stalled"});
+    for (std::size_t i = 0; i < b.segments.size(); ++i) {
+      const SegmentPower& seg = b.segments[i];
+      chain.row({std::to_string(seg.to_joint + 1) + " " + robot.joint(seg.to_joint).name,
+                 num(r.supply->chain[i].resistance, 3, "ohm"), num(seg.current_peak, 3, "A"),
+                 num(seg.current_rms, 3, "A"),
+                 seg.rating ? num(*seg.rating, 3, "A") + (seg.over_rating() ? " BEYOND" : "")
+                            : "none given",
+                 num(r.joints[static_cast<std::size_t>(seg.to_joint)].voltage_min, 3, "V"),
+                 seg.all_stalled ? num(*seg.all_stalled, 3, "A") : "collapses"});
+    }
+    const LowestVoltage lowest = lowest_servo_voltage(r);
+    md << chain.out.str() << "\nThe lowest servo voltage is " << num(lowest.voltage, 3, "V")
+       << ", at joint " << lowest.joint + 1 << " (" << percent(lowest.drop)
+       << " below the supply); BEYOND marks a segment whose RMS is above its rating, or its peak "
+          "above twice it.\n";
+  }
+  md << "\nBus: peak " << num(b.current_peak, 3, "A") << " at t = " << num(b.peak_time, 3, "s")
+     << ", RMS " << num(b.current_rms, 3, "A") << ", mean " << num(b.current_mean, 3, "A")
+     << "; energy per cycle " << num(b.energy, 2, "J") << " (" << num(b.energy / 3600.0, 4, "Wh")
+     << "); all servos stalled " << num(b.all_stalled, 3, "A")
+     << (b.all_stalled_wired ? " at the supply's voltage, " + num(*b.all_stalled_wired, 3, "A") +
+                                   " through its wiring"
+                             : std::string())
+     << " (what a fuse or supply must survive).";
   if (b.within_limit)
     md << " The supply's limit of " << num(*r.supply->current_limit, 3, "A") << " is "
        << (*b.within_limit ? "not exceeded" : "exceeded") << " at the peak.";
   if (b.runtime_h)
     md << " On the battery: " << num(*b.runtime_h, 2, "h") << ", "
        << num(*b.runtime_cycles, 0, "cycles") << ".";
-  md << "\n\n![Supply current along the task, per joint and in total](bus_current.svg)\n\n";
+  if (r.supply)
+    md << " Braking energy is "
+       << (r.supply->regeneration ? "returned to the supply." : "burnt in the servos.");
+  md << "\n";
+  for (const std::string& w : r.warnings) md << "\n**Warning:** " << w << ".\n";
+  md << "\n![Supply current along the task, per joint and in total](bus_current.svg)\n\n";
 }
 
 void fastest_section(std::ostringstream& md, const Report& r, const Robot& robot) {

@@ -176,4 +176,14 @@ PowerResult power_analysis(const Robot& robot_as_named, const Task& task,
   return out;
 }
 
+LowestVoltage lowest_servo_voltage(const PowerResult& r) {
+  LowestVoltage out;
+  if (!r.supply) return out;
+  out.voltage = r.supply->voltage;
+  for (std::size_t j = 0; j < r.joints.size(); ++j)
+    if (r.joints[j].voltage_min < out.voltage) out.voltage = r.joints[(out.joint = j)].voltage_min;
+  out.drop = 1.0 - out.voltage / r.supply->voltage;
+  return out;
+}
+
 }  // namespace armcap

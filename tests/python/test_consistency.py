@@ -281,3 +281,35 @@ def test_one_time_scale_gives_one_duration(armcap, robot, task):
     except armcap.NoAnswer as e:
         pytest.skip(f"the scaled motion has no payload limit: {e}")
     assert scaled["duration_s"] == pytest.approx(timing["uniform_duration_s"], rel=1e-12)
+
+
+@pytest.mark.parametrize("robot,task", [p for p in PAIRS if "12v" in p[0] or "so101.json" in p[0]],
+                         ids=[i for i, p in zip(IDS, PAIRS) if "12v" in p[0] or "so101.json" in p[0]])
+def test_the_report_shows_what_each_command_answers(armcap, tmp_path, robot, task):
+    # Each section of the report is the answer of the command it stands for, from the same
+    # function on the same operating point: to the bit. The SO-101's tasks on both voltages
+    # (the 12 V one wired, its servos heated by a network).
+    try:
+        report = armcap.report(robot, task, tmp_path)
+    except armcap.NoAnswer as e:
+        pytest.skip(f"no report: {e}")
+    power = armcap.power(robot, task)
+    for key in ("bus", "joints", "supply", "warnings", "cycle_s"):
+        assert report["power"][key] == power[key], key
+    try:
+        expected = armcap.payload(robot, task)["payload_kg"]
+    except armcap.NoAnswer as e:  # the report's section then says the same sentence
+        expected = str(e)
+    exact = report["payload"]["exact"]
+    assert exact.get("payload_kg", exact.get("error")) == expected
+    thermal = armcap.thermal(robot, task)
+    assert report["thermal"]["thermal_payload_kg"] == thermal["thermal_payload_kg"]
+    assert report["thermal"]["joints"] == thermal["joints"]
+    assert report["fastest"]["duration_s"] == armcap.timing(robot, task)["duration_s"]
+    # Its text shows the wiring power prints, where the supply is wired.
+    text = (tmp_path / "report.md").read_text()
+    if power["bus"].get("segments"):
+        assert "| segment to | resistance |" in text
+        assert "The lowest servo voltage is" in text
+        for warning in power["warnings"]:
+            assert warning in text

@@ -72,6 +72,15 @@ struct PowerResult {
   std::vector<std::string> warnings;
 };
 
+/// The lowest voltage a servo gets along the run and which joint (0-based) gets it; the supply's
+/// own voltage at joint 0 where nothing falls below it (no wiring).
+struct LowestVoltage {
+  double voltage = 0.0;  // V
+  std::size_t joint = 0;
+  double drop = 0.0;  // below the supply, as a fraction of its voltage
+};
+LowestVoltage lowest_servo_voltage(const PowerResult& r);
+
 /// The electrical side of the task with its payload: torques by inverse dynamics along the
 /// samples (the actuators' masses added where the links exclude them) and, during the cycle's
 /// rest, holding the last pose. Each actuator is taken at the supply's voltage from `catalog`
