@@ -18,11 +18,7 @@ namespace armcap {
 
 namespace {
 
-// A joint torque (or motor torque) above its limit by no more than this fraction is at the
-// limit: the fastest timing of a motion reaches its limits within it (timing's max_utilization
-// is 1 within 1e-6), and the payload that motion carries is then the one it was timed for, 0 kg
-// where that was none, not "no answer".
-constexpr double kAtLimit = 1e-6;
+constexpr double kAtLimit = kPayloadAtLimit;
 // gearbox_lower_bounds' mark for a sample already at its limit unloaded (within kAtLimit).
 constexpr double kAtLimitUnloaded = -1.0;
 
@@ -720,7 +716,7 @@ PeakUtilization peak_utilization(const DynamicsModel& model, DynamicsData& data,
 void require_unloaded_arm_holds(const DynamicsModel& model, DynamicsData& data,
                                 const TrajectorySamples& samples, const TorqueLimits& limits) {
   const PeakUtilization zero = peak_utilization(model, data, samples, nullptr, limits);
-  if (zero.ratio > 1.0)
+  if (zero.ratio > 1.0 + kAtLimit)
     throw NoAnswerError("the arm cannot hold even zero payload: " + limits.joint_label(zero.joint) +
                         " reaches " + std::to_string(zero.ratio * 100.0) +
                         " % of its limit at t = " +

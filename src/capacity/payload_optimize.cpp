@@ -167,7 +167,6 @@ OptimizedPayload optimize_payload(const DynamicsModel& model, const TrajectorySa
                                   const Payload& unit, const TorqueLimits& limits,
                                   double upper_kg) {
   FixedTrajectoryProblem problem{model, samples, unit, limits, {}, {}};
-  require_unloaded_arm_holds(model, problem.data, samples, limits);
   nlopt::opt opt(nlopt::LN_COBYLA, 1);
   opt.set_lower_bounds(std::vector<double>{0.0});
   opt.set_upper_bounds(std::vector<double>{upper_kg});
@@ -182,6 +181,14 @@ OptimizedPayload optimize_payload(const DynamicsModel& model, const TrajectorySa
   out.optimizer = run_optimizer(opt, x, tolerance_text("xtol_abs", xtol, "kg"));
   out.payload_kg = x[0];
   out.at = problem.evaluate(x[0]);
+  // From zero payload beyond a limit, COBYLA walks to the payloads that hold where a heavier one
+  // brings the motion back (its weight helping a motion timed for it); where it ends outside
+  // every limit, no payload holds, which the unloaded arm says.
+  if (out.at.ratio > 1.0 + kPayloadAtLimit) {
+    require_unloaded_arm_holds(model, problem.data, samples, limits);
+    throw NoAnswerError("COBYLA ended at " + fixed(x[0], 6) + " kg, beyond a limit (" +
+                        fixed(100.0 * out.at.ratio, 4) + " %): no payload found within them");
+  }
   out.at_bound = x[0] >= upper_kg * (1.0 - 1e-12) && out.at.ratio < 1.0 - 1e-9;
   return out;
 }

@@ -90,6 +90,13 @@ void print_utilization(std::ostream& out, const PayloadProblem& p,
   if (over) out << kOverRatingNote << "\n";
 }
 
+// Where the lighter steps were beyond a limit that a heavier payload brings back.
+void print_least_stepped(std::ostream& out, const SteppingResult& r) {
+  if (r.least_kg > 0.0)
+    out << "  held from " << kg(r.least_kg)
+        << " up: lighter, a limit is beyond (the payload's weight helps the motion there)\n";
+}
+
 void print_payload(std::ostream& out, const PayloadProblem& p, const PaperPayload& r) {
   const std::string reading = r.reading == PaperReading::AsPrinted ? "as-printed" : "cumulative";
   out << "Listing 1 of seed 001 as the paper runs it (reading: " << reading
@@ -97,6 +104,7 @@ void print_payload(std::ostream& out, const PayloadProblem& p, const PaperPayloa
       << "  m_lim, the paper's definition (last link + payload): " << kg(r.search.m_lim_kg) << "\n"
       << "  payload it implies: " << kg(r.search.payload_kg)
       << " (the link alone: " << kg(r.link_mass_kg) << ")\n";
+  print_least_stepped(out, r.search);
   if (r.search.reached_max)
     out << "  no torque reached its limit up to the search maximum\n";
   else
@@ -112,7 +120,8 @@ void print_payload(std::ostream& out, const PayloadProblem& p, const IncrementPa
   out << "mass stepping, the payload a separate body at its own center of mass\n\n"
       << "  payload: " << kg(r.search.payload_kg) << " (the last of "
       << r.search.steps - (r.search.reached_max ? 0 : 1) << " steps of "
-      << kg(p.task.search.increment) << " that held)\n";
+      << kg(p.task.search.increment) << ")\n";
+  print_least_stepped(out, r.search);
   if (r.search.reached_max)
     out << "  no torque reached its limit up to the search maximum\n";
   else

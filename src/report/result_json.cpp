@@ -70,6 +70,7 @@ void add_limits(json& out, const PayloadProblem& p, const PayloadLimits& l) {
 
 json stepping_json(const PayloadProblem& p, const SteppingResult& r, const PayloadLimits& l) {
   json out = {{"payload_kg", r.payload_kg},
+              {"least_kg", r.least_kg},
               {"increment_kg", p.task.search.increment},
               {"steps", r.steps},
               {"reached_max", r.reached_max}};

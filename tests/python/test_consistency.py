@@ -55,6 +55,18 @@ def test_a_motion_timed_for_a_payload_carries_it(armcap, robot, task):
     peak = payload["peak"]
     assert peak["payload_kg"] == pytest.approx(timing["payload_kg"], rel=1e-4, abs=1e-6)
     assert peak["least_kg"] <= peak["payload_kg"] * (1.0 + AT_LIMIT) + AT_LIMIT
+    # Mass stepping judges each mass as exact does (within 1e-6 of a limit is at it), stepping
+    # over the lighter masses that the timed motion's limits refuse: it lands on the last step of
+    # its increment at or below the exact limit that governs.
+    stepped = armcap.payload(robot, task, timing="optimal", method="increment")
+    step, governing = stepped["increment_kg"], payload["payload_kg"]
+    assert governing - step - AT_LIMIT <= stepped["payload_kg"]
+    assert stepped["payload_kg"] <= governing * (1.0 + AT_LIMIT) + AT_LIMIT
+    assert stepped["least_kg"] <= stepped["payload_kg"]
+    # COBYLA on full evaluations, from zero payload beyond a limit too: the same limit within
+    # the 1e-6 of a torque at its limit (as above, up to 1e-4 of the payload).
+    optimized = armcap.payload(robot, task, timing="optimal", method="optimize")
+    assert optimized["payload_kg"] == pytest.approx(governing, rel=1e-4, abs=1e-6)
 
 
 ROBOT_FILES = sorted(str(p.relative_to(ROBOTS.parent)) for p in ROBOTS.glob("*.json")

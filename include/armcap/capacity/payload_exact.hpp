@@ -176,8 +176,14 @@ PeakUtilization peak_utilization(const DynamicsModel& model, DynamicsData& data,
                                  const TrajectorySamples& samples, const Payload* payload,
                                  const TorqueLimits& limits);
 
+/// A joint torque (or motor torque) above its limit by no more than this fraction is at the
+/// limit, in every payload method: the fastest timing of a motion reaches its limits within it
+/// (timing's max_utilization is 1 within 1e-6), and the payload that motion carries is then the
+/// one it was timed for, 0 kg where that was none, not "no answer".
+inline constexpr double kPayloadAtLimit = 1e-6;
+
 /// Throws NoAnswerError, saying which joint reaches what share of its limit and when, when even
-/// zero payload exceeds a limit (by direct inverse dynamics).
+/// zero payload exceeds a limit by more than kPayloadAtLimit (by direct inverse dynamics).
 void require_unloaded_arm_holds(const DynamicsModel& model, DynamicsData& data,
                                 const TrajectorySamples& samples, const TorqueLimits& limits);
 
