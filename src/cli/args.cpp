@@ -4,7 +4,9 @@
 
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
+#include "armcap/io/task_file.hpp"
 #include "armcap/model/joint_limits.hpp"
+#include "armcap/model/supply_voltage.hpp"
 
 namespace armcap::cli {
 
@@ -59,6 +61,20 @@ ActuatorCatalog RobotArgument::catalog_if_any() const {
 
 ActuatorCatalog RobotArgument::catalog_to_choose_from() const {
   return armcap::catalog_to_choose_from(file, catalog);
+}
+
+void warn_of_mixed_voltages(const GlobalOptions& g, const RobotArgument& file, const Robot& robot,
+                            const Task* task) {
+  if (g.json) return;
+  if (const auto w = mixed_voltages_warning(robot, task))
+    std::cerr << "warning: " << file.file << ": " << *w << '\n';
+}
+
+Task load_analysed_task(const GlobalOptions& g, const std::string& task_file,
+                        const RobotArgument& file, const Robot& robot) {
+  Task task = load_task(task_file, &robot);
+  warn_of_mixed_voltages(g, file, robot, &task);
+  return task;
 }
 
 void warn_outside_limits(const Robot& robot, const JointVector& q, bool degrees,

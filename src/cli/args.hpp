@@ -54,6 +54,17 @@ struct TimingArgument {
 
 /// Warns on stderr about each joint of q outside its position limits, naming the option, and
 /// suggests --deg where the values look like degrees.
+/// Prints on stderr the library's warning where the servos are described at different voltages
+/// and no supply (the robot's, or the task's) takes them at one: every analysis of their torques
+/// says so, as validate does. Under --json the document carries it instead (its "warnings").
+void warn_of_mixed_voltages(const GlobalOptions& g, const RobotArgument& file, const Robot& robot,
+                            const Task* task = nullptr);
+
+/// The task an analysis of `robot` (read from `file`) runs, load_task's, after
+/// warn_of_mixed_voltages.
+Task load_analysed_task(const GlobalOptions& g, const std::string& task_file,
+                        const RobotArgument& file, const Robot& robot);
+
 void warn_outside_limits(const Robot& robot, const JointVector& q, bool degrees,
                          const char* option);
 

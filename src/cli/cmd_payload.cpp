@@ -34,7 +34,7 @@ PhaseProgress phase_bars(std::optional<ProgressBar>& bar, std::string& phase) {
 
 int run_payload(const PayloadOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
-  const Task task = load_task(o.task, &robot);
+  const Task task = load_analysed_task(g, o.task, o.robot, robot);
   PayloadQuery query;
   query.method = o.method;
   if (!o.reading.empty())

@@ -91,7 +91,7 @@ void print_power(std::ostream& out, const Robot& robot, const PowerResult& r) {
 
 int run_power(const PowerOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
-  const Task task = load_task(o.task, &robot);
+  const Task task = load_analysed_task(g, o.task, o.robot, robot);
   const PowerAnswer a = power_answer(robot, task, o.robot.catalog_if_any(), o.timing.choice());
   if (g.json) {
     print_json(power_document(a));

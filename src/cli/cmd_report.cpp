@@ -24,7 +24,7 @@ struct ReportOptions {
 
 int run_report(const ReportOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
-  const Task task = load_task(o.task, &robot);
+  const Task task = load_analysed_task(g, o.task, o.robot, robot);
   const ActuatorCatalog catalog = o.robot.catalog_to_choose_from();
   ReportSettings settings;
   settings.objective = sizing_objective(o.objective);

@@ -22,7 +22,7 @@ struct SizeOptions {
 
 int run_size(const SizeOptions& o, const GlobalOptions& g) {
   const Robot named = o.robot.load();
-  const Task task = load_task(o.task, &named);
+  const Task task = load_analysed_task(g, o.task, o.robot, named);
   const ActuatorCatalog catalog = o.robot.catalog_to_choose_from();
   const MotionChoice timing = o.timing.choice();
   try {

@@ -29,8 +29,10 @@ int run_spec(const SpecOptions& o, const GlobalOptions& g) {
   }
   std::optional<Task> task;
   if (!o.task.empty()) {
-    task = load_task(o.task, &robot);
+    task = load_analysed_task(g, o.task, o.robot, robot);
     options.task = &*task;
+  } else {
+    warn_of_mixed_voltages(g, o.robot, robot);
   }
   const Datasheet sheet = spec_answer(robot, o.robot.catalog_if_any(), options,
                                       o.task.empty() ? o.robot.file : o.task, o.markdown);

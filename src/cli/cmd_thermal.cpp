@@ -142,7 +142,7 @@ int run_thermal(const ThermalCommandOptions& o, const GlobalOptions& g) {
     throw ArgumentError("robot", "give ROBOT and TASK, or --fit LOG.csv --actuator NAME");
   if (!o.actuator.empty()) throw ArgumentError("--actuator", "belongs to --fit");
   const Robot robot = o.robot.load();
-  const Task task = load_task(o.task, &robot);
+  const Task task = load_analysed_task(g, o.task, o.robot, robot);
   std::optional<double> payload_kg;
   if (!o.payload.empty()) payload_kg = parse_payload_argument(o.payload, "--payload");
   ThermalOptions options;

@@ -79,7 +79,7 @@ void print_timing(std::ostream& out, const Robot& robot, const TimeOptimalTiming
 
 int run_timing(const TimingCommandOptions& o, const GlobalOptions& g) {
   const Robot named = o.robot.load();
-  const Task task = load_task(o.task, &named);
+  const Task task = load_analysed_task(g, o.task, o.robot, named);
   std::optional<double> payload_kg;
   if (!o.payload.empty()) payload_kg = parse_payload_argument(o.payload, "--payload");
   TimingOptions options;

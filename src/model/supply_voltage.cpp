@@ -72,8 +72,9 @@ Actuator actuator_at_voltage(const Actuator& actuator, double voltage,
                                 : ""));
 }
 
-std::optional<std::string> mixed_voltages_warning(const Robot& robot) {
-  if (robot.description().supply) return std::nullopt;
+std::optional<std::string> mixed_voltages_warning(const Robot& robot, const Task* task) {
+  if (task ? task_supply(robot, *task).has_value() : robot.description().supply.has_value())
+    return std::nullopt;
   std::vector<std::pair<double, std::string>> groups;  // voltage, its joints (from 1)
   for (int j = 0; j < robot.dof(); ++j) {
     const auto& a = robot.joint(j).actuator;
@@ -91,10 +92,11 @@ std::optional<std::string> mixed_voltages_warning(const Robot& robot) {
   for (const auto& [v, joints] : groups)
     list += (list.empty() ? "" : "; ") + fixed(v, 2) + " V: joint" +
             (joints.find(',') == std::string::npos ? " " : "s ") + joints;
-  return "the servos are described at different voltages (" + list +
-         ") and the robot gives no supply, so each is analysed at its own voltage, a bus no arm "
-         "has: give a \"supply\" (which takes every servo at its voltage, or says which the "
-         "catalog does not describe there)";
+  return "the servos are described at different voltages (" + list + ") and " +
+         (task ? "neither the robot nor the task gives a" : "the robot gives no") +
+         " supply, so each is analysed at its own voltage, a bus no arm has: give a \"supply\" "
+         "(which takes every servo at its voltage, or says which the catalog does not describe "
+         "there)";
 }
 
 Robot robot_at_supply(const Robot& robot, const Task& task, const ActuatorCatalog& catalog) {

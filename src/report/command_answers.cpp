@@ -449,12 +449,24 @@ SizeAnswer size_answer(const Robot& robot, const Task& task, const ActuatorCatal
   return a;
 }
 
+// Where the servos are described at different voltages and no supply takes them at one
+// (mixed_voltages_warning): the document says so beside its own warnings, as the text does.
+namespace {
+void add_voltage_warning(nlohmann::json& doc, const Robot& robot, const Task& task) {
+  const auto w = mixed_voltages_warning(robot, &task);
+  if (!w) return;
+  if (!doc.contains("warnings")) doc["warnings"] = nlohmann::json::array();
+  doc["warnings"].push_back(*w);
+}
+}  // namespace
+
 nlohmann::json size_document(const SizeAnswer& a) {
   nlohmann::json out = sizing_json(a.sizing, a.robot, a.samples);
   out["robot"] = a.robot.name();
   out["task"] = a.task.name;
   out["time_scale"] = a.timing.time_scale;
   out["timing"] = a.timing.name();
+  add_voltage_warning(out, a.robot, a.task);
   return out;
 }
 
@@ -475,6 +487,7 @@ nlohmann::json power_document(const PowerAnswer& a) {
   out["timing"] = a.timing.name();
   out["payload_kg"] = a.task.payload.body.mass;
   out["motion_s"] = a.samples.duration;  // the motion alone; cycle_s adds the task's rest
+  add_voltage_warning(out, a.robot, a.task);
   return out;
 }
 
@@ -495,6 +508,7 @@ nlohmann::json thermal_document(const ThermalAnswer& a) {
   out["motion_s"] = a.samples.duration;  // the motion alone; cycle_s adds the task's rest
   out["robot"] = a.robot.name();
   out["task"] = a.task.name;
+  add_voltage_warning(out, a.robot, a.task);
   return out;
 }
 
@@ -576,6 +590,7 @@ nlohmann::json timing_document(const TimingAnswer& a) {
   out["robot"] = a.robot.name();
   out["task"] = a.task.name;
   out["payload_kg"] = a.payload_kg;
+  add_voltage_warning(out, a.robot, a.task);
   return out;
 }
 
@@ -659,6 +674,7 @@ nlohmann::json payload_document(const PayloadAnswer& a) {
     out["joints"] = utilization_json(p, a.utilization);
     out["t"] = vector_json(p.samples.t);
   }
+  add_voltage_warning(out, p.robot, p.task);
   return out;
 }
 

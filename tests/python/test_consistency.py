@@ -260,6 +260,31 @@ def test_servos_of_several_voltages_without_a_supply_are_said_so(armcap, tmp_pat
     # The module's validate gives the same warning.
     files = armcap.validate([str(path)], catalog=str(ROBOTS / "actuators.json"))["files"]
     assert any(said in w for w in files[0]["warnings"])
+    # Every analysis of the servos' torques says so too; a supply in the task takes every servo
+    # at its voltage (here refusing the XM430, which the catalog does not describe at 7.4 V).
+    task = json.loads((TASKS / "so101_pick_place.json").read_text())
+    task["robot"] = str(path)
+    task_path = tmp_path / "task.json"
+    task_path.write_text(json.dumps(task))
+    for command in ("payload", "size", "power", "timing", "spec"):
+        args = [program(), command, str(path)] + ([] if command == "spec" else [str(task_path)])
+        done = subprocess.run(args + ["--catalog", str(ROBOTS / "actuators.json")],
+                              capture_output=True, text=True, check=False)
+        assert done.returncode == 0, done.stderr
+        assert said in done.stderr, command
+    # Under --json, and from the module, the document carries it.
+    mixed = armcap.load_robot(str(path), catalog=str(ROBOTS / "actuators.json"))
+    for analysis in (armcap.payload, armcap.size, armcap.power, armcap.timing):
+        doc = analysis(mixed, armcap.load_task(str(task_path), mixed))
+        assert any(said in w for w in doc["warnings"]), analysis.__name__
+    task["supply"] = {"voltage": "7.4 V"}
+    task_path.write_text(json.dumps(task))
+    done = subprocess.run([program(), "payload", str(path), str(task_path), "--catalog",
+                           str(ROBOTS / "actuators.json")], capture_output=True, text=True,
+                          check=False)
+    assert done.returncode == 2
+    assert said not in done.stderr
+    assert "a 7.40 V supply is outside the voltages \"XM430-W350\" is described at" in done.stderr
 
 
 def test_both_so101_voltages_have_the_same_physics(armcap):

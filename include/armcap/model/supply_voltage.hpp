@@ -33,7 +33,8 @@ Robot robot_at_supply(const Robot& robot, const Task& task, const ActuatorCatalo
 /// XM430 at 12 V among 7.4 V STS3215s): each is then analysed at its own voltage, a bus no arm
 /// has; the warning says which joints run at which voltage and what to give. None otherwise (a
 /// supply takes every servo at its voltage, or refuses one the catalog does not describe there).
-std::optional<std::string> mixed_voltages_warning(const Robot& robot);
+/// With `task`, its supply counts too (task_supply).
+std::optional<std::string> mixed_voltages_warning(const Robot& robot, const Task* task = nullptr);
 
 /// The servo `at_supply` (its figures at `supply_voltage`) at the lower `voltage` its wiring
 /// leaves it: the same motor (electrical.hpp: k_t, R, k_e, I₀) with I_stall = V/R, τ_stall =
