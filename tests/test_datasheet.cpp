@@ -186,18 +186,22 @@ TEST_CASE("zonotopes: a box's farthest corner and inscribed ball, and a flat one
   CHECK(zonotope_inradius(flat, Eigen::Vector3d::Zero()) == 0.0);
 }
 
-TEST_CASE("the dynamic payload of a pendulum equals its closed form") {
-  // One link of mass ma, center la, inertia Ia about its center, the payload at L: held at angle
-  // q from horizontal while turning at ω and accelerating at α (either way), against the
-  // envelope line at ω of a servo with stall torque T and no-load speed w0:
-  // (T·(1 − ω/w0) − ma·g·la·|cos q| − (Ia + ma·la²)·α) / (g·L·|cos q| + L²·α).
+TEST_CASE("the dynamic payload of a pendulum equals its closed form along the test motion") {
+  // One link of mass ma, center la, inertia Ia about its center, the payload at L, its joint
+  // within ±90° of horizontal, on a servo of stall torque T and no-load speed w0 (no friction):
+  // τ = (Ia + ma·la² + m·L²)·q̈ + (ma·la + m·L)·g·cos q within T·(1 − |q̇|/w0). Held still, the
+  // worst pose is horizontal. The test motion (dynamic_payload.hpp): from −45° to +45° through
+  // it, one trapezoid cruising at w0/2, accelerating at half the largest acceleration a* with
+  // which the unloaded link keeps its limit at each of the definition's 401 samples, evaluated
+  // here from the closed form: q(t) = −45° + 90°·σ(t), σ the unit trapezoid.
   const double L = 0.2, la = 0.1, ma = 0.3, Ia = 1e-3, T = 2.0, w0 = 6.0;
+  const double I0 = Ia + ma * la * la, G0 = ma * kG * la, span = kPi / 2;
   RobotDescription d;
   d.gravity = Eigen::Vector3d(0, -kG, 0);
   JointDescription j;
   j.name = "j1";
   j.dh.a = L;
-  j.limits = {-kPi, kPi, std::nullopt};
+  j.limits = {-kPi / 2, kPi / 2, std::nullopt};
   j.link.mass = ma;
   j.link.com = Eigen::Vector3d(la - L, 0, 0);
   j.link.inertia = Eigen::Vector3d(Ia / 2, Ia / 2, Ia).asDiagonal();
@@ -208,25 +212,50 @@ TEST_CASE("the dynamic payload of a pendulum equals its closed form") {
   j.actuator = servo;
   d.joints.push_back(j);
   const Robot robot(d);
-  const TorqueLimits limits(robot, Task{});
-  const DynamicsModel model(robot);
-  DynamicsData data;
-  Payload unit;
-  unit.mass = 1.0;  // at the link's end, the frame's origin
-  for (const double q : {0.0, 0.7, -2.0}) {
-    const double omega = 2.0, alpha = 15.0;
-    JointVector at(1), speed(1), acceleration(1);
-    at << q;
-    speed << omega;
-    acceleration << alpha;
-    const PosePayload p = dynamic_payload_at(model, data, at, speed, acceleration, unit, limits);
-    const double c = std::abs(std::cos(q));
-    const double expected =
-        (T * (1 - omega / w0) - ma * kG * la * c - (Ia + ma * la * la) * alpha) /
-        (kG * L * c + L * L * alpha);
-    CAPTURE(q);
-    CHECK(p.kg == doctest::Approx(expected).epsilon(1e-9));
+  const double speed = 0.5 * w0 / span;  // of σ, the line's coordinate
+  // Per sample of the motion at σ̈ = a: the torque's parts τ₀ + m·τ₁ and the envelope there.
+  struct Sample {
+    double t0, t1, limit;
+  };
+  const auto samples = [&](double a) {
+    const TrapezoidalProfile sigma = TrapezoidalProfile::fastest(0.0, 1.0, speed, a);
+    std::vector<Sample> out;
+    for (int k = 0; k < kDynamicTestSamples; ++k) {
+      const ProfilePoint p = sigma.at(sigma.T * k / (kDynamicTestSamples - 1));
+      const double q = -kPi / 4 + span * p.q, qd = span * p.qd, qdd = span * p.qdd;
+      out.push_back({I0 * qdd + G0 * std::cos(q), L * L * qdd + kG * L * std::cos(q),
+                     T * (1 - std::abs(qd) / w0)});
+    }
+    return out;
+  };
+  const auto unloaded_holds = [&](double a) {
+    for (const Sample& x : samples(a))
+      if (std::abs(x.t0) > x.limit * (1 + 1e-6)) return false;
+    return true;
+  };
+  double lo = 1e-3 * speed * speed, hi = 2 * lo;
+  REQUIRE(unloaded_holds(lo));
+  while (unloaded_holds(hi)) lo = hi, hi *= 2;
+  for (int i = 0; i < 200 && hi - lo > 1e-13 * hi; ++i)
+    (unloaded_holds(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+  // The largest m with |τ₀ + m·τ₁| within the envelope at every sample, at σ̈ = a*/2.
+  double expected = std::numeric_limits<double>::infinity();
+  for (const Sample& x : samples(0.5 * lo)) {
+    if (x.t1 > 0) expected = std::min(expected, (x.limit - x.t0) / x.t1);
+    if (x.t1 < 0) expected = std::min(expected, (x.limit + x.t0) / -x.t1);
   }
+  const double rated = (T - G0) / (kG * L);
+  REQUIRE(expected < rated);  // the motion, not the hold, sets it here
+  DatasheetOptions options;
+  options.survey_poses = 101;
+  options.volume_poses = 1000;
+  const Datasheet sheet = datasheet(robot, ActuatorCatalog{}, options);
+  REQUIRE(sheet.payload.rated_peak);
+  CHECK(sheet.payload.rated_peak->payload_kg == doctest::Approx(rated).epsilon(1e-9));
+  REQUIRE(sheet.payload.dynamic.value);
+  // 1e-7: the rated pose, through which the motion passes, is an optimizer's (within 1e-8 rad of
+  // horizontal), and a* a bisection to 1e-12.
+  CHECK(*sheet.payload.dynamic.value == doctest::Approx(expected).epsilon(1e-7));
 }
 
 TEST_CASE("spec's rated payload is payload --method optimize --region limits on the same task") {

@@ -1,83 +1,129 @@
+// The datasheet's test motion for the dynamic payload (dynamic_payload.hpp).
+
 #include "armcap/capacity/dynamic_payload.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <string>
-#include <vector>
 
 #include "armcap/capacity/payload_exact.hpp"
-#include "armcap/core/error.hpp"
-#include "armcap/dynamics/crba.hpp"
-#include "armcap/dynamics/rnea.hpp"
-#include "dynamics/detail.hpp"
+#include "armcap/core/number_text.hpp"
+#include "armcap/model/joint_text.hpp"
 
 namespace armcap {
 
 namespace {
 
-// One joint's worst-case torque need against the payload mass m, convex and piecewise linear.
-struct JointNeed {
-  std::vector<double> a, b;        // per speed pattern: τ = a + m·b at q̈ = 0
-  Eigen::VectorXd inertia, extra;  // row j of M and of P, each times the accelerations' bounds
-  double at(double m) const {
-    double worst = 0.0;
-    for (std::size_t s = 0; s < a.size(); ++s) worst = std::max(worst, std::abs(a[s] + m * b[s]));
-    return worst + (inertia + m * extra).cwiseAbs().sum();
+// The line through `pose` from pose − half to pose + half timed by a trapezoid of its coordinate
+// σ (0 to 1): cruising at σ̇ = speed, accelerating at σ̈ = acceleration. The middle sample is at
+// half the duration, where the symmetric profile is at σ = 1/2: the pose itself.
+void sample_line(const JointVector& pose, const JointVector& half, double speed,
+                 double acceleration, TrajectorySamples& out) {
+  const TrapezoidalProfile sigma = TrapezoidalProfile::fastest(0.0, 1.0, speed, acceleration);
+  const Eigen::Index n = pose.size(), N = kDynamicTestSamples;
+  out.t.resize(N);
+  out.q.resize(n, N);
+  out.qd.resize(n, N);
+  out.qdd.resize(n, N);
+  for (Eigen::Index k = 0; k < N; ++k) {
+    const double t = sigma.T * static_cast<double>(k) / static_cast<double>(N - 1);
+    const ProfilePoint p = sigma.at(t);
+    out.t(k) = t;
+    out.q.col(k) = 2 * k == N - 1 ? pose : JointVector(pose + (2.0 * p.q - 1.0) * half);
+    out.qd.col(k) = 2.0 * p.qd * half;
+    out.qdd.col(k) = 2.0 * p.qdd * half;
   }
-};
+  out.durations = {sigma.T};
+  out.duration = sigma.T;
+  out.rest = 0.0;
+}
+
+// The same line crossed at a constant σ̇ = speed, every sample cruising (q̈ = 0 on a straight
+// joint-space line).
+void sample_cruise(const JointVector& pose, const JointVector& half, double speed,
+                   TrajectorySamples& out) {
+  const Eigen::Index n = pose.size(), N = kDynamicTestSamples;
+  out.t.resize(N);
+  out.q.resize(n, N);
+  out.qd.resize(n, N);
+  out.qdd = Eigen::MatrixXd::Zero(n, N);
+  for (Eigen::Index k = 0; k < N; ++k) {
+    const double sigma = static_cast<double>(k) / static_cast<double>(N - 1);
+    out.t(k) = sigma / speed;
+    out.q.col(k) = pose + (2.0 * sigma - 1.0) * half;
+    out.qd.col(k) = 2.0 * speed * half;
+  }
+  out.durations = {1.0 / speed};
+  out.duration = 1.0 / speed;
+  out.rest = 0.0;
+}
+
+bool within_limits(const PeakUtilization& u) {
+  return u.ratio <= 1.0 + kPayloadAtLimit;
+}
 
 }  // namespace
 
-PosePayload dynamic_payload_at(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
-                               const JointVector& speed, const JointVector& acceleration,
-                               const Payload& unit, const TorqueLimits& limits) {
-  const int n = model.dof();
-  if (n > kMaxDynamicPayloadJoints)
-    throw ArgumentError("joints",
-                        "the dynamic payload enumerates the speed sign patterns of up to " +
-                            std::to_string(kMaxDynamicPayloadJoints) + " joints");
-  std::vector<JointNeed> need(static_cast<std::size_t>(n));
-  // q̇ and −q̇ give the same velocity products, and friction flips sign with them, which the
-  // absolute value absorbs: half the sign patterns suffice.
-  const unsigned patterns = 1U << (n - 1);
-  const JointVector zero = JointVector::Zero(n);
-  // The payload's part of each inverse dynamics is one backward pass after it (τ is affine in
-  // the payload's mass), with the payload moved into the last body frame once.
-  const detail::PayloadInBody body = detail::payload_in_body(model, unit);
-  for (unsigned s = 0; s < patterns; ++s) {
-    JointVector qd(n);
-    for (int i = 0; i < n; ++i) qd(i) = (i > 0 && (s >> (i - 1)) & 1U) ? -speed(i) : speed(i);
-    const JointVector a = rnea(model, data, q, qd, zero);
-    const JointVector b = detail::payload_torque(model, data, body);
-    for (int j = 0; j < n; ++j) {
-      need[static_cast<std::size_t>(j)].a.push_back(a(j));
-      need[static_cast<std::size_t>(j)].b.push_back(b(j));
-    }
-  }
-  JointMatrix M, loaded_M;
-  crba(model, data, q, M);
-  crba(model, data, q, loaded_M, &unit);
+DynamicTestMotion dynamic_test_motion(const DynamicsModel& model, const TorqueLimits& limits,
+                                      const JointVector& pose, const JointVector& max_speed) {
+  const Robot& robot = model.robot();
+  const int n = robot.dof();
+  DynamicTestMotion out;
+  JointVector half(n);
+  double speed = std::numeric_limits<double>::infinity();  // of σ
   for (int j = 0; j < n; ++j) {
-    JointNeed& nj = need[static_cast<std::size_t>(j)];
-    nj.inertia = M.row(j).transpose().cwiseProduct(acceleration.head(n));
-    nj.extra = (loaded_M - M).row(j).transpose().cwiseProduct(acceleration.head(n));
+    const JointLimits& l = robot.joint(j).limits;
+    const double range = std::isfinite(l.upper - l.lower) ? l.upper - l.lower : 2.0 * M_PI;
+    half(j) = std::max(0.0, std::min({0.5 * kDynamicTestRangeShare * range, pose(j) - l.lower,
+                                      l.upper - pose(j)}));
+    if (half(j) > 0.0 && std::isfinite(max_speed(j)) && max_speed(j) > 0.0)
+      speed = std::min(speed, kDynamicPayloadFraction * max_speed(j) / (2.0 * half(j)));
   }
-  PosePayload out{std::numeric_limits<double>::infinity(), -1};
-  for (int j = 0; j < n; ++j) {
-    if (!limits.checked(j)) continue;
-    const JointNeed& nj = need[static_cast<std::size_t>(j)];
-    const double limit = limits.peak(j, speed(j));
-    if (nj.at(0.0) > limit) return {std::numeric_limits<double>::quiet_NaN(), j};
-    // Felt as the exact limits count it: a kilogram more than kFeltFractionPerKg of the limit.
-    const double far = 1.0 / kFeltFractionPerKg;
-    if (nj.at(far) <= limit) continue;
-    double lo = 0.0, hi = far;
-    for (int it = 0; it < 80; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (nj.at(mid) <= limit ? lo : hi) = mid;
+  if (half.maxCoeff() <= 0.0) {
+    out.reason = "the worst pose is at a limit of every joint: no test motion passes through it";
+    return out;
+  }
+  DynamicsData data;
+  if (!std::isfinite(speed)) {
+    // No moving joint gives a max speed (a file of effort limits only): the speed is the one at
+    // which the unloaded arm, cruising along the line, reaches a limit by its velocity products.
+    const auto cruise_holds = [&](double v) {
+      sample_cruise(pose, half, v, out.samples);
+      return within_limits(peak_utilization(model, data, out.samples, nullptr, limits));
+    };
+    double slow = 1e-3, fast = 2e-3;
+    if (!cruise_holds(slow)) {
+      out.reason = "even unloaded and slowly, the arm cannot make the test motion";
+      return out;
     }
-    if (lo < out.kg) out = {lo, j};
+    for (int i = 0; i < 60 && cruise_holds(fast); ++i) slow = fast, fast *= 2.0;
+    for (int i = 0; i < 100 && fast - slow > 1e-12 * fast; ++i) {
+      const double mid = 0.5 * (slow + fast);
+      (cruise_holds(mid) ? slow : fast) = mid;
+    }
+    speed = kDynamicPayloadFraction * slow;
   }
+  // The largest σ̈ with which the unloaded arm stays within its limits: from a slow start (the
+  // line covered mostly accelerating, nearly at rest), doubling, then bisection.
+  const auto holds = [&](double a) {
+    sample_line(pose, half, speed, a, out.samples);
+    return within_limits(peak_utilization(model, data, out.samples, nullptr, limits));
+  };
+  double lo = 1e-3 * speed * speed;
+  if (!holds(lo)) {
+    const PeakUtilization u = peak_utilization(model, data, out.samples, nullptr, limits);
+    out.reason = "even unloaded and slowly, " + limits.joint_label(u.joint) + " reaches " +
+                 fixed(100.0 * u.ratio, 1) + " % of its limit on the test motion, at the pose " +
+                 pose_text(robot, out.samples.q.col(static_cast<Eigen::Index>(u.sample)));
+    return out;
+  }
+  double hi = 2.0 * lo;
+  for (int i = 0; i < 200 && holds(hi); ++i) lo = hi, hi *= 2.0;
+  for (int i = 0; i < 100 && hi - lo > 1e-12 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (holds(mid) ? lo : hi) = mid;
+  }
+  sample_line(pose, half, speed, kDynamicPayloadFraction * lo, out.samples);
   return out;
 }
 

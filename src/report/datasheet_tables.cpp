@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "armcap/capacity/dynamic_payload.hpp"
 #include "armcap/core/number_text.hpp"
 #include "armcap/core/units.hpp"
 #include "armcap/io/json_values.hpp"
@@ -48,7 +49,7 @@ std::string payload_gap(const SheetPayload& p) {
   };
   return "held still at the worst pose " + kg(p.quoted.value) + " against the stall torques, " +
          kg(rated_figure(p.rated_continuous)) + " held for good (continuous ratings or heat), " +
-         kg(p.dynamic.value) + " moving at half speed and acceleration, " + kg(p.maximum.value) +
+         kg(p.dynamic.value) + " along the test motion at half speed, " + kg(p.maximum.value) +
          " at the best pose half the reach out";
 }
 
@@ -202,8 +203,7 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
   add("maximum", p.maximum.value, p.maximum.reason, p.maximum.pose, p.maximum.joint,
       "held still at the best pose at least half the reach out");
   add("dynamic", p.dynamic.value, p.dynamic.reason, p.dynamic.pose, p.dynamic.joint,
-      "anywhere, every joint at half its max speed and acceleration, either way (ISO 9283's "
-      "50 %)");
+      kDynamicPayloadDefinition);
   pay.notes.push_back("quoted: " + kg_text(p.quoted.value, p.quoted.reason) + ", the " +
                       p.quoted_definition +
                       " payload: what makers print as \"payload\", held anywhere in reach");
@@ -339,6 +339,7 @@ nlohmann::json datasheet_json(const Datasheet& s) {
           {"worst_pose", p.rated_peak ? vector_json(p.rated_peak->pose) : nlohmann::json()}}},
         {"maximum_kg", figure_json(p.maximum)},
         {"dynamic_kg", figure_json(p.dynamic)},
+        {"dynamic_definition", kDynamicPayloadDefinition},
         {"safety_factor", {{"peak", p.peak_factor}, {"continuous", p.continuous_factor}}},
         {"quoted", {{"kg", figure_json(p.quoted)}, {"definition", p.quoted_definition}}},
         {"gap", payload_gap(p)},

@@ -199,45 +199,39 @@ void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
 
 void survey_dynamic_payload(const SheetSetup& s, Datasheet& out) {
   SheetFigure& dynamic = out.payload.dynamic;
-  const int n = s.robot.dof();
   if (!s.limited) {
     dynamic.reason = kNoTorqueLimit;
     return;
   }
-  if (n > kMaxDynamicPayloadJoints) {
-    dynamic.reason = "too many joints to enumerate the speeds' sign patterns";
+  const std::optional<RatedPayload>& rated = out.payload.rated_peak;
+  if (!rated || !std::isfinite(rated->payload_kg)) {
+    dynamic.reason =
+        rated ? kUnfeltReason : "no rated (peak) payload, whose pose it passes through";
     return;
   }
-  JointVector speed(n), acceleration(n);
-  for (int j = 0; j < n; ++j) {
-    const SheetJoint& sj = out.joints[static_cast<std::size_t>(j)];
-    speed(j) = kDynamicPayloadFraction * sj.max_speed.value.value_or(0.0);
-    const double a = sj.max_acceleration.value.value_or(0.0);
-    acceleration(j) = kDynamicPayloadFraction * (std::isfinite(a) ? a : 0.0);
+  const int n = s.robot.dof();
+  JointVector speed(n);
+  for (int j = 0; j < n; ++j)
+    speed(j) = out.joints[static_cast<std::size_t>(j)].max_speed.value.value_or(kUnbounded);
+  const DynamicTestMotion motion = dynamic_test_motion(s.model, s.limits, rated->pose, speed);
+  dynamic.pose = rated->pose;
+  if (!motion.reason.empty()) {
+    dynamic.reason = motion.reason;
+    return;
   }
-  PosePayload worst{kUnbounded, -1};
-  JointVector worst_pose = joint_limit_region(s.robot).lower;
   DynamicsData data;
-  visit_region_grid(
-      joint_limit_region(s.robot), static_cast<double>(s.poses), [&](const JointVector& q) {
-        if (std::isnan(worst.kg)) return;  // the motion is beyond the arm: nothing more to learn
-        const PosePayload p =
-            dynamic_payload_at(s.model, data, q, speed, acceleration, s.unit, s.limits);
-        if (std::isnan(p.kg) || p.kg < worst.kg) {
-          worst = p;
-          worst_pose = q;
-        }
-      });
-  dynamic.pose = worst_pose;
-  dynamic.joint = worst.joint;
-  if (std::isnan(worst.kg))
-    dynamic.reason = "even unloaded, " + s.limits.joint_label(worst.joint) +
-                     " needs more than its servo gives at half speed at the pose " +
-                     pose_text(s.robot, worst_pose);
-  else if (std::isinf(worst.kg))
-    dynamic.reason = kUnfeltReason;
-  else
-    dynamic.value = worst.kg;
+  PayloadTorques torques;
+  payload_torques(s.model, data, motion.samples, s.unit, torques);
+  try {
+    const PayloadLimit limit = exact_peak_limit(torques, motion.samples, s.limits);
+    // At most the rated payload: the test motion stands where it is worst, at speed.
+    const bool rated_binds = limit.payload_kg >= rated->payload_kg;
+    dynamic.value = rated_binds ? rated->payload_kg : limit.payload_kg;
+    dynamic.joint = rated_binds ? rated->joint : limit.joint;
+    if (!rated_binds) dynamic.pose = motion.samples.q.col(static_cast<Eigen::Index>(limit.sample));
+  } catch (const NoAnswerError& e) {
+    dynamic.reason = std::string("along the test motion: ") + e.what();
+  }
 }
 
 }  // namespace armcap::detail

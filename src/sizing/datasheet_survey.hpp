@@ -34,8 +34,8 @@ AxisLine first_joint_axis(const Robot& robot);
 /// rest, the guaranteed forces, the maximum payload and the accuracy.
 void survey_worst_cases(const SheetSetup& setup, Datasheet& out);
 
-/// Its second pass: the dynamic payload at kDynamicPayloadFraction of the speeds and the
-/// accelerations the first pass found.
+/// After the rated payloads: the dynamic payload, along the test motion through the rated (peak)
+/// payload's worst pose (dynamic_test_motion), at most the rated payload.
 void survey_dynamic_payload(const SheetSetup& setup, Datasheet& out);
 
 }  // namespace armcap::detail

@@ -1,33 +1,44 @@
 #pragma once
-// The payload an arm carries while it moves, at one pose: every joint at a given speed and
-// acceleration, either way, all at once, the worst combination for each joint.
+// The payload an arm carries while it moves, as ISO 9283 tests a robot: along a stated test
+// motion at a stated share of its speed, with the accelerations fixed before the payload is.
+
+#include <string>
 
 #include "armcap/dynamics/model.hpp"
 #include "armcap/model/torque_limits.hpp"
+#include "armcap/trajectory/trajectory.hpp"
 
 namespace armcap {
 
-/// The fraction of each joint's largest speed and acceleration at which the datasheet's dynamic
-/// payload is carried: ISO 9283's middle test speed, 50 % of rated.
+/// ISO 9283's middle test speed, 50 % of rated: the test motion runs at this share of each
+/// joint's max speed and of the acceleration the whole arm reaches on it unloaded.
 inline constexpr double kDynamicPayloadFraction = 0.5;
+/// The share of each joint's range the test motion sweeps (less where a limit is nearer).
+inline constexpr double kDynamicTestRangeShare = 0.5;
+/// Samples of the test motion: odd, so that its middle, the worst static pose, is one.
+inline constexpr int kDynamicTestSamples = 401;
 
-/// The most joints whose speed sign patterns are enumerated (2^(n−1) of them).
-inline constexpr int kMaxDynamicPayloadJoints = 16;
-
-struct PosePayload {
-  double kg = 0.0;  // +inf: no checked joint feels it; NaN: not even zero payload
-  int joint = -1;   // the joint whose limit binds (NaN: the one that cannot move unloaded)
+/// The datasheet's test motion: one straight joint-space line through `pose` (the rated
+/// payload's worst pose, at its middle), each joint over kDynamicTestRangeShare of its range
+/// centred there, or less where a limit is nearer (a joint at a limit stays still), timed by one
+/// trapezoid of the line's coordinate: cruising at kDynamicPayloadFraction of the max speed of
+/// the joint that allows least (where no moving joint gives one, of the speed at which the
+/// unloaded arm cruising along the line reaches a limit), and accelerating at
+/// kDynamicPayloadFraction of the largest acceleration with which the unloaded arm stays within
+/// every limit along it (bisection on full inverse dynamics).
+struct DynamicTestMotion {
+  TrajectorySamples samples;
+  std::string reason;  // why there is none: no joint moves, or the arm cannot make it unloaded
 };
+DynamicTestMotion dynamic_test_motion(const DynamicsModel& model, const TorqueLimits& limits,
+                                      const JointVector& pose, const JointVector& max_speed);
 
-/// The largest payload (`unit` per kg, in the last link frame) at pose q with each joint at
-/// speed ±speedᵢ and acceleration ±accelerationᵢ: for joint j the torque needed is, at its worst,
-///   maxₛ |aⱼ(s) + m·bⱼ(s)| + Σₖ |Mⱼₖ + m·Pⱼₖ|·accelerationₖ,
-/// s over the speed sign patterns, a + m·b the inverse dynamics at q̇ = s∘speed, q̈ = 0 (gravity,
-/// velocity products, the file's friction) and M + m·P the mass matrix, within the peak limit at
-/// speedⱼ. The need is convex in m, so the largest m is found by bisection. Throws
-/// ArgumentError beyond kMaxDynamicPayloadJoints joints.
-PosePayload dynamic_payload_at(const DynamicsModel& model, DynamicsData& data, const JointVector& q,
-                               const JointVector& speed, const JointVector& acceleration,
-                               const Payload& unit, const TorqueLimits& limits);
+/// One sentence that says what the dynamic payload is, for the datasheet beside its figure.
+inline constexpr const char* kDynamicPayloadDefinition =
+    "carried along a test motion through the rated payload's worst pose: every joint over half "
+    "its range on one straight line (less where a limit is nearer), at 50 % of its max speed "
+    "(of the unloaded arm's, where no joint gives one) and at 50 % of the acceleration the "
+    "unloaded arm reaches on that line (ISO 9283's 50 %), "
+    "so at most the rated (peak) payload";
 
 }  // namespace armcap

@@ -51,7 +51,7 @@ struct SheetPayload {
   std::optional<RatedPayload> rated_peak, rated_continuous;
   std::string rated_peak_reason, rated_continuous_reason;
   SheetFigure maximum;  // held still at the best pose at least half the reach out
-  SheetFigure dynamic;  // at kDynamicPayloadFraction of the joints' speeds and accelerations
+  SheetFigure dynamic;  // along the test motion through the rated pose (dynamic_payload.hpp)
   double peak_factor = 1.0, continuous_factor = 1.0;  // the safety factors they include
   SheetFigure quoted;
   std::string quoted_definition;  // "rated (peak)"
