@@ -106,10 +106,10 @@ TEST_CASE("thermal --fit recovers the network a log was generated from") {
 TEST_CASE("thermal: what it refuses") {
   const std::string bench = source_path("robots/sts3215_bench.json"),
                     hold = source_path("robots/tasks/sts3215_hold_1kg.json");
-  const auto none = run_cli("thermal " + source_path("robots/open_manipulator_x.json") + " " +
-                            source_path("robots/tasks/open_manipulator_x_pick_place.json"));
+  const auto none = run_cli("thermal " + source_path("robots/sainsmart_s5.json") + " " +
+                            source_path("robots/tasks/sainsmart_pick_place.json"));
   CHECK(none.exit_code == 2);
-  CHECK(none.output.find("no servo of OpenManipulator-X gives \"thermal\" data") !=
+  CHECK(none.output.find("no servo of SainSmart S5 (BRCD) gives \"thermal\" data") !=
         std::string::npos);
   const auto both = run_cli("thermal " + bench + " " + hold + " --cycles 3 --duration 1s");
   CHECK(both.exit_code == 2);
@@ -157,8 +157,8 @@ TEST_CASE("payload and size: the continuous limit from the heat where the servo 
   CHECK(nlohmann::json::parse(doubled.output)["continuous"]["payload_kg"].get<double>() ==
         doctest::Approx(closed_form_thermal_payload(2.0)).epsilon(1e-5));
   // Without thermal data, the RMS against the rating as before.
-  const auto rated = run_cli("--json payload " + source_path("robots/open_manipulator_x.json") +
-                             " " + source_path("robots/tasks/open_manipulator_x_pick_place.json"));
+  const auto rated = run_cli("--json payload " + source_path("robots/sainsmart_s5.json") + " " +
+                             source_path("robots/tasks/sainsmart_pick_place.json"));
   REQUIRE(rated.exit_code == 0);
   CHECK(nlohmann::json::parse(rated.output)["continuous"]["basis"] == "rms_rating");
   // size judges the servo by its heat: the steady state's rise against the limit's, 23 K of 45.

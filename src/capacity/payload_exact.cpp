@@ -12,6 +12,7 @@
 #include "armcap/capacity/payload_thermal.hpp"
 #include "armcap/core/error.hpp"
 #include "armcap/dynamics/rnea.hpp"
+#include "armcap/model/thermal_cycle.hpp"
 #include "dynamics/detail.hpp"
 
 namespace armcap {
@@ -686,30 +687,43 @@ PeakUtilization peak_utilization(const DynamicsModel& model, DynamicsData& data,
   const Eigen::Index count = samples.t.size();
   const CycleWeights w = cycle_weights(samples);
   JointVector mean_square = JointVector::Zero(n);
+  Eigen::MatrixXd torque(n, count);  // the servos' motor torques, for the heat
   for (Eigen::Index k = 0; k < count; ++k) {
     const JointVector heading = sample_headings(samples.qd, k);
-    const JointVector tau = motor_torques(
+    torque.col(k) = motor_torques(
         model, samples.qd.col(k), samples.qdd.col(k),
         rnea(model, data, samples.q.col(k), samples.qd.col(k), samples.qdd.col(k), payload),
         nullptr, &heading);
     for (int j = 0; j < n; ++j) {
       if (!limits.checked(j)) continue;
-      mean_square(j) += w.samples(k) * tau(j) * tau(j);
-      const double ratio = utilization_ratio(tau(j), limits.peak(j, samples.qd(j, k)));
+      const double tau = torque(j, k);
+      mean_square(j) += w.samples(k) * tau * tau;
+      const double ratio = utilization_ratio(tau, limits.peak(j, samples.qd(j, k)));
       if (ratio > peak.ratio) peak = {ratio, j, static_cast<std::size_t>(k), false};
     }
   }
-  if (w.rest > 0.0) {
-    const JointVector rest = JointVector::Zero(n);
-    const JointVector hold = motor_torques(
-        model, rest, rest, rnea(model, data, samples.q.col(count - 1), rest, rest, payload));
-    mean_square += w.rest * hold.cwiseAbs2();
-  }
-  for (int j = 0; j < n; ++j)
-    if (limits.has_rms(j)) {
-      const double ratio = std::sqrt(mean_square(j)) / limits.rms(j);
-      if (ratio > peak.ratio) peak = {ratio, j, 0, true};
+  const JointVector rest = JointVector::Zero(n);
+  const JointVector hold =
+      samples.rest > 0.0
+          ? motor_torques(model, rest, rest,
+                          rnea(model, data, samples.q.col(count - 1), rest, rest, payload))
+          : rest;
+  mean_square += w.rest * hold.cwiseAbs2();
+  for (int j = 0; j < n; ++j) {
+    if (!limits.has_rms(j)) continue;
+    // A servo with a heat network is judged by its heat, as the exact continuous limit and size
+    // judge it: the cycle repeated without end, the torques times the continuous factor.
+    double ratio = std::sqrt(mean_square(j)) / limits.rms(j);
+    if (const auto& heat = limits.heat(j)) {
+      const double f = limits.continuous_factor();
+      const ThermalCycle cycle(heat->network, limits.ambient(),
+                               cycle_heat(heat->motor, samples.t, samples.qd.row(j).transpose(),
+                                          heat->motor.motor_currents(f * torque.row(j).transpose()),
+                                          samples.rest, heat->motor.motor_current(f * hold(j))));
+      ratio = heat_utilization(heat->network, limits.ambient(), cycle.steady_state_peak());
     }
+    if (ratio > peak.ratio) peak = {ratio, j, 0, true};
+  }
   return peak;
 }
 

@@ -48,7 +48,9 @@ double thermal_payload_bound(const PayloadTorques& torques, const TrajectorySamp
     if (high >= kHeaviestPayload) return std::numeric_limits<double>::infinity();
     high = std::min(2.0 * high, kHeaviestPayload);
   }
-  while (high - low > 1e-6 * std::max(high, 1.0)) {
+  // To 1e-10 of the payload: the heat at the bound is then its limit to far below any printed
+  // figure, and a servo judged at the bound is at 100 % to 1e-9, as on the RMS basis.
+  while (high - low > 1e-10 * high) {
     const double mid = 0.5 * (low + high);
     (within(mid) ? low : high) = mid;
   }

@@ -16,11 +16,13 @@ std::string kg(double m) {
   return std::isfinite(m) ? fixed(m, 4) + " kg" : "unbounded";
 }
 
-std::string limiting_text(const PayloadProblem& p, int joint, std::size_t sample, bool rms,
-                          bool thermal = false) {
+// Where a limit binds; a continuous one by the joint's heat where its servo has a heat network
+// (every method judges it so), else by its RMS torque.
+std::string limiting_text(const PayloadProblem& p, int joint, std::size_t sample, bool rms) {
   if (joint < 0) return kUnfeltReason;
   const std::string who = p.limits.joint_label(joint);
-  if (rms) return who + ", by its " + (thermal ? "heat" : "RMS torque") + " over the cycle";
+  if (rms)
+    return who + ", by its " + (p.limits.heat(joint) ? "heat" : "RMS torque") + " over the cycle";
   const Eigen::Index k = static_cast<Eigen::Index>(sample);
   return who + " at t = " + fixed(p.samples.t(k), 4) + " s, pose " +
          pose_text(p.robot, p.samples.q.col(k));
@@ -30,7 +32,7 @@ std::string limiting_text(const PayloadProblem& p, int joint, std::size_t sample
 std::string limit_text(const PayloadProblem& p, const PayloadLimit& l) {
   if (std::isnan(l.payload_kg)) return "none: " + l.reason;
   if (!l.bounded()) return "unbounded: " + l.reason;
-  return kg(l.payload_kg) + ", " + limiting_text(p, l.joint, l.sample, l.rms, l.thermal);
+  return kg(l.payload_kg) + ", " + limiting_text(p, l.joint, l.sample, l.rms);
 }
 
 // The exact peak and continuous limits, and which one the task's checks make the answer.

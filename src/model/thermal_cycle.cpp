@@ -177,4 +177,11 @@ std::optional<double> ThermalCycle::time_to_reach(double limit) const {
   return cycle_start;  // reached at the cycle's start
 }
 
+double heat_utilization(const ThermalNetwork& network, double ambient, double steady_state_peak) {
+  const double room = network.limit - ambient;
+  if (!(room > 0.0) || !std::isfinite(steady_state_peak))
+    return std::numeric_limits<double>::infinity();
+  return (steady_state_peak - ambient) / room;
+}
+
 }  // namespace armcap

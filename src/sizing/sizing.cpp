@@ -177,9 +177,7 @@ ActuatorFit fit_actuator(std::shared_ptr<const Actuator> candidate, int joint,
       fit.thermal = true;
       const double peak = cycle.steady_state_peak();
       if (std::isfinite(peak)) fit.steady_state_peak = peak;
-      const double room = actuator.thermal->limit - ambient;
-      fit.rms_utilization =
-          room > 0.0 ? (peak - ambient) / room : std::numeric_limits<double>::infinity();
+      fit.rms_utilization = heat_utilization(*actuator.thermal, ambient, peak);
     }
   }
   return fit;

@@ -232,15 +232,15 @@ def test_heat_gives_one_continuous_verdict(armcap, robot, task):
     lower = "peak" if limit["peak"]["payload_kg"] <= limit["continuous"]["payload_kg"] else "heat"
     assert thermal["lower_limit"] == lower
     # payload's table judges each servo at the payload limit on that basis: its heat beyond
-    # its limit exactly when the payload is above the continuous limit (the bisection's 1e-6 of
-    # the payload moves the heat by less than 1e-5 of its rise).
+    # its limit exactly when the payload is above the continuous limit (the bisection's 1e-10 of
+    # the payload moves the heat by less than 1e-9 of its rise).
     heat = limit["continuous"]["payload_kg"]
     checked = [j for j in limit["joints"] if j["checked"]]
     assert all(j["continuous_basis"] == "thermal" for j in checked)
     hottest = max(j["rms_utilization"] for j in checked)
-    if limit["payload_kg"] <= heat * (1 - 1e-5):
+    if limit["payload_kg"] <= heat * (1 - 1e-9):
         assert hottest <= 1.0
-    elif limit["payload_kg"] >= heat * (1 + 1e-5):
+    elif limit["payload_kg"] >= heat * (1 + 1e-9):
         assert hottest > 1.0
 
 

@@ -88,4 +88,10 @@ class ThermalCycle {
   AffineStep cycle_;  // the whole cycle
 };
 
+/// How much of its limit a winding uses when a cycle repeats without end: the rise of its
+/// periodic steady state's peak (`steady_state_peak`, °C) over the air at `ambient`, against the
+/// rise its limit allows; +∞ in a runaway or where the air is at the limit already. Every
+/// command that judges a servo by its heat judges it by this.
+double heat_utilization(const ThermalNetwork& network, double ambient, double steady_state_peak);
+
 }  // namespace armcap
