@@ -392,3 +392,22 @@ TEST_CASE("spec answers for every bundled arm, those without torque limits too")
     CHECK(s["dh"]["standard"].is_object());
   }
 }
+
+TEST_CASE("spec says on the line that accelerations leave out a rotor no one gives") {
+  // The OpenManipulator-X's XM430s give no armature (ROBOTIS publishes none); the STS3215s of
+  // both SO-101s give BAM's identified one (robots/bam, each voltage's m1.json).
+  const auto omx =
+      test::run_cli("--json spec " + test::source_path("robots/open_manipulator_x.json"));
+  REQUIRE(omx.exit_code == 0);
+  const nlohmann::json note = nlohmann::json::parse(omx.output)["tool"]["acceleration_note"];
+  REQUIRE(note.is_string());
+  CHECK(note.get<std::string>().find("joints 1, 2, 3, 4 give no armature") == 0);
+  const auto text = test::run_cli("spec " + test::source_path("robots/open_manipulator_x.json"));
+  CHECK(text.output.find("(optimistic: no rotor inertia)") != std::string::npos);
+  for (const char* file : {"robots/so101.json", "robots/so101_12v.json"}) {
+    CAPTURE(file);
+    const auto r = test::run_cli("--json spec " + test::source_path(file) + " --poses 300");
+    REQUIRE(r.exit_code == 0);
+    CHECK(nlohmann::json::parse(r.output)["tool"]["acceleration_note"].is_null());
+  }
+}

@@ -42,6 +42,17 @@ std::string kg_text(const std::optional<double>& v, const std::string& reason) {
   return fixed(*v, 3) + " kg";
 }
 
+// Where no one gives a joint's rotor inertia: the sentence every acceleration figure carries.
+std::string without_armature_text(const Datasheet& s) {
+  if (s.joints_without_armature.empty()) return "";
+  std::string joints;
+  for (const int j : s.joints_without_armature)
+    joints += (joints.empty() ? "" : ", ") + std::to_string(j + 1);
+  return "joint" + std::string(s.joints_without_armature.size() > 1 ? "s " : " ") + joints +
+         " give no armature or rotor inertia (a geared rotor is often a small arm's largest "
+         "inertia), so the figures leave the rotor out and are optimistic";
+}
+
 // The four payload definitions' figures in one line, for the gap between them.
 std::string payload_gap(const SheetPayload& p) {
   const auto kg = [](const std::optional<double>& v) {
@@ -152,6 +163,8 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
       "max acceleration: from rest, the joint alone with the others held, in "
       "its weaker direction, at its worst pose of the survey (the servos' "
       "torque at rest, the arm's own weight carried)");
+  const std::string rotorless = without_armature_text(s);
+  if (!rotorless.empty()) joints.notes.push_back("max acceleration: " + rotorless);
   out.push_back(joints);
 
   SheetTable tool{"tool point", {"figure", "value", "definition"}, {}, {}};
@@ -159,11 +172,13 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
                        "the largest over the survey, every joint at its max speed"});
   tool.rows.push_back({"guaranteed speed", figure_text(s.tool_guaranteed_speed, 1.0, 3, "m/s"),
                        "the speed it reaches in every direction, at its worst pose"});
+  const std::string optimistic = rotorless.empty() ? "" : " (optimistic: no rotor inertia)";
   tool.rows.push_back({"max acceleration", figure_text(s.tool_max_acceleration, 1.0, 2, "m/s²"),
-                       "from rest, the largest over the survey"});
+                       "from rest, the largest over the survey" + optimistic});
   tool.rows.push_back({"guaranteed acceleration",
                        figure_text(s.tool_guaranteed_acceleration, 1.0, 2, "m/s²"),
-                       "from rest in every direction, at its worst pose"});
+                       "from rest in every direction, at its worst pose" + optimistic});
+  if (!rotorless.empty()) tool.notes.push_back("accelerations: " + rotorless);
   tool.notes.push_back("survey: " + std::to_string(s.survey_poses) + " poses" +
                        (s.survey_per_joint > 0
                             ? " (" + std::to_string(s.survey_per_joint) + " per joint) on a grid"
@@ -331,7 +346,10 @@ nlohmann::json datasheet_json(const Datasheet& s) {
        {{"max_speed", figure_json(s.tool_max_speed)},
         {"guaranteed_speed", figure_json(s.tool_guaranteed_speed)},
         {"max_acceleration", figure_json(s.tool_max_acceleration)},
-        {"guaranteed_acceleration", figure_json(s.tool_guaranteed_acceleration)}}},
+        {"guaranteed_acceleration", figure_json(s.tool_guaranteed_acceleration)},
+        {"acceleration_note", without_armature_text(s).empty()
+                                  ? nlohmann::json(nullptr)
+                                  : nlohmann::json(without_armature_text(s))}}},
       {"payload",
        {{"rated",
          {{"peak_kg", rated_kg(p.rated_peak)},

@@ -241,6 +241,12 @@ Datasheet datasheet(const Robot& robot_in, const ActuatorCatalog& catalog,
   out.dh_standard = dh_form(robot, DhConvention::Standard);
   out.dh_modified = dh_form(robot, DhConvention::Modified);
   joint_ranges_and_speeds(robot, out);
+  for (int j = 0; j < robot.dof(); ++j) {
+    const auto& a = robot.joint(j).actuator;
+    if (joint_armature(a ? &*a : nullptr,
+                       robot.description().joints[static_cast<std::size_t>(j)].armature) <= 0.0)
+      out.joints_without_armature.push_back(j);
+  }
 
   const bool limited = TorqueLimits::any_given(robot, task);
   const TorqueLimits limits = limited ? TorqueLimits(robot, task) : TorqueLimits::none(robot);

@@ -49,7 +49,8 @@ inline constexpr const char* kUnfeltReason =
     "no checked joint feels the payload (1 kg adds less than 1e-6 of every checked joint's limit)";
 /// Why a continuous limit is unbounded where no checked joint has a rating to hold it to.
 inline constexpr const char* kUnratedReason =
-    "no checked joint has a continuous rating (an actuator to rate it)";
+    "no continuous rating: the file's effort limits are peak torques (a servo on a joint gives "
+    "a rating or a heat network)";
 
 /// The largest payload mass m with |t0 + m·t1| ≤ limit, on the side the payload pushes the
 /// torque towards (t1 ≠ 0): negative when t0 alone is already beyond the limit.

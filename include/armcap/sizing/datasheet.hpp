@@ -93,6 +93,9 @@ struct Datasheet {
   std::vector<SheetJoint> joints;
   SheetFigure tool_max_speed, tool_guaranteed_speed;                // m/s
   SheetFigure tool_max_acceleration, tool_guaranteed_acceleration;  // m/s², from rest
+  /// Joints (0-based) whose rotor no one gives (no servo armature or rotor inertia, no joint
+  /// armature in the file): every acceleration figure leaves it out and is optimistic.
+  std::vector<int> joints_without_armature;
   SheetPayload payload;
   JointVector force_pose;
   std::array<DirectionalForce, 6> force_max{}, force_guaranteed{};  // kAxisDirections' order
