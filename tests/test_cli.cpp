@@ -222,7 +222,8 @@ TEST_CASE("optimize: an arm held to effort limits has no continuous rating, and 
               kRobots + "/tasks/open_manipulator_x_pick_place.json --method optimize");
   REQUIRE(r.exit_code == 0);
   CHECK(r.output.find("against the continuous ratings (holding still is a continuous load): "
-                      "unbounded: no checked joint has a continuous rating") != std::string::npos);
+                      "unbounded: no continuous rating: the file's effort limits are peak "
+                      "torques") != std::string::npos);
 }
 
 TEST_CASE("validate accepts every bundled file") {
