@@ -88,9 +88,11 @@ SweepRunner::SweepRunner(const SweepEvaluator& sweep, unsigned threads)
   // The window of results first: threads asked beyond what the address space holds take it all
   // (8 MiB of stack each), and what is allocated after them may find none.
   pool_->slots.resize(256 * static_cast<std::size_t>(asked_));
-  // And 256 MiB of address space held while the threads are made, given back for their work: a
-  // limit the threads reach (ulimit -v) leaves that much for the evaluations' own memory.
-  constexpr std::size_t kReserve = std::size_t{256} << 20;
+  // And 1 GiB of address space held while the threads are made, given back for their work: a
+  // limit the threads reach (ulimit -v) leaves that much for the evaluations' own memory, a few
+  // MiB for each of the hundreds of threads such a limit allows (a design with heat networks
+  // holds its cycles' heat while it bisects; 256 MiB ran out now and then).
+  constexpr std::size_t kReserve = std::size_t{1} << 30;
   struct Reserve {
     std::size_t bytes;
     void* block = ::mmap(nullptr, bytes, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
