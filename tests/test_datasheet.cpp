@@ -411,3 +411,25 @@ TEST_CASE("spec says on the line that accelerations leave out a rotor no one giv
     CHECK(nlohmann::json::parse(r.output)["tool"]["acceleration_note"].is_null());
   }
 }
+
+TEST_CASE("spec's words where a figure is missing, and its stalled current as power gives it") {
+  // The Puma 560 file gives no torque limit: the quoted payload and the gap say why, once.
+  const auto puma = test::run_cli("spec " + test::source_path("robots/puma560.json"));
+  REQUIRE(puma.exit_code == 0);
+  CHECK(puma.output.find("quoted: none: no joint has a torque limit (a servo or an effort "
+                         "limit)\n") != std::string::npos);
+  CHECK(puma.output.find("the gap: no definition has a figure:") != std::string::npos);
+  // The 12 V SO-101's wired supply: every servo stalled through its wiring and at the supply's
+  // full voltage, the two figures power prints (one question, one answer).
+  const std::string robot = test::source_path("robots/so101_12v.json");
+  const auto spec = test::run_cli("--json spec " + robot + " --poses 300");
+  const auto power =
+      test::run_cli("--json power " + robot + " " +
+                    test::source_path("robots/tasks/so101_12v_lift_hold_lower.json"));
+  REQUIRE(spec.exit_code == 0);
+  REQUIRE(power.exit_code == 0);
+  const nlohmann::json s = nlohmann::json::parse(spec.output)["power"];
+  const nlohmann::json b = nlohmann::json::parse(power.output)["bus"];
+  CHECK(s["all_stalled_A"].get<double>() == b["all_stalled_wired_A"].get<double>());
+  CHECK(s["all_stalled_at_supply_A"].get<double>() == b["all_stalled_A"].get<double>());
+}

@@ -56,8 +56,10 @@ std::string without_armature_text(const Datasheet& s) {
 // The four payload definitions' figures in one line, for the gap between them.
 std::string payload_gap(const SheetPayload& p) {
   const auto kg = [](const std::optional<double>& v) {
-    return v ? fixed(*v, 3) + " kg" : std::string("none");
+    return !v ? std::string("none") : std::isfinite(*v) ? fixed(*v, 3) + " kg" : "unbounded";
   };
+  if (!p.quoted.value && !rated_figure(p.rated_continuous) && !p.dynamic.value && !p.maximum.value)
+    return "no definition has a figure: " + p.quoted.reason;
   return "held still at the worst pose " + kg(p.quoted.value) + " against the stall torques, " +
          kg(rated_figure(p.rated_continuous)) + " held for good (continuous ratings or heat), " +
          kg(p.dynamic.value) + " along the test motion at half speed, " + kg(p.maximum.value) +
@@ -169,7 +171,9 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
 
   SheetTable tool{"tool point", {"figure", "value", "definition"}, {}, {}};
   tool.rows.push_back({"max speed", figure_text(s.tool_max_speed, 1.0, 3, "m/s"),
-                       "the largest over the survey, every joint at its max speed"});
+                       "the largest over the survey, every joint at its max speed at once, each "
+                       "in its best direction (its velocity zonotope's farthest vertex: a bound, "
+                       "not the speed of a motion)"});
   tool.rows.push_back({"guaranteed speed", figure_text(s.tool_guaranteed_speed, 1.0, 3, "m/s"),
                        "the speed it reaches in every direction, at its worst pose"});
   const std::string optimistic = rotorless.empty() ? "" : " (optimistic: no rotor inertia)";
@@ -219,9 +223,12 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
       "held still at the best pose at least half the reach out");
   add("dynamic", p.dynamic.value, p.dynamic.reason, p.dynamic.pose, p.dynamic.joint,
       kDynamicPayloadDefinition);
-  pay.notes.push_back("quoted: " + kg_text(p.quoted.value, p.quoted.reason) + ", the " +
-                      p.quoted_definition +
-                      " payload: what makers print as \"payload\", held anywhere in reach");
+  pay.notes.push_back(p.quoted.value
+                          ? "quoted: " + kg_text(p.quoted.value, p.quoted.reason) + ", the " +
+                                p.quoted_definition +
+                                " payload: what makers print as \"payload\", held anywhere in "
+                                "reach"
+                          : "quoted: none: " + p.quoted.reason);
   pay.notes.push_back("the gap: " + payload_gap(p));
   pay.notes.push_back("safety factors included: " + fixed(p.peak_factor, 2) + " on peak, " +
                       fixed(p.continuous_factor, 2) + " on continuous limits");
@@ -262,8 +269,12 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
                           "mean along the task (--task)"});
     power.rows.push_back(
         {"peak", w.peak_A ? fixed(*w.peak_A, 3) + " A" : "—", "peak along the task (--task)"});
-    power.rows.push_back(
-        {"all stalled", fixed(w.all_stalled_A, 3) + " A", "every servo at its stall current"});
+    power.rows.push_back({"all stalled", fixed(w.all_stalled_A, 3) + " A",
+                          w.all_stalled_supply_A
+                              ? "every servo at its stall current, through the wiring (" +
+                                    fixed(*w.all_stalled_supply_A, 3) +
+                                    " A at the supply's full voltage)"
+                              : std::string("every servo at its stall current")});
     power.notes = w.warnings;
   } else {
     power.notes.push_back("none: " + s.power_reason);
@@ -381,12 +392,15 @@ nlohmann::json datasheet_json(const Datasheet& s) {
   if (!p.rated_peak) out["payload"]["rated"]["reason"] = p.rated_peak_reason;
   if (s.power) {
     const SheetPower& w = *s.power;
-    out["power"] = {{"voltage_V", w.voltage ? nlohmann::json(*w.voltage) : nlohmann::json()},
-                    {"idle_A", w.idle_given ? nlohmann::json(w.idle_A) : nlohmann::json()},
-                    {"hold_A", w.hold_A},
-                    {"typical_A", w.typical_A ? nlohmann::json(*w.typical_A) : nlohmann::json()},
-                    {"peak_A", w.peak_A ? nlohmann::json(*w.peak_A) : nlohmann::json()},
-                    {"all_stalled_A", w.all_stalled_A}};
+    out["power"] = {
+        {"voltage_V", w.voltage ? nlohmann::json(*w.voltage) : nlohmann::json()},
+        {"idle_A", w.idle_given ? nlohmann::json(w.idle_A) : nlohmann::json()},
+        {"hold_A", w.hold_A},
+        {"typical_A", w.typical_A ? nlohmann::json(*w.typical_A) : nlohmann::json()},
+        {"peak_A", w.peak_A ? nlohmann::json(*w.peak_A) : nlohmann::json()},
+        {"all_stalled_A", w.all_stalled_A},
+        {"all_stalled_at_supply_A", w.all_stalled_supply_A ? nlohmann::json(*w.all_stalled_supply_A)
+                                                           : nlohmann::json(nullptr)}};
   } else {
     out["power"] = nullptr;
     out["power_reason"] = s.power_reason;

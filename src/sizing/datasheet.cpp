@@ -170,6 +170,7 @@ SheetPower power_sheet(const Robot& robot, const ActuatorCatalog& catalog, const
         s.idle_given || (robot.joint(j).actuator && robot.joint(j).actuator->idle_current);
   s.hold_A = held.hold_current.sum();
   s.all_stalled_A = held.bus.all_stalled_wired.value_or(held.bus.all_stalled);
+  if (held.bus.all_stalled_wired) s.all_stalled_supply_A = held.bus.all_stalled;
   s.warnings = held.warnings;
   if (along_task) {
     const PowerResult moving =

@@ -69,7 +69,9 @@ struct SheetPower {
   bool idle_given = false;        // whether any servo's datasheet gives its standby current
   double hold_A = 0.0;            // holding the force pose, unloaded
   std::optional<double> typical_A, peak_A;  // mean and peak along the task
-  double all_stalled_A = 0.0;
+  double all_stalled_A = 0.0;               // through the wiring, where the supply gives it
+  /// The same at the supply's full voltage, where wiring lowers it (power's two figures).
+  std::optional<double> all_stalled_supply_A;
   std::vector<std::string> warnings;
 };
 
