@@ -433,3 +433,18 @@ TEST_CASE("spec's words where a figure is missing, and its stalled current as po
   CHECK(s["all_stalled_A"].get<double>() == b["all_stalled_wired_A"].get<double>());
   CHECK(s["all_stalled_at_supply_A"].get<double>() == b["all_stalled_A"].get<double>());
 }
+
+TEST_CASE("spec flags a force near a singular pose instead of quoting it") {
+  // The SainSmart's rated worst pose, (0°, 0.27°, 89.73°, −0.27°), is a fraction of a degree
+  // from a singular one: along x its joints feel under 1 % of a unit force, so the thousands of
+  // newtons its hobby servos would push with there are the structure's; along z they are not.
+  const auto r = test::run_cli("--json spec " + test::source_path("robots/sainsmart_s5.json"));
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json f = nlohmann::json::parse(r.output)["force"];
+  CHECK(f["near_singular"]["+x"].get<bool>());
+  CHECK(f["max_N"]["+x"].get<double>() > 1000.0);
+  CHECK_FALSE(f["near_singular"]["+z"].get<bool>());
+  CHECK(f["max_N"]["+z"].get<double>() < 10.0);
+  const auto text = test::run_cli("spec " + test::source_path("robots/sainsmart_s5.json"));
+  CHECK(text.output.find(" near-singular  ") != std::string::npos);
+}

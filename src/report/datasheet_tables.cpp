@@ -66,6 +66,11 @@ std::string payload_gap(const SheetPayload& p) {
          " at the best pose half the reach out";
 }
 
+// Whether the force pose is near a singularity for direction k (kNearSingularShare).
+bool near_singular(const Datasheet& s, std::size_t k) {
+  return s.force_felt_share[k] < kNearSingularShare;
+}
+
 std::string force_text(const DirectionalForce& f, const Robot& robot) {
   if (!std::isfinite(f.newtons)) return "unbounded (the structure carries it)";
   return fixed(f.newtons, 2) + " N (" + joint_label(robot, f.joint) + ")";
@@ -238,10 +243,24 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
       "force at the tool", {"direction", "at the pose", "guaranteed (survey)"}, {}, {}};
   if (s.force_reason.empty())
     for (std::size_t k = 0; k < 6; ++k)
-      force.rows.push_back({kAxisDirections[k], force_text(s.force_max[k], robot),
-                            force_text(s.force_guaranteed[k], robot)});
+      force.rows.push_back(
+          {kAxisDirections[k],
+           force_text(s.force_max[k], robot) +
+               (near_singular(s, k) && std::isfinite(s.force_max[k].newtons) ? " near-singular"
+                                                                             : ""),
+           force_text(s.force_guaranteed[k], robot)});
   else
     force.notes.push_back("none: " + s.force_reason);
+  for (std::size_t k = 0; k < 6 && s.force_reason.empty(); ++k)
+    if (near_singular(s, k) && std::isfinite(s.force_max[k].newtons)) {
+      force.notes.push_back(
+          "near-singular: along such a direction the joints feel less than " +
+          fixed(100.0 * kNearSingularShare, 0) +
+          " % of what they feel along the pose's best one (|J_vᵀ·d| / σ_max(J_v)): the "
+          "structure carries most of the force, no figure to quote (the guaranteed column, the "
+          "least over the survey, is)");
+      break;
+    }
   force.notes.push_back("pose " + pose_text(robot, s.force_pose) +
                         "; the force the tool exerts on what it pushes, base frame, held still "
                         "with the arm's own weight carried: τ = g(q) + Jᵀ·f within the stall "
@@ -326,6 +345,17 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
   return out;
 }
 
+namespace {
+
+// Per direction, whether the force pose is near a singularity for it (its max_N no figure).
+nlohmann::json near_singular_json(const Datasheet& s) {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t k = 0; k < 6; ++k) out[kAxisDirections[k]] = near_singular(s, k);
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json datasheet_json(const Datasheet& s) {
   nlohmann::json joints = nlohmann::json::array();
   for (int j = 0; j < s.dof; ++j) {
@@ -376,6 +406,7 @@ nlohmann::json datasheet_json(const Datasheet& s) {
       {"force", s.force_reason.empty()
                     ? nlohmann::json{{"pose", vector_json(s.force_pose)},
                                      {"max_N", forces_json(s.force_max)},
+                                     {"near_singular", near_singular_json(s)},
                                      {"guaranteed_N", forces_json(s.force_guaranteed)}}
                     : nlohmann::json{{"pose", vector_json(s.force_pose)},
                                      {"max_N", nullptr},

@@ -1,4 +1,6 @@
 #include "armcap/sizing/datasheet.hpp"
+
+#include <Eigen/SVD>
 #include "armcap/sizing/operating_point.hpp"
 
 #include <cmath>
@@ -145,9 +147,12 @@ void force_table(const SheetSetup& s, const DatasheetOptions& o, Datasheet& out)
   DynamicsData data;
   const Jacobian J = jacob0(s.robot, out.force_pose);
   const JointVector g = gravity_torque(s.model, data, out.force_pose);
+  const Eigen::MatrixXd Jv = J.topRows<3>();
+  const double largest = Jv.jacobiSvd().singularValues()(0);
   for (std::size_t k = 0; k < 6; ++k) {
-    out.force_max[k] =
-        tool_force_along(J, g, s.limits, axis_direction(static_cast<int>(k)), &s.model);
+    const Eigen::Vector3d d = axis_direction(static_cast<int>(k));
+    out.force_felt_share[k] = largest > 0.0 ? (Jv.transpose() * d).norm() / largest : 0.0;
+    out.force_max[k] = tool_force_along(J, g, s.limits, d, &s.model);
     if (out.force_max[k].newtons < out.force_guaranteed[k].newtons) {
       out.force_guaranteed[k] = out.force_max[k];
       out.force_guaranteed_pose[k] = out.force_pose;

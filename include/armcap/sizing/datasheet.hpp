@@ -83,6 +83,11 @@ struct ClaimCheck {
   std::optional<double> likely_value;
 };
 
+/// The share of a unit force the joints feel (against the pose's best direction) below which a
+/// force figure is flagged as near a singular pose: 1 %, where the force reaches a hundred times
+/// what the same joints push with along the best direction.
+inline constexpr double kNearSingularShare = 0.01;
+
 struct Datasheet {
   std::string robot;
   int dof = 0;
@@ -101,6 +106,11 @@ struct Datasheet {
   SheetPayload payload;
   JointVector force_pose;
   std::array<DirectionalForce, 6> force_max{}, force_guaranteed{};  // kAxisDirections' order
+  /// Per direction at the force pose, what the joints feel of a unit force along it against
+  /// what they feel along the pose's best direction, |J_vᵀ·d| / σ_max(J_v): below
+  /// kNearSingularShare the pose is near a singularity for it and the structure carries most of
+  /// the force, which is then no figure to quote.
+  std::array<double, 6> force_felt_share{};
   std::array<JointVector, 6> force_guaranteed_pose;
   std::string force_reason;  // why there is no force table (no joint has a torque limit)
   SheetFigure accuracy_max_m, accuracy_rms_m;
