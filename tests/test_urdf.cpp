@@ -198,8 +198,8 @@ TEST_CASE("the chain read is listed, and a default chain ending in a gripper joi
   CHECK(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
     return w.find(
                "joint gripper_left_joint: the default chain ends in it, a gripper or finger "
-               "joint (mimic joint gripper_right_joint follows it); --tip link5 leaves it "
-               "out") != std::string::npos;
+               "joint (mimic joint gripper_right_joint follows it), so the payload point "
+               "rides on it; --tip link5 leaves it out") != std::string::npos;
   }));
   // With the tip the warning names, four joints and no such warning.
   warnings.clear();
@@ -207,6 +207,25 @@ TEST_CASE("the chain read is listed, and a default chain ending in a gripper joi
   CHECK(std::none_of(warnings.begin(), warnings.end(), [](const std::string& w) {
     return w.find("gripper or finger joint") != std::string::npos;
   }));
+}
+
+TEST_CASE("a default chain ending in a revolute jaw is named by the jaw's name") {
+  // The SO-101's URDF ends in its revolute "gripper" joint and SO-ARM100's MJCF in "Jaw":
+  // neither prismatic nor mimicked, each the arm's jaw, on which the payload point would ride.
+  for (const auto& [file, joint, tip] :
+       {std::tuple{"robots/urdf/so101_new_calib.urdf", "gripper", "gripper_link"},
+        std::tuple{"robots/mjcf/so_arm100.xml", "Jaw", "Fixed_Jaw"}}) {
+    CAPTURE(file);
+    std::vector<std::string> warnings;
+    load_robot(test::source_path(file), nullptr, &warnings);
+    const std::string said = std::string("joint ") + joint +
+                             ": the default chain ends in it, a gripper or finger joint (its "
+                             "name says ";
+    CHECK(std::any_of(warnings.begin(), warnings.end(), [&](const std::string& w) {
+      return w.find(said) != std::string::npos &&
+             w.find(std::string("--tip ") + tip + " leaves it out") != std::string::npos;
+    }));
+  }
 }
 
 TEST_CASE("a tip or base is only for URDF robots") {

@@ -5,6 +5,7 @@
 #include "io/tree_chain.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -114,23 +115,40 @@ class ChainBuilder {
   // The tip: given, or the deepest link moved by a joint that is neither held nor a mimic,
   // when those links lie on one path.
   // A default chain (no tip given) that ends in a gripper's jaw or finger joint: a prismatic
-  // joint, or one a mimic joint follows (the other jaw). The Unitree Z1's and the Panda's
-  // default chains end so, one joint more than the arm has.
+  // joint, one a mimic joint follows (the other jaw), or a revolute one whose name or whose
+  // link's says so (jaw, gripper, finger). The Unitree Z1's and the Panda's default chains end
+  // so, one joint more than the arm has, and the SO-101's URDF and SO-ARM100's MJCF in a
+  // revolute jaw, which puts the payload point on the moving jaw.
   void warn_gripper_at_the_end(const urdf::LinkConstSharedPtr& tip) const {
     if (!chain_.tip.empty() || joints_.empty()) return;
     const JointDescription& last = joints_.back();
     std::string follower;
     for (const auto& [name, j] : model_.joints_)
       if (j->mimic && j->mimic->joint_name == last.name) follower = name;
-    if (last.type != JointType::Prismatic && follower.empty()) return;
     urdf::LinkConstSharedPtr before = tip;
     while (before && !(before->parent_joint && before->parent_joint->name == last.name))
       before = before->getParent();
+    const std::string joint_word = gripper_word(last.name),
+                      link_word = before ? gripper_word(before->name) : "";
+    const std::string why = !follower.empty() ? "mimic joint " + follower + " follows it"
+                            : last.type == JointType::Prismatic ? "prismatic"
+                            : !joint_word.empty()               ? "its name says " + joint_word
+                            : !link_word.empty() ? "its link's name says " + link_word
+                                                 : "";
+    if (why.empty()) return;
     const std::string parent = before && before->getParent() ? before->getParent()->name : "";
-    warn("joint " + last.name,
-         std::string("the default chain ends in it, a gripper or finger joint (") +
-             (follower.empty() ? "prismatic" : "mimic joint " + follower + " follows it") +
-             "); --tip " + parent + " leaves it out");
+    warn("joint " + last.name, "the default chain ends in it, a gripper or finger joint (" + why +
+                                   "), so the payload point rides on it; --tip " + parent +
+                                   " leaves it out");
+  }
+
+  // The word of a gripper's joint or link in `names` (case aside), or "".
+  static std::string gripper_word(std::string names) {
+    std::transform(names.begin(), names.end(), names.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    for (const char* word : {"jaw", "gripper", "finger"})
+      if (names.find(word) != std::string::npos) return word;
+    return "";
   }
 
   urdf::LinkConstSharedPtr tip_link(const urdf::LinkConstSharedPtr& base) const {
