@@ -448,3 +448,30 @@ TEST_CASE("spec flags a force near a singular pose instead of quoting it") {
   const auto text = test::run_cli("spec " + test::source_path("robots/sainsmart_s5.json"));
   CHECK(text.output.find(" near-singular  ") != std::string::npos);
 }
+
+TEST_CASE("a maker's payload claim is compared with the definition its words name") {
+  // Robonine rates the SO-101 at 150 g "at full extension" (roboninecom/SO-ARM-102,
+  // docs/specifications.md): the claims table sets it beside the payload held at full reach,
+  // which the definitions list gives, and a claim without such words beside the rated one.
+  test::ScratchDir dir;
+  nlohmann::json robot =
+      nlohmann::json::parse(test::read_file(test::source_path("robots/so101.json")));
+  robot["urdf"] = test::source_path("robots/urdf/so101_new_calib.urdf");
+  robot["claims"] = {
+      {"payload", {{"value", "150 g"}, {"source", "Robonine: 150 g at full extension"}}}};
+  const auto full = test::run_cli("--json spec " + dir.write_json("full.json", robot) +
+                                  " --catalog " + test::source_path("robots/actuators.json"));
+  REQUIRE(full.exit_code == 0);
+  const nlohmann::json s = nlohmann::json::parse(full.output);
+  double at_full_reach = 0.0;
+  for (const nlohmann::json& d : s["payload"]["definitions"])
+    if (d["name"] == "full_reach") at_full_reach = d["kg"];
+  REQUIRE(s["claims"].size() == 1);
+  CHECK(s["claims"][0]["definition"] == "full_reach");
+  CHECK(s["claims"][0]["armcap"].get<double>() == at_full_reach);
+  robot["claims"]["payload"]["source"] = "a maker's one number";
+  const auto plain = test::run_cli("--json spec " + dir.write_json("plain.json", robot) +
+                                   " --catalog " + test::source_path("robots/actuators.json"));
+  REQUIRE(plain.exit_code == 0);
+  CHECK(nlohmann::json::parse(plain.output)["claims"][0]["definition"] == "rated (peak)");
+}

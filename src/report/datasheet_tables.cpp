@@ -198,8 +198,9 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
   const SheetPayload& p = s.payload;
   SheetTable pay{"payload", {"definition", "payload", "pose", "meaning"}, {}, {}};
   // One row a definition; where it has no figure, the row says "none" and a note says why.
-  const auto add = [&](const char* name, const std::optional<double>& kg, const std::string& why,
-                       const JointVector& pose, int joint, const char* meaning) {
+  const auto add = [&](const std::string& name, const std::optional<double>& kg,
+                       const std::string& why, const JointVector& pose, int joint,
+                       const std::string& meaning) {
     const bool given = kg && std::isfinite(*kg);
     pay.rows.push_back({name,
                         given ? fixed(*kg, 3) + " kg"
@@ -209,7 +210,7 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
                             ? pose_text(robot, pose) + ", " + joint_label(robot, joint)
                             : std::string(),
                         meaning});
-    if (!given) pay.notes.push_back(std::string(name) + ": " + why);
+    if (!given) pay.notes.push_back(name + ": " + why);
   };
   const auto rated = [&](const char* name, const std::optional<RatedPayload>& r,
                          const std::string& reason, const char* meaning) {
@@ -228,6 +229,10 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
       "held still at the best pose at least half the reach out");
   add("dynamic", p.dynamic.value, p.dynamic.reason, p.dynamic.pose, p.dynamic.joint,
       kDynamicPayloadDefinition);
+  // The makers' own definitions; `anywhere` is the rated (peak) row above.
+  for (const PayloadDefinition& d : p.definitions)
+    if (d.name != "anywhere")
+      add(d.name, d.figure.value, d.figure.reason, d.figure.pose, d.figure.joint, d.definition);
   pay.notes.push_back(p.quoted.value
                           ? "quoted: " + kg_text(p.quoted.value, p.quoted.reason) + ", the " +
                                 p.quoted_definition +
@@ -347,6 +352,22 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
 
 namespace {
 
+// The makers' payload definitions: each its name, kg (or null with kg_reason), pose and
+// sentence, and its share of the reach where it has one.
+nlohmann::json definitions_json(const SheetPayload& p) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const PayloadDefinition& d : p.definitions) {
+    nlohmann::json j = {{"name", d.name},
+                        {"kg", figure_json(d.figure)},
+                        {"pose", d.figure.value ? vector_json(d.figure.pose) : nlohmann::json()},
+                        {"definition", d.definition}};
+    if (d.fraction) j["fraction"] = *d.fraction;
+    if (!d.figure.value) j["kg_reason"] = d.figure.reason;
+    out.push_back(j);
+  }
+  return out;
+}
+
 // Per direction, whether the force pose is near a singularity for it (its max_N no figure).
 nlohmann::json near_singular_json(const Datasheet& s) {
   nlohmann::json out = nlohmann::json::object();
@@ -399,6 +420,7 @@ nlohmann::json datasheet_json(const Datasheet& s) {
         {"maximum_kg", figure_json(p.maximum)},
         {"dynamic_kg", figure_json(p.dynamic)},
         {"dynamic_definition", kDynamicPayloadDefinition},
+        {"definitions", definitions_json(p)},
         {"safety_factor", {{"peak", p.peak_factor}, {"continuous", p.continuous_factor}}},
         {"quoted", {{"kg", figure_json(p.quoted)}, {"definition", p.quoted_definition}}},
         {"gap", payload_gap(p)},

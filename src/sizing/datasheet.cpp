@@ -1,18 +1,18 @@
 #include "armcap/sizing/datasheet.hpp"
 
 #include <Eigen/SVD>
-#include "armcap/sizing/operating_point.hpp"
-
 #include <cmath>
 #include <unordered_set>
 
 #include "armcap/capacity/payload_exact.hpp"
+#include "armcap/capacity/payload_optimize.hpp"
 #include "armcap/core/error.hpp"
 #include "armcap/core/number_text.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/kinematics/kinematics.hpp"
 #include "armcap/model/actuator_masses.hpp"
 #include "armcap/model/supply_voltage.hpp"
+#include "armcap/sizing/operating_point.hpp"
 #include "armcap/sizing/power.hpp"
 #include "armcap/trajectory/trajectory.hpp"
 #include "sizing/datasheet_survey.hpp"
@@ -218,6 +218,36 @@ Robot robot_holding_rated_payload(const Robot& robot_in, const Robot& at_supply,
   return last;
 }
 
+// On a wired supply, each maker's definition at its own operating point: the payload a hold at
+// its worst pose carries at the voltages holding it leaves the servos (payload_fixed_point), what
+// `payload` gives for that hold, where the survey took the voltages of the rated payload's.
+void hold_definitions_at_their_voltages(const Robot& robot_in, const Robot& at_supply,
+                                        const Task& task, const ActuatorCatalog& catalog,
+                                        const Payload& unit, SheetPayload& pay) {
+  if (!supply_is_wired(robot_in, task)) return;
+  for (PayloadDefinition& d : pay.definitions) {
+    if (d.name == "anywhere" || !d.figure.value) continue;
+    const JointVector pose = d.figure.pose;
+    int rounds = 0;
+    try {
+      d.figure.value = payload_fixed_point(
+          *d.figure.value,
+          [&](double m) {
+            const Task hold = holding_task(task, pose, unit, m);
+            const Robot on = with_own_actuator_masses(robot_on_wiring(
+                robot_in, hold, catalog, sample_trajectory(hold.trajectory, &at_supply), m));
+            DynamicsData data;
+            return static_payload_limit(DynamicsModel(on), data, pose, unit, TorqueLimits(on, task),
+                                        &d.figure.joint);
+          },
+          rounds);
+    } catch (const NoAnswerError& e) {
+      d.figure.value.reset();
+      d.figure.reason = e.what();
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<double> rated_figure(const std::optional<RatedPayload>& rated) {
@@ -263,6 +293,7 @@ Datasheet datasheet(const Robot& robot_in, const ActuatorCatalog& catalog,
   out.payload.continuous_factor = task.continuous_factor;
   rated_payloads(setup, out.payload);
   detail::survey_worst_cases(setup, out);
+  hold_definitions_at_their_voltages(robot_in, at_supply, task, catalog, unit, out.payload);
   detail::survey_dynamic_payload(setup, out);
   quote_payload(out.payload);
   force_table(setup, o, out);

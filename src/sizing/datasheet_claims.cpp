@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include "armcap/sizing/datasheet.hpp"
@@ -13,14 +15,39 @@ struct Candidate {
   std::optional<double> value;
 };
 
+// The makers' payload definition a claim's words name (its source quotes the maker): at full
+// reach or extension, within half the reach (a working payload), near the base; "" otherwise.
+std::string worded_definition(std::string words) {
+  std::transform(words.begin(), words.end(), words.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const auto says = [&](const char* w) { return words.find(w) != std::string::npos; };
+  if (says("full extension") || says("full reach") || says("fully extended") || says("at full"))
+    return "full_reach";
+  if (says("working payload") || says("50 % of") || says("50% of") || says("half the reach") ||
+      says("half of the reach"))
+    return "within_reach_fraction";
+  if (says("near the base") || says("close to the base")) return "near_base";
+  return "";
+}
+
 // armcap's figures of the claim's kind, the first the one the datasheet leads with.
 std::vector<Candidate> candidates(const Datasheet& s, const MakerClaim& c) {
   switch (c.what) {
-    case ClaimKind::Payload:
-      return {{"rated (peak)", s.payload.quoted.value},
-              {"rated (continuous)", rated_figure(s.payload.rated_continuous)},
-              {"dynamic", s.payload.dynamic.value},
-              {"maximum", s.payload.maximum.value}};
+    case ClaimKind::Payload: {
+      std::vector<Candidate> out = {
+          {"rated (peak)", s.payload.quoted.value},
+          {"rated (continuous)", rated_figure(s.payload.rated_continuous)},
+          {"dynamic", s.payload.dynamic.value},
+          {"maximum", s.payload.maximum.value}};
+      for (const PayloadDefinition& d : s.payload.definitions)
+        if (d.name != "anywhere") out.push_back({d.name.c_str(), d.figure.value});
+      // A claim whose words name a definition is compared with that one.
+      const std::string named = worded_definition(c.source);
+      const auto match = std::find_if(out.begin(), out.end(),
+                                      [&](const Candidate& f) { return named == f.definition; });
+      if (match != out.end()) std::rotate(out.begin(), match, match + 1);
+      return out;
+    }
     case ClaimKind::Reach:
       return {{"from the first joint axis", s.reach_from_axis_m},
               {"from the base", s.reach_from_base_m}};

@@ -1,13 +1,16 @@
 #include "sizing/datasheet_survey.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "armcap/capacity/dynamic_payload.hpp"
 #include "armcap/capacity/payload_exact.hpp"
 #include "armcap/capacity/payload_optimize.hpp"
 #include "armcap/capacity/tool_capability.hpp"
+#include "armcap/core/number_text.hpp"
 #include "armcap/dynamics/crba.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/kinematics/accuracy.hpp"
@@ -118,6 +121,28 @@ void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
   long long accuracy_count = 0, visited = 0;
   const long long accuracy_stride = std::max<long long>(1, s.poses / kAccuracyPoses);
   double maximum = -kUnbounded;
+  // The makers' definitions held to a share of the reach, each the least over its poses.
+  struct Within {
+    Within(const char* n, double low, double high, std::string s)
+        : name(n), lo(low), hi(high), sentence(std::move(s)) {}
+    const char* name;
+    double lo, hi;  // the tool's distance from joint 1's axis, as shares of the reach
+    std::string sentence;
+    SheetFigure least;
+    bool seen = false;
+  };
+  const auto percent = [](double f) { return fixed(100.0 * f, 0) + " %"; };
+  std::vector<Within> within = {
+      {"within_reach_fraction", 0.0, kWorkingReachFraction,
+       "held still anywhere with the tool within " + percent(kWorkingReachFraction) +
+           " of the reach from joint 1's axis, at its worst pose there (Trossen's working "
+           "payload)"},
+      {"full_reach", kFullReachFraction, kUnbounded,
+       "held still with the tool at full reach (" + percent(kFullReachFraction) +
+           " of it out from joint 1's axis, or more), at its worst pose there"},
+      {"near_base", 0.0, kNearBaseFraction,
+       "held still with the tool within " + percent(kNearBaseFraction) +
+           " of the reach from joint 1's axis, at its worst pose there (near the base)"}};
   const AxisLine axis = first_joint_axis(robot);
   JointMatrix M;
   DynamicsData data;
@@ -150,15 +175,28 @@ void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
               out.force_guaranteed_pose[k] = q;
             }
           }
-          // The maximum payload: held still at the best pose at least half the reach out.
-          if (axis.distance(tip) >= 0.5 * out.reach_from_axis_m) {
+          // The maximum payload: held still at the best pose at least half the reach out; the
+          // makers' definitions: at the worst pose of their share of the reach.
+          const double share = axis.distance(tip) / out.reach_from_axis_m;
+          const bool any =
+              share >= 0.5 || std::any_of(within.begin(), within.end(), [&](const Within& w) {
+                return share >= w.lo && share <= w.hi;
+              });
+          if (any) {
             int joint = -1;
             const double m = static_payload_limit(s.model, data, q, s.unit, s.limits, &joint);
-            if (m > maximum) {
+            if (share >= 0.5 && m > maximum) {
               maximum = m;
               out.payload.maximum.pose = q;
               out.payload.maximum.joint = joint;
             }
+            for (Within& w : within)
+              if (share >= w.lo && share <= w.hi && (!w.seen || m < *w.least.value)) {
+                w.seen = true;
+                w.least.value = m;
+                w.least.pose = q;
+                w.least.joint = joint;
+              }
           }
         }
         if (accuracy_known && visited % accuracy_stride == 0) {
@@ -185,6 +223,39 @@ void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
     out.accuracy_max_m.reason = out.accuracy_rms_m.reason =
         n > kMaxAccuracyJoints ? "too many joints to enumerate the error box's corners"
                                : "no servo gives its resolution or its stiffness";
+  }
+  PayloadDefinition anywhere;
+  anywhere.name = "anywhere";
+  anywhere.definition =
+      "held still anywhere in reach, at its worst pose (the rated (peak) payload)";
+  anywhere.figure.value = rated_figure(out.payload.rated_peak);
+  if (out.payload.rated_peak) {
+    anywhere.figure.pose = out.payload.rated_peak->pose;
+    anywhere.figure.joint = out.payload.rated_peak->joint;
+  }
+  if (!anywhere.figure.value)
+    anywhere.figure.reason = out.payload.rated_peak ? out.payload.rated_peak->unbounded_reason
+                                                    : out.payload.rated_peak_reason;
+  out.payload.definitions = {anywhere};
+  for (Within& w : within) {
+    PayloadDefinition d;
+    d.name = w.name;
+    d.definition = w.sentence;
+    d.figure = w.least;
+    if (d.name == "within_reach_fraction") d.fraction = kWorkingReachFraction;
+    const auto none = [&](const char* why) {
+      d.figure.value.reset();
+      d.figure.reason = why;
+    };
+    if (!s.limited)
+      none(kNoTorqueLimit);
+    else if (!w.seen)
+      none("no pose of the survey puts the tool there");
+    else if (*d.figure.value == kUnbounded)
+      none(kUnfeltReason);
+    else if (*d.figure.value < 0.0)
+      none("the arm cannot hold itself at every such pose");
+    out.payload.definitions.push_back(d);
   }
   SheetFigure& best = out.payload.maximum;
   if (!s.limited)

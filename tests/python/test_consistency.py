@@ -350,3 +350,26 @@ def test_the_report_shows_what_each_command_answers(armcap, tmp_path, robot, tas
         assert "The lowest servo voltage is" in text
         for warning in power["warnings"]:
             assert warning in text
+
+
+@pytest.mark.parametrize("robot", ROBOT_FILES)
+def test_each_makers_payload_definition_is_what_a_hold_at_its_pose_carries(armcap, tmp_path,
+                                                                           robot):
+    # spec's payload under each maker's definition (anywhere, within half the reach, at full
+    # reach, near the base) is held at its worst pose: a hold there carries it, by payload's
+    # balance (1e-9 relative, one balance's rounding).
+    sheet = armcap.spec(robot)
+    definitions = {d["name"]: d for d in sheet["payload"]["definitions"]}
+    assert list(definitions) == ["anywhere", "within_reach_fraction", "full_reach", "near_base"]
+    assert definitions["anywhere"]["kg"] == sheet["payload"]["rated"]["peak_kg"]
+    assert definitions["within_reach_fraction"]["fraction"] == 0.5
+    for name, d in definitions.items():
+        if d["kg"] is None:
+            assert d["kg_reason"]
+            continue
+        task = hold_task(tmp_path, d["pose"], sheet["payload"]["payload_com"], robot)
+        held = armcap.payload(robot, task)["peak"]["payload_kg"]
+        assert held == pytest.approx(d["kg"], rel=1e-9), name
+        # None carries less than the rated payload held anywhere: each is a worst case of fewer
+        # poses (1e-9: the rated search's own stopping).
+        assert d["kg"] >= definitions["anywhere"]["kg"] * (1 - 1e-9), name

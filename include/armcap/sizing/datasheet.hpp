@@ -47,11 +47,26 @@ struct SheetJoint {
   SheetFigure max_acceleration;  // rad/s² (m/s²), from rest at its worst pose
 };
 
+/// A payload as one maker defines it (`name`): anywhere in reach, within a fraction of the reach,
+/// at full reach, near the base; each held still at its worst pose of those it allows.
+struct PayloadDefinition {
+  std::string name;                // anywhere, within_reach_fraction, full_reach, near_base
+  std::optional<double> fraction;  // of the reach, for within_reach_fraction
+  SheetFigure figure;              // kg
+  std::string definition;          // one sentence
+};
+/// The share of the reach from joint 1's axis within which Trossen's "working payload" holds, at
+/// or beyond which the tool is at full reach, and within which it is near the base.
+inline constexpr double kWorkingReachFraction = 0.5, kFullReachFraction = 0.95,
+                        kNearBaseFraction = 0.25;
+
 struct SheetPayload {
   std::optional<RatedPayload> rated_peak, rated_continuous;
   std::string rated_peak_reason, rated_continuous_reason;
   SheetFigure maximum;  // held still at the best pose at least half the reach out
   SheetFigure dynamic;  // along the test motion through the rated pose (dynamic_payload.hpp)
+  /// The makers' definitions, `anywhere` first (the rated peak payload).
+  std::vector<PayloadDefinition> definitions;
   double peak_factor = 1.0, continuous_factor = 1.0;  // the safety factors they include
   SheetFigure quoted;
   std::string quoted_definition;  // "rated (peak)"
