@@ -475,3 +475,17 @@ TEST_CASE("a maker's payload claim is compared with the definition its words nam
   REQUIRE(plain.exit_code == 0);
   CHECK(nlohmann::json::parse(plain.output)["claims"][0]["definition"] == "rated (peak)");
 }
+
+TEST_CASE("spec --payload-definition quotes the makers' definition asked for") {
+  const std::string robot = test::source_path("robots/so101.json");
+  const auto r =
+      test::run_cli("--json spec " + robot + " --poses 500 --payload-definition full_reach");
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json p = nlohmann::json::parse(r.output)["payload"];
+  double full = 0.0;
+  for (const nlohmann::json& d : p["definitions"])
+    if (d["name"] == "full_reach") full = d["kg"];
+  CHECK(p["quoted"]["definition"] == "full_reach");
+  CHECK(p["quoted"]["kg"].get<double>() == full);
+  CHECK(test::run_cli("spec " + robot + " --payload-definition nowhere").exit_code == 2);
+}

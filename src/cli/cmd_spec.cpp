@@ -15,7 +15,7 @@ namespace {
 
 struct SpecOptions {
   RobotArgument robot;
-  std::string q, task, markdown;
+  std::string q, task, markdown, payload_definition = "anywhere";
   long long poses = DatasheetOptions{}.survey_poses;
 };
 
@@ -23,6 +23,7 @@ int run_spec(const SpecOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   DatasheetOptions options;
   options.survey_poses = o.poses;
+  options.quoted_definition = o.payload_definition;
   if (!o.q.empty()) {
     options.force_pose = parse_joint_list(o.q, robot, g.deg, "--q");
     warn_outside_limits(robot, *options.force_pose, g.deg, "--q");
@@ -75,6 +76,11 @@ void add_spec_command(CLI::App& app, const GlobalOptions& global, Action& run) {
                   "Also write the datasheet as Markdown, with the workspace plot beside it "
                   "(FILE_workspace.svg)")
       ->type_name("FILE");
+  cmd->add_option("--payload-definition", o->payload_definition,
+                  "The makers' payload definition to quote: anywhere (default), "
+                  "within_reach_fraction, full_reach or near_base")
+      ->check(CLI::IsMember({"anywhere", "within_reach_fraction", "full_reach", "near_base"}))
+      ->type_name("NAME");
   cmd->add_option("--poses", o->poses,
                   "Poses of the survey grid in the joint limits that the worst and best cases "
                   "come from (default 20000, at most 200000)")
@@ -87,7 +93,11 @@ void add_spec_command(CLI::App& app, const GlobalOptions& global, Action& run) {
       "  rated (continuous)  the same against the continuous ratings, or the heat where a servo\n"
       "                      gives thermal data (holding for good)\n"
       "  maximum             held still at the best pose at least half the reach out\n"
-      "  dynamic             anywhere, every joint at half its max speed and acceleration\n"
+      "  dynamic             carried along a test motion through the rated payload's worst\n"
+      "                      pose at half speed (ISO 9283's 50 %)\n"
+      "The makers' definitions (--payload-definition quotes one): anywhere (the rated peak),\n"
+      "within_reach_fraction (the tool within half the reach), full_reach (95 % of it or more\n"
+      "out), near_base (within a quarter of it), each at its worst pose.\n"
       "Without --task the payload is a point mass at the tool point and no safety factor applies.\n"
       "A robot file's \"claims\" ({\"payload\": {\"value\": \"500 g\", \"source\": \"...\"}, "
       "...;\n"

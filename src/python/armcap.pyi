@@ -255,6 +255,7 @@ def spec(
     markdown: Path | None = None,
     poses: int = 20000,
     deg: bool = False,
+    payload_definition: str = "anywhere",
 ) -> Document:
     """armcap spec ROBOT --json: the arm's datasheet."""
 

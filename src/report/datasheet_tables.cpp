@@ -58,9 +58,11 @@ std::string payload_gap(const SheetPayload& p) {
   const auto kg = [](const std::optional<double>& v) {
     return !v ? std::string("none") : std::isfinite(*v) ? fixed(*v, 3) + " kg" : "unbounded";
   };
-  if (!p.quoted.value && !rated_figure(p.rated_continuous) && !p.dynamic.value && !p.maximum.value)
-    return "no definition has a figure: " + p.quoted.reason;
-  return "held still at the worst pose " + kg(p.quoted.value) + " against the stall torques, " +
+  const std::optional<double> rated = rated_figure(p.rated_peak);
+  if (!rated && !rated_figure(p.rated_continuous) && !p.dynamic.value && !p.maximum.value)
+    return "no definition has a figure: " +
+           (p.rated_peak ? p.rated_peak->unbounded_reason : p.rated_peak_reason);
+  return "held still at the worst pose " + kg(rated) + " against the stall torques, " +
          kg(rated_figure(p.rated_continuous)) + " held for good (continuous ratings or heat), " +
          kg(p.dynamic.value) + " along the test motion at half speed, " + kg(p.maximum.value) +
          " at the best pose half the reach out";
@@ -233,12 +235,14 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
   for (const PayloadDefinition& d : p.definitions)
     if (d.name != "anywhere")
       add(d.name, d.figure.value, d.figure.reason, d.figure.pose, d.figure.joint, d.definition);
-  pay.notes.push_back(p.quoted.value
-                          ? "quoted: " + kg_text(p.quoted.value, p.quoted.reason) + ", the " +
-                                p.quoted_definition +
-                                " payload: what makers print as \"payload\", held anywhere in "
-                                "reach"
-                          : "quoted: none: " + p.quoted.reason);
+  const std::string quoted = kg_text(p.quoted.value, p.quoted.reason);
+  pay.notes.push_back(!p.quoted.value ? "quoted: none: " + p.quoted.reason
+                      : p.quoted_definition == "rated (peak)"
+                          ? "quoted: " + quoted +
+                                ", the rated (peak) payload: what makers print as \"payload\", "
+                                "held anywhere in reach"
+                          : "quoted: " + quoted + ", the " + p.quoted_definition +
+                                " payload (--payload-definition)");
   pay.notes.push_back("the gap: " + payload_gap(p));
   pay.notes.push_back("safety factors included: " + fixed(p.peak_factor, 2) + " on peak, " +
                       fixed(p.continuous_factor, 2) + " on continuous limits");

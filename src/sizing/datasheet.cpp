@@ -1,6 +1,7 @@
 #include "armcap/sizing/datasheet.hpp"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <unordered_set>
 
@@ -119,7 +120,18 @@ void rated_payloads(const SheetSetup& s, SheetPayload& pay) {
 
 // The figure to quote: the rated payload against the peak limits, which is what makers print
 // as "payload" (held anywhere in reach); the others say how much of it survives.
-void quote_payload(SheetPayload& pay) {
+void quote_payload(SheetPayload& pay, const std::string& definition) {
+  if (definition != "anywhere") {
+    const auto d = std::find_if(pay.definitions.begin(), pay.definitions.end(),
+                                [&](const PayloadDefinition& x) { return x.name == definition; });
+    if (d == pay.definitions.end())
+      throw ArgumentError("payload-definition", quoted_value(definition) +
+                                                    " is not one of anywhere, "
+                                                    "within_reach_fraction, full_reach, near_base");
+    pay.quoted_definition = d->name;
+    pay.quoted = d->figure;
+    return;
+  }
   pay.quoted_definition = "rated (peak)";
   pay.quoted.value = rated_figure(pay.rated_peak);
   if (pay.quoted.value) {
@@ -295,7 +307,7 @@ Datasheet datasheet(const Robot& robot_in, const ActuatorCatalog& catalog,
   detail::survey_worst_cases(setup, out);
   hold_definitions_at_their_voltages(robot_in, at_supply, task, catalog, unit, out.payload);
   detail::survey_dynamic_payload(setup, out);
-  quote_payload(out.payload);
+  quote_payload(out.payload, o.quoted_definition);
   force_table(setup, o, out);
   try {
     out.power = power_sheet(at_supply, catalog, task, out.force_pose, o.task != nullptr);

@@ -28,6 +28,9 @@ struct DatasheetOptions {
   long long volume_poses = 200'000;
   /// Cells per side of the cube of side 2·reach_bound whose visited cells make the volume.
   int volume_cells = 100;
+  /// The makers' definition the sheet quotes (PayloadDefinition::name): `anywhere`, the rated
+  /// (peak) payload, unless asked.
+  std::string quoted_definition = "anywhere";
 };
 
 /// A figure that may have no value, with the reason.
