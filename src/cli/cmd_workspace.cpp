@@ -49,8 +49,10 @@ int run_workspace(const WorkspaceCommandOptions& o, const GlobalOptions& g) {
   const char* names[] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) table.add_row({names[k], fixed(ws.min(k), 4), fixed(ws.max(k), 4)});
   table.print(std::cout);
-  std::cout << "\nreach: " << fixed(ws.reach, 4) << " m from the base origin, "
-            << fixed(ws.horizontal_reach, 4) << " m from the base axis\n";
+  std::cout << "\nreach: " << fixed(ws.reach_from_axis, 4)
+            << " m from joint 1's axis (the datasheet's reach), " << fixed(ws.reach, 4)
+            << " m from the base origin, " << fixed(ws.horizontal_reach, 4)
+            << " m from the base's vertical axis\n";
   for (const std::string& f : o.out) std::cout << "wrote " << f << "\n";
   return 0;
 }

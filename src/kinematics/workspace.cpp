@@ -15,8 +15,9 @@ namespace {
 class WorkspaceAccumulator {
  public:
   WorkspaceAccumulator(const WorkspaceOptions& options, double extent, long long total,
-                       const PoseVisitor& visit)
-      : visit_(visit),
+                       const PoseVisitor& visit, const AxisLine& axis)
+      : axis_(axis),
+        visit_(visit),
         progress_(options.progress),
         total_(total),
         stride_(std::max<long long>(1, total / std::max(1, options.max_points))) {
@@ -36,6 +37,7 @@ class WorkspaceAccumulator {
     result_.max = result_.max.cwiseMax(p);
     reach2_ = std::max(reach2_, p.squaredNorm());
     horizontal2_ = std::max(horizontal2_, p.x() * p.x() + p.y() * p.y());
+    from_axis_ = std::max(from_axis_, axis_.distance(p));
     mark(result_.xy, p.x(), p.y());
     mark(result_.xz, p.x(), p.z());
     mark(result_.yz, p.y(), p.z());
@@ -49,6 +51,7 @@ class WorkspaceAccumulator {
   WorkspaceResult finish() {
     result_.reach = std::sqrt(reach2_);
     result_.horizontal_reach = std::sqrt(horizontal2_);
+    result_.reach_from_axis = from_axis_;
     return std::move(result_);
   }
 
@@ -59,12 +62,13 @@ class WorkspaceAccumulator {
     r.occupied[static_cast<std::size_t>(row * r.size + col)] = 1;
   }
 
+  AxisLine axis_;
   const PoseVisitor& visit_;
   const std::function<void(double)>& progress_;
   long long total_;
   long long stride_;
   double scale_ = 1.0;
-  double reach2_ = 0.0, horizontal2_ = 0.0;
+  double reach2_ = 0.0, horizontal2_ = 0.0, from_axis_ = 0.0;
   WorkspaceResult result_;
 };
 
@@ -102,6 +106,17 @@ struct GridWalk {
 
 }  // namespace
 
+double AxisLine::distance(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d r = p - point;
+  return (r - r.dot(direction) * direction).norm();
+}
+
+AxisLine first_joint_axis(const Robot& robot) {
+  const Eigen::Isometry3d at =
+      link_frames(robot, JointVector::Zero(robot.dof())).front() * robot.placement(0).before;
+  return {at.translation(), at.linear().col(2)};
+}
+
 double reach_bound(const Robot& robot) {
   double bound = robot.tool().translation().norm();
   for (int i = 0; i < robot.dof(); ++i) {
@@ -126,7 +141,7 @@ WorkspaceResult sample_workspace(const Robot& robot, const WorkspaceOptions& opt
   if (options.random > 0) {
     if (options.random > limit)
       throw ArgumentError("random", "more than the limit of " + limit_text);
-    WorkspaceAccumulator acc(options, extent, options.random, visit);
+    WorkspaceAccumulator acc(options, extent, options.random, visit, first_joint_axis(robot));
     std::mt19937_64 rng(options.seed);
     JointVector q(n);
     for (long long s = 0; s < options.random; ++s) {
@@ -173,7 +188,8 @@ WorkspaceResult sample_workspace(const Robot& robot, const WorkspaceOptions& opt
   std::vector<Eigen::Vector3d> tips;
   for (const double v : values.back())
     tips.push_back((link_transform(robot, n - 1, v) * robot.tool()).translation());
-  WorkspaceAccumulator acc(options, extent, static_cast<long long>(total), visit);
+  WorkspaceAccumulator acc(options, extent, static_cast<long long>(total), visit,
+                           first_joint_axis(robot));
   GridWalk walk{transforms, tips, values, acc, JointVector::Zero(n)};
   walk.walk(0, Eigen::Isometry3d::Identity());
   return acc.finish();

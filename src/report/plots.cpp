@@ -24,7 +24,8 @@ std::string workspace_projections_svg(const WorkspaceResult& ws, const std::stri
   constexpr double kPanel = 300, kMargin = 50, kTop = 60;
   detail::SvgWriter svg(3 * kPanel + 4 * kMargin, kPanel + kTop + kMargin);
   std::ostringstream heading;
-  heading << title << " — " << ws.poses << " poses, reach " << meters(ws.reach);
+  heading << title << " — " << ws.poses << " poses, reach " << meters(ws.reach_from_axis)
+          << " from joint 1's axis, " << meters(ws.reach) << " from the base";
   svg.text(kMargin, 28, heading.str(), 16, "start", "bold");
   struct Panel {
     const ProjectionRaster* raster;

@@ -102,6 +102,7 @@ json report_json(const Report& r) {
                       {"sampling", "uniform random in the joint-limit box"},
                       {"reach_m", r.workspace.reach},
                       {"horizontal_reach_m", r.workspace.horizontal_reach},
+                      {"reach_from_axis_m", r.workspace.reach_from_axis},
                       {"min_m", vector_json(r.workspace.min)},
                       {"max_m", vector_json(r.workspace.max)}};
   out["plots"] = {"torques.svg", "operating_points.svg", "payload_duration.svg", "workspace.svg"};

@@ -429,8 +429,9 @@ std::string report_markdown(const Report& r) {
   thermal_section(md, r.thermal, p.robot);
   md << "## Workspace\n\n"
      << r.workspace.poses << " poses, uniform random in the joint-limit box: reach "
-     << num(r.workspace.reach, 4, "m") << ", horizontal reach "
-     << num(r.workspace.horizontal_reach, 4, "m")
+     << num(r.workspace.reach_from_axis, 4, "m") << " from joint 1's axis (the datasheet's reach), "
+     << num(r.workspace.reach, 4, "m") << " from the base origin, "
+     << num(r.workspace.horizontal_reach, 4, "m") << " from the base's vertical axis"
      << "; the task's tool path in red.\n\n![Workspace projections with the task's "
         "path](workspace.svg)\n";
   return md.str();

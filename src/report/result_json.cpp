@@ -238,7 +238,8 @@ json workspace_json(const WorkspaceResult& ws) {
   json out = {{"poses", ws.poses},
               {"bounds", {{"min", vector_json(ws.min)}, {"max", vector_json(ws.max)}}},
               {"reach", ws.reach},
-              {"horizontal_reach", ws.horizontal_reach}};
+              {"horizontal_reach", ws.horizontal_reach},
+              {"reach_from_axis", ws.reach_from_axis}};
   out["points"] = json::array();
   for (const auto& p : ws.points) out["points"].push_back(vector_json(p));
   return out;

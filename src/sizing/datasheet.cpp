@@ -50,8 +50,6 @@ void masses(const Robot& at_supply, Datasheet& out) {
 // Reach from joint 1's axis and from the base, and the volume of the cells the tool point
 // visits, over random poses in the joint limits.
 void reach_and_volume(const Robot& robot, const DatasheetOptions& o, Datasheet& out) {
-  const detail::AxisLine axis = detail::first_joint_axis(robot);
-  const bool about_axis = robot.joint(0).type == JointType::Revolute;
   const Eigen::Vector3d base = pose_transform(robot.description().base).translation();
   const double extent = std::max(reach_bound(robot), 1e-6);
   const double cell = 2.0 * extent / o.volume_cells;
@@ -60,13 +58,15 @@ void reach_and_volume(const Robot& robot, const DatasheetOptions& o, Datasheet& 
   WorkspaceOptions w;
   w.random = o.volume_poses;
   out.workspace = sample_workspace(robot, w, [&](const Eigen::Vector3d& p, const JointVector&) {
-    if (about_axis) out.reach_from_axis_m = std::max(out.reach_from_axis_m, axis.distance(p));
     out.reach_from_base_m = std::max(out.reach_from_base_m, (p - base).norm());
     const auto index = [&](double x) {
       return static_cast<long long>(std::floor((x + extent) / cell));
     };
     cells.insert((index(p.x()) * side + index(p.y())) * side + index(p.z()));
   });
+  // The workspace's reach from joint 1's axis, the one every command names "reach".
+  if (robot.joint(0).type == JointType::Revolute)
+    out.reach_from_axis_m = out.workspace.reach_from_axis;
   out.volume_cell_m = cell;
   out.volume_m3 = static_cast<double>(cells.size()) * cell * cell * cell;
 }

@@ -76,17 +76,6 @@ JointErrors joint_errors(const Robot& robot) {
 
 }  // namespace
 
-double AxisLine::distance(const Eigen::Vector3d& p) const {
-  const Eigen::Vector3d r = p - point;
-  return (r - r.dot(direction) * direction).norm();
-}
-
-AxisLine first_joint_axis(const Robot& robot) {
-  const Eigen::Isometry3d at =
-      link_frames(robot, JointVector::Zero(robot.dof())).front() * robot.placement(0).before;
-  return {at.translation(), at.linear().col(2)};
-}
-
 void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
   const Robot& robot = s.robot;
   const int n = robot.dof();

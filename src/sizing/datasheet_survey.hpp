@@ -3,6 +3,7 @@
 // every pose (datasheet.hpp).
 
 #include "armcap/dynamics/model.hpp"
+#include "armcap/kinematics/workspace.hpp"
 #include "armcap/model/torque_limits.hpp"
 #include "armcap/sizing/datasheet.hpp"
 
@@ -21,14 +22,6 @@ struct SheetSetup {
 /// Why a figure needing torque limits has none.
 inline constexpr const char* kNoTorqueLimit =
     "no joint has a torque limit (a servo or an effort limit)";
-
-/// Joint 1's axis as a line in the world (its origin and unit direction): the base does not move
-/// it, so reach and "half the reach out" are measured from it.
-struct AxisLine {
-  Eigen::Vector3d point, direction;
-  double distance(const Eigen::Vector3d& p) const;
-};
-AxisLine first_joint_axis(const Robot& robot);
 
 /// The survey's first pass: the tool's speeds and accelerations, each joint's acceleration from
 /// rest, the guaranteed forces, the maximum payload and the accuracy.

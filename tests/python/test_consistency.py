@@ -373,3 +373,14 @@ def test_each_makers_payload_definition_is_what_a_hold_at_its_pose_carries(armca
         # None carries less than the rated payload held anywhere: each is a worst case of fewer
         # poses (1e-9: the rated search's own stopping).
         assert d["kg"] >= definitions["anywhere"]["kg"] * (1 - 1e-9), name
+
+
+@pytest.mark.parametrize("robot", ROBOT_FILES)
+def test_one_reach_in_spec_and_workspace(armcap, robot):
+    # spec's reach (from joint 1's axis) is the workspace's reach_from_axis over the same random
+    # poses (200,000, the datasheet's sample): one definition, one function, to the bit.
+    sheet = armcap.spec(robot, poses=300)
+    ws = armcap.workspace(robot, random=200000)
+    if sheet["reach_m"] == 0.0:
+        pytest.skip("joint 1 is not revolute: no axis to measure from")
+    assert ws["reach_from_axis"] == sheet["reach_m"]

@@ -37,11 +37,21 @@ struct ProjectionRaster {
   }
 };
 
+/// Joint 1's axis as a line in the world (its origin and unit direction): the base does not move
+/// it, so "reach" (the datasheet's, the workspace's, a maker's usually) and "half the reach out"
+/// are measured from it.
+struct AxisLine {
+  Eigen::Vector3d point, direction;
+  double distance(const Eigen::Vector3d& p) const;
+};
+AxisLine first_joint_axis(const Robot& robot);
+
 struct WorkspaceResult {
   long long poses = 0;
   Eigen::Vector3d min, max;             // m, bounding box of the tool point
   double reach = 0.0;                   // m, farthest tool point from the base origin
   double horizontal_reach = 0.0;        // m, farthest from the base z axis
+  double reach_from_axis = 0.0;         // m, farthest from joint 1's axis: the datasheet's reach
   std::vector<Eigen::Vector3d> points;  // subset of the samples
   ProjectionRaster xy, xz, yz;
 };
