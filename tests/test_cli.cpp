@@ -325,6 +325,27 @@ TEST_CASE("kinematics commands: answers, bad input exit 2, out of reach exit 3")
   CHECK(run_cli("accuracy " + s5 + " --q 0,0,0,0 --resolution \"1 kg\"").exit_code == 2);
 }
 
+TEST_CASE(
+    "workspace's default runs on every bundled arm, a random sample where the grid is too large") {
+  // 50 values per joint: 50⁴ = 6.25·10⁶ poses for the 4-joint arms, within the 10⁷ limit; 50⁵ =
+  // 3.1·10⁸ for the SO-101, so a million random poses, said so, and what to give instead.
+  for (const char* robot : {"sainsmart_s5.json", "ipn_anthropomorphic_4dof.json", "so101.json",
+                            "so101_12v.json", "open_manipulator_x.json", "puma560.json"}) {
+    CAPTURE(robot);
+    const auto r = run_cli("workspace " + kRobots + "/" + robot);
+    CHECK(r.exit_code == 0);
+  }
+  const auto so101 = run_cli("workspace " + kRobots + "/so101.json");
+  CHECK(so101.output.find("note: the default grid of 50 values per joint has 3.12e+08 poses") !=
+        std::string::npos);
+  CHECK(so101.output.find("1000000 poses (uniform random in the joint-limit box)") !=
+        std::string::npos);
+  // Asked for, the grid is refused with what to change.
+  const auto asked = run_cli("workspace " + kRobots + "/so101.json --samples 50");
+  CHECK(asked.exit_code == 2);
+  CHECK(asked.output.find("give fewer values per joint, or --random M") != std::string::npos);
+}
+
 TEST_CASE("workspace: files written whole, or not at all") {
   ScratchDir dir;
   const std::string s5 = kRobots + "/sainsmart_s5.json";

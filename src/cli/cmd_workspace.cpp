@@ -1,5 +1,7 @@
 // armcap workspace ROBOT : the reachable set of the tool point, by sampling.
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -21,7 +23,12 @@ struct WorkspaceCommandOptions {
   long long random = 0;
   unsigned seed = 1;
   std::vector<std::string> out;
+  bool samples_given = false;  // --samples on the command line, not its default
 };
+
+/// Random poses drawn where neither --samples nor --random is given and the default grid has
+/// more poses than a workspace may visit (a 5-joint arm's 50⁵ = 3.1·10⁸).
+constexpr long long kDefaultRandomPoses = 1'000'000;
 
 int run_workspace(const WorkspaceCommandOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
@@ -29,6 +36,17 @@ int run_workspace(const WorkspaceCommandOptions& o, const GlobalOptions& g) {
   options.grid = o.samples;
   options.random = o.random;
   options.seed = o.seed;
+  // The default grid where it fits, else a random sample, said on stderr: the default runs on
+  // every arm.
+  const double grid_poses = std::pow(static_cast<double>(o.samples), robot.dof());
+  const long long limit = o.out.empty() ? kMaxWorkspacePoses : kMaxVisitedPoses;
+  if (!o.samples_given && o.random == 0 && grid_poses > static_cast<double>(limit)) {
+    options.random = std::min(kDefaultRandomPoses, limit);
+    std::cerr << "note: the default grid of " << o.samples << " values per joint has "
+              << scientific(grid_poses, 2) << " poses, more than the " << limit
+              << " a workspace visits: " << options.random
+              << " random poses instead (--samples N or --random M to choose)\n";
+  }
   WorkspaceAnswer a;
   {
     ProgressBar bar("workspace");
@@ -42,8 +60,9 @@ int run_workspace(const WorkspaceCommandOptions& o, const GlobalOptions& g) {
     return 0;
   }
   std::cout << robot.name() << ": " << ws.poses << " poses ("
-            << (o.random > 0 ? "uniform random in the joint-limit box"
-                             : std::to_string(o.samples) + " values per joint over its limits")
+            << (options.random > 0
+                    ? "uniform random in the joint-limit box"
+                    : std::to_string(o.samples) + " values per joint over its limits")
             << ") in " << fixed(seconds * 1000, 1) << " ms\n\n";
   Table table({"axis", "min (m)", "max (m)"});
   const char* names[] = {"x", "y", "z"};
@@ -64,9 +83,12 @@ void add_workspace_command(CLI::App& app, const GlobalOptions& global, Action& r
   CLI::App* cmd = app.add_subcommand(
       "workspace", "Reachable set of the tool point by sampling the joint limits");
   o->robot.add_to(*cmd);
-  cmd->add_option("--samples", o->samples, "Grid values per joint, limits included")
-      ->capture_default_str()
-      ->check(CLI::Range(2, 100000));
+  CLI::Option* samples =
+      cmd->add_option("--samples", o->samples,
+                      "Grid values per joint, limits included (by default, a random sample where "
+                      "the grid has more than 10^7 poses)")
+          ->capture_default_str()
+          ->check(CLI::Range(2, 100000));
   cmd->add_option("--random", o->random, "Sample this many random poses instead of a grid")
       ->check(CLI::Range(1LL, kMaxWorkspacePoses));
   cmd->add_option("--seed", o->seed, "Seed of the random sampling")->capture_default_str();
@@ -79,7 +101,10 @@ void add_workspace_command(CLI::App& app, const GlobalOptions& global, Action& r
       "Example (seed 000 samples 50 values per joint):\n"
       "  armcap workspace robots/ipn_anthropomorphic_4dof.json --samples 50 --out "
       "ipn_workspace.svg");
-  cmd->callback([&run, &global, o] { run = [&global, o] { return run_workspace(*o, global); }; });
+  cmd->callback([&run, &global, o, samples] {
+    o->samples_given = samples->count() > 0;
+    run = [&global, o] { return run_workspace(*o, global); };
+  });
 }
 
 }  // namespace armcap::cli

@@ -172,7 +172,8 @@ WorkspaceResult sample_workspace(const Robot& robot, const WorkspaceOptions& opt
     char poses[32];  // exact while a double counts exactly, then as 5.42e+108
     std::snprintf(poses, sizeof poses, total < 1e15 ? "%.0f" : "%.3g", total);
     throw ArgumentError("samples", std::string("the grid has ") + poses +
-                                       " poses, more than the limit of " + limit_text);
+                                       " poses, more than the limit of " + limit_text +
+                                       ": give fewer values per joint, or --random M");
   }
   std::vector<std::vector<double>> values;
   for (int i = 0; i < n; ++i) {
