@@ -1,7 +1,5 @@
 // armcap workspace ROBOT : the reachable set of the tool point, by sampling.
 
-#include <algorithm>
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -26,43 +24,28 @@ struct WorkspaceCommandOptions {
   bool samples_given = false;  // --samples on the command line, not its default
 };
 
-/// Random poses drawn where neither --samples nor --random is given and the default grid has
-/// more poses than a workspace may visit (a 5-joint arm's 50⁵ = 3.1·10⁸).
-constexpr long long kDefaultRandomPoses = 1'000'000;
-
 int run_workspace(const WorkspaceCommandOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
   WorkspaceOptions options;
   options.grid = o.samples;
   options.random = o.random;
   options.seed = o.seed;
-  // The default grid where it fits, else a random sample, said on stderr: the default runs on
-  // every arm.
-  const double grid_poses = std::pow(static_cast<double>(o.samples), robot.dof());
-  const long long limit = o.out.empty() ? kMaxWorkspacePoses : kMaxVisitedPoses;
-  if (!o.samples_given && o.random == 0 && grid_poses > static_cast<double>(limit)) {
-    options.random = std::min(kDefaultRandomPoses, limit);
-    std::cerr << "note: the default grid of " << o.samples << " values per joint has "
-              << scientific(grid_poses, 2) << " poses, more than the " << limit
-              << " a workspace visits: " << options.random
-              << " random poses instead (--samples N or --random M to choose)\n";
-  }
   WorkspaceAnswer a;
   {
     ProgressBar bar("workspace");
     options.progress = bar.callback();
-    a = workspace_answer(robot, options, o.out);
+    a = workspace_answer(robot, options, o.samples_given, o.out);
   }
   const WorkspaceResult& ws = a.result;
   const double seconds = a.seconds;
+  if (!a.note.empty() && !g.json) std::cerr << "note: " << a.note << '\n';
   if (g.json) {
     print_json(workspace_document(robot, a));
     return 0;
   }
   std::cout << robot.name() << ": " << ws.poses << " poses ("
-            << (options.random > 0
-                    ? "uniform random in the joint-limit box"
-                    : std::to_string(o.samples) + " values per joint over its limits")
+            << (a.random ? "uniform random in the joint-limit box"
+                         : std::to_string(o.samples) + " values per joint over its limits")
             << ") in " << fixed(seconds * 1000, 1) << " ms\n\n";
   Table table({"axis", "min (m)", "max (m)"});
   const char* names[] = {"x", "y", "z"};

@@ -471,7 +471,7 @@ void add_analyses(py::module_& m) {
         const std::vector<std::string> files =
             out.is_none() ? std::vector<std::string>{} : path_list(out, "out");
         return answered([&] {
-          return workspace_document(r->robot, workspace_answer(r->robot, options, files));
+          return workspace_document(r->robot, workspace_answer(r->robot, options, true, files));
         });
       },
       arg("robot"), py::kw_only(), arg("samples") = 50, arg("random") = py::none(), arg("seed") = 1,

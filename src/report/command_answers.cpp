@@ -2,6 +2,7 @@
 
 #include "armcap/report/command_answers.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -386,7 +387,7 @@ PoseVisitor workspace_csv_rows(std::ostream& out, const Robot& robot) {
 
 }  // namespace
 
-WorkspaceAnswer workspace_answer(const Robot& robot, const WorkspaceOptions& options,
+WorkspaceAnswer workspace_answer(const Robot& robot, WorkspaceOptions options, bool grid_asked,
                                  const std::vector<std::string>& out) {
   const auto ends_with = [](const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() &&
@@ -411,6 +412,16 @@ WorkspaceAnswer workspace_answer(const Robot& robot, const WorkspaceOptions& opt
     visit = workspace_csv_rows(points->stream(), robot);
   }
   WorkspaceAnswer a;
+  const double grid_poses = std::pow(static_cast<double>(options.grid), robot.dof());
+  const long long limit = csv.empty() ? kMaxWorkspacePoses : kMaxVisitedPoses;
+  if (!grid_asked && options.random == 0 && options.grid_per_joint.empty() &&
+      grid_poses > static_cast<double>(limit)) {
+    options.random = std::min(kDefaultRandomPoses, limit);
+    a.note = "the default grid of " + std::to_string(options.grid) + " values per joint has " +
+             scientific(grid_poses, 2) + " poses, more than the " + std::to_string(limit) +
+             " a workspace visits: " + std::to_string(options.random) +
+             " random poses instead (--samples N or --random M to choose)";
+  }
   a.random = options.random > 0;
   const auto start = std::chrono::steady_clock::now();
   a.result = sample_workspace(robot, options, visit);

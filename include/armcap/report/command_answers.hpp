@@ -170,11 +170,19 @@ struct WorkspaceAnswer {
   WorkspaceResult result;
   bool random = false;   // random poses, not a grid
   double seconds = 0.0;  // the sampling's wall time
+  /// Where the default grid (`grid_asked` false) had more poses than a workspace visits, what
+  /// was sampled instead; "" otherwise.
+  std::string note;
 };
+/// Random poses drawn where the default grid has more poses than a workspace may visit (a
+/// 5-joint arm's 50⁵ = 3.1·10⁸), so that the default runs on every arm.
+inline constexpr long long kDefaultRandomPoses = 1'000'000;
 /// The sampled workspace, and each file of `out` written by its extension: .csv every pose (x_m,
 /// y_m, z_m, then each joint's value), .svg the xy, xz and yz projections; all or none, each
 /// whole (OutputFile). ArgumentError ("out") for another extension.
-WorkspaceAnswer workspace_answer(const Robot& robot, const WorkspaceOptions& options,
+/// `grid_asked` false: `options.grid` is the default, to be replaced by kDefaultRandomPoses random
+/// poses where it has more poses than the limit (the note says so).
+WorkspaceAnswer workspace_answer(const Robot& robot, WorkspaceOptions options, bool grid_asked,
                                  const std::vector<std::string>& out = {});
 nlohmann::json workspace_document(const Robot& robot, const WorkspaceAnswer& a);
 
