@@ -12,6 +12,7 @@
 
 #include "armcap/model/actuator.hpp"
 #include "armcap/model/actuator_masses.hpp"
+#include "armcap/model/bench_log.hpp"
 #include "armcap/model/electrical.hpp"
 #include "armcap/model/gearbox_friction.hpp"
 #include "armcap/model/joint_limits.hpp"
@@ -19,7 +20,9 @@
 #include "armcap/model/link_scaling.hpp"
 #include "armcap/model/maker_claims.hpp"
 #include "armcap/model/origin_form.hpp"
+#include "armcap/model/position_controller.hpp"
 #include "armcap/model/robot.hpp"
+#include "armcap/model/servo_motor.hpp"
 #include "armcap/model/supply.hpp"
 #include "armcap/model/supply_voltage.hpp"
 #include "armcap/model/supply_wiring.hpp"
@@ -30,6 +33,8 @@
 #include "armcap/model/torque_limits.hpp"
 
 #include "armcap/io/argument_values.hpp"
+#include "armcap/io/bam_file.hpp"
+#include "armcap/io/bench_log_file.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/mjcf_file.hpp"
@@ -50,6 +55,7 @@
 #include "armcap/kinematics/zonotope.hpp"
 
 #include "armcap/dynamics/christoffel.hpp"
+#include "armcap/dynamics/bench_replay.hpp"
 #include "armcap/dynamics/crba.hpp"
 #include "armcap/dynamics/gearbox_balance.hpp"
 #include "armcap/dynamics/model.hpp"
@@ -86,5 +92,6 @@
 #include "armcap/report/pareto.hpp"
 #include "armcap/report/plots.hpp"
 #include "armcap/report/report.hpp"
+#include "armcap/report/replay_answer.hpp"
 #include "armcap/report/result_json.hpp"
 #include "armcap/report/sweep_output.hpp"

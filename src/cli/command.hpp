@@ -27,6 +27,7 @@ void add_report_command(CLI::App& app, const GlobalOptions& global, Action& run)
 void add_size_command(CLI::App& app, const GlobalOptions& global, Action& run);
 void add_payload_command(CLI::App& app, const GlobalOptions& global, Action& run);
 void add_convert_command(CLI::App& app, const GlobalOptions& global, Action& run);
+void add_replay_command(CLI::App& app, const GlobalOptions& global, Action& run);
 void add_power_command(CLI::App& app, const GlobalOptions& global, Action& run);
 void add_timing_command(CLI::App& app, const GlobalOptions& global, Action& run);
 void add_sweep_command(CLI::App& app, const GlobalOptions& global, Action& run);

@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
   cli::add_sweep_command(app, global, run);
   cli::add_report_command(app, global, run);
   cli::add_convert_command(app, global, run);
+  cli::add_replay_command(app, global, run);
 
   try {
     app.parse(argc, argv);

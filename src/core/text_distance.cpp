@@ -41,8 +41,20 @@ std::optional<std::string> closest_match(std::string_view word,
 }
 
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
-  const auto match = closest_match(word, candidates);
-  return match ? " (did you mean \"" + *match + "\"?)" : std::string{};
+  if (const auto match = closest_match(word, candidates))
+    return " (did you mean \"" + *match + "\"?)";
+  // A name given without its variant ("STS3215" for "STS3215-C001"): the names it begins.
+  std::vector<std::string> longer;
+  const auto begins = [&](const std::string& c) {
+    return c.size() > word.size() && levenshtein_distance(c.substr(0, word.size()), word) == 0;
+  };
+  for (const auto& c : candidates)
+    if (!word.empty() && begins(c)) longer.push_back(c);
+  if (longer.empty() || longer.size() > 5) return {};
+  std::string text = " (did you mean ";
+  for (std::size_t i = 0; i < longer.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == longer.size() ? " or " : ", ") + ("\"" + longer[i] + "\"");
+  return text + "?)";
 }
 
 }  // namespace armcap

@@ -89,6 +89,18 @@ std::vector<std::string> lint_robot(const Robot& robot) {
                     ") has estimated thermal data (no maker publishes it; its thermal \"source\" "
                     "says how it was made): temperatures from `armcap thermal` are as good as "
                     "that estimate");
+  // The firmware's position controller is what turns a load into a sag; a servo without one
+  // cannot be replayed or followed through its controller.
+  const auto without_controller =
+      joints_by(robot, [](const Actuator& a) { return a.controller ? std::string() : a.name; });
+  std::string uncontrolled;
+  for (const auto& [name, joints] : without_controller)
+    uncontrolled += (uncontrolled.empty() ? "" : ", ") + name + " (" + joints_text(joints) + ")";
+  if (!uncontrolled.empty())
+    found.push_back(
+        "no position controller (a \"controller\", the firmware's gains) in the "
+        "entry of " +
+        uncontrolled + ": `armcap replay`, `simulate --goal` and the sag need one");
   const DynamicsModel model(robot);
   DynamicsData data;
   const JointVector hold = gravity_torque(model, data, JointVector::Zero(n));

@@ -2,13 +2,18 @@
 // An actuator's `friction`: a BAM parameter object (bam/params/*/m*.json, Rhoban/bam) pasted as
 // it is, or {"bam": "file.json"} naming one, resolved against the file that names it.
 
+#include "armcap/io/bam_file.hpp"
 #include "armcap/model/actuator.hpp"
 #include "io/json_reader.hpp"
 
 namespace armcap::detail {
 
+/// The BAM object at `node`, or the file it names.
+BamParameters read_bam_parameters(const JsonNode& node);
+
 /// Reads `node` into a.friction. The BAM object's `armature`, `kt` and `R` become a's armature,
 /// torque constant and winding resistance where a has none of its own; each is checked either way.
+/// Its `error_gain_ratio` and `max_velocity` refine a.controller, which is read first.
 void read_gearbox_friction(const JsonNode& node, Actuator& a);
 
 /// The most BAM's budget may take, as a multiple of the servo's stall torque, with the stall

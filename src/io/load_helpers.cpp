@@ -176,6 +176,23 @@ ThermalNetwork thermal_network(const JsonNode& node) {
   return t;
 }
 
+PositionController position_controller(const JsonNode& node) {
+  node.expect_object({"error_gain", "max_duty", "max_velocity", "kp", "source", "notes"});
+  PositionController c;
+  c.error_gain = positive(node.at("error_gain"), Dimension::Dimensionless);
+  const JsonNode duty = node.at("max_duty");
+  c.max_duty = positive(duty, Dimension::Dimensionless);
+  if (c.max_duty > 1.0)
+    duty.fail("is a share of the full duty, above 0 and at most 1, got " + duty.shown());
+  if (const auto n = node.find("max_velocity"))
+    c.max_velocity = positive(*n, Dimension::AngularVelocity);
+  c.kp = positive(node.at("kp"), Dimension::Dimensionless);
+  c.source = node.at("source").string();
+  if (c.source.empty()) node.at("source").fail("must say where the gains come from");
+  if (const auto n = node.find("notes")) n->string();
+  return c;
+}
+
 RigidBody rigid_body(const JsonNode& node, Warnings* warnings) {
   node.expect_object({"mass", "com", "inertia"});
   RigidBody body;
@@ -298,7 +315,8 @@ Actuator actuator(const JsonNode& node) {
                       "thermal",
                       "resolution",
                       "backlash",
-                      "stiffness"});
+                      "stiffness",
+                      "controller"});
   Actuator a;
   a.name = node.at("name").name();
   if (a.name.empty()) node.at("name").fail("must not be empty");
@@ -336,6 +354,7 @@ Actuator actuator(const JsonNode& node) {
   if (const auto n = node.find("idle_current"))
     a.idle_current = non_negative(*n, Dimension::Current);
   if (const auto n = node.find("notes")) n->string();
+  if (const auto n = node.find("controller")) a.controller = position_controller(*n);
   if (const auto n = node.find("friction")) {
     read_gearbox_friction(*n, a);
     check_friction_budget(*n, a);

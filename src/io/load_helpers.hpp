@@ -34,6 +34,9 @@ double ambient_temperature(const JsonNode& node);
 std::vector<MakerClaim> maker_claims(const JsonNode& node);
 /// `claims` as a robot file writes them.
 nlohmann::json maker_claims_json(const std::vector<MakerClaim>& claims);
+/// An actuator's `controller`: error_gain, max_duty, kp and source required, max_velocity
+/// optional.
+PositionController position_controller(const JsonNode& node);
 /// A servo's `thermal` object {r_winding_housing, r_housing_ambient, tau_winding, tau_housing,
 /// limit, source, estimated}; an estimate must say in `source` how it was made.
 ThermalNetwork thermal_network(const JsonNode& node);

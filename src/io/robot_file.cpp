@@ -130,6 +130,14 @@ void set_actuator(JointDescription& j, const JsonNode& node, CatalogSource& cata
   }
 }
 
+// A joint's `kp`: the gain its servo's firmware is written with (Feetech's P_Coefficient,
+// Dynamixel's Position P Gain), a positive number in the firmware's own units.
+double firmware_gain(const JsonNode& node) {
+  const double kp = detail::positive(node, Dimension::Dimensionless);
+  if (kp > 1e5) node.fail("a firmware's position gain is at most 100000, got " + node.shown());
+  return kp;
+}
+
 // URDF semantics: the joint frame is the parent link frame moved by `origin`, the motion about
 // or along `axis` in that frame (a zero axis is refused by the Robot, at the same pointer).
 JointOrigin joint_origin(const JsonNode& node, const std::optional<JsonNode>& axis) {
@@ -141,7 +149,7 @@ JointOrigin joint_origin(const JsonNode& node, const std::optional<JsonNode>& ax
 
 JointDescription joint(const JsonNode& node, CatalogSource& catalogs, Warnings* warnings) {
   node.expect_object({"name", "type", "dh", "origin", "axis", "limits", "link", "friction",
-                      "armature", "actuator"});
+                      "armature", "actuator", "kp"});
   JointDescription j;
   j.name = node.at("name").name();
   if (j.name.empty()) node.at("name").fail("must not be empty");
@@ -167,6 +175,7 @@ JointDescription joint(const JsonNode& node, CatalogSource& catalogs, Warnings* 
     j.armature = detail::non_negative(
         *a, j.type == JointType::Revolute ? Dimension::Inertia : Dimension::Mass);
   if (const auto a = node.find("actuator")) set_actuator(j, *a, catalogs);
+  if (const auto k = node.find("kp")) j.kp = firmware_gain(*k);
   return j;
 }
 
@@ -196,6 +205,12 @@ nlohmann::json actuator_to_json(const Actuator& a) {
   if (a.friction) out["friction"] = detail::gearbox_friction_json(a);
   if (a.current_limit) out["current_limit"] = *a.current_limit;
   if (a.thermal) out["thermal"] = thermal_json(*a.thermal);
+  if (a.controller) {
+    const PositionController& c = *a.controller;
+    out["controller"] = {
+        {"error_gain", c.error_gain}, {"max_duty", c.max_duty}, {"kp", c.kp}, {"source", c.source}};
+    if (c.max_velocity) out["controller"]["max_velocity"] = *c.max_velocity;
+  }
   if (a.resolution) out["resolution"] = *a.resolution;
   if (a.backlash) out["backlash"] = *a.backlash;
   if (a.stiffness) out["stiffness"] = *a.stiffness;
@@ -316,6 +331,13 @@ Robot overlaid_tree(const JsonNode& root, std::initializer_list<std::string_view
     j.armature = detail::non_negative(
         node, j.type == JointType::Revolute ? Dimension::Inertia : Dimension::Mass);
   });
+  // The firmware gain its owner writes: one for every joint, or an object of joint name: gain.
+  if (const auto k = root.find("kp"); k && k->json().is_number()) {
+    for (auto& j : d.joints) j.kp = firmware_gain(*k);
+  } else {
+    per_joint("kp", "firmware gain kp",
+              [](JointDescription& j, const JsonNode& node) { j.kp = firmware_gain(node); });
+  }
   if (const auto m = root.find("link_masses_include_actuators"))
     d.link_masses_include_actuators = m->boolean();
   if (const auto s = root.find("supply")) d.supply = detail::supply(*s);
@@ -348,7 +370,7 @@ Robot load_overlay(const JsonNode& root, const std::string& key, const std::stri
   return overlaid_tree(root,
                        {"schema", "name", "source", key, "tip", "base", "frozen", "actuators",
                         "armature", "inertia", "tool", "payload_frame", "gravity", "supply",
-                        "ambient_temperature", "link_masses_include_actuators", "claims"},
+                        "ambient_temperature", "link_masses_include_actuators", "claims", "kp"},
                        tree, detail::read_input_file(tree, "XML"),
                        mjcf ? TreeReader{&mjcf_description} : TreeReader{&urdf_description}, path,
                        catalogs, given, warnings);
@@ -367,7 +389,7 @@ Robot own_overlay(const std::string& path, const std::string& text, const std::s
   return overlaid_tree(root,
                        {"schema", "name", "source", "tip", "base", "frozen", "actuators",
                         "armature", "inertia", "tool", "payload_frame", "gravity", "supply",
-                        "ambient_temperature", "link_masses_include_actuators", "claims"},
+                        "ambient_temperature", "link_masses_include_actuators", "claims", "kp"},
                        path, text, read, path, catalogs, chain, warnings);
 }
 
@@ -487,6 +509,10 @@ nlohmann::json urdf_overlay_json(const Robot& robot) {
   for (const auto& j : d.joints)
     if (j.actuator) actuators[j.name] = actuator_to_json(*j.actuator);
   if (!actuators.empty()) out["actuators"] = actuators;
+  nlohmann::json gains = nlohmann::json::object();
+  for (const auto& j : d.joints)
+    if (j.kp) gains[j.name] = *j.kp;
+  if (!gains.empty()) out["kp"] = gains;
   nlohmann::json armature = nlohmann::json::object();
   for (const auto& j : d.joints)
     if (j.armature > 0.0) armature[j.name] = j.armature;
@@ -539,6 +565,7 @@ nlohmann::json robot_to_json(const Robot& robot) {
                     {"yz", I(1, 2)}}}};
     js["friction"] = {{"viscous", j.friction.viscous}, {"coulomb", j.friction.coulomb}};
     if (j.armature > 0.0) js["armature"] = j.armature;
+    if (j.kp) js["kp"] = *j.kp;
     if (j.actuator)
       js["actuator"] =
           j.actuator_inline ? actuator_to_json(*j.actuator) : nlohmann::json(j.actuator->name);

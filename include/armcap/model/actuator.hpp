@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "armcap/model/gearbox_friction.hpp"
+#include "armcap/model/position_controller.hpp"
 #include "armcap/model/thermal_network.hpp"
 
 namespace armcap {
@@ -43,6 +44,8 @@ struct Actuator {
   /// when held for overload_time (s).
   std::optional<double> current_limit;
   std::optional<double> overload_torque, overload_current, overload_time;
+  /// Its firmware's position controller, where it is known (position_controller.hpp).
+  std::optional<PositionController> controller;
   /// How the servo heats and cools, where it is known (thermal.hpp simulates it).
   std::optional<ThermalNetwork> thermal;
   /// rad: the smallest step its position sensor tells (a 12-bit encoder's 2π/4096, a hobby

@@ -34,18 +34,20 @@ struct GearboxFriction {
   bool quadratic() const { return model == 6; }
 
   /// BAM's Stribeck coefficient exp(−|q̇ / dtheta_stribeck|^alpha): 1 at rest, 0 fast; 0 for the
-  /// models without a Stribeck term.
+  /// models without a Stribeck term. Computed as BAM computes it (a pow), so a replay is BAM's.
   double stribeck_coefficient(double speed) const {
-    return stribeck() ? stribeck_of_power(stribeck_power(stribeck_log(speed))) : 0.0;
+    return stribeck() ? std::exp(-std::pow(std::abs(speed / dtheta_stribeck), alpha)) : 0.0;
   }
   /// The coefficient's three steps, which a batch of speeds takes one at a time over all of them
-  /// (so that many speeds' libm calls run at once): ln x with x = |q̇ / dtheta_stribeck|, x^alpha
-  /// as e^(alpha·ln x) (a log and an exp, which take less time than pow), and e^−(x^alpha).
+  /// (so that many speeds' libm calls run at once; equal to it within rounding): ln x with x = |q̇ /
+  /// dtheta_stribeck|, x^alpha as e^(alpha·ln x) (a log and an exp, which take less time than pow),
+  /// and e^−(x^alpha).
   double stribeck_log(double speed) const { return std::log(std::abs(speed / dtheta_stribeck)); }
   double stribeck_power(double log) const { return std::exp(alpha * log); }
   static double stribeck_of_power(double power) { return std::exp(-power); }
   /// BAM's friction budget (compute_frictions' `frictionloss`, N·m) with motor torque τm,
-  /// external torque τe and Stribeck coefficient c.
+  /// external torque τe and Stribeck coefficient c, term by term in BAM's order (a replay is
+  /// BAM's to the rounding; budget_piece gives the same budget as a polynomial for the solvers).
   double budget(double motor_torque, double external_torque, double stribeck) const;
   /// The budget's part that depends on neither torque, on every piece: friction_base, and
   /// friction_stribeck weighted by the Stribeck coefficient.

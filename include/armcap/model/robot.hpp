@@ -97,6 +97,9 @@ struct JointDescription {
   /// kg·m² (kg for a prismatic joint): the inertia the file's joint itself adds at the output
   /// (an MJCF joint's `armature`), used where the actuator gives none (joint_armature below).
   double armature = 0.0;
+  /// The gain its servo's firmware is written with, where the robot gives one (else the
+  /// controller's factory default: controller_gain).
+  std::optional<double> kp;
   RigidBody link;  // the link this joint moves, in this joint's link frame
   Friction friction;
   std::optional<Actuator> actuator;  // resolved from the catalog or given inline
