@@ -122,6 +122,17 @@ JointVector parse_joint_resolution(const std::string& text, const Robot& robot, 
                                    const char* option) {
   if (text.find(',') != std::string::npos) return parse_joint_list(text, robot, degrees, option);
   JointVector resolution(robot.dof());
+  if (text.empty()) {  // the servos' own
+    for (int i = 0; i < robot.dof(); ++i) {
+      const auto& a = robot.joint(i).actuator;
+      if (!a || !a->resolution)
+        throw InputError("", option,
+                         "joint " + std::to_string(i + 1) + " (" + robot.joint(i).name +
+                             ")'s servo gives no resolution in the catalog: give one");
+      resolution(i) = *a->resolution;
+    }
+    return resolution;
+  }
   for (int i = 0; i < robot.dof(); ++i)
     resolution(i) = parse_joint_value(text, robot.joint(i).type, degrees, option);
   return resolution;

@@ -155,19 +155,25 @@ void add_analyses(py::module_& m) {
 
   m.def(
       "accuracy",
-      [](const py::object& robot, const py::object& q, const py::object& resolution, bool deg) {
+      [](const py::object& robot, const py::object& q, const py::object& resolution,
+         const py::object& payload, bool deg) {
         const auto r = robot_argument(robot);
         const JointVector q0 = parse_joint_list(option_text(q, "q"), r->robot, deg, "q");
-        const JointVector res = parse_joint_resolution(option_text(resolution, "resolution"),
-                                                       r->robot, deg, "resolution");
-        return answered([&] {
-          return accuracy_document(r->robot, q0, res, position_accuracy(r->robot, q0, res));
-        });
+        const JointVector res = parse_joint_resolution(
+            resolution.is_none() ? "" : option_text(resolution, "resolution"), r->robot, deg,
+            "resolution");
+        const double kg = payload.is_none()
+                              ? 0.0
+                              : parse_payload_argument(option_text(payload, "payload"), "payload");
+        return answered(
+            [&] { return accuracy_document(r->robot, accuracy_answer(r->robot, q0, res, kg)); });
       },
-      arg("robot"), py::kw_only(), arg("q"), arg("resolution"), arg("deg") = false,
+      arg("robot"), py::kw_only(), arg("q"), arg("resolution") = py::none(),
+      arg("payload") = py::none(), arg("deg") = false,
       "How far off the tool point lands when every joint is off by up to ±resolution (one value\n"
-      "for all joints or one each; rad or m, degrees with deg=True): armcap accuracy ROBOT --q Q\n"
-      "--resolution R --json, as a dict (m).");
+      "for all joints or one each; rad or m, degrees with deg=True; default the servos' own),\n"
+      "and the sag its servos' controllers leave with payload (kg) lifting and lowering into\n"
+      "the pose: armcap accuracy ROBOT --q Q [--resolution R] [--payload KG] --json, as a dict.");
 
   m.def(
       "simulate",

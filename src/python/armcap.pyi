@@ -160,9 +160,15 @@ def ik(
     """armcap ik ROBOT --xyz X,Y,Z --json: every joint solution reaching the point."""
 
 def accuracy(
-    robot: Robot | Path, *, q: JointValues, resolution: JointValues | Quantity, deg: bool = False
+    robot: Robot | Path,
+    *,
+    q: JointValues,
+    resolution: JointValues | Quantity | None = None,
+    payload: Quantity | None = None,
+    deg: bool = False,
 ) -> Document:
-    """armcap accuracy ROBOT --q Q --resolution R --json: the tool's error (m)."""
+    """armcap accuracy ROBOT --q Q [--resolution R] [--payload KG] --json: the tool's error (m)
+    and the sag the servos' controllers leave."""
 
 def simulate(
     robot: Robot | Path,

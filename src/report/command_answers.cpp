@@ -198,20 +198,52 @@ nlohmann::json ik_document(const Robot& robot, const Eigen::Vector3d& target,
   return out;
 }
 
-nlohmann::json accuracy_document(const Robot& robot, const JointVector& q,
-                                 const JointVector& resolution, const AccuracyResult& r) {
+AccuracyAnswer accuracy_answer(const Robot& robot, const JointVector& q,
+                               const JointVector& resolution, double payload_kg) {
+  AccuracyAnswer a{q, resolution, position_accuracy(robot, q, resolution), payload_kg, {}, {}, {}};
+  for (int i = 0; i < robot.dof() && a.sag_reason.empty(); ++i)
+    servo_stiffness(robot, i, &a.sag_reason);
+  if (!a.sag_reason.empty()) {
+    a.sag_reason = "no sag: " + a.sag_reason;
+    return a;
+  }
+  const DynamicsModel model(robot);
+  Payload payload;
+  payload.mass = payload_kg;
+  const Payload* carried = payload_kg > 0.0 ? &payload : nullptr;
+  a.lifting = servo_sag(model, q, Arrival::Lifting, carried);
+  a.lowering = servo_sag(model, q, Arrival::Lowering, carried);
+  return a;
+}
+
+nlohmann::json accuracy_document(const Robot& robot, const AccuracyAnswer& a) {
+  const AccuracyResult& r = a.accuracy;
   const auto axes = [](const Eigen::Vector3d& v, double norm) {
     return nlohmann::json{{"x", v.x()}, {"y", v.y()}, {"z", v.z()}, {"norm", norm}};
   };
-  return {{"robot", robot.name()},
-          {"q", vector_json(q)},
-          {"resolution", vector_json(resolution)},
-          {"nominal", vector_json(r.nominal)},
-          {"corners", r.corners},
-          {"worst", axes(r.worst_axis, r.worst_norm)},
-          {"worst_corner", vector_json(r.worst_corner)},
-          {"rms", axes(r.rms_axis, r.rms_norm)},
-          {"linear_estimate", axes(r.linear_axis, r.linear_norm)}};
+  const auto sag = [](const SagResult& s) -> nlohmann::json {
+    if (!s.held) return {{"joints_rad", nullptr}, {"tool_m", nullptr}, {"reason", s.reason}};
+    return {{"joints_rad", vector_json(s.error)},
+            {"tool_m", s.tool_distance},
+            {"tool_offset_m", vector_json(s.tool_offset)},
+            {"motor_torque_Nm", vector_json(s.motor_torque)}};
+  };
+  nlohmann::json doc = {{"robot", robot.name()},
+                        {"q", vector_json(a.q)},
+                        {"resolution", vector_json(a.resolution)},
+                        {"nominal", vector_json(r.nominal)},
+                        {"corners", r.corners},
+                        {"worst", axes(r.worst_axis, r.worst_norm)},
+                        {"worst_corner", vector_json(r.worst_corner)},
+                        {"rms", axes(r.rms_axis, r.rms_norm)},
+                        {"linear_estimate", axes(r.linear_axis, r.linear_norm)},
+                        {"sag", nullptr}};
+  if (a.lifting)
+    doc["sag"] = {
+        {"payload_kg", a.payload_kg}, {"lifting", sag(*a.lifting)}, {"lowering", sag(*a.lowering)}};
+  else
+    doc["sag_reason"] = a.sag_reason;
+  return doc;
 }
 
 // ---- simulate --------------------------------------------------------------------------

@@ -38,7 +38,8 @@ JointVector parse_joint_list(const std::string& text, const Robot& robot, bool d
 double parse_quantity_argument(const std::string& text, Dimension dim, const char* option);
 
 /// One value for every joint (an angle for a revolute joint, a length for a prismatic one, as
-/// parse_joint_value reads it) or a list of one per joint: an accuracy's joint resolution.
+/// parse_joint_value reads it) or a list of one per joint: an accuracy's joint resolution. Empty:
+/// each joint's servo's own resolution (InputError at `option` where one gives none).
 JointVector parse_joint_resolution(const std::string& text, const Robot& robot, bool degrees,
                                    const char* option);
 

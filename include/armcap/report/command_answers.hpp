@@ -12,6 +12,7 @@
 #include "armcap/capacity/payload_methods.hpp"
 #include "armcap/capacity/payload_problem.hpp"
 #include "armcap/dynamics/model.hpp"
+#include "armcap/dynamics/servo_sag.hpp"
 #include "armcap/dynamics/simulate.hpp"
 #include "armcap/io/urdf_file.hpp"
 #include "armcap/io/validate.hpp"
@@ -109,8 +110,22 @@ IkQuestion ik_question(const Robot& robot, const IkText& text, bool degrees,
                        const std::string& prefix);
 nlohmann::json ik_document(const Robot& robot, const Eigen::Vector3d& target,
                            const IkOptions& options, const IkResult& result);
-nlohmann::json accuracy_document(const Robot& robot, const JointVector& q,
-                                 const JointVector& resolution, const AccuracyResult& r);
+/// What accuracy answers at a pose: the tool's error from the joints' resolution, and the sag
+/// its servos' controllers leave under the arm's weight and `payload_kg` at the payload frame
+/// (servo_sag.hpp), lifting and lowering into the pose; no sag, with the reason, where a joint
+/// has no controlled servo.
+struct AccuracyAnswer {
+  JointVector q, resolution;
+  AccuracyResult accuracy;
+  double payload_kg = 0.0;
+  std::optional<SagResult> lifting, lowering;
+  std::string sag_reason;
+};
+AccuracyAnswer accuracy_answer(const Robot& robot, const JointVector& q,
+                               const JointVector& resolution, double payload_kg);
+/// JSON `sag`: {payload_kg, lifting, lowering}, each {joints_rad, tool_m} or null with its
+/// `reason` (the joint that stalls); or null with `sag_reason`.
+nlohmann::json accuracy_document(const Robot& robot, const AccuracyAnswer& a);
 
 // ---- simulate --------------------------------------------------------------------------
 
