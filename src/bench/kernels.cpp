@@ -8,6 +8,9 @@
 #include "armcap/dynamics/crba.hpp"
 #include "armcap/dynamics/model.hpp"
 #include "armcap/dynamics/rnea.hpp"
+#include "armcap/dynamics/bench_replay.hpp"
+#include "armcap/io/bam_file.hpp"
+#include "armcap/io/bench_log_file.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/task_file.hpp"
@@ -422,6 +425,26 @@ Runner operating_point_runner(bool wired) {
   };
 }
 
+// One call = one step of a bench log's replay (BAM's rollout, dynamics/bench_replay): a bundled
+// XL330 log read once, then replayed under BAM's m6 (its Stribeck pow and exp, the quadratic
+// budget) or m1 (Coulomb), calls / entries times. The robot named is not used.
+Runner replay_runner(int model) {
+  const std::string dir = ARMCAP_ROBOTS_DIR;
+  const ActuatorCatalog catalog = load_catalog(dir + "/actuators.json");
+  const BamParameters bam =
+      read_bam_file(dir + "/bam/xl330/m" + std::to_string(model) + ".json");
+  const BenchServo servo = bench_servo(*catalog.find("XL330-M288"), &bam);
+  auto log = std::make_shared<BenchLog>(
+      read_bench_log(dir + "/bench_logs/xl330/2026-01-15_10h29m47.json"));
+  return [servo, log](long long calls) {
+    double sum = 0.0;
+    const auto entries = static_cast<long long>(log->entries.size());
+    for (long long done = 0; done < calls; done += entries)
+      sum += replay_bench_log(*log, servo, log->kp, *log->vin).mae;
+    return sum;
+  };
+}
+
 }  // namespace
 
 std::vector<JointVector> random_states(const Robot& robot, std::size_t count, unsigned seed) {
@@ -476,6 +499,22 @@ const std::vector<Kernel>& kernels() {
        [](const Robot&) { return operating_point_runner(true); }, 20},
       {"payload_unwired", "the same arm and task without the wiring",
        [](const Robot&) { return operating_point_runner(false); }, 20},
+      {"replay_m6", "one step of a bench log's replay, BAM's m6 (1,201-entry XL330 log)",
+       [](const Robot&) { return replay_runner(6); }, 12'010'000},
+      {"replay_m1", "one step of a bench log's replay, BAM's m1",
+       [](const Robot&) { return replay_runner(1); }, 12'010'000},
+      {"read_bench_log", "reading one 1,201-entry bench log (JSON, 254 kB)",
+       [](const Robot&) {
+         return [](long long calls) {
+           double sum = 0.0;
+           for (long long c = 0; c < calls; ++c)
+             sum += read_bench_log(std::string(ARMCAP_ROBOTS_DIR) +
+                                   "/bench_logs/xl330/2026-01-15_10h29m47.json")
+                        .entries.size();
+           return sum;
+         };
+       },
+       200},
   };
   return all;
 }
