@@ -10,7 +10,9 @@
 #include <cmath>
 
 #include "armcap/dynamics/servo_sag.hpp"
+#include "armcap/dynamics/servo_tracking.hpp"
 #include "armcap/io/catalog_file.hpp"
+#include "armcap/report/replay_answer.hpp"
 #include "planar_arm.hpp"
 #include "support.hpp"
 
@@ -117,4 +119,72 @@ TEST_CASE("sag: a two-joint arm's static sag against a hand solution by Newton's
     CHECK(r.error(0) == doctest::Approx(e(0)).epsilon(1e-8));
     CHECK(r.error(1) == doctest::Approx(e(1)).epsilon(1e-8));
   }
+}
+
+TEST_CASE("simulate --goal: one joint through its controller is the replay of the same pendulum") {
+  // BAM's pendulum (0.49 kg at 0.1 m, hanging at BAM's zero) on an XL330 at kp 400 and 5 V,
+  // sent from hanging to 0.8 rad: the replay (BAM's Euler step, one per entry) and the arm
+  // simulation (Dormand-Prince, the same firmware law and motor) of the same one-link arm agree
+  // as the replay's step shrinks: its error is first order in the step. Without gearbox
+  // friction, which the two apply differently (BAM's clip at the stopping torque, the arm's a
+  // smoothed Coulomb term).
+  armcap::test::ScratchDir dir;
+  const std::string catalog_file = armcap::test::edited_catalog(dir, [](nlohmann::json& a) {
+    if (a["name"] == "XL330-M288") a.erase("friction");
+  });
+  const armcap::ActuatorCatalog catalog = armcap::load_catalog(catalog_file);
+  const double l[1] = {0.1}, m[1] = {0.49}, I[1] = {1e-12};
+  armcap::RobotDescription d = armcap::test::planar_arm(1, l, l, m, I);
+  d.gravity = Eigen::Vector3d(0, -9.80665, 0);  // BAM's g
+  d.joints[0].actuator = *catalog.find("XL330-M288");
+  d.joints[0].kp = 400;
+  const armcap::Robot robot(d);
+  const double goal = 0.8, duration = 1.5;  // BAM's angle; the arm's is 90° less
+  // The arm: its goal steps from hanging to 0.8 rad over the first 0.1 ms.
+  armcap::GoalPath path;
+  path.t = Eigen::Vector3d(0.0, 1e-4, duration);
+  path.q = Eigen::RowVector3d(-M_PI / 2, goal - M_PI / 2, goal - M_PI / 2);
+  armcap::SimulationOptions options;
+  options.duration = duration;
+  options.output_interval = 0.01;
+  options.relative_tolerance = options.absolute_tolerance = 1e-10;
+  const armcap::TrackingResult arm =
+      armcap::track_goal(armcap::DynamicsModel(robot), path, options);
+  double previous = 0.0;
+  for (const double dt : {4e-4, 2e-4, 1e-4}) {
+    nlohmann::json log = {{"mass", 0.49}, {"length", 0.1}, {"kp", 400}, {"vin", 5.0}, {"dt", dt}};
+    const auto entries = static_cast<int>(std::lround(duration / dt)) + 1;
+    for (int k = 0; k < entries; ++k)
+      log["entries"].push_back({{"timestamp", k * dt},
+                                {"position", 0.0},
+                                {"goal_position", k == 0 ? 0.0 : goal},
+                                {"torque_enable", true}});
+    armcap::ReplayQuery q;
+    q.logs = {dir.write_json("step.json", log)};
+    q.actuator = "XL330-M288";
+    const armcap::ReplayAnswer a = armcap::replay_answer(q, catalog);
+    double worst = 0.0;
+    for (std::size_t s = 0; s < arm.run.t.size(); ++s) {
+      const auto k = static_cast<std::size_t>(std::lround(arm.run.t[s] / dt));
+      worst = std::max(worst, std::abs(a.logs[0].rollout.position[k] - M_PI / 2 - arm.run.q[s](0)));
+    }
+    CAPTURE(dt);
+    CAPTURE(worst);
+    CHECK(worst < 2e-3);
+    if (previous > 0.0) CHECK(worst == doctest::Approx(previous / 2).epsilon(0.2));
+    previous = worst;
+  }
+}
+
+TEST_CASE("simulate --goal: a joint without a controlled servo is exit 2 naming it") {
+  const auto r = armcap::test::run_cli(
+      "simulate " + armcap::test::source_path("robots/sainsmart_s5.json") + " --goal " +
+      armcap::test::source_path("robots/tasks/sainsmart_pick_place.json"));
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("--goal: following a motion needs every joint's servo controller; joint 1 "
+                      "(waist): its MG996R@4.8V has no position controller") != std::string::npos);
+  const auto neither =
+      armcap::test::run_cli("simulate " + armcap::test::source_path("robots/so101.json"));
+  CHECK(neither.exit_code == 2);
+  CHECK(neither.output.find("give --torque") != std::string::npos);
 }

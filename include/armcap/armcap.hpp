@@ -61,7 +61,9 @@
 #include "armcap/dynamics/model.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/dynamics/robot_lint.hpp"
+#include "armcap/dynamics/servo_drive.hpp"
 #include "armcap/dynamics/servo_sag.hpp"
+#include "armcap/dynamics/servo_tracking.hpp"
 #include "armcap/dynamics/simulate.hpp"
 
 #include "armcap/trajectory/time_optimal.hpp"

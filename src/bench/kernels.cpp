@@ -5,10 +5,11 @@
 #include <random>
 
 #include "armcap/capacity/payload_optimize.hpp"
+#include "armcap/dynamics/bench_replay.hpp"
 #include "armcap/dynamics/crba.hpp"
 #include "armcap/dynamics/model.hpp"
 #include "armcap/dynamics/rnea.hpp"
-#include "armcap/dynamics/bench_replay.hpp"
+#include "armcap/dynamics/servo_tracking.hpp"
 #include "armcap/io/bam_file.hpp"
 #include "armcap/io/bench_log_file.hpp"
 #include "armcap/io/catalog_file.hpp"
@@ -431,8 +432,7 @@ Runner operating_point_runner(bool wired) {
 Runner replay_runner(int model) {
   const std::string dir = ARMCAP_ROBOTS_DIR;
   const ActuatorCatalog catalog = load_catalog(dir + "/actuators.json");
-  const BamParameters bam =
-      read_bam_file(dir + "/bam/xl330/m" + std::to_string(model) + ".json");
+  const BamParameters bam = read_bam_file(dir + "/bam/xl330/m" + std::to_string(model) + ".json");
   const BenchServo servo = bench_servo(*catalog.find("XL330-M288"), &bam);
   auto log = std::make_shared<BenchLog>(
       read_bench_log(dir + "/bench_logs/xl330/2026-01-15_10h29m47.json"));
@@ -441,6 +441,29 @@ Runner replay_runner(int model) {
     const auto entries = static_cast<long long>(log->entries.size());
     for (long long done = 0; done < calls; done += entries)
       sum += replay_bench_log(*log, servo, log->kp, *log->vin).mae;
+    return sum;
+  };
+}
+
+// One call = `simulate --goal` of the bundled SO-101 for 10 s: its pick and place (3.8 s, then
+// the last pose held) followed through its five STS3215s' controllers at LeRobot's kp 16, with
+// the task's 100 g. The robot named is not used.
+Runner tracking_runner() {
+  const std::string dir = ARMCAP_ROBOTS_DIR;
+  const ActuatorCatalog catalog = load_catalog(dir + "/actuators.json");
+  auto robot = std::make_shared<Robot>(load_robot(dir + "/so101.json", &catalog));
+  const Task task = load_task(dir + "/tasks/so101_pick_place.json", robot.get());
+  const TrajectorySamples samples = sample_trajectory(task.trajectory, robot.get());
+  auto path = std::make_shared<GoalPath>(GoalPath{samples.t, samples.q});
+  auto payload = std::make_shared<RigidBody>(task.payload.body);
+  return [robot, path, payload](long long calls) {
+    SimulationOptions options;
+    options.duration = 10.0;
+    options.relative_tolerance = options.absolute_tolerance = 1e-8;
+    const DynamicsModel model(*robot);
+    double sum = 0.0;
+    for (long long c = 0; c < calls; ++c)
+      sum += track_goal(model, *path, options, payload.get()).tool_max;
     return sum;
   };
 }
@@ -503,6 +526,8 @@ const std::vector<Kernel>& kernels() {
        [](const Robot&) { return replay_runner(6); }, 12'010'000},
       {"replay_m1", "one step of a bench log's replay, BAM's m1",
        [](const Robot&) { return replay_runner(1); }, 12'010'000},
+      {"track_goal", "the SO-101 following its pick and place for 10 s (simulate --goal)",
+       [](const Robot&) { return tracking_runner(); }, 10},
       {"read_bench_log", "reading one 1,201-entry bench log (JSON, 254 kB)",
        [](const Robot&) {
          return [](long long calls) {

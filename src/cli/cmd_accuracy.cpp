@@ -37,12 +37,12 @@ void print_sag(const Robot& robot, const AccuracyAnswer& a) {
             << " (each joint's error, goal − q):\n\n";
   Table table({"", "kp", "stiffness (N·m/rad)", "lifting into it", "lowering into it"});
   for (int i = 0; i < robot.dof(); ++i) {
-    const auto s = servo_stiffness(robot, i, nullptr);
+    const auto s = servo_drive(robot, i);
     const auto cell = [&](const SagResult& r) {
       return r.held ? joint_value_text(robot, i, r.error(i)) : std::string("-");
     };
     table.add_row({joint_label(robot, i), fixed(s->kp, 0) + (s->kp_from_robot ? "" : " (factory)"),
-                   fixed(s->stiffness, 2), cell(*a.lifting), cell(*a.lowering)});
+                   fixed(s->stiffness(), 2), cell(*a.lifting), cell(*a.lowering)});
   }
   const auto tool = [](const SagResult& r) {
     return r.held ? fixed(r.tool_distance * 1000.0, 3) + " mm" : std::string("stalls");

@@ -8,7 +8,6 @@
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/kinematics/kinematics.hpp"
 #include "armcap/model/joint_text.hpp"
-#include "armcap/model/servo_motor.hpp"
 
 namespace armcap {
 
@@ -23,40 +22,21 @@ constexpr double kUnloaded = 1e-9;
 
 }  // namespace
 
-std::optional<ServoStiffness> servo_stiffness(const Robot& robot, int i, std::string* why) {
-  const JointDescription& j = robot.joint(i);
-  const auto fail = [&](const std::string& text) {
-    if (why) *why = joint_label(robot, i) + ": " + text;
-    return std::nullopt;
-  };
-  if (!j.actuator) return fail("no servo");
-  const Actuator& a = *j.actuator;
-  if (!a.controller) return fail("its " + a.name + " has no position controller in the catalog");
-  const auto motor = motor_constants(a);
-  if (!motor) return fail("its " + a.name + " has neither BAM's kt and R nor a stall current");
-  const PositionController& c = *a.controller;
-  ServoStiffness s;
-  s.kp = j.kp.value_or(c.kp);
-  s.kp_from_robot = j.kp.has_value();
-  const double full = motor->kt * a.voltage / motor->R;  // N·m at full duty, at rest
-  s.stiffness = full * s.kp * c.error_gain * c.fit.error_gain_ratio;
-  const double duty_limit = full * c.max_duty, stall = a.peak_torque_at(0.0);
-  s.largest_torque = std::min(duty_limit, stall);
-  s.largest_torque_limit = duty_limit <= stall ? "the largest duty's torque" : "the stall torque";
-  return s;
-}
-
 SagResult servo_sag(const DynamicsModel& model, const JointVector& goal, Arrival arrival,
                     const Payload* payload) {
   const Robot& robot = model.robot();
   robot.check_joint_vector(goal, "q");
   const int n = robot.dof();
-  std::vector<ServoStiffness> servos;
+  std::vector<ServoDrive> servos;
+  std::vector<double> largest(static_cast<std::size_t>(n));
+  std::vector<std::string> limit(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     std::string why;
-    const auto s = servo_stiffness(robot, i, &why);
+    const auto s = servo_drive(robot, i, &why);
     if (!s) throw ArgumentError("q", "the sag needs every joint's servo controller; " + why);
     servos.push_back(*s);
+    largest[static_cast<std::size_t>(i)] =
+        s->largest_torque_at_rest(&limit[static_cast<std::size_t>(i)]);
   }
   SagResult r;
   r.error = JointVector::Zero(n);
@@ -81,14 +61,15 @@ SagResult servo_sag(const DynamicsModel& model, const JointVector& goal, Arrival
         m.acceleration = m.heading;
         tm = motor_torque(*a.friction, m, hold(i)).torque;
       }
-      if (!(std::abs(tm) <= servos[i].largest_torque)) {
+      const auto k = static_cast<std::size_t>(i);
+      if (!(std::abs(tm) <= largest[k])) {
         r.reason = joint_label(robot, i) + " needs " + fixed(std::abs(tm), 3) +
-                   " N·m to hold, beyond " + servos[i].largest_torque_limit + " (" +
-                   fixed(servos[i].largest_torque, 3) + " N·m): it stalls and the arm falls";
+                   " N·m to hold, beyond " + limit[k] + " (" + fixed(largest[k], 3) +
+                   " N·m): it stalls and the arm falls";
         return r;
       }
       r.motor_torque(i) = tm;
-      next(i) = goal(i) - tm / servos[i].stiffness;
+      next(i) = goal(i) - tm / servos[k].stiffness();
     }
     const double moved = (next - q).cwiseAbs().maxCoeff();
     q = next;

@@ -202,7 +202,7 @@ AccuracyAnswer accuracy_answer(const Robot& robot, const JointVector& q,
                                const JointVector& resolution, double payload_kg) {
   AccuracyAnswer a{q, resolution, position_accuracy(robot, q, resolution), payload_kg, {}, {}, {}};
   for (int i = 0; i < robot.dof() && a.sag_reason.empty(); ++i)
-    servo_stiffness(robot, i, &a.sag_reason);
+    servo_drive(robot, i, &a.sag_reason);
   if (!a.sag_reason.empty()) {
     a.sag_reason = "no sag: " + a.sag_reason;
     return a;

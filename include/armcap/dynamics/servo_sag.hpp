@@ -12,25 +12,11 @@
 #include <string>
 
 #include "armcap/dynamics/model.hpp"
+#include "armcap/dynamics/servo_drive.hpp"
 
 namespace armcap {
 
 enum class Arrival { Lifting, Lowering };
-
-/// One joint's servo as its controller holds it.
-struct ServoStiffness {
-  double stiffness = 0.0;  // N·m per radian of error
-  double kp = 0.0;         // the firmware gain: the joint's, else the controller's default
-  bool kp_from_robot = false;
-  double largest_torque = 0.0;  // N·m: what it gives at rest, the smaller of two limits
-  /// Which limit: "the largest duty's torque" (kt·V/R·max_duty) or "the stall torque" (its
-  /// envelope and protection at rest).
-  std::string largest_torque_limit;
-};
-
-/// The stiffness of joint i's servo at its voltage; nullopt (with `why`) where it has no servo,
-/// no controller or no motor constants.
-std::optional<ServoStiffness> servo_stiffness(const Robot& robot, int i, std::string* why);
 
 struct SagResult {
   bool held = false;
@@ -44,7 +30,7 @@ struct SagResult {
 /// The rest at `goal` arriving as `arrival` says, with `payload` (nullptr: none): the fixed
 /// point q = goal − τm(q)/k, solved by successive substitution (the arm's gravity stiffness is a
 /// fraction of the servos'). ArgumentError ("q") when a joint has no controlled servo (the
-/// reason servo_stiffness gives).
+/// reason servo_drive gives).
 SagResult servo_sag(const DynamicsModel& model, const JointVector& goal, Arrival arrival,
                     const Payload* payload = nullptr);
 
