@@ -13,6 +13,7 @@
 #include "armcap/dynamics/servo_tracking.hpp"
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/report/replay_answer.hpp"
+#include "armcap/sizing/datasheet.hpp"
 #include "planar_arm.hpp"
 #include "support.hpp"
 
@@ -187,4 +188,28 @@ TEST_CASE("simulate --goal: a joint without a controlled servo is exit 2 naming 
       armcap::test::run_cli("simulate " + armcap::test::source_path("robots/so101.json"));
   CHECK(neither.exit_code == 2);
   CHECK(neither.output.find("give --torque") != std::string::npos);
+}
+
+TEST_CASE("spec: the payload held within a tolerance of where it is sent, worked by hand") {
+  // The 0.2 m lever of the first case with a 0.05 kg point mass at its end: lifted into its
+  // worst pose q0, a payload m at the tip rests where k·e = (0.05 + m)·g·L·cos(q0 − e) + F; the
+  // tip within T of where it is sent is e ≤ 2·asin(T / 2L), so
+  // m = (k·e − F)/(g·L·cos(q0 − e)) − 0.05 at that e.
+  const double l[1] = {0.2}, m[1] = {0.05};
+  const armcap::Robot robot = arm_of_c001(1, l, m);
+  const double k = kKt * kV / kR * 32.0 * kGain;
+  armcap::DatasheetOptions options;
+  options.survey_poses = 2000;
+  options.volume_poses = 2000;
+  options.sag_tolerance = 0.003;
+  const armcap::Datasheet sheet = armcap::datasheet(robot, armcap::ActuatorCatalog{}, options);
+  const armcap::SheetFigure& held = sheet.payload.held_within;
+  REQUIRE(held.value);
+  const double q0 = held.pose(0);
+  CHECK(std::abs(std::cos(q0)) > 0.999);  // the lever horizontal, gravity's worst
+  const double e = 2 * std::asin(0.003 / (2 * l[0]));
+  const double by_hand =
+      (k * e - kCoulomb) / (kG * l[0] * std::cos(q0 - std::copysign(e, std::cos(q0)))) - m[0];
+  CHECK(*held.value == doctest::Approx(by_hand).epsilon(1e-5));
+  CHECK(sheet.payload.held_within_tolerance_m == 0.003);
 }

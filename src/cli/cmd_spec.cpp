@@ -15,7 +15,7 @@ namespace {
 
 struct SpecOptions {
   RobotArgument robot;
-  std::string q, task, markdown, payload_definition = "anywhere";
+  std::string q, task, markdown, payload_definition = "anywhere", sag_tolerance;
   long long poses = DatasheetOptions{}.survey_poses;
 };
 
@@ -24,6 +24,8 @@ int run_spec(const SpecOptions& o, const GlobalOptions& g) {
   DatasheetOptions options;
   options.survey_poses = o.poses;
   options.quoted_definition = o.payload_definition;
+  if (!o.sag_tolerance.empty())
+    options.sag_tolerance = sag_tolerance_argument(o.sag_tolerance, "--sag-tolerance");
   if (!o.q.empty()) {
     options.force_pose = parse_joint_list(o.q, robot, g.deg, "--q");
     warn_outside_limits(robot, *options.force_pose, g.deg, "--q");
@@ -81,6 +83,10 @@ void add_spec_command(CLI::App& app, const GlobalOptions& global, Action& run) {
                   "within_reach_fraction, full_reach or near_base")
       ->check(CLI::IsMember({"anywhere", "within_reach_fraction", "full_reach", "near_base"}))
       ->type_name("NAME");
+  cmd->add_option("--sag-tolerance", o->sag_tolerance,
+                  "How far from where it is sent the tool may rest under the servos' sag for the "
+                  "held_within payload (\"5 mm\", m; default 1 % of the reach)")
+      ->type_name("LENGTH");
   cmd->add_option("--poses", o->poses,
                   "Poses of the survey grid in the joint limits that the worst and best cases "
                   "come from (default 20000, at most 200000)")

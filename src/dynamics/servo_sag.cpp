@@ -81,8 +81,10 @@ SagResult servo_sag(const DynamicsModel& model, const JointVector& goal, Arrival
       return r;
     }
   }
-  throw NoAnswerError("the sag did not settle in " + std::to_string(kSagRounds) +
-                      " rounds: the arm's gravity stiffness is close to its servos'");
+  // Where the load's gravity stiffens faster than the servos do, no rest is near the pose.
+  r.reason = "the arm does not settle near the pose in " + std::to_string(kSagRounds) +
+             " rounds: the load's gravity stiffness is as large as the servos'";
+  return r;
 }
 
 }  // namespace armcap

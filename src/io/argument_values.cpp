@@ -148,6 +148,14 @@ Eigen::VectorXd parse_twist_argument(const std::string& text, bool degrees, cons
                              {1, 1, 1, angular, angular, angular});
 }
 
+double sag_tolerance_argument(const std::string& text, const char* option) {
+  const double m = parse_quantity_argument(text, Dimension::Length, option);
+  if (!(m > 0.0) || m > 1.0)
+    throw InputError("", option,
+                     "must be a length above 0 and at most 1 m, got " + quoted_value(text));
+  return m;
+}
+
 double parse_payload_argument(const std::string& text, const char* option) {
   const double kg = parse_quantity_argument(text, Dimension::Mass, option);
   if (!(kg >= 0.0))

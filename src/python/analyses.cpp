@@ -382,11 +382,13 @@ void add_analyses(py::module_& m) {
       "spec",
       [](const py::object& robot, const py::object& q, const py::object& task,
          const py::object& markdown, const py::object& poses, bool deg,
-         const std::string& payload_definition) {
+         const std::string& payload_definition, const py::object& sag_tolerance) {
         const auto r = robot_argument(robot);
         DatasheetOptions options;
         options.survey_poses = integer_option(poses, "poses", 1, 200'000);
         options.quoted_definition = payload_definition;
+        if (const auto text = optional_text(sag_tolerance, "sag_tolerance"))
+          options.sag_tolerance = sag_tolerance_argument(*text, "sag_tolerance");
         if (const auto text = optional_text(q, "q")) {
           options.force_pose = parse_joint_list(*text, r->robot, deg, "q");
           warn_outside_limits(r->robot, *options.force_pose, deg, "q");
@@ -405,11 +407,13 @@ void add_analyses(py::module_& m) {
       arg("robot"), py::kw_only(), arg("q") = py::none(), arg("task") = py::none(),
       arg("markdown") = py::none(), arg("poses") = DatasheetOptions{}.survey_poses,
       arg("deg") = false, arg("payload_definition") = DatasheetOptions{}.quoted_definition,
+      arg("sag_tolerance") = py::none(),
       "The arm's datasheet: mass, reach, DH tables, joint and tool speeds, payload by named\n"
       "definitions, force at the tool, accuracy, current, and the maker's claims beside them:\n"
       "armcap spec ROBOT --json, as a dict. q: the force table's pose (rad, or degrees with\n"
       "deg=True); task: its payload's shape and safety factors; markdown: also write the\n"
-      "datasheet there with its workspace plot; poses: the survey grid's size (1 to 200000).");
+      "datasheet there with its workspace plot; poses: the survey grid's size (1 to 200000);\n"
+      "sag_tolerance: how far from where it is sent the tool may rest for held_within (m).");
 
   m.def(
       "dynamics",

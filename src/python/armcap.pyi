@@ -262,6 +262,7 @@ def spec(
     poses: int = 20000,
     deg: bool = False,
     payload_definition: str = "anywhere",
+    sag_tolerance: Quantity | None = None,
 ) -> Document:
     """armcap spec ROBOT --json: the arm's datasheet."""
 

@@ -24,6 +24,7 @@
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/task_file.hpp"
 #include "armcap/io/thermal_log.hpp"
+#include "armcap/model/actuator_masses.hpp"
 #include "armcap/model/supply_voltage.hpp"
 #include "armcap/report/datasheet_tables.hpp"
 #include "armcap/report/plots.hpp"
@@ -207,7 +208,8 @@ AccuracyAnswer accuracy_answer(const Robot& robot, const JointVector& q,
     a.sag_reason = "no sag: " + a.sag_reason;
     return a;
   }
-  const DynamicsModel model(robot);
+  // The servos' own masses where the links leave them out, as spec's sag takes them.
+  const DynamicsModel model(with_own_actuator_masses(robot));
   Payload payload;
   payload.mass = payload_kg;
   const Payload* carried = payload_kg > 0.0 ? &payload : nullptr;

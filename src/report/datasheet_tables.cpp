@@ -53,6 +53,15 @@ std::string without_armature_text(const Datasheet& s) {
          "inertia), so the figures leave the rotor out and are optimistic";
 }
 
+// The sentence of the held_within payload, with its tolerance.
+std::string held_within_definition(const SheetPayload& p) {
+  return "held still anywhere in reach with the tool within " +
+         fixed(p.held_within_tolerance_m * 1000.0, 1) +
+         " mm of where it is sent, lifted into its pose under the servos' position controllers "
+         "(the worst of the definitions' worst poses and " +
+         std::to_string(kSagSurveyPoses) + " grid poses)";
+}
+
 // The four payload definitions' figures in one line, for the gap between them.
 std::string payload_gap(const SheetPayload& p) {
   const auto kg = [](const std::optional<double>& v) {
@@ -210,7 +219,8 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
                               : "none",
                         given && joint >= 0
                             ? pose_text(robot, pose) + ", " + joint_label(robot, joint)
-                            : std::string(),
+                        : given && pose.size() == robot.dof() ? pose_text(robot, pose)
+                                                              : std::string(),
                         meaning});
     if (!given) pay.notes.push_back(name + ": " + why);
   };
@@ -235,6 +245,8 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
   for (const PayloadDefinition& d : p.definitions)
     if (d.name != "anywhere")
       add(d.name, d.figure.value, d.figure.reason, d.figure.pose, d.figure.joint, d.definition);
+  add("held_within", p.held_within.value, p.held_within.reason, p.held_within.pose, -1,
+      held_within_definition(p));
   const std::string quoted = kg_text(p.quoted.value, p.quoted.reason);
   pay.notes.push_back(!p.quoted.value ? "quoted: none: " + p.quoted.reason
                       : p.quoted_definition == "rated (peak)"
@@ -244,6 +256,12 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
                           : "quoted: " + quoted + ", the " + p.quoted_definition +
                                 " payload (--payload-definition)");
   pay.notes.push_back("the gap: " + payload_gap(p));
+  if (p.sag.value)
+    pay.notes.push_back("sag: the tool rests " + fixed(*p.sag.value * 1000.0, 1) +
+                        " mm from where it is sent at the rated payload's worst pose, unloaded, "
+                        "lifted into it under the servos' controllers");
+  else
+    pay.notes.push_back("sag: none: " + p.sag.reason);
   pay.notes.push_back("safety factors included: " + fixed(p.peak_factor, 2) + " on peak, " +
                       fixed(p.continuous_factor, 2) + " on continuous limits");
   out.push_back(pay);
@@ -425,6 +443,15 @@ nlohmann::json datasheet_json(const Datasheet& s) {
         {"dynamic_kg", figure_json(p.dynamic)},
         {"dynamic_definition", kDynamicPayloadDefinition},
         {"definitions", definitions_json(p)},
+        {"held_within",
+         {{"kg", figure_json(p.held_within)},
+          {"tolerance_m",
+           p.held_within.value ? nlohmann::json(p.held_within_tolerance_m) : nlohmann::json()},
+          {"pose", p.held_within.value ? vector_json(p.held_within.pose) : nlohmann::json()},
+          {"definition", held_within_definition(p)}}},
+        {"sag",
+         {{"tool_m", figure_json(p.sag)},
+          {"pose", p.sag.value ? vector_json(p.sag.pose) : nlohmann::json()}}},
         {"safety_factor", {{"peak", p.peak_factor}, {"continuous", p.continuous_factor}}},
         {"quoted", {{"kg", figure_json(p.quoted)}, {"definition", p.quoted_definition}}},
         {"gap", payload_gap(p)},
@@ -447,6 +474,8 @@ nlohmann::json datasheet_json(const Datasheet& s) {
   if (!s.dh_standard.table || !s.dh_modified.table)
     out["dh_reason"] = s.dh_standard.table ? s.dh_modified.reason : s.dh_standard.reason;
   if (!p.rated_peak) out["payload"]["rated"]["reason"] = p.rated_peak_reason;
+  if (!p.held_within.value) out["payload"]["held_within"]["kg_reason"] = p.held_within.reason;
+  if (!p.sag.value) out["payload"]["sag"]["tool_m_reason"] = p.sag.reason;
   if (s.power) {
     const SheetPower& w = *s.power;
     out["power"] = {

@@ -16,6 +16,7 @@
 #include "armcap/sizing/operating_point.hpp"
 #include "armcap/sizing/power.hpp"
 #include "armcap/trajectory/trajectory.hpp"
+#include "sizing/datasheet_sag.hpp"
 #include "sizing/datasheet_survey.hpp"
 
 namespace armcap {
@@ -308,6 +309,10 @@ Datasheet datasheet(const Robot& robot_in, const ActuatorCatalog& catalog,
   hold_definitions_at_their_voltages(robot_in, at_supply, task, catalog, unit, out.payload);
   detail::survey_dynamic_payload(setup, out);
   quote_payload(out.payload, o.quoted_definition);
+  // The sag is the unloaded arm's at its supply (as accuracy's), not the arm holding the rated
+  // payload on its wiring.
+  const Robot sagging = with_own_actuator_masses(at_supply);
+  detail::sag_figures(sagging, DynamicsModel(sagging), unit, o, out);
   force_table(setup, o, out);
   try {
     out.power = power_sheet(at_supply, catalog, task, out.force_pose, o.task != nullptr);

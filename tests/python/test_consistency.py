@@ -384,3 +384,24 @@ def test_one_reach_in_spec_and_workspace(armcap, robot):
     if sheet["reach_m"] == 0.0:
         pytest.skip("joint 1 is not revolute: no axis to measure from")
     assert ws["reach_from_axis"] == sheet["reach_m"]
+
+
+@pytest.mark.parametrize("robot", sorted({r for r, _ in PAIRS}))
+def test_one_sag_in_spec_and_accuracy(armcap, robot):
+    # spec's sag (the arm alone at the rated payload's worst pose, lifted into it) is accuracy's
+    # at that pose, and spec's held_within payload, put on the arm at its pose, sags no further
+    # than its tolerance: one fixed point (servo_sag), asked through both commands.
+    sheet = armcap.spec(robot, poses=300)
+    sag = sheet["payload"]["sag"]
+    if sag["tool_m"] is None:
+        assert sag["tool_m_reason"]
+        return
+    at_pose = armcap.accuracy(robot, q=sag["pose"])
+    assert at_pose["sag"]["lifting"]["tool_m"] == sag["tool_m"]
+    held = sheet["payload"]["held_within"]
+    if held["kg"] is None:
+        assert "the arm alone rests" in held["kg_reason"]
+        assert at_pose["sag"]["lifting"]["tool_m"] > 0.0
+        return
+    loaded = armcap.accuracy(robot, q=held["pose"], payload=held["kg"])
+    assert loaded["sag"]["lifting"]["tool_m"] <= held["tolerance_m"]

@@ -29,8 +29,8 @@ struct SagResult {
 
 /// The rest at `goal` arriving as `arrival` says, with `payload` (nullptr: none): the fixed
 /// point q = goal − τm(q)/k, solved by successive substitution (the arm's gravity stiffness is a
-/// fraction of the servos'). ArgumentError ("q") when a joint has no controlled servo (the
-/// reason servo_drive gives).
+/// fraction of the servos'; not held, with the reason, where it does not settle). ArgumentError
+/// ("q") when a joint has no controlled servo (the reason servo_drive gives).
 SagResult servo_sag(const DynamicsModel& model, const JointVector& goal, Arrival arrival,
                     const Payload* payload = nullptr);
 

@@ -49,6 +49,8 @@ Eigen::VectorXd parse_twist_argument(const std::string& text, bool degrees, cons
 
 /// A payload's mass: a plain number of kg or "VALUE UNIT", from 0 to 10^4 kg.
 double parse_payload_argument(const std::string& text, const char* option);
+/// A sag tolerance (spec's held_within): a length above 0 and at most 1 m.
+double sag_tolerance_argument(const std::string& text, const char* option);
 
 /// A time span above zero: a plain number of seconds or "VALUE UNIT".
 double parse_duration_argument(const std::string& text, const char* option);

@@ -31,7 +31,19 @@ struct DatasheetOptions {
   /// The makers' definition the sheet quotes (PayloadDefinition::name): `anywhere`, the rated
   /// (peak) payload, unless asked.
   std::string quoted_definition = "anywhere";
+  /// How far from where it is sent the tool may rest under the servos' sag for the held_within
+  /// payload (m); none: kSagToleranceOfReach of the reach.
+  std::optional<double> sag_tolerance;
 };
+
+/// The held_within payload's default tolerance, as a share of the reach from joint 1's axis:
+/// 1 %, 4.4 mm on the SO-101 and 9.5 mm on a UR5. A gripper closing on a part finds it within a
+/// few millimetres, and a small arm's owners judge its picks at that scale; a share of the reach
+/// keeps the figure the same for an arm built larger or smaller.
+inline constexpr double kSagToleranceOfReach = 0.01;
+/// The poses (of a grid in the joint limits, besides each payload definition's worst pose) at
+/// which the held_within payload is worked out: each is a bisection of the sag's fixed point.
+inline constexpr long long kSagSurveyPoses = 256;
 
 /// A figure that may have no value, with the reason.
 struct SheetFigure {
@@ -73,6 +85,14 @@ struct SheetPayload {
   double peak_factor = 1.0, continuous_factor = 1.0;  // the safety factors they include
   SheetFigure quoted;
   std::string quoted_definition;  // "rated (peak)"
+  /// The largest payload held anywhere in reach with the tool, lifted into its pose (the larger
+  /// sag), within held_within_tolerance_m of where it was sent (servo_sag.hpp); the worst of the
+  /// definitions' worst poses and a grid of kSagSurveyPoses.
+  SheetFigure held_within;
+  double held_within_tolerance_m = 0.0;
+  /// The sag at the rated (peak) payload's worst pose, lifted into it, unloaded (m, the tool's
+  /// distance from where it was sent).
+  SheetFigure sag;
   /// Where the payloads sit, in the robot's payload frame (m): the task's center of mass, or
   /// the tool point.
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
