@@ -82,6 +82,13 @@ int run_replay(ReplayOptions o, const GlobalOptions& g) {
     if (r.resampled)
       std::cout << "note: " << r.log.file << " is raw: resampled every " << fixed(*r.log.dt, 4)
                 << " s as BAM's process.py does\n";
+    if (r.rollout.largest_motor_torque > r.datasheet_stall)
+      std::cout << "note: " << r.log.file << ": the firmware law asked up to "
+                << fixed(r.rollout.largest_motor_torque, 3)
+                << " N·m, above the datasheet's stall torque in proportion to " << fixed(r.vin, 2)
+                << " V (" << fixed(r.datasheet_stall, 3)
+                << " N·m): as BAM's rollout, the replay leaves the motor uncapped, its fitted kt "
+                   "and R its envelope on the bench\n";
     if (r.vin_source != "the log's vin")
       std::cout << "note: " << r.log.file << ": supply " << fixed(r.vin, 3) << " V from "
                 << r.vin_source << "\n";

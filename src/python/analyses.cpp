@@ -11,6 +11,7 @@
 #include "analyses.hpp"
 #include "armcap/core/error.hpp"
 #include "armcap/io/argument_values.hpp"
+#include "armcap/io/catalog_file.hpp"
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/output_file.hpp"
 #include "armcap/io/robot_file.hpp"
@@ -20,6 +21,7 @@
 #include "armcap/report/command_answers.hpp"
 #include "armcap/report/datasheet_tables.hpp"
 #include "armcap/report/plots.hpp"
+#include "armcap/report/replay_answer.hpp"
 #include "armcap/report/report.hpp"
 #include "models.hpp"
 #include "python_values.hpp"
@@ -350,6 +352,28 @@ void add_analyses(py::module_& m) {
       "tau_housing in s) fitted to a logged test, a CSV of t (s), temperature (°C) and current\n"
       "(A) or torque (N·m): armcap thermal --fit LOG --actuator NAME --json, as a dict. The heat\n"
       "comes from the catalog entry's electrical data (catalog default robots/actuators.json).");
+
+  m.def(
+      "replay",
+      [](const py::object& logs, const py::object& actuator, const py::object& catalog,
+         const py::object& model, const py::object& vin, const py::object& arm_mass) {
+        ReplayQuery q;
+        q.logs = path_list(logs, "logs");
+        q.actuator = py::str(actuator).cast<std::string>();
+        if (!model.is_none()) q.model = path_text(model, "model");
+        if (const auto text = optional_text(vin, "vin")) q.vin = *text;
+        if (const auto text = optional_text(arm_mass, "arm_mass"))
+          q.arm_mass = parse_quantity_argument(*text, Dimension::Mass, "arm_mass");
+        const std::string file =
+            catalog.is_none() ? "robots/actuators.json" : path_text(catalog, "catalog");
+        return answered([&] { return replay_document(replay_answer(q, load_catalog(file))); });
+      },
+      arg("logs"), arg("actuator"), py::kw_only(), arg("catalog") = py::none(),
+      arg("model") = py::none(), arg("vin") = py::none(), arg("arm_mass") = py::none(),
+      "Bench logs in BAM's format replayed through the servo's controller, motor and friction,\n"
+      "as BAM's rollout does: armcap replay LOG... --actuator NAME --json, as a dict (rad).\n"
+      "model: a BAM parameter file in place of the servo's own; vin: a voltage or \"logged\"\n"
+      "(default each log's vin); catalog default robots/actuators.json.");
 
   m.def(
       "timing",

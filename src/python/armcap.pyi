@@ -242,6 +242,17 @@ def thermal(
 def thermal_fit(log: Path, actuator: str, catalog: Path | None = None) -> Document:
     """armcap thermal --fit LOG --actuator NAME --json: a servo's fitted thermal network."""
 
+def replay(
+    logs: Path | Sequence[Path],
+    actuator: str,
+    *,
+    catalog: Path | None = None,
+    model: Path | None = None,
+    vin: Quantity | None = None,
+    arm_mass: Quantity | None = None,
+) -> Document:
+    """armcap replay LOG... --actuator NAME --json: bench logs replayed as BAM's rollout."""
+
 def timing(
     robot: Robot | Path,
     task: Task | Path,

@@ -71,6 +71,7 @@ ReplayAnswer replay_answer(const ReplayQuery& q, const ActuatorCatalog& catalog)
     }
     choose_supply(q, *actuator, r);
     r.rollout = replay_bench_log(r.log, answer.servo, r.log.kp, r.vin);
+    r.datasheet_stall = actuator->stall_torque * r.vin / actuator->voltage;
     sum += r.rollout.mae;
     answer.logs.push_back(std::move(r));
   }
@@ -101,6 +102,7 @@ nlohmann::json replay_document(const ReplayAnswer& a) {
                     {"max_error_time_s", o.max_error_time},
                     {"hold", hold},
                     {"largest_motor_torque_Nm", o.largest_motor_torque},
+                    {"datasheet_stall_at_vin_Nm", r.datasheet_stall},
                     {"saturated_entries", o.saturated_entries}});
   }
   const PositionController& c = a.servo.controller;

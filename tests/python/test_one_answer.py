@@ -99,6 +99,16 @@ CASES = [
       "rk4", "--duration", "0.2 s", "--step", "1 ms", "--stop-at-limits"]),
     ("trajectory with a robot", "trajectory", (PICK_PLACE, SAINSMART), {"time_scale": 2},
      ["trajectory", PICK_PLACE, "--robot", SAINSMART, "--time-scale", "2"]),
+    ("replay under BAM's m6", "replay",
+     (["robots/bench_logs/xl330/2026-01-15_10h28m17.json",
+       "robots/bench_logs/xl330/2026-01-15_10h29m47.json"], "XL330-M288"),
+     {"model": "robots/bam/xl330/m6.json", "vin": "logged"},
+     ["replay", "robots/bench_logs/xl330/2026-01-15_10h28m17.json",
+      "robots/bench_logs/xl330/2026-01-15_10h29m47.json", "--actuator", "XL330-M288",
+      "--catalog", "robots/actuators.json", "--model", "robots/bam/xl330/m6.json", "--vin",
+      "logged"]),
+    ("accuracy with its sag", "accuracy", (SO101,), {"q": [0, 0, 0, 0, 0], "payload": "200 g"},
+     ["accuracy", SO101, "--q", "0,0,0,0,0", "--payload", "200 g"]),
 ]
 
 

@@ -30,6 +30,10 @@ struct ReplayedLog {
   double vin = 0.0;        // V
   std::string vin_source;  // "the log's vin", "the entries' input_volts", "--vin", ...
   BenchRollout rollout;
+  /// N·m: the datasheet's stall torque in proportion to the log's voltage, beside the largest
+  /// torque the firmware law asked: the replay, as BAM's rollout, does not cap the motor (its
+  /// kt and R, fitted on the bench, are its envelope there).
+  double datasheet_stall = 0.0;
 };
 
 struct ReplayAnswer {
