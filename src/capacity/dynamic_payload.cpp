@@ -14,48 +14,48 @@ namespace armcap {
 
 namespace {
 
-// The line through `pose` from pose − half to pose + half timed by a trapezoid of its coordinate
-// σ (0 to 1): cruising at σ̇ = speed, accelerating at σ̈ = acceleration. The middle sample is at
-// half the duration, where the symmetric profile is at σ = 1/2: the pose itself.
-void sample_line(const JointVector& pose, const JointVector& half, double speed,
-                 double acceleration, TrajectorySamples& out) {
-  const TrapezoidalProfile sigma = TrapezoidalProfile::fastest(0.0, 1.0, speed, acceleration);
+// The line through `pose` from pose − half to pose + half, sampled at kDynamicTestSamples
+// instants evenly over `duration`, its coordinate σ (0 to 1) and σ's rates at t given by
+// `at(t)`. The middle sample is the pose itself (each profile here is at σ = 1/2 at half time).
+template <typename Profile>
+void sample_on_line(const JointVector& pose, const JointVector& half, double duration,
+                    const Profile& at, TrajectorySamples& out) {
   const Eigen::Index n = pose.size(), N = kDynamicTestSamples;
   out.t.resize(N);
   out.q.resize(n, N);
   out.qd.resize(n, N);
   out.qdd.resize(n, N);
   for (Eigen::Index k = 0; k < N; ++k) {
-    const double t = sigma.T * static_cast<double>(k) / static_cast<double>(N - 1);
-    const ProfilePoint p = sigma.at(t);
+    const double t = duration * static_cast<double>(k) / static_cast<double>(N - 1);
+    const ProfilePoint p = at(t);
     out.t(k) = t;
     out.q.col(k) = 2 * k == N - 1 ? pose : JointVector(pose + (2.0 * p.q - 1.0) * half);
     out.qd.col(k) = 2.0 * p.qd * half;
     out.qdd.col(k) = 2.0 * p.qdd * half;
   }
-  out.durations = {sigma.T};
-  out.duration = sigma.T;
+  out.durations = {duration};
+  out.duration = duration;
   out.rest = 0.0;
+}
+
+// The line timed by a trapezoid of σ: cruising at σ̇ = speed, accelerating at σ̈ = acceleration.
+void sample_line(const JointVector& pose, const JointVector& half, double speed,
+                 double acceleration, TrajectorySamples& out) {
+  const TrapezoidalProfile sigma = TrapezoidalProfile::fastest(0.0, 1.0, speed, acceleration);
+  sample_on_line(
+      pose, half, sigma.T, [&](double t) { return sigma.at(t); }, out);
 }
 
 // The same line crossed at a constant σ̇ = speed, every sample cruising (q̈ = 0 on a straight
 // joint-space line).
 void sample_cruise(const JointVector& pose, const JointVector& half, double speed,
                    TrajectorySamples& out) {
-  const Eigen::Index n = pose.size(), N = kDynamicTestSamples;
-  out.t.resize(N);
-  out.q.resize(n, N);
-  out.qd.resize(n, N);
-  out.qdd = Eigen::MatrixXd::Zero(n, N);
-  for (Eigen::Index k = 0; k < N; ++k) {
-    const double sigma = static_cast<double>(k) / static_cast<double>(N - 1);
-    out.t(k) = sigma / speed;
-    out.q.col(k) = pose + (2.0 * sigma - 1.0) * half;
-    out.qd.col(k) = 2.0 * speed * half;
-  }
-  out.durations = {1.0 / speed};
-  out.duration = 1.0 / speed;
-  out.rest = 0.0;
+  sample_on_line(
+      pose, half, 1.0 / speed,
+      [&](double t) {
+        return ProfilePoint{t * speed, speed, 0.0};
+      },
+      out);
 }
 
 bool within_limits(const PeakUtilization& u) {

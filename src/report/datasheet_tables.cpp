@@ -36,10 +36,13 @@ std::string joint_rate_text(const Robot& robot, int j, const SheetFigure& f, int
   return figure_text(f, r ? kDeg : 1.0, power == 2 ? 0 : 1, unit);
 }
 
+// A payload figure: "0.273 kg", "unbounded", or "none".
+std::string kg_figure(const std::optional<double>& v) {
+  return !v ? std::string("none") : std::isfinite(*v) ? fixed(*v, 3) + " kg" : "unbounded";
+}
+
 std::string kg_text(const std::optional<double>& v, const std::string& reason) {
-  if (!v) return "none: " + reason;
-  if (!std::isfinite(*v)) return "unbounded";
-  return fixed(*v, 3) + " kg";
+  return v ? kg_figure(v) : "none: " + reason;
 }
 
 // Where no one gives a joint's rotor inertia: the sentence every acceleration figure carries.
@@ -64,16 +67,14 @@ std::string held_within_definition(const SheetPayload& p) {
 
 // The four payload definitions' figures in one line, for the gap between them.
 std::string payload_gap(const SheetPayload& p) {
-  const auto kg = [](const std::optional<double>& v) {
-    return !v ? std::string("none") : std::isfinite(*v) ? fixed(*v, 3) + " kg" : "unbounded";
-  };
   const std::optional<double> rated = rated_figure(p.rated_peak);
   if (!rated && !rated_figure(p.rated_continuous) && !p.dynamic.value && !p.maximum.value)
     return "no definition has a figure: " +
            (p.rated_peak ? p.rated_peak->unbounded_reason : p.rated_peak_reason);
-  return "held still at the worst pose " + kg(rated) + " against the stall torques, " +
-         kg(rated_figure(p.rated_continuous)) + " held for good (continuous ratings or heat), " +
-         kg(p.dynamic.value) + " along the test motion at half speed, " + kg(p.maximum.value) +
+  return "held still at the worst pose " + kg_figure(rated) + " against the stall torques, " +
+         kg_figure(rated_figure(p.rated_continuous)) +
+         " held for good (continuous ratings or heat), " + kg_figure(p.dynamic.value) +
+         " along the test motion at half speed, " + kg_figure(p.maximum.value) +
          " at the best pose half the reach out";
 }
 
@@ -213,10 +214,7 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
                        const std::string& why, const JointVector& pose, int joint,
                        const std::string& meaning) {
     const bool given = kg && std::isfinite(*kg);
-    pay.rows.push_back({name,
-                        given ? fixed(*kg, 3) + " kg"
-                        : kg  ? "unbounded"
-                              : "none",
+    pay.rows.push_back({name, kg_figure(kg),
                         given && joint >= 0
                             ? pose_text(robot, pose) + ", " + joint_label(robot, joint)
                         : given && pose.size() == robot.dof() ? pose_text(robot, pose)
