@@ -199,6 +199,16 @@ SheetPower power_sheet(const Robot& robot, const ActuatorCatalog& catalog, const
   return s;
 }
 
+// The servos on the wiring while the arm holds `kg` (of `unit`'s shape) still at `pose`: each
+// at the voltage the hold's current leaves it.
+Robot robot_holding(const Robot& robot_in, const Robot& at_supply, const Task& task,
+                    const ActuatorCatalog& catalog, const JointVector& pose, const Payload& unit,
+                    double kg) {
+  const Task hold = holding_task(task, pose, unit, kg);
+  return robot_on_wiring(robot_in, hold, catalog, sample_trajectory(hold.trajectory, &at_supply),
+                         kg);
+}
+
 // On a wired supply the servos hold at the voltages that holding the rated payload at its worst
 // pose leaves them: the rated payload is that fixed point (payload_fixed_point), and every figure
 // of the sheet is taken at those voltages. The supply's own voltages where the arm cannot hold
@@ -215,9 +225,7 @@ Robot robot_holding_rated_payload(const Robot& robot_in, const Robot& at_supply,
     payload_fixed_point(
         0.0,
         [&](double m) {
-          const Task hold = holding_task(task, pose, unit, m);
-          last = robot_on_wiring(robot_in, hold, catalog,
-                                 sample_trajectory(hold.trajectory, &at_supply), m);
+          last = robot_holding(robot_in, at_supply, task, catalog, pose, unit, m);
           const Robot moving = with_own_actuator_masses(last);
           const RatedPayload r =
               rated_payload(DynamicsModel(moving), unit, TorqueLimits(moving, task), box);
@@ -246,9 +254,8 @@ void hold_definitions_at_their_voltages(const Robot& robot_in, const Robot& at_s
       d.figure.value = payload_fixed_point(
           *d.figure.value,
           [&](double m) {
-            const Task hold = holding_task(task, pose, unit, m);
-            const Robot on = with_own_actuator_masses(robot_on_wiring(
-                robot_in, hold, catalog, sample_trajectory(hold.trajectory, &at_supply), m));
+            const Robot on = with_own_actuator_masses(
+                robot_holding(robot_in, at_supply, task, catalog, pose, unit, m));
             DynamicsData data;
             return static_payload_limit(DynamicsModel(on), data, pose, unit, TorqueLimits(on, task),
                                         &d.figure.joint);
