@@ -96,8 +96,14 @@ ThermalResult thermal_analysis(const Robot& robot, const Task& task,
   out.ambient = ambient_temperature(task, robot.description().ambient_temperature);
   out.payload = task.payload.body.mass;
   // The servos' torques τ₀ + m·τ₁ along the motion: the run's heat at the task's payload, and
-  // the thermal payload's bound, from the same decomposition payload's continuous limit uses.
-  const PayloadProblem problem(at_supply, task, samples);
+  // the thermal payload's bound, from the same decomposition payload's continuous limit uses;
+  // with the payload limits, the problem at the arm's operating point, whose peak limit is
+  // `payload`'s (its torques are the supply's: a voltage changes the limits, not the torques).
+  std::optional<OperatingPayload> op;
+  if (options.payload_limit) op = payload_problem_at_operating_point(robot, task, catalog, samples);
+  std::optional<PayloadProblem> at_full_voltage;
+  if (!op) at_full_voltage.emplace(at_supply, task, samples);
+  const PayloadProblem& problem = op ? *op->problem : *at_full_voltage;
   out.cycle = samples.duration + samples.rest;
   const RunLength run = run_length(options.run, out.cycle);
   out.cycles = run.whole + (run.remainder > 0.0 ? 1 : 0);
@@ -170,10 +176,9 @@ ThermalResult thermal_analysis(const Robot& robot, const Task& task,
     out.over_limit_unloaded = std::isnan(kg);
     out.thermal_payload = out.over_limit_unloaded ? 0.0 : kg;
     // The peak limit `payload` gives for the same motion, from the arm at its operating point.
-    const OperatingPayload op = payload_problem_at_operating_point(robot, task, catalog, samples);
     try {
       out.peak_payload =
-          exact_peak_limit(op.problem->torques, op.problem->samples, op.problem->limits).payload_kg;
+          exact_peak_limit(problem.torques, problem.samples, problem.limits).payload_kg;
     } catch (const NoAnswerError& e) {
       out.peak_reason = e.what();
     }
