@@ -715,12 +715,10 @@ PeakUtilization peak_utilization(const DynamicsModel& model, DynamicsData& data,
     // judge it: the cycle repeated without end, the torques times the continuous factor.
     double ratio = std::sqrt(mean_square(j)) / limits.rms(j);
     if (const auto& heat = limits.heat(j)) {
-      const double f = limits.continuous_factor();
-      const ThermalCycle cycle(heat->network, limits.ambient(),
-                               cycle_heat(heat->motor, samples.t, samples.qd.row(j).transpose(),
-                                          heat->motor.motor_currents(f * torque.row(j).transpose()),
-                                          samples.rest, heat->motor.motor_current(f * hold(j))));
-      ratio = heat_utilization(heat->network, limits.ambient(), cycle.steady_state_peak());
+      const double peak = repeated_cycle_peak(
+          heat->network, limits.ambient(), heat->motor, samples.t, samples.qd.row(j).transpose(),
+          torque.row(j).transpose(), samples.rest, hold(j), limits.continuous_factor());
+      ratio = heat_utilization(heat->network, limits.ambient(), peak);
     }
     if (ratio > peak.ratio) peak = {ratio, j, 0, true};
   }

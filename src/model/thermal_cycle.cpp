@@ -184,4 +184,14 @@ double heat_utilization(const ThermalNetwork& network, double ambient, double st
   return (steady_state_peak - ambient) / room;
 }
 
+double repeated_cycle_peak(const ThermalNetwork& network, double ambient,
+                           const ElectricalModel& motor, const Eigen::VectorXd& t,
+                           const Eigen::VectorXd& speed, const Eigen::VectorXd& torque, double rest,
+                           double hold, double factor) {
+  const ThermalCycle cycle(network, ambient,
+                           cycle_heat(motor, t, speed, motor.motor_currents(factor * torque), rest,
+                                      motor.motor_current(factor * hold)));
+  return cycle.steady_state_peak();
+}
+
 }  // namespace armcap

@@ -169,13 +169,10 @@ ActuatorFit fit_actuator(std::shared_ptr<const Actuator> candidate, int joint,
     fit.motor_current_rms = requirements.weights.rms(current, hold);
     if (actuator.thermal) {
       // The heat judges it: the cycle repeated without end, the torques times the factor.
-      const ThermalCycle cycle(
-          *actuator.thermal, ambient,
-          cycle_heat(m, samples.t, samples.qd.row(joint).transpose(),
-                     m.motor_currents(continuous_factor * tau.torque), samples.rest,
-                     m.motor_current(continuous_factor * tau.hold)));
       fit.thermal = true;
-      const double peak = cycle.steady_state_peak();
+      const double peak = repeated_cycle_peak(*actuator.thermal, ambient, m, samples.t,
+                                              samples.qd.row(joint).transpose(), tau.torque,
+                                              samples.rest, tau.hold, continuous_factor);
       if (std::isfinite(peak)) fit.steady_state_peak = peak;
       fit.rms_utilization = heat_utilization(*actuator.thermal, ambient, peak);
     }

@@ -94,4 +94,13 @@ class ThermalCycle {
 /// command that judges a servo by its heat judges it by this.
 double heat_utilization(const ThermalNetwork& network, double ambient, double steady_state_peak);
 
+/// The winding's periodic steady-state peak (°C; +∞ in a runaway) of a servo repeating a motion
+/// without end: its torques `torque` (N·m) at the instants `t` turning at `speed`, then `rest`
+/// seconds holding `hold` (N·m), every torque times `factor` (the continuous safety factor). How
+/// every command that judges a servo by its heat over a cycle heats it.
+double repeated_cycle_peak(const ThermalNetwork& network, double ambient,
+                           const ElectricalModel& motor, const Eigen::VectorXd& t,
+                           const Eigen::VectorXd& speed, const Eigen::VectorXd& torque, double rest,
+                           double hold, double factor);
+
 }  // namespace armcap
