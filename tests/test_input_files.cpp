@@ -73,3 +73,26 @@ TEST_CASE("a path the system cannot look up is an input error, never an exceptio
                     R"(", "trajectory": {"waypoints": [[0], [1]], "durations": [1]}})");
   check_input_error([&] { armcap::load_task(task); }, "/robot", "no robot file");
 }
+
+TEST_CASE("an unknown field with no near name lists the fields the object takes") {
+  armcap::test::ScratchDir dir;
+  const std::string robot = dir.write("r.json", R"({"schema": "armcap.robot/1", "name": "one",
+    "joints": [{"name": "j1", "dh": {"a": 0.1, "alpha": 0, "d": 0, "offset": 0},
+                "link": {"mass": 0.1, "colour": "red"}}]})");
+  const auto r = armcap::test::run_cli("validate " + robot);
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("/joints/0/link/colour: unknown field \"colour\"; the fields here are "
+                      "\"mass\", \"com\", \"inertia\"") != std::string::npos);
+}
+
+TEST_CASE("an inline actuator's missing required fields are named all at once") {
+  armcap::test::ScratchDir dir;
+  const std::string robot = dir.write("r.json", R"({"schema": "armcap.robot/1", "name": "one",
+    "joints": [{"name": "j1", "dh": {"a": 0.1, "alpha": 0, "d": 0, "offset": 0},
+                "link": {"mass": 0.1},
+                "actuator": {"name": "X", "stall_torque": "1 N*m", "no_load_speed": "1 rad/s"}}]})");
+  const auto r = armcap::test::run_cli("validate " + robot);
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("/joints/0/actuator: missing required fields \"vendor\" and \"voltage\"") !=
+        std::string::npos);
+}

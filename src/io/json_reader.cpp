@@ -181,10 +181,31 @@ void JsonNode::expect_object(std::initializer_list<std::string_view> known) cons
     bool found = false;
     for (const auto& k : known) found = found || item.key() == k;
     if (!found) {
+      // A likely typo is named; otherwise every field the object takes, so none is guessed.
+      std::string hint = did_you_mean(item.key(), names);
+      if (hint.empty()) {
+        hint = "; the fields here are ";
+        for (std::size_t i = 0; i < names.size(); ++i)
+          hint += (i == 0 ? "" : ", ") + quoted_value(names[i]);
+      }
       JsonNode(item.value(), file_, path_ + "/" + escape_pointer_token(item.key()))
-          .fail("unknown field " + quoted_value(item.key()) + did_you_mean(item.key(), names));
+          .fail("unknown field " + quoted_value(item.key()) + hint);
     }
   }
+}
+
+void JsonNode::require(std::initializer_list<std::string_view> fields) const {
+  if (!value_->is_object()) fail("must be an object, got " + type_name(*value_));
+  std::vector<std::string> missing;
+  for (const auto& f : fields)
+    if (!has(f)) missing.push_back(quoted_value(f));
+  if (missing.size() == 1)
+    at(*std::find_if(fields.begin(), fields.end(), [&](auto f) { return !has(f); }));
+  if (missing.empty()) return;
+  std::string list;
+  for (std::size_t i = 0; i < missing.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == missing.size() ? " and " : ", ") + missing[i];
+  fail("missing required fields " + list);
 }
 
 bool JsonNode::has(std::string_view key) const {

@@ -49,6 +49,9 @@ class JsonNode {
 
   /// Checks this is an object whose keys are all in `known` (typos get a did-you-mean).
   void expect_object(std::initializer_list<std::string_view> known) const;
+  /// Checks every one of `fields` is there, naming all that are missing at once (one missing is
+  /// at's error, at its own pointer).
+  void require(std::initializer_list<std::string_view> fields) const;
   bool has(std::string_view key) const;
   JsonNode at(std::string_view key) const;  // required member
   std::optional<JsonNode> find(std::string_view key) const;

@@ -317,6 +317,7 @@ Actuator actuator(const JsonNode& node) {
                       "backlash",
                       "stiffness",
                       "controller"});
+  node.require({"name", "vendor", "voltage", "stall_torque", "no_load_speed"});
   Actuator a;
   a.name = node.at("name").name();
   if (a.name.empty()) node.at("name").fail("must not be empty");
