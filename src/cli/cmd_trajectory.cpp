@@ -84,10 +84,11 @@ void add_trajectory_command(CLI::App& app, const GlobalOptions& global, Action& 
                   "Stretch every duration by this factor (a hold's kept)")
       ->check(CLI::Range(1e-3, 1e3));
   cmd->footer(
-      "Profiles: cubic, quintic, trapezoidal (rest to rest at every waypoint) and spline (one "
-      "cubic\n"
-      "spline through all waypoints, continuous velocity and acceleration). A repeated waypoint "
-      "holds.\n\n"
+      "Profiles (the task's trajectory \"profile\"): cubic, quintic, trapezoidal (rest to rest at "
+      "every waypoint, timed by \"durations\" or by \"max_velocity\" and \"max_acceleration\"), "
+      "spline (one cubic spline through all waypoints, continuous velocity and acceleration) and "
+      "mstraj (Corke's: linear segments through the via points joined by parabolic blends of "
+      "\"blend_time\", continuous velocity). A repeated waypoint holds.\n\n"
       "Example (seed 001, Table 8 row 1):\n"
       "  armcap trajectory robots/tasks/cardoso_table8_link2.json");
   cmd->callback([&run, &global, o] { run = [&global, o] { return run_trajectory(*o, global); }; });

@@ -57,10 +57,13 @@ std::vector<std::optional<TorqueLimits::Heat>> servo_heat(const Robot& at_supply
     }
   }
   if (std::none_of(out.begin(), out.end(), [](const auto& h) { return h.has_value(); }))
-    throw InputError(catalog.file.empty() ? at_supply.name() : catalog.file, "/actuators",
-                     "no servo of " + at_supply.name() +
-                         " gives \"thermal\" data (r_winding_housing, r_housing_ambient, "
-                         "tau_winding, tau_housing, limit), which the heat analysis needs");
+    throw InputError(
+        catalog.file.empty() ? at_supply.name() : catalog.file, "/actuators",
+        "no servo of " + at_supply.name() +
+            " gives \"thermal\" data (r_winding_housing, r_housing_ambient, "
+            "tau_winding, tau_housing, limit), which the heat analysis needs: fit one to a logged "
+            "heat test with `armcap thermal --fit LOG --actuator NAME`, or give the entry "
+            "an estimated one (\"estimated\": true, its \"source\" saying how it was made)");
   return out;
 }
 
