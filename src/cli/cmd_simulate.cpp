@@ -118,8 +118,9 @@ int run_simulate(const SimulateCommandOptions& o, const GlobalOptions& g) {
 
 void add_simulate_command(CLI::App& app, const GlobalOptions& global, Action& run) {
   auto o = std::make_shared<SimulateCommandOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("simulate", "Forward dynamics: the motion under constant joint torques");
+  CLI::App* cmd = app.add_subcommand("simulate",
+                                     "Forward dynamics: the motion under constant joint torques, "
+                                     "or a task followed through the servos' controllers (--goal)");
   o->robot.add_to(*cmd);
   cmd->add_option("--torque", o->text.torque,
                   "Constant joint torques (N·m, N for prismatic joints; or \"15 kgf*cm\")")

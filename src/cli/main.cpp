@@ -121,6 +121,17 @@ int main(int argc, char** argv) {
   cli::add_report_command(app, global, run);
   cli::add_convert_command(app, global, run);
   cli::add_replay_command(app, global, run);
+  // `armcap --help` lists the commands by the question they answer.
+  const std::vector<std::pair<const char*, std::vector<const char*>>> groups = {
+      {"Check the files", {"validate", "convert"}},
+      {"Where it reaches", {"fk", "ik", "jacobian", "workspace", "accuracy"}},
+      {"What it can carry, and what it needs", {"spec", "payload", "dynamics", "trajectory"}},
+      {"Its servos: choice, current, heat and speed", {"size", "power", "thermal", "timing"}},
+      {"How it moves, and its servos against the bench", {"simulate", "replay"}},
+      {"Many designs", {"sweep", "pareto"}},
+      {"The report", {"report"}}};
+  for (const auto& [group, names] : groups)
+    for (const char* name : names) app.get_subcommand(name)->group(group);
 
   try {
     app.parse(argc, argv);
