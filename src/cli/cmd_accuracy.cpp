@@ -37,12 +37,13 @@ void print_sag(const Robot& robot, const AccuracyAnswer& a) {
             << " (each joint's error, goal − q):\n\n";
   Table table({"", "kp", "stiffness (N·m/rad)", "lifting into it", "lowering into it"});
   for (int i = 0; i < robot.dof(); ++i) {
-    const auto s = servo_drive(robot, i);
     const auto cell = [&](const SagResult& r) {
       return r.held ? joint_value_text(robot, i, r.error(i)) : std::string("-");
     };
-    table.add_row({joint_label(robot, i), fixed(s->kp, 0) + (s->kp_from_robot ? "" : " (factory)"),
-                   fixed(s->stiffness(), 2), cell(*a.lifting), cell(*a.lowering)});
+    table.add_row(
+        {joint_label(robot, i),
+         fixed(a.kp(i), 0) + (a.kp_from_robot[static_cast<std::size_t>(i)] ? "" : " (factory)"),
+         fixed(a.stiffness(i), 2), cell(*a.lifting), cell(*a.lowering)});
   }
   const auto tool = [](const SagResult& r) {
     return r.held ? fixed(r.tool_distance * 1000.0, 3) + " mm" : std::string("stalls");
@@ -58,7 +59,7 @@ int run_accuracy(const AccuracyOptions& o, const GlobalOptions& g) {
   const JointVector q = parse_joint_list(o.q, robot, g.deg, "--q");
   const JointVector resolution = parse_joint_resolution(o.resolution, robot, g.deg, "--resolution");
   const double payload = o.payload.empty() ? 0.0 : parse_payload_argument(o.payload, "--payload");
-  const AccuracyAnswer a = accuracy_answer(robot, q, resolution, payload);
+  const AccuracyAnswer a = accuracy_answer(robot, q, resolution, payload, o.robot.catalog_if_any());
   const AccuracyResult& r = a.accuracy;
   if (g.json) {
     print_json(accuracy_document(robot, a));

@@ -167,8 +167,10 @@ void add_analyses(py::module_& m) {
         const double kg = payload.is_none()
                               ? 0.0
                               : parse_payload_argument(option_text(payload, "payload"), "payload");
-        return answered(
-            [&] { return accuracy_document(r->robot, accuracy_answer(r->robot, q0, res, kg)); });
+        return answered([&] {
+          return accuracy_document(r->robot,
+                                   accuracy_answer(r->robot, q0, res, kg, r->catalog_if_any()));
+        });
       },
       arg("robot"), py::kw_only(), arg("q"), arg("resolution") = py::none(),
       arg("payload") = py::none(), arg("deg") = false,

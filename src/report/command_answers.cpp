@@ -200,16 +200,32 @@ nlohmann::json ik_document(const Robot& robot, const Eigen::Vector3d& target,
 }
 
 AccuracyAnswer accuracy_answer(const Robot& robot, const JointVector& q,
-                               const JointVector& resolution, double payload_kg) {
-  AccuracyAnswer a{q, resolution, position_accuracy(robot, q, resolution), payload_kg, {}, {}, {}};
+                               const JointVector& resolution, double payload_kg,
+                               const ActuatorCatalog& catalog) {
+  AccuracyAnswer a;
+  a.q = q;
+  a.resolution = resolution;
+  a.accuracy = position_accuracy(robot, q, resolution);
+  a.payload_kg = payload_kg;
   for (int i = 0; i < robot.dof() && a.sag_reason.empty(); ++i)
     servo_drive(robot, i, &a.sag_reason);
   if (!a.sag_reason.empty()) {
     a.sag_reason = "no sag: " + a.sag_reason;
     return a;
   }
-  // The servos' own masses where the links leave them out, as spec's sag takes them.
-  const DynamicsModel model(with_own_actuator_masses(robot));
+  // The servos at the voltages holding the pose leaves them, their own masses where the links
+  // leave them out, as spec's sag takes them.
+  Payload unit;
+  unit.mass = 1.0;
+  const Robot held = robot_holding_pose(robot, catalog, q, unit, payload_kg);
+  const DynamicsModel model(held);
+  a.kp = a.stiffness = JointVector::Zero(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i) {
+    const auto d = servo_drive(held, i);
+    a.kp(i) = d->kp;
+    a.stiffness(i) = d->stiffness();
+    a.kp_from_robot.push_back(d->kp_from_robot);
+  }
   Payload payload;
   payload.mass = payload_kg;
   const Payload* carried = payload_kg > 0.0 ? &payload : nullptr;
@@ -241,8 +257,11 @@ nlohmann::json accuracy_document(const Robot& robot, const AccuracyAnswer& a) {
                         {"linear_estimate", axes(r.linear_axis, r.linear_norm)},
                         {"sag", nullptr}};
   if (a.lifting)
-    doc["sag"] = {
-        {"payload_kg", a.payload_kg}, {"lifting", sag(*a.lifting)}, {"lowering", sag(*a.lowering)}};
+    doc["sag"] = {{"payload_kg", a.payload_kg},
+                  {"kp", vector_json(a.kp)},
+                  {"stiffness_Nm_per_rad", vector_json(a.stiffness)},
+                  {"lifting", sag(*a.lifting)},
+                  {"lowering", sag(*a.lowering)}};
   else
     doc["sag_reason"] = a.sag_reason;
   return doc;

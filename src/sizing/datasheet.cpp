@@ -316,10 +316,9 @@ Datasheet datasheet(const Robot& robot_in, const ActuatorCatalog& catalog,
   hold_definitions_at_their_voltages(robot_in, at_supply, task, catalog, unit, out.payload);
   detail::survey_dynamic_payload(setup, out);
   quote_payload(out.payload, o.quoted_definition);
-  // The sag is the unloaded arm's at its supply (as accuracy's), not the arm holding the rated
-  // payload on its wiring.
-  const Robot sagging = with_own_actuator_masses(at_supply);
-  detail::sag_figures(sagging, DynamicsModel(sagging), unit, o, out);
+  // Each sag on the servos at the voltages its own hold leaves them (as accuracy's), not the arm
+  // holding the rated payload on its wiring.
+  detail::sag_figures(robot_in, catalog, unit, o, out);
   force_table(setup, o, out);
   try {
     out.power = power_sheet(at_supply, catalog, task, out.force_pose, o.task != nullptr);

@@ -38,6 +38,15 @@ Task holding_task(const Task& task, const JointVector& pose, const Payload& unit
   return hold;
 }
 
+Robot robot_holding_pose(const Robot& robot, const ActuatorCatalog& catalog,
+                         const JointVector& pose, const Payload& unit, double kg) {
+  const Task hold = holding_task(Task{}, pose, unit, kg);
+  if (!supply_is_wired(robot, hold))
+    return with_own_actuator_masses(robot_at_supply(robot, hold, catalog));
+  return with_own_actuator_masses(
+      robot_on_wiring(robot, hold, catalog, sample_trajectory(hold.trajectory, &robot), kg));
+}
+
 bool supply_is_wired(const Robot& robot, const Task& task) {
   const std::optional<Supply>& supply = task_supply(robot, task);
   return supply && supply->wired();

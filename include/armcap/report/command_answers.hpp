@@ -120,9 +120,16 @@ struct AccuracyAnswer {
   double payload_kg = 0.0;
   std::optional<SagResult> lifting, lowering;
   std::string sag_reason;
+  /// Each joint's firmware gain (the robot's, else the factory's) and its servo's stiffness at
+  /// the voltage the hold leaves it (N·m/rad), where there is a sag.
+  JointVector kp, stiffness;
+  std::vector<bool> kp_from_robot;
 };
+/// The sag is worked on the servos at the voltages a hold of the pose leaves them
+/// (robot_holding_pose: `catalog`'s entries at the supply, its wiring's drop).
 AccuracyAnswer accuracy_answer(const Robot& robot, const JointVector& q,
-                               const JointVector& resolution, double payload_kg);
+                               const JointVector& resolution, double payload_kg,
+                               const ActuatorCatalog& catalog);
 /// JSON `sag`: {payload_kg, lifting, lowering}, each {joints_rad, tool_m} or null with its
 /// `reason` (the joint that stalls); or null with `sag_reason`.
 nlohmann::json accuracy_document(const Robot& robot, const AccuracyAnswer& a);

@@ -46,6 +46,12 @@ inline constexpr int kOperatingPointRounds = 30;
 /// shape (its center of mass in the payload frame, its inertia per kilogram).
 Task holding_task(const Task& task, const JointVector& pose, const Payload& unit, double kg);
 
+/// The robot with its servos at the voltages they have holding `pose` still with `kg` of
+/// `unit`'s shape (robot_on_wiring of holding_task, the robot's own supply), their own masses
+/// added where the links leave them out: the arm a sag at that pose is worked on (servo_sag.hpp).
+Robot robot_holding_pose(const Robot& robot, const ActuatorCatalog& catalog,
+                         const JointVector& pose, const Payload& unit, double kg);
+
 /// m with m = limit_at(m), by the secant method from m0 (limit_at falls with m, nearly linearly,
 /// as a wiring's drop is linear in the currents); `rounds` counts the calls. NoAnswerError after
 /// kOperatingPointRounds.
