@@ -10,6 +10,7 @@
 #include "armcap/dynamics/simulate.hpp"
 #include "armcap/io/output_file.hpp"
 #include "armcap/model/supply_voltage.hpp"
+#include "armcap/sizing/operating_point.hpp"
 #include "armcap/trajectory/trajectory.hpp"
 #include "table.hpp"
 
@@ -38,10 +39,14 @@ nlohmann::json tracking_json(const Robot& robot, const TrackingResult& r) {
 int run_tracking(const SimulateCommandOptions& o, const GlobalOptions& g) {
   const Robot named = o.robot.load();
   const Task task = load_analysed_task(g, o.goal, o.robot, named);
-  const Robot robot = robot_at_supply(named, task, o.robot.catalog_if_any());
-  const TrajectorySamples samples = sample_trajectory(task.trajectory, &robot);
+  const ActuatorCatalog catalog = o.robot.catalog_if_any();
+  const Robot at_supply = robot_at_supply(named, task, catalog);
+  const TrajectorySamples samples = sample_trajectory(task.trajectory, &at_supply);
   RigidBody payload = task.payload.body;
   if (!o.payload.empty()) payload.mass = parse_payload_argument(o.payload, "--payload");
+  // The servos at the lowest voltage the wiring leaves them along the motion, as every analysis
+  // of a task takes them (the supply's, where it is not wired).
+  const Robot robot = robot_on_wiring(named, task, catalog, samples, payload.mass);
   SimulationOptions options;
   options.duration = o.duration_given ? parse_duration_argument(o.text.duration, "--duration")
                                       : samples.t(samples.t.size() - 1);
