@@ -5,7 +5,6 @@
 // than a rate limit where the firmware has one (BAM's STS3215, bam/feetech/actuator.py).
 
 #include <algorithm>
-#include <cmath>
 #include <optional>
 #include <string>
 
@@ -46,14 +45,6 @@ inline double rate_limited_goal(const PositionController& c, double previous, do
   if (!limit) return goal;
   const double step = *limit * dt;
   return std::clamp(goal, previous - step, previous + step);
-}
-
-/// The position error at which the firmware gives `duty` with gain `kp` (rad): the error that
-/// holds a load needing that duty; nullopt when it is beyond the largest duty.
-inline std::optional<double> error_for_duty(const PositionController& c, double kp, double duty) {
-  const double gain = kp * c.error_gain * c.fit.error_gain_ratio;
-  if (std::abs(duty) > c.max_duty || !(gain > 0.0)) return std::nullopt;
-  return duty / gain;
 }
 
 }  // namespace armcap
