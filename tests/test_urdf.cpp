@@ -381,17 +381,28 @@ TEST_CASE("lint: each suspicious description named, with its numbers") {
   CHECK(has(found, "joint 2 (j2): its link's center of mass is 1.500 m from the joint"));
 }
 
-TEST_CASE("lint: placeholder efforts and velocities against the actuators (the bundled SO-101)") {
-  const std::vector<std::string> found =
-      lint_robot(load_robot(test::source_path("robots/so101.json")));
+TEST_CASE("lint: placeholder efforts and velocities the actuators replace (the bundled SO-101)") {
+  const Robot robot = load_robot(test::source_path("robots/so101.json"));
   // so101_new_calib.urdf: effort="10", velocity="10" on every joint; the STS3215-C001 stalls at
-  // 19.5 kgf·cm = 1.912 N·m and runs at 52.1 rpm = 5.456 rad/s unloaded.
-  const auto count = [&](const std::string& text) {
-    return std::count_if(found.begin(), found.end(),
-                         [&](const std::string& f) { return f.find(text) != std::string::npos; });
-  };
-  CHECK(count("every joint has the effort limit 10.000 N·m") == 1);
-  CHECK(count("more than 3 times the stall torque of its STS3215-C001 (1.912 N·m)") == 5);
-  CHECK(count("velocity limit 10.000 rad/s is above the no-load speed of its STS3215-C001 (5.456 "
-              "rad/s)") == 5);
+  // 19.5 kgf·cm = 1.912 N·m and runs at 52.1 rpm = 5.456 rad/s unloaded. Every joint has the
+  // servo, whose envelope bounds it: no warning about the placeholders, one note each.
+  const std::vector<std::string> warned = lint_robot(robot);
+  CHECK(std::none_of(warned.begin(), warned.end(), [](const std::string& w) {
+    return w.find("effort limit") != std::string::npos ||
+           w.find("velocity limit") != std::string::npos;
+  }));
+  const std::vector<std::string> notes = superseded_limits(robot);
+  REQUIRE(notes.size() == 2);
+  CHECK(notes[0] ==
+        "joints 1, 2, 3, 4, 5: the file's effort limit 10.000 N·m is above the stall torque of "
+        "their STS3215-C001 (1.912 N·m): the servo's envelope is used");
+  CHECK(notes[1] ==
+        "joints 1, 2, 3, 4, 5: the file's velocity limit 10.000 rad/s is above the no-load speed "
+        "of their STS3215-C001 (5.456 rad/s): the servo's envelope is used");
+  // Without its servos the same file's placeholders are what an analysis would use: a warning.
+  const std::vector<std::string> bare =
+      lint_robot(load_robot(test::source_path("robots/urdf/so101_new_calib.urdf")));
+  CHECK(std::count_if(bare.begin(), bare.end(), [](const std::string& w) {
+          return w.find("every joint has the effort limit 10.000 N·m") != std::string::npos;
+        }) == 1);
 }

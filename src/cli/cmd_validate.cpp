@@ -43,6 +43,8 @@ int run_validate(const ValidateOptions& options, const GlobalOptions& global) {
   for (const auto& r : results) {
     if (!global.json)
       for (const auto& l : r.lumped) std::cout << r.file << ": " << l << '\n';
+    if (!global.json)
+      for (const auto& l : r.notes) std::cout << r.file << ": note: " << l << '\n';
     for (const auto& e : r.errors) std::cerr << "error: " << e << '\n';
     for (const auto& w : r.warnings) std::cerr << "warning: " << w << '\n';
   }

@@ -34,32 +34,26 @@ std::vector<std::string> lint_robot(const Robot& robot) {
   std::vector<std::string> found;
   const int n = robot.dof();
   // One effort on every joint is a placeholder unless it is what the servos give: a URDF
-  // written from identical servos carries their stall torque as every joint's effort.
-  bool same_effort = n > 1, all_stall_torques = true;
-  for (int i = 0; i < n; ++i) {
-    const JointDescription& j = robot.joint(i);
-    same_effort = same_effort && j.effort_limit && *j.effort_limit == *robot.joint(0).effort_limit;
-    all_stall_torques = all_stall_torques && j.actuator && j.effort_limit &&
-                        *j.effort_limit == j.actuator->stall_torque;
-  }
-  same_effort = same_effort && !all_stall_torques;
-  if (same_effort)
-    found.push_back("every joint has the effort limit " + fixed(*robot.joint(0).effort_limit, 3) +
-                    effort_unit(robot.joint(0)) +
+  // written from identical servos carries their stall torque as every joint's effort. Only the
+  // joints without an actuator count: an actuator's envelope replaces the file's limit
+  // (superseded_limits says so).
+  std::vector<int> bare;
+  for (int i = 0; i < n; ++i)
+    if (!robot.joint(i).actuator && robot.joint(i).effort_limit) bare.push_back(i);
+  const bool same_effort =
+      bare.size() > 1 && std::all_of(bare.begin(), bare.end(), [&](int i) {
+        return *robot.joint(i).effort_limit == *robot.joint(bare.front()).effort_limit;
+      });
+  if (same_effort) {
+    const JointDescription& first = robot.joint(bare.front());
+    found.push_back((static_cast<int>(bare.size()) == n ? std::string("every joint")
+                                                        : "every joint without an actuator") +
+                    " has the effort limit " + fixed(*first.effort_limit, 3) + effort_unit(first) +
                     ": a placeholder? Give each joint an actuator or its real limit");
+  }
   for (int i = 0; i < n; ++i) {
     const JointDescription& j = robot.joint(i);
     const std::string who = joint_label(robot, i);
-    if (j.actuator && j.effort_limit &&
-        *j.effort_limit > kPlaceholderFactor * j.actuator->stall_torque)
-      found.push_back(who + ": effort limit " + fixed(*j.effort_limit, 3) + effort_unit(j) +
-                      " is more than 3 times the stall torque of its " + j.actuator->name + " (" +
-                      fixed(j.actuator->stall_torque, 3) + effort_unit(j) +
-                      "); the actuator's envelope is used");
-    if (j.actuator && j.limits.velocity && *j.limits.velocity > j.actuator->no_load_speed * 1.0001)
-      found.push_back(who + ": velocity limit " + fixed(*j.limits.velocity, 3) +
-                      " rad/s is above the no-load speed of its " + j.actuator->name + " (" +
-                      fixed(j.actuator->no_load_speed, 3) + " rad/s)");
     if (j.actuator && !j.actuator->stall_current)
       found.push_back(who + ": its " + j.actuator->name +
                       " has no stall_current, so `armcap power` cannot give its current (the "
@@ -113,6 +107,42 @@ std::vector<std::string> lint_robot(const Robot& robot) {
   }
   if (const auto w = mixed_voltages_warning(robot)) found.push_back(*w);
   return found;
+}
+
+std::vector<std::string> superseded_limits(const Robot& robot) {
+  // The file's figure, when it is above the servo's, is never used: the envelope of the servo
+  // bounds the joint. One note per servo and kind of limit, naming the joints.
+  std::vector<std::string> notes;
+  const auto note = [&](const char* kind, const char* servo_kind, const std::string& unit,
+                        double factor, auto file_value, auto servo_value) {
+    std::map<std::string, std::vector<int>> joints;
+    std::map<std::string, std::vector<double>> values;
+    for (int i = 0; i < robot.dof(); ++i) {
+      const JointDescription& j = robot.joint(i);
+      const std::optional<double> v = file_value(j);
+      if (!j.actuator || !v || *v <= factor * servo_value(*j.actuator)) continue;
+      joints[j.actuator->name].push_back(i);
+      values[j.actuator->name].push_back(*v);
+    }
+    for (const auto& [name, js] : joints) {
+      const Actuator& a = *robot.joint(js.front()).actuator;
+      const auto [lo, hi] = std::minmax_element(values[name].begin(), values[name].end());
+      const std::string figure =
+          *lo == *hi ? fixed(*lo, 3) : fixed(*lo, 3) + " to " + fixed(*hi, 3);
+      notes.push_back(joints_text(js) + ": the file's " + kind + " limit " + figure + unit +
+                      " is above the " + servo_kind + " of their " + name + " (" +
+                      fixed(servo_value(a), 3) + unit + "): the servo's envelope is used");
+    }
+  };
+  note(
+      "effort", "stall torque", " N·m", kPlaceholderFactor,
+      [](const JointDescription& j) { return j.effort_limit; },
+      [](const Actuator& a) { return a.stall_torque; });
+  note(
+      "velocity", "no-load speed", " rad/s", 1.0001,
+      [](const JointDescription& j) { return j.limits.velocity; },
+      [](const Actuator& a) { return a.no_load_speed; });
+  return notes;
 }
 
 }  // namespace armcap

@@ -77,8 +77,10 @@ std::vector<ValidationResult> validate_answer(const ValidateQuery& query) {
   for (const auto& f : query.files) {
     ValidationResult r =
         validate_file(f, catalog.get(), robot.get(), query.chain, robot_catalog.get());
-    if (r.robot)
+    if (r.robot) {
       for (const std::string& w : lint_robot(*r.robot)) r.warnings.push_back(f + ": " + w);
+      for (const std::string& s : superseded_limits(*r.robot)) r.notes.push_back(s);
+    }
     if (query.strict && !r.warnings.empty()) {
       r.errors.insert(r.errors.end(), r.warnings.begin(), r.warnings.end());
       r.warnings.clear();
@@ -97,7 +99,8 @@ nlohmann::json validate_document(const std::vector<ValidationResult>& results) {
                             {"ok", r.ok},
                             {"errors", r.errors},
                             {"warnings", r.warnings},
-                            {"lumped", r.lumped}});
+                            {"lumped", r.lumped},
+                            {"notes", r.notes}});
   return out;
 }
 

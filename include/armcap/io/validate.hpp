@@ -20,6 +20,8 @@ struct ValidationResult {
   Warnings warnings;
   /// For a URDF robot: what the model merged and held (RobotDescription::notes).
   std::vector<std::string> lumped;
+  /// Notes on what the analyses use instead of the file's figures (superseded_limits).
+  std::vector<std::string> notes;
   /// The robot a robot file described, for checks above this layer (lint_robot).
   std::shared_ptr<const Robot> robot;
 };
