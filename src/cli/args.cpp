@@ -34,6 +34,15 @@ void add_task_argument(CLI::App& cmd, std::string& file) {
   cmd.add_option("task", file, "Task file (robots/tasks/*.json)")->required()->type_name("TASK");
 }
 
+void PayloadArgument::add_to(CLI::App& cmd, const char* help) {
+  cmd.add_option("--payload", mass, help)->type_name("KG");
+}
+
+std::optional<double> PayloadArgument::kg() const {
+  if (mass.empty()) return std::nullopt;
+  return parse_payload_argument(mass, "--payload");
+}
+
 void TimingArgument::add_to(CLI::App& cmd, bool with_time_scale) {
   if (with_time_scale)
     cmd.add_option("--time-scale", time_scale,

@@ -40,6 +40,16 @@ struct RobotArgument {
 /// The TASK positional argument of the commands that run a task file.
 void add_task_argument(CLI::App& cmd, std::string& file);
 
+/// --payload, shared by the commands that analyse a task: a mass ("250 g", a plain number is kg)
+/// carried in place of the task's payload mass, of the task's payload shape (task_carrying).
+struct PayloadArgument {
+  std::string mass;
+  void add_to(CLI::App& cmd, const char* help =
+                                 "Payload carried, in place of the task's payload mass (\"250 "
+                                 "g\"; a plain number is kg; default: the task's)");
+  std::optional<double> kg() const;
+};
+
 /// --time-scale, --timing and --grid, shared by the commands that analyse a task's motion: its
 /// own timing stretched by a factor, or its fastest timing (armcap timing) for the task's
 /// payload (MotionChoice).

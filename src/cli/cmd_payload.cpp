@@ -22,6 +22,7 @@ struct PayloadOptions {
   std::string task, method = "exact", reading, region = "task", for_payload;
   std::optional<std::string> scales;  // none: the library's default sweep
   TimingArgument timing;
+  PayloadArgument payload;
 };
 
 // The optimizer's phases, each with its own progress bar on a terminal's stderr.
@@ -40,6 +41,7 @@ int run_payload(const PayloadOptions& o, const GlobalOptions& g) {
   if (!o.reading.empty())
     query.reading = o.reading == "as-printed" ? PaperReading::AsPrinted : PaperReading::Cumulative;
   query.timing = o.timing.choice();
+  query.utilization_at = o.payload.kg();
   query.optimize.region = o.region == "limits" ? PoseRegionKind::JointLimits : PoseRegionKind::Task;
   if (o.scales) {
     const Eigen::VectorXd scales = parse_number_list(*o.scales, "--scales");
@@ -95,6 +97,10 @@ void add_payload_command(CLI::App& app, const GlobalOptions& global, Action& run
                   "search.paper_reading, else as-printed)")
       ->check(CLI::IsMember({"as-printed", "cumulative"}));
   o->timing.add_to(*cmd);
+  o->payload.add_to(
+      *cmd,
+      "Show each joint's utilization carrying this payload (\"250 g\"; a plain number "
+      "is kg) in place of the limit found; the limit does not depend on it");
   cmd->add_option("--region", o->region,
                   "optimize: poses for the rated payload, the box the task spans or the joint "
                   "limits")

@@ -19,6 +19,7 @@ struct PowerOptions {
   RobotArgument robot;
   std::string task;
   TimingArgument timing;
+  PayloadArgument payload;
 };
 
 std::string amps(double a) {
@@ -91,7 +92,7 @@ void print_power(std::ostream& out, const Robot& robot, const PowerResult& r) {
 
 int run_power(const PowerOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
-  const Task task = load_analysed_task(g, o.task, o.robot, robot);
+  const Task task = task_carrying(load_analysed_task(g, o.task, o.robot, robot), o.payload.kg());
   const PowerAnswer a = power_answer(robot, task, o.robot.catalog_if_any(), o.timing.choice());
   if (g.json) {
     print_json(power_document(a));
@@ -114,6 +115,7 @@ void add_power_command(CLI::App& app, const GlobalOptions& global, Action& run) 
       "power", "What the servos draw along a task: currents, powers, energy, supply and battery");
   o->robot.add_to(*cmd);
   add_task_argument(*cmd, o->task);
+  o->payload.add_to(*cmd);
   o->timing.add_to(*cmd);
   cmd->footer(
       "Each servo's motor: I_m = I0 + |τ|/k_t, k_t = stall torque / (I_stall - I0), R = "

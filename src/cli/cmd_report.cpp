@@ -20,11 +20,12 @@ struct ReportOptions {
   RobotArgument robot;
   std::string task, out = "report", objective = "mass";
   TimingArgument timing;
+  PayloadArgument payload;
 };
 
 int run_report(const ReportOptions& o, const GlobalOptions& g) {
   const Robot robot = o.robot.load();
-  const Task task = load_analysed_task(g, o.task, o.robot, robot);
+  const Task task = task_carrying(load_analysed_task(g, o.task, o.robot, robot), o.payload.kg());
   const ActuatorCatalog catalog = o.robot.catalog_to_choose_from();
   ReportSettings settings;
   settings.objective = sizing_objective(o.objective);
@@ -57,6 +58,7 @@ void add_report_command(CLI::App& app, const GlobalOptions& global, Action& run)
   cmd->add_option("--out", o->out, "Directory to write into (created if missing)")
       ->type_name("DIR")
       ->capture_default_str();
+  o->payload.add_to(*cmd);
   o->timing.add_to(*cmd, false);
   cmd->add_option("--objective", o->objective, "Actuator choice: mass, cost or margin")
       ->check(CLI::IsMember({"mass", "cost", "margin"}));

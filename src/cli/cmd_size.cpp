@@ -18,11 +18,12 @@ struct SizeOptions {
   RobotArgument robot;
   std::string task, objective = "mass";
   TimingArgument timing;
+  PayloadArgument payload;
 };
 
 int run_size(const SizeOptions& o, const GlobalOptions& g) {
   const Robot named = o.robot.load();
-  const Task task = load_analysed_task(g, o.task, o.robot, named);
+  const Task task = task_carrying(load_analysed_task(g, o.task, o.robot, named), o.payload.kg());
   const ActuatorCatalog catalog = o.robot.catalog_to_choose_from();
   const MotionChoice timing = o.timing.choice();
   try {
@@ -57,6 +58,7 @@ void add_size_command(CLI::App& app, const GlobalOptions& global, Action& run) {
                   "mass (default): the lightest that fits; cost: the cheapest (needs \"cost\" in "
                   "the catalog); margin: the one with the most headroom")
       ->check(CLI::IsMember({"mass", "cost", "margin"}));
+  o->payload.add_to(*cmd);
   o->timing.add_to(*cmd);
   cmd->footer(
       "An actuator fits a joint when every sample's |τ| is within its torque-speed envelope at "

@@ -26,7 +26,8 @@ struct ThermalCommandOptions {
   RobotArgument robot;
   std::string task;
   TimingArgument timing;
-  std::string duration, payload, out, svg, fit, actuator;
+  std::string duration, out, svg, fit, actuator;
+  PayloadArgument payload;
   long long cycles = 0;
 };
 
@@ -143,14 +144,12 @@ int run_thermal(const ThermalCommandOptions& o, const GlobalOptions& g) {
   if (!o.actuator.empty()) throw ArgumentError("--actuator", "belongs to --fit");
   const Robot robot = o.robot.load();
   const Task task = load_analysed_task(g, o.task, o.robot, robot);
-  std::optional<double> payload_kg;
-  if (!o.payload.empty()) payload_kg = parse_payload_argument(o.payload, "--payload");
   ThermalOptions options;
   if (o.cycles > 0) options.run.cycles = o.cycles;
   if (!o.duration.empty()) options.run.duration = parse_duration_argument(o.duration, "--duration");
   options.trace = !o.out.empty() || !o.svg.empty();
-  const ThermalAnswer a =
-      thermal_answer(robot, task, o.robot.catalog_if_any(), options, o.timing.choice(), payload_kg);
+  const ThermalAnswer a = thermal_answer(robot, task, o.robot.catalog_if_any(), options,
+                                         o.timing.choice(), o.payload.kg());
   const ThermalResult& r = a.result;
   const TrajectorySamples& samples = a.samples;
   std::vector<std::pair<std::string, std::string>> files;
@@ -190,8 +189,7 @@ void add_thermal_command(CLI::App& app, const GlobalOptions& global, Action& run
                   "Repeat the task for this long, a last cycle cut short (default 1 h)")
       ->type_name("T")
       ->excludes(cycles);
-  cmd->add_option("--payload", o->payload, "Payload carried (default: the task's)")
-      ->type_name("KG");
+  o->payload.add_to(*cmd);
   cmd->add_option("--out", o->out,
                   "Write each cycle's winding temperature at its start and its highest, and the "
                   "housing's, to a CSV file (at most 10000 cycles, evenly spaced)")

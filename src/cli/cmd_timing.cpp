@@ -20,7 +20,8 @@ namespace {
 
 struct TimingCommandOptions {
   RobotArgument robot;
-  std::string task, payload, out;
+  std::string task, out;
+  PayloadArgument payload;
   int grid_points = TimingOptions{}.grid_points;
   bool kinematic = false;
 };
@@ -80,12 +81,11 @@ void print_timing(std::ostream& out, const Robot& robot, const TimeOptimalTiming
 int run_timing(const TimingCommandOptions& o, const GlobalOptions& g) {
   const Robot named = o.robot.load();
   const Task task = load_analysed_task(g, o.task, o.robot, named);
-  std::optional<double> payload_kg;
-  if (!o.payload.empty()) payload_kg = parse_payload_argument(o.payload, "--payload");
   TimingOptions options;
   options.grid_points = o.grid_points;
   options.kinematic = o.kinematic;
-  const TimingAnswer a = timing_answer(named, task, o.robot.catalog_if_any(), payload_kg, options);
+  const TimingAnswer a =
+      timing_answer(named, task, o.robot.catalog_if_any(), o.payload.kg(), options);
   const TimeOptimalTiming& r = a.result;
   if (!o.out.empty()) write_file_atomically(o.out, timing_csv(r));
   if (g.json) {
@@ -116,9 +116,7 @@ void add_timing_command(CLI::App& app, const GlobalOptions& global, Action& run)
       "and acceleration limits (TOPP-RA)");
   o->robot.add_to(*cmd);
   add_task_argument(*cmd, o->task);
-  cmd->add_option("--payload", o->payload,
-                  "Payload carried, of the task's payload shape (default: the task's payload)")
-      ->type_name("KG");
+  o->payload.add_to(*cmd);
   cmd->add_option("--grid", o->grid_points,
                   "Grid points along the path (default 1000, or 20 a segment on a path of more "
                   "than 49 segments, within 20000; at least 3 a segment)")

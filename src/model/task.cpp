@@ -9,6 +9,16 @@
 
 namespace armcap {
 
+Task task_carrying(const Task& task, std::optional<double> kg) {
+  Task out = task;
+  if (!kg) return out;
+  RigidBody& body = out.payload.body;
+  body.inertia =
+      body.mass > 0.0 ? Eigen::Matrix3d(body.inertia * (*kg / body.mass)) : Eigen::Matrix3d::Zero();
+  body.mass = *kg;
+  return out;
+}
+
 long long max_samples(std::size_t joints) {
   return kMaxJointSamples / static_cast<long long>(std::max<std::size_t>(joints, 1));
 }

@@ -32,6 +32,13 @@ namespace {
 
 constexpr double kHuge = 1e308;
 
+// --payload: the mass carried in place of the task's (kg, or "250 g"), or nothing for None.
+std::optional<double> payload_option(const py::handle& payload) {
+  if (const auto text = optional_text(payload, "payload"))
+    return parse_payload_argument(*text, "payload");
+  return std::nullopt;
+}
+
 // --time-scale, --timing and --grid: the motion an analysis takes.
 MotionChoice motion_choice(const py::handle& time_scale, const py::handle& timing,
                            const py::handle& grid) {
@@ -220,7 +227,7 @@ void add_analyses(py::module_& m) {
       [](const py::object& robot, const py::object& task, const py::object& method,
          const py::object& reading, const py::object& time_scale, const py::object& timing,
          const py::object& grid, const py::object& region, const py::object& scales,
-         const py::object& for_payload) {
+         const py::object& for_payload, const py::object& payload) {
         const auto r = robot_argument(robot);
         const auto t = task_argument(task, &r->robot);
         PayloadQuery query;
@@ -241,6 +248,7 @@ void add_analyses(py::module_& m) {
         if (const auto text = optional_text(for_payload, "for_payload"))
           query.optimize.for_payload =
               parse_quantity_argument(*text, Dimension::Mass, "for_payload");
+        query.utilization_at = payload_option(payload);
         return answered([&] {
           return payload_document(payload_answer(
               payload_problem(r->robot, t->task, r->catalog_if_any(), query), query));
@@ -249,7 +257,7 @@ void add_analyses(py::module_& m) {
       arg("robot"), arg("task"), py::kw_only(), arg("method") = "exact",
       arg("reading") = py::none(), arg("time_scale") = 1.0, arg("timing") = "task",
       arg("grid") = py::none(), arg("region") = "task", arg("scales") = py::none(),
-      arg("for_payload") = py::none(),
+      arg("for_payload") = py::none(), arg("payload") = py::none(),
       "The largest payload (kg) the arm carries along the task's motion within its torque\n"
       "limits: armcap payload ROBOT TASK --json, as a dict.\n\n"
       "robot, task: objects (load_robot, load_task) or paths. method: \"exact\" (the closed form\n"
@@ -259,43 +267,50 @@ void add_analyses(py::module_& m) {
       "10³); timing: \"task\" or \"optimal\" (its fastest timing); grid: the fastest timing's "
       "grid\n"
       "points. region, scales, for_payload (kg or \"250 g\"): the optimize method's, as the\n"
-      "program's --region, --scales and --for-payload.");
+      "program's --region, --scales and --for-payload. payload (kg or \"250 g\"): the mass the\n"
+      "joints' utilization is shown at, in place of the limit found (the limit does not\n"
+      "depend on it).");
 
   m.def(
       "size",
       [](const py::object& robot, const py::object& task, const py::object& objective,
-         const py::object& time_scale, const py::object& timing, const py::object& grid) {
+         const py::object& time_scale, const py::object& timing, const py::object& grid,
+         const py::object& payload) {
         const auto r = robot_argument(robot);
         const auto t = task_argument(task, &r->robot);
+        const Task carried = task_carrying(t->task, payload_option(payload));
         const SizingObjective o =
             sizing_objective(choice_option(objective, "objective", {"mass", "cost", "margin"}));
         const MotionChoice c = motion_choice(time_scale, timing, grid);
         return answered([&] {
-          return size_document(size_answer(r->robot, t->task, r->catalog_to_choose_from(), o, c));
+          return size_document(size_answer(r->robot, carried, r->catalog_to_choose_from(), o, c));
         });
       },
       arg("robot"), arg("task"), py::kw_only(), arg("objective") = "mass", arg("time_scale") = 1.0,
-      arg("timing") = "task", arg("grid") = py::none(),
+      arg("timing") = "task", arg("grid") = py::none(), arg("payload") = py::none(),
       "Each joint's servo chosen from the catalog for the task's motion and payload: armcap size\n"
       "ROBOT TASK --json, as a dict. objective: \"mass\" (the lightest that fits), \"cost\" or\n"
-      "\"margin\"; time_scale, timing, grid as payload's. Raises NoAnswer where nothing fits a\n"
+      "\"margin\"; time_scale, timing, grid as payload's; payload (kg or \"250 g\") in place of\n"
+      "the task's. Raises NoAnswer where nothing fits a\n"
       "joint, InputError where the robot has no catalog (pass catalog= to load_robot).");
 
   m.def(
       "power",
       [](const py::object& robot, const py::object& task, const py::object& time_scale,
-         const py::object& timing, const py::object& grid) {
+         const py::object& timing, const py::object& grid, const py::object& payload) {
         const auto r = robot_argument(robot);
         const auto t = task_argument(task, &r->robot);
+        const Task carried = task_carrying(t->task, payload_option(payload));
         const MotionChoice c = motion_choice(time_scale, timing, grid);
         return answered([&] {
-          return power_document(power_answer(r->robot, t->task, r->catalog_if_any(), c));
+          return power_document(power_answer(r->robot, carried, r->catalog_if_any(), c));
         });
       },
       arg("robot"), arg("task"), py::kw_only(), arg("time_scale") = 1.0, arg("timing") = "task",
-      arg("grid") = py::none(),
+      arg("grid") = py::none(), arg("payload") = py::none(),
       "The servos' currents (A), power (W) and the supply's, the wiring's voltage drops and the\n"
-      "battery's life along the task: armcap power ROBOT TASK --json, as a dict.");
+      "battery's life along the task: armcap power ROBOT TASK --json, as a dict. payload (kg or\n"
+      "\"250 g\"): carried in place of the task's.");
 
   m.def(
       "thermal",
@@ -314,9 +329,7 @@ void add_analyses(py::module_& m) {
         }
         if (const auto text = optional_text(duration, "duration"))
           options.run.duration = parse_duration_argument(*text, "duration");
-        std::optional<double> kg;
-        if (const auto text = optional_text(payload, "payload"))
-          kg = parse_payload_argument(*text, "payload");
+        const std::optional<double> kg = payload_option(payload);
         const std::optional<std::string> csv = optional_path(out, "out"),
                                          plot = optional_path(svg, "svg");
         options.trace = csv || plot;
@@ -383,9 +396,7 @@ void add_analyses(py::module_& m) {
          const py::object& grid, const py::object& kinematic, const py::object& out) {
         const auto r = robot_argument(robot);
         const auto t = task_argument(task, &r->robot);
-        std::optional<double> kg;
-        if (const auto text = optional_text(payload, "payload"))
-          kg = parse_payload_argument(*text, "payload");
+        const std::optional<double> kg = payload_option(payload);
         TimingOptions options;
         if (!grid.is_none())
           options.grid_points = static_cast<int>(integer_option(grid, "grid", 3, kMaxGridPoints));
@@ -520,9 +531,11 @@ void add_analyses(py::module_& m) {
   m.def(
       "report",
       [](const py::object& robot, const py::object& task, const py::object& out_dir,
-         const py::object& objective, const py::object& timing, const py::object& grid) {
+         const py::object& objective, const py::object& timing, const py::object& grid,
+         const py::object& payload) {
         const auto r = robot_argument(robot);
         const auto t = task_argument(task, &r->robot);
+        const Task carried = task_carrying(t->task, payload_option(payload));
         const std::string dir = path_text(out_dir, "out_dir");
         ReportSettings settings;
         settings.objective =
@@ -532,16 +545,17 @@ void add_analyses(py::module_& m) {
         settings.timing = c.options();
         return answered([&] {
           const Report report =
-              build_report(r->robot, t->task, r->catalog_to_choose_from(), settings);
+              build_report(r->robot, carried, r->catalog_to_choose_from(), settings);
           write_report(report, dir);
           return report_json(report);
         });
       },
       arg("robot"), arg("task"), arg("out_dir"), py::kw_only(), arg("objective") = "mass",
-      arg("timing") = "task", arg("grid") = py::none(),
+      arg("timing") = "task", arg("grid") = py::none(), arg("payload") = py::none(),
       "Writes the design report (report.md, report.json and SVG plots) into out_dir and returns\n"
       "report.json's dict: armcap report ROBOT TASK --out DIR. objective: the servos' choice,\n"
-      "\"mass\", \"cost\" or \"margin\"; timing, grid as payload's.");
+      "\"mass\", \"cost\" or \"margin\"; timing, grid as payload's; payload (kg or \"250 g\") in\n"
+      "place of the task's.");
 }
 
 }  // namespace armcap::python

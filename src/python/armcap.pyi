@@ -200,6 +200,7 @@ def payload(
     region: Literal["task", "limits"] = "task",
     scales: Sequence[float] | str | None = None,
     for_payload: Quantity | None = None,
+    payload: Quantity | None = None,
 ) -> Document:
     """armcap payload ROBOT TASK --json: the largest payload along the task's motion (kg)."""
 
@@ -211,6 +212,7 @@ def size(
     time_scale: float = 1.0,
     timing: Timing = "task",
     grid: int | None = None,
+    payload: Quantity | None = None,
 ) -> Document:
     """armcap size ROBOT TASK --json: each joint's servo from the catalog."""
 
@@ -221,6 +223,7 @@ def power(
     time_scale: float = 1.0,
     timing: Timing = "task",
     grid: int | None = None,
+    payload: Quantity | None = None,
 ) -> Document:
     """armcap power ROBOT TASK --json: currents (A), power (W), wiring and battery."""
 
@@ -316,6 +319,7 @@ def report(
     objective: Objective = "mass",
     timing: Timing = "task",
     grid: int | None = None,
+    payload: Quantity | None = None,
 ) -> Document:
     """armcap report ROBOT TASK --out DIR: writes the report, returns report.json's dict."""
 

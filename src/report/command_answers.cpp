@@ -563,7 +563,7 @@ nlohmann::json power_document(const PowerAnswer& a) {
 ThermalAnswer thermal_answer(const Robot& robot, Task task, const ActuatorCatalog& catalog,
                              const ThermalOptions& options, const MotionChoice& timing,
                              std::optional<double> payload_kg) {
-  if (payload_kg) task.payload.body.mass = *payload_kg;
+  task = task_carrying(task, payload_kg);
   ThermalAnswer a{robot, task, timing, chosen_motion(robot, task, timing, catalog), {}};
   a.result = in_file(task.file,
                      [&] { return thermal_analysis(robot, a.task, a.samples, catalog, options); });
@@ -717,6 +717,7 @@ PayloadAnswer payload_answer(std::shared_ptr<const PayloadProblem> problem,
     throw ArgumentError(
         "method", quoted_value(query.method) + " is not one of exact, increment, paper, optimize");
   }
+  if (query.utilization_at) utilization(*query.utilization_at);
   return a;
 }
 
@@ -738,6 +739,7 @@ nlohmann::json payload_document(const PayloadAnswer& a) {
                         {"payload_com", vector_json(p.task.payload.body.com)}};
   std::visit([&](const auto& r) { out.update(payload_json(p, r)); }, a.result);
   if (a.utilization_payload_kg) {
+    out["utilization_payload_kg"] = *a.utilization_payload_kg;
     out["joints"] = utilization_json(p, a.utilization);
     out["t"] = vector_json(p.samples.t);
   }

@@ -15,15 +15,6 @@
 
 namespace armcap {
 
-Task task_carrying(const Task& task, double kg) {
-  Task out = task;
-  RigidBody& body = out.payload.body;
-  body.inertia =
-      body.mass > 0.0 ? Eigen::Matrix3d(body.inertia * (kg / body.mass)) : Eigen::Matrix3d::Zero();
-  body.mass = kg;
-  return out;
-}
-
 Task holding_task(const Task& task, const JointVector& pose, const Payload& unit, double kg) {
   Task hold = task;
   hold.trajectory = TrajectorySpec{};

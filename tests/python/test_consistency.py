@@ -405,3 +405,38 @@ def test_one_sag_in_spec_and_accuracy(armcap, robot):
         return
     loaded = armcap.accuracy(robot, q=held["pose"], payload=held["kg"])
     assert loaded["sag"]["lifting"]["tool_m"] <= held["tolerance_m"]
+
+
+@pytest.mark.parametrize("robot,task", PAIRS, ids=IDS)
+def test_a_payload_given_is_the_task_written_with_it(armcap, tmp_path, robot, task):
+    # "Can it carry 250 g": --payload on an analysis, or the mass written in the task, is one
+    # question with one answer, to the bit.
+    kg = 0.25
+    written, original = task_variant(tmp_path, task, mass=kg), task
+
+    def answer(analysis, task, **kwargs):
+        try:
+            return getattr(armcap, analysis)(robot, task, **kwargs)
+        except (armcap.NoAnswer, armcap.InputError) as e:  # refused alike, naming its file
+            return type(e).__name__ + ": " + str(e).replace(written, original)
+
+    for analysis in ("size", "power", "thermal", "timing"):
+        assert answer(analysis, task, payload=kg) == answer(analysis, written), analysis
+    # payload's limit depends on no mass given; its utilization table is the one at that mass.
+    limit = answer("payload", task)
+    shown = answer("payload", task, payload=f"{kg * 1000} g")
+    if isinstance(limit, str):
+        assert shown == limit
+        return
+    assert shown["payload_kg"] == limit["payload_kg"]
+    # Written in the task, the mass is where a wired supply's fixed point starts: it settles on
+    # the same limit within its tolerance (kOperatingPointTolerance, 1e-9 of the payload between
+    # its last two rounds); without wiring there is no fixed point, and the limit is one number.
+    from_written = answer("payload", written)["payload_kg"]
+    power = answer("power", task)
+    if not isinstance(power, str) and power["bus"]["segments"]:
+        assert from_written == pytest.approx(limit["payload_kg"], rel=1e-9)
+    else:
+        assert from_written == limit["payload_kg"]
+    assert shown["utilization_payload_kg"] == kg
+    assert shown["joints"] != limit["joints"]

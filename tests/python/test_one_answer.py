@@ -17,6 +17,7 @@ TABLE8_ROW1 = "robots/tasks/cardoso_table8_link2.json"
 TABLE8_ROW2 = "robots/tasks/cardoso_table8_link3.json"
 PICK_PLACE = "robots/tasks/sainsmart_pick_place.json"
 SO101_12V_LIFT = "robots/tasks/so101_12v_lift_hold_lower.json"
+SO101_PICK_PLACE = "robots/tasks/so101_pick_place.json"
 
 # (name, function, positional arguments, keywords, the program's arguments)
 CASES = [
@@ -33,7 +34,13 @@ CASES = [
      {"method": "optimize", "scales": [0.5, 1, 2], "for_payload": "100 g"},
      ["payload", SAINSMART, PICK_PLACE, "--method", "optimize", "--scales", "0.5,1,2",
       "--for-payload", "100 g"]),
+    ("payload's utilization at a payload", "payload", (SO101, SO101_PICK_PLACE),
+     {"payload": "250 g"}, ["payload", SO101, SO101_PICK_PLACE, "--payload", "250 g"]),
     ("size", "size", (SAINSMART, PICK_PLACE), {}, ["size", SAINSMART, PICK_PLACE]),
+    ("size with a payload", "size", (SO101, SO101_PICK_PLACE), {"payload": 0.25},
+     ["size", SO101, SO101_PICK_PLACE, "--payload", "0.25"]),
+    ("power with a payload", "power", (SO101, SO101_PICK_PLACE), {"payload": "250 g"},
+     ["power", SO101, SO101_PICK_PLACE, "--payload", "250 g"]),
     ("size margin", "size", (SO101_12V, SO101_12V_LIFT), {"objective": "margin"},
      ["size", SO101_12V, SO101_12V_LIFT, "--objective", "margin"]),
     ("power", "power", (OMX, "robots/tasks/open_manipulator_x_battery.json"), {},

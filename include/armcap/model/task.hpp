@@ -131,6 +131,11 @@ struct Task {
   std::optional<double> ambient_temperature;
 };
 
+/// The task carrying `kg` of its payload's shape (its centre of mass; its inertia in proportion,
+/// none where it gives no mass), or the task as it is where `kg` is not given: every analysis's
+/// `--payload`, and the operating point's rounds.
+Task task_carrying(const Task& task, std::optional<double> kg);
+
 /// The air the task runs in (°C): the task's, else the robot's (`robot_ambient`), else 25 °C.
 inline double ambient_temperature(const Task& task, std::optional<double> robot_ambient) {
   return task.ambient_temperature.value_or(robot_ambient.value_or(kDefaultAmbientCelsius));

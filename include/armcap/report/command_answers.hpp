@@ -214,6 +214,9 @@ struct PayloadQuery {
   std::string method = "exact";  // paper, increment, exact, optimize
   std::optional<PaperReading> reading;
   MotionChoice timing;
+  /// The mass (kg) the joints' utilization is shown at, for every method, in place of the
+  /// limit found (exact, optimize): the limit itself never depends on a mass given.
+  std::optional<double> utilization_at;
   OptimizeSettings optimize;
 };
 struct PayloadAnswer {
@@ -221,7 +224,8 @@ struct PayloadAnswer {
   MotionChoice timing;
   std::shared_ptr<const PayloadProblem> problem;
   std::variant<PaperPayload, IncrementPayload, ExactPayload, OptimizePayload> result;
-  /// exact and optimize: every joint along the motion at the payload found.
+  /// exact and optimize: every joint along the motion at the payload found, or (every method)
+  /// at the query's utilization_at.
   std::optional<double> utilization_payload_kg;
   std::vector<JointUtilization> utilization;
 };

@@ -20,10 +20,6 @@
 
 namespace armcap {
 
-/// The task carrying `kg` of its payload's shape (its inertia in proportion; a point mass where
-/// it gives no mass).
-Task task_carrying(const Task& task, double kg);
-
 /// Whether the task's supply (else the robot's) gives wiring whose voltage drop the analyses
 /// must follow: an output resistance or a daisy chain.
 bool supply_is_wired(const Robot& robot, const Task& task);
