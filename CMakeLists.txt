@@ -65,7 +65,7 @@ set(ARMCAP_COMMON_HEADERS <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp>)
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/armcap/version.hpp @ONLY)
 
 # ---- library -------------------------------------------------------------
-# One folder a layer (README, "Code map"); src/cli and src/bench are programs, not library.
+# One folder a layer (docs/code-map.md); src/cli and src/bench are programs, not library.
 # Each pair of neighbouring layers compiles as one unity translation unit: the same Eigen,
 # nlohmann-json and standard-library templates are then instantiated and optimized once a group
 # instead of once a file (which halved the layers' compile time) or once a layer (10 CPU-s more
@@ -164,9 +164,9 @@ if(ARMCAP_BUILD_BENCH AND orocos_kdl_FOUND)
   endforeach()
 endif()
 if(ARMCAP_BUILD_BENCH)
-  # Every `$ armcap ...` example of the README, run and compared with the output it shows, with
-  # the Release programs (as the engine agreements are).
-  add_test(NAME "README examples"
+  # Every `$ armcap ...` example of the README and of the manual (docs/), run and compared with
+  # the output it shows, with the Release programs (as the engine agreements are).
+  add_test(NAME "README and manual examples"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check-readme $<TARGET_FILE:armcap_cli>)
   # A sweep asked for more threads than a 4 GiB address space holds (each reserves an 8 MiB
   # stack) runs on those it gets, with the bytes of one thread's run. Here, not in the suite: a

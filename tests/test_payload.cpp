@@ -353,7 +353,7 @@ TEST_CASE("payload command: the paper's figure, the exact answer, and errors") {
   CHECK(r.output.find("\"m_lim_kg\": 0.5798") != std::string::npos);
   r = run_cli("--json payload " + robot + " " + row2 + " --method paper");
   CHECK(r.output.find("\"m_lim_kg\": 0.6298") != std::string::npos);
-  // The row-1 reading on row 2 does not give the printed figure (the README says why).
+  // The row-1 reading on row 2 does not give the printed figure (docs/payload.md says why).
   r = run_cli("--json payload " + robot + " " + row2 + " --method paper --reading as-printed");
   CHECK(r.output.find("\"m_lim_kg\": 0.6298") == std::string::npos);
 

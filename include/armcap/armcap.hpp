@@ -1,5 +1,5 @@
 #pragma once
-// Everything the armcap library offers, layer by layer from the bottom (README, "Code map"). A
+// Everything the armcap library offers, layer by layer from the bottom (docs/code-map.md). A
 // program that links armcap::armcap may include this one header; the library's own files
 // include only the headers they use.
 

@@ -324,10 +324,11 @@ void check_quantity_range(double v, Dimension d) {
     return std::string(buf);
   };
   const std::string range = r.smallest > 0.0 ? "0 or " + g(r.smallest) + unit + " to " : "up to ";
-  throw std::invalid_argument(g(v) + unit + " is outside the accepted range of " +
-                              dimension_phrase(d) + ": " + range + g(r.largest) + unit +
-                              " in magnitude (see \"Accepted ranges\" in the README); check the "
-                              "unit");
+  throw std::invalid_argument(
+      g(v) + unit + " is outside the accepted range of " + dimension_phrase(d) + ": " + range +
+      g(r.largest) + unit +
+      " in magnitude (see \"Accepted ranges\" in docs/file-formats.md); check the "
+      "unit");
 }
 
 ParsedQuantity parse_quantity_text(std::string_view text) {
@@ -363,11 +364,11 @@ ParsedQuantity parse_quantity_text(std::string_view text) {
   if (!std::isfinite(q.si_value)) {
     char most[32];
     std::snprintf(most, sizeof most, "%g", quantity_range(q.dimension).largest);
-    throw std::invalid_argument(quoted_value(s) + " is outside the accepted range of " +
-                                dimension_phrase(q.dimension) + ": up to " + most + " " +
-                                std::string(si_unit(q.dimension)) +
-                                " in magnitude (see \"Accepted ranges\" in the README); check "
-                                "the unit");
+    throw std::invalid_argument(
+        quoted_value(s) + " is outside the accepted range of " + dimension_phrase(q.dimension) +
+        ": up to " + most + " " + std::string(si_unit(q.dimension)) +
+        " in magnitude (see \"Accepted ranges\" in docs/file-formats.md); check "
+        "the unit");
   }
   check_quantity_range(q.si_value, q.dimension);
   if (q.dimension == Dimension::Temperature && q.si_value < kAbsoluteZeroCelsius)

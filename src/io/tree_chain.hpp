@@ -1,7 +1,7 @@
 #pragma once
 // One serial chain of a tree of links, in urdfdom's model of it: a URDF as urdfdom reads it, or
 // an MJCF's compiled bodies put in the same form (mjcf_file.cpp). The chain's rules are the
-// file format's README sections "URDF robots" and "MJCF robots".
+// file formats of docs/urdf.md and docs/mjcf.md.
 
 #include <urdf_model/model.h>
 

@@ -196,10 +196,10 @@ void check_joint_limits(const Robot& robot, const TrajectorySpec& spec, Trajecto
                    why + " (\"allow_outside_limits\": true analyses such a motion anyway)");
 }
 
-// A motion whose speed or acceleration is beyond what armcap computes with (README, "Accepted
-// ranges": 10⁴ rad/s, 10⁷ rad/s²; 10³ m/s, 10⁵ m/s²) has no answer: no servo moves so, and the
-// torques, currents and powers of such a motion would be numbers without meaning (10²² A from
-// durations of 1 µs). Without a robot every joint is taken as revolute.
+// A motion whose speed or acceleration is beyond what armcap computes with (docs/file-formats.md,
+// "Accepted ranges": 10⁴ rad/s, 10⁷ rad/s²; 10³ m/s, 10⁵ m/s²) has no answer: no servo moves so,
+// and the torques, currents and powers of such a motion would be numbers without meaning (10²² A
+// from durations of 1 µs). Without a robot every joint is taken as revolute.
 void check_rates_in_range(const Robot* robot, const TrajectorySamples& out) {
   for (Eigen::Index j = 0; j < out.qd.rows(); ++j) {
     const bool prismatic = robot && robot->joint(static_cast<int>(j)).type == JointType::Prismatic;

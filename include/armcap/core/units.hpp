@@ -54,7 +54,7 @@ std::vector<std::string> accepted_units(Dimension d);
 /// The magnitudes a quantity may have where it enters armcap (files and the command line): at
 /// most `largest`, and either zero or at least `smallest` (SI units). Outside them a number is a
 /// unit mistake or a typo; inside them every analysis stays finite, however the values combine
-/// (README, "Accepted ranges").
+/// (docs/file-formats.md, "Accepted ranges").
 struct QuantityRange {
   double smallest;
   double largest;

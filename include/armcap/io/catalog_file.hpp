@@ -1,5 +1,5 @@
 #pragma once
-// Reading actuator-catalog files (format: README, "File formats"). Every error is an InputError
+// Reading actuator-catalog files (format: docs/file-formats.md). Every error is an InputError
 // naming the file and the JSON Pointer of the value.
 
 #include <string>

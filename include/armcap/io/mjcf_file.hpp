@@ -42,8 +42,8 @@ RobotDescription mjcf_description(const std::string& path, const std::string& te
 inline constexpr const char* kMjcfOverlayMark = "armcap overlay";
 
 /// The JSON of an MJCF file's armcap overlay: the text from the first "{" of the first comment
-/// that opens with kMjcfOverlayMark to the comment's end, as robot_to_mjcf writes it (README,
-/// "MJCF robots"); std::nullopt when the file has none.
+/// that opens with kMjcfOverlayMark to the comment's end, as robot_to_mjcf writes it
+/// (docs/mjcf.md); std::nullopt when the file has none.
 std::optional<std::string> mjcf_armcap_overlay(const std::string& text);
 
 /// The robot as an MJCF document MuJoCo compiles and simulates: a body per joint (link1..linkN)

@@ -41,7 +41,7 @@ RobotDescription urdf_description(const std::string& path, const std::string& te
                                   const UrdfChain& chain, std::vector<std::string>* warnings);
 
 /// The text of the URDF's `<armcap>` element, a child of `<robot>` that other URDF readers
-/// ignore: the JSON of an overlay (README, "URDF robots") without "urdf", which names the file
+/// ignore: the JSON of an overlay (docs/urdf.md) without "urdf", which names the file
 /// itself. Written by robot_to_urdf so that the file reads back as the robot it was (its tip,
 /// actuators, gravity, supply). std::nullopt when the file has none. `text` is the file's.
 std::optional<std::string> urdf_armcap_element(const std::string& path, const std::string& text);

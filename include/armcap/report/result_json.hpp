@@ -1,6 +1,6 @@
 #pragma once
 // Every analysis result as JSON, in one place: the payload methods, the sizing and the design
-// report write their keys here (README, "JSON output"), SI units and radians throughout.
+// report write their keys here (docs/commands.md), SI units and radians throughout.
 
 #include <nlohmann/json_fwd.hpp>
 #include <vector>
