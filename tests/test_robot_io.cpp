@@ -7,6 +7,8 @@
 #include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/task_file.hpp"
+#include "armcap/sizing/power.hpp"
+#include "armcap/trajectory/trajectory.hpp"
 #include "support.hpp"
 
 using namespace armcap;
@@ -456,4 +458,60 @@ TEST_CASE("rule: a supply has a voltage, a current limit in A and a capacity in 
   // when the robot is read, not by the first command that runs it.
   doc["supply"] = json::parse(R"({"voltage": "12 V"})");
   check_robot_error(doc, "/supply/voltage", "a 12.00 V supply is outside the voltages \"MG996R\"");
+}
+
+TEST_CASE("a hold in a trapezoid timed by its limits lasts the hold_time it states") {
+  ScratchDir dir;
+  const Robot robot = load_robot(dir.write_json("r.json", base_robot()), &bundled_catalog());
+  // 90° out, held, 90° back, held again, at 1 rad/s and 2 rad/s²: each move π/2 rad takes
+  // d/v + v/a = 1.5708 + 0.5 s (π/2 > v²/a = 0.5 rad, so the trapezoid reaches its speed).
+  json task = base_task();
+  task["trajectory"] = json::parse(R"({
+    "profile": "trapezoidal", "max_velocity": "1 rad/s", "max_acceleration": "2 rad/s^2",
+    "waypoints": [["0 deg", "0 deg"], ["90 deg", "0 deg"], ["90 deg", "0 deg"],
+                  ["0 deg", "0 deg"], ["0 deg", "0 deg"]]})");
+  const double move = kPi / 2 / 1.0 + 1.0 / 2.0;
+  task["trajectory"]["hold_time"] = "1 s";
+  CHECK(sample_trajectory(load_task(dir.write_json("t1.json", task), &robot).trajectory, &robot)
+            .duration == doctest::Approx(2 * move + 2.0).epsilon(1e-12));
+  task["trajectory"]["hold_time"] = json::array({"1 s", "250 ms"});
+  CHECK(sample_trajectory(load_task(dir.write_json("t2.json", task), &robot).trajectory, &robot)
+            .duration == doctest::Approx(2 * move + 1.25).epsilon(1e-12));
+  // Without it a hold is a moment (kUnstatedHold), so the motion is the two moves.
+  task["trajectory"].erase("hold_time");
+  CHECK(sample_trajectory(load_task(dir.write_json("t3.json", task), &robot).trajectory, &robot)
+            .duration == doctest::Approx(2 * move + 2 * kUnstatedHold).epsilon(1e-12));
+  // One length a hold, or one for all; only where the limits time the motion.
+  task["trajectory"]["hold_time"] = json::array({"1 s"});
+  check_task_error(task, "/trajectory/hold_time", "must have 2 elements, got 1");
+  json timed = base_task();
+  timed["trajectory"]["hold_time"] = "1 s";
+  check_task_error(timed, "/trajectory/hold_time", "with \"durations\" a hold lasts its own");
+  json none = base_task();
+  none["trajectory"] = task["trajectory"];
+  none["trajectory"]["waypoints"] = json::parse(R"([["0 deg", "0 deg"], ["90 deg", "0 deg"]])");
+  none["trajectory"]["hold_time"] = "1 s";
+  check_task_error(none, "/trajectory/hold_time", "has no hold to time");
+}
+
+TEST_CASE("an inline servo's missing figure is reported against the robot file that defines it") {
+  // The entry is the robot file's, not the catalog's: the message names that file and the
+  // entry's JSON Pointer.
+  ScratchDir dir;
+  json doc = base_robot();
+  doc["joints"][1]["actuator"] = json::parse(
+      R"({"name": "MyServo", "vendor": "me", "voltage": "6 V", "stall_torque": "1 N*m",
+          "no_load_speed": "6 rad/s"})");
+  const std::string file = dir.write_json("robot.json", doc);
+  const ActuatorCatalog& catalog = bundled_catalog();
+  const Robot robot = load_robot(file, &catalog);
+  const Task task = load_task(dir.write_json("task.json", base_task()), &robot);
+  check_input_error(
+      [&] { power_analysis(robot, task, sample_trajectory(task.trajectory, &robot), catalog); },
+      "/joints/1/actuator", "joint 2 (elbow): actuator \"MyServo\" has no stall_current");
+  try {
+    power_analysis(robot, task, sample_trajectory(task.trajectory, &robot), catalog);
+  } catch (const InputError& e) {
+    CHECK(e.file() == file);
+  }
 }

@@ -11,9 +11,11 @@
 #include <random>
 #include <sstream>
 
+#include "armcap/dynamics/crba.hpp"
 #include "armcap/dynamics/model.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/dynamics/robot_lint.hpp"
+#include "armcap/io/catalog_file.hpp"
 #include "armcap/io/robot_file.hpp"
 #include "armcap/io/urdf_file.hpp"
 #include "armcap/kinematics/kinematics.hpp"
@@ -405,4 +407,53 @@ TEST_CASE("lint: placeholder efforts and velocities the actuators replace (the b
   CHECK(std::count_if(bare.begin(), bare.end(), [](const std::string& w) {
           return w.find("every joint has the effort limit 10.000 N·m") != std::string::npos;
         }) == 1);
+}
+
+TEST_CASE("overlay: a servo swapped on a URDF whose link masses include the servos drawn") {
+  // The small arm drawn with an MG996R (55 g) at j2, given a DS3218 (60 g): the link before j2
+  // takes the 5 g difference as a point mass at j2's origin, 0.1 m out from j1's vertical axis.
+  // j1's inertia grows by m·r² = 0.005 · 0.1² = 5e-5 kg·m²; j2's axis runs through the point,
+  // so nothing else moves.
+  ScratchDir dir;
+  dir.write("arm.urdf", kSmallArm);
+  const ActuatorCatalog catalog = load_catalog(test::source_path("robots/actuators.json"));
+  const std::string same = R"({"schema": "armcap.robot/1", "name": "small", "urdf": "arm.urdf",
+    "actuators": {"j1": "MG996R", "j2": "DS3218"})";
+  const Robot drawn = load_robot(dir.write("drawn.json", same + "}"), &catalog);
+  const Robot swapped = load_robot(
+      dir.write("swapped.json", same + R"(, "actuators_in_link_masses": {"j2": "MG996R"}})"),
+      &catalog);
+  CHECK(swapped.joint(0).link.mass == doctest::Approx(0.2 + 0.005).epsilon(1e-15));
+  CHECK(swapped.joint(1).link.mass == drawn.joint(1).link.mass);
+  const auto mass_matrix = [](const Robot& r) {
+    const DynamicsModel model(r);
+    DynamicsData data;
+    JointMatrix M;
+    crba(model, data, JointVector::Zero(2), M);
+    return M;
+  };
+  const JointMatrix dM = mass_matrix(swapped) - mass_matrix(drawn);
+  CHECK(dM(0, 0) == doctest::Approx(0.005 * 0.1 * 0.1).epsilon(1e-12));
+  CHECK(std::abs(dM(0, 1)) < 1e-15);
+  CHECK(std::abs(dM(1, 1)) < 1e-15);
+  // One name for every joint: j1's servo sits on the base, so only j2's swap shows.
+  const Robot all = load_robot(
+      dir.write("all.json", same + R"(, "actuators_in_link_masses": "MG996R"})"), &catalog);
+  CHECK(all.joint(0).link.mass == swapped.joint(0).link.mass);
+  // A swap it cannot make is refused where it is written.
+  check_input_error(
+      [&] {
+        load_robot(dir.write("bare.json", R"({"schema": "armcap.robot/1", "name": "small",
+          "urdf": "arm.urdf", "actuators": {"j1": "MG996R"},
+          "actuators_in_link_masses": {"j2": "MG996R"}})"),
+                   &catalog);
+      },
+      "/actuators_in_link_masses/j2", "has no actuator in place of it");
+  check_input_error(
+      [&] {
+        load_robot(dir.write("excluded.json", same + R"(, "link_masses_include_actuators": false,
+          "actuators_in_link_masses": "MG996R"})"),
+                   &catalog);
+      },
+      "/actuators_in_link_masses", "is false");
 }

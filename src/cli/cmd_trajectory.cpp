@@ -88,7 +88,9 @@ void add_trajectory_command(CLI::App& app, const GlobalOptions& global, Action& 
       "every waypoint, timed by \"durations\" or by \"max_velocity\" and \"max_acceleration\"), "
       "spline (one cubic spline through all waypoints, continuous velocity and acceleration) and "
       "mstraj (Corke's: linear segments through the via points joined by parabolic blends of "
-      "\"blend_time\", continuous velocity). A repeated waypoint holds.\n\n"
+      "\"blend_time\", continuous velocity). A repeated waypoint holds: for its segment's "
+      "duration, or, timed by the limits, for \"hold_time\" (one value, or one per hold; default 1 "
+      "ms). Every field: docs/file-formats.md.\n\n"
       "Example (seed 001, Table 8 row 1):\n"
       "  armcap trajectory robots/tasks/cardoso_table8_link2.json");
   cmd->callback([&run, &global, o] { run = [&global, o] { return run_trajectory(*o, global); }; });

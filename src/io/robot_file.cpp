@@ -15,6 +15,7 @@
 #include "armcap/io/json_values.hpp"
 #include "armcap/io/mjcf_file.hpp"
 #include "armcap/io/urdf_file.hpp"
+#include "armcap/model/actuator_masses.hpp"
 #include "armcap/model/supply_voltage.hpp"
 #include "armcap/model/supply_wiring.hpp"
 #include "io/bam_friction.hpp"
@@ -127,6 +128,8 @@ void set_actuator(JointDescription& j, const JsonNode& node, CatalogSource& cata
   } else {
     j.actuator = detail::actuator(node);
     j.actuator_inline = true;
+    j.actuator_file = node.file();
+    j.actuator_pointer = node.path();
   }
 }
 
@@ -270,6 +273,44 @@ Robot with_supply_checked(Robot robot, const std::string& path, const CatalogSou
   return robot;
 }
 
+// "actuators_in_link_masses": the servo the file's link masses were drawn with (one catalog name
+// or inline entry for every joint with an actuator, or an object of joint name: servo), where
+// the overlay's actuator replaces it. Each joint's change of servo mass (kg), to be fixed where
+// the servo sits (with_masses_at_joints): its new servo's mass less the one drawn.
+template <class PerJoint>
+std::vector<double> swapped_servo_masses(const JsonNode& root, RobotDescription& d,
+                                         CatalogSource& catalogs, const PerJoint& per_joint) {
+  std::vector<double> swapped(d.joints.size(), 0.0);
+  const auto given = root.find("actuators_in_link_masses");
+  if (!given) return swapped;
+  if (!d.link_masses_include_actuators)
+    given->fail(
+        "names the servos the link masses include, but \"link_masses_include_actuators\" "
+        "is false: the servos' own masses are added instead");
+  const auto swap = [&](JointDescription& j, const JsonNode& node) {
+    JointDescription drawn;
+    set_actuator(drawn, node, catalogs);
+    if (!j.actuator)
+      node.fail("joint " + quoted_value(j.name) +
+                " has no actuator in place of it (give it one in \"actuators\")");
+    for (const Actuator* a : {&*drawn.actuator, &*j.actuator})
+      if (!a->mass) node.fail("a servo swap needs both servos' masses; " + a->name + " gives none");
+    const auto k = static_cast<std::size_t>(&j - d.joints.data());
+    swapped[k] = *j.actuator->mass - *drawn.actuator->mass;
+    if (k > 0 && d.joints[k - 1].link.mass + swapped[k] <= 0.0)
+      node.fail("the link before joint " + quoted_value(j.name) + " (" +
+                fixed(d.joints[k - 1].link.mass, 4) + " kg) is lighter than the " +
+                fixed(-swapped[k], 4) + " kg the swap takes out");
+  };
+  if (given->json().is_object() && !given->json().contains("name")) {
+    per_joint("actuators_in_link_masses", "servo", swap);
+  } else {
+    for (JointDescription& j : d.joints)
+      if (j.actuator) swap(j, *given);
+  }
+  return swapped;
+}
+
 // A URDF's or an MJCF's chain, from the file's path and text (urdf_description,
 // mjcf_description).
 using TreeReader = RobotDescription (*)(const std::string&, const std::string&, const UrdfChain&,
@@ -340,11 +381,13 @@ Robot overlaid_tree(const JsonNode& root, std::initializer_list<std::string_view
   }
   if (const auto m = root.find("link_masses_include_actuators"))
     d.link_masses_include_actuators = m->boolean();
+  const std::vector<double> swapped = swapped_servo_masses(root, d, catalogs, per_joint);
   if (const auto s = root.find("supply")) d.supply = detail::supply(*s);
   if (const auto a = root.find("ambient_temperature"))
     d.ambient_temperature = detail::ambient_temperature(*a);
   if (const auto c = root.find("claims")) d.claims = detail::maker_claims(*c);
-  return with_supply_checked(built(std::move(d), path), path, catalogs);
+  return with_supply_checked(with_masses_at_joints(built(std::move(d), path), swapped), path,
+                             catalogs);
 }
 
 // An overlay robot file names a URDF or an MJCF file (`key`) and adds what the vendor's file
@@ -367,13 +410,14 @@ Robot load_overlay(const JsonNode& root, const std::string& key, const std::stri
     file_node.fail("names " + quoted_value(tree) + ", which " +
                    (detail::path_exists(tree) ? "is not a regular file" : "does not exist"));
   }
-  return overlaid_tree(root,
-                       {"schema", "name", "source", key, "tip", "base", "frozen", "actuators",
-                        "armature", "inertia", "tool", "payload_frame", "gravity", "supply",
-                        "ambient_temperature", "link_masses_include_actuators", "claims", "kp"},
-                       tree, detail::read_input_file(tree, "XML"),
-                       mjcf ? TreeReader{&mjcf_description} : TreeReader{&urdf_description}, path,
-                       catalogs, given, warnings);
+  return overlaid_tree(
+      root,
+      {"schema", "name", "source", key, "tip", "base", "frozen", "actuators", "armature", "inertia",
+       "tool", "payload_frame", "gravity", "supply", "ambient_temperature",
+       "link_masses_include_actuators", "actuators_in_link_masses", "claims", "kp"},
+      tree, detail::read_input_file(tree, "XML"),
+      mjcf ? TreeReader{&mjcf_description} : TreeReader{&urdf_description}, path, catalogs, given,
+      warnings);
 }
 
 // A tree file's own overlay, `json`, as `convert --to urdf` and `--to mjcf` write it (an <armcap>
@@ -386,11 +430,12 @@ Robot own_overlay(const std::string& path, const std::string& text, const std::s
   const JsonNode root(doc, label);
   detail::expect_schema(root, kRobotSchema);
   CatalogSource catalogs(path, catalog);
-  return overlaid_tree(root,
-                       {"schema", "name", "source", "tip", "base", "frozen", "actuators",
-                        "armature", "inertia", "tool", "payload_frame", "gravity", "supply",
-                        "ambient_temperature", "link_masses_include_actuators", "claims", "kp"},
-                       path, text, read, path, catalogs, chain, warnings);
+  return overlaid_tree(
+      root,
+      {"schema", "name", "source", "tip", "base", "frozen", "actuators", "armature", "inertia",
+       "tool", "payload_frame", "gravity", "supply", "ambient_temperature",
+       "link_masses_include_actuators", "actuators_in_link_masses", "claims", "kp"},
+      path, text, read, path, catalogs, chain, warnings);
 }
 
 // A URDF, read once, that may carry its own overlay in an <armcap> element.

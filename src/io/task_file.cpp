@@ -94,10 +94,27 @@ void check_sampling_plan(const JsonNode& node, const TrajectorySpec& t, const Jo
   }
 }
 
+// "hold_time": one length for every hold, or one per hold in order (a hold: a segment between
+// two equal waypoints).
+std::vector<double> hold_times(const JsonNode& node, const std::vector<std::vector<double>>& wps) {
+  std::size_t holds = 0;
+  for (std::size_t s = 0; s + 1 < wps.size(); ++s) holds += wps[s] == wps[s + 1] ? 1 : 0;
+  if (holds == 0)
+    node.fail(
+        "the trajectory has no hold to time (a hold is a waypoint repeated: two equal "
+        "waypoints in a row)");
+  if (!node.json().is_array()) return {detail::positive(node, Dimension::Time)};
+  node.expect_array(holds, holds);
+  std::vector<double> out;
+  for (std::size_t k = 0; k < holds; ++k)
+    out.push_back(detail::positive(node.at(k), Dimension::Time));
+  return out;
+}
+
 TrajectorySpec trajectory(const JsonNode& node, JointContext& ctx) {
   node.expect_object({"space", "profile", "waypoints", "durations", "max_velocity",
                       "max_acceleration", "samples_per_segment", "dt", "initial_joints",
-                      "wrist_pitch", "blend_time", "velocities", "accelerations"});
+                      "wrist_pitch", "blend_time", "hold_time", "velocities", "accelerations"});
   TrajectorySpec t;
   if (const auto s = node.find("space"))
     t.space = detail::choice(*s, {"joint", "cartesian"}) == "joint" ? TrajectorySpace::Joint
@@ -168,7 +185,12 @@ TrajectorySpec trajectory(const JsonNode& node, JointContext& ctx) {
         per_joint_list(*vmax, ctx, Dimension::AngularVelocity, Dimension::LinearVelocity, true);
     t.max_acceleration = per_joint_list(*amax, ctx, Dimension::AngularAcceleration,
                                         Dimension::LinearAcceleration, true);
+    if (const auto h = node.find("hold_time")) t.hold_time = hold_times(*h, t.waypoints);
   } else {
+    if (const auto h = node.find("hold_time"))
+      h->fail(
+          "applies to a trapezoid timed by max_velocity and max_acceleration; with "
+          "\"durations\" a hold lasts its own segment's duration");
     const JsonNode d = node.at("durations");
     d.expect_array(segments, segments);
     for (std::size_t s = 0; s < segments; ++s)

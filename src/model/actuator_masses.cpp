@@ -18,14 +18,23 @@ void add_point_mass(RigidBody& body, double mass, const Eigen::Vector3d& at) {
 
 }  // namespace
 
-Robot with_actuator_masses(const Robot& robot, const std::vector<const Actuator*>& actuators) {
+Robot with_masses_at_joints(const Robot& robot, const std::vector<double>& masses) {
   RobotDescription d = robot.description();
   for (int j = 1; j < robot.dof(); ++j) {
-    const Actuator* a = actuators[static_cast<std::size_t>(j)];
-    if (!a || !a->mass) continue;
-    add_point_mass(d.joints[static_cast<std::size_t>(j - 1)].link, *a->mass,
-                   robot.placement(j).before.translation());
+    const double m = masses[static_cast<std::size_t>(j)];
+    if (m != 0.0)
+      add_point_mass(d.joints[static_cast<std::size_t>(j - 1)].link, m,
+                     robot.placement(j).before.translation());
   }
+  return Robot(d);
+}
+
+Robot with_actuator_masses(const Robot& robot, const std::vector<const Actuator*>& actuators) {
+  std::vector<double> masses(actuators.size(), 0.0);
+  for (std::size_t j = 0; j < actuators.size(); ++j)
+    if (actuators[j] && actuators[j]->mass) masses[j] = *actuators[j]->mass;
+  Robot out = with_masses_at_joints(robot, masses);
+  RobotDescription d = out.description();
   d.link_masses_include_actuators = true;  // now they do: never added twice
   return Robot(d);
 }

@@ -7,6 +7,7 @@
 
 #include "armcap/core/error.hpp"
 #include "armcap/core/number_text.hpp"
+#include "armcap/model/joint_text.hpp"
 
 namespace armcap {
 
@@ -34,6 +35,23 @@ ElectricalModel ElectricalModel::of(const Actuator& a) {
   }
   m.back_emf_constant = (m.voltage - m.no_load_current * m.resistance) / a.no_load_speed;
   return m;
+}
+
+std::pair<std::string, std::string> actuator_entry_place(const Robot& robot, int j,
+                                                         const std::string& catalog_file) {
+  const JointDescription& joint = robot.joint(j);
+  if (joint.actuator_inline && !joint.actuator_file.empty())
+    return {joint.actuator_file, joint.actuator_pointer};
+  return {catalog_file.empty() ? robot.name() : catalog_file, "/actuators"};
+}
+
+ElectricalModel joint_electrical_model(const Robot& robot, int j, const std::string& catalog_file) {
+  try {
+    return ElectricalModel::of(*robot.joint(j).actuator);
+  } catch (const InputError& e) {
+    const auto [file, pointer] = actuator_entry_place(robot, j, catalog_file);
+    throw InputError(file, pointer, joint_label(robot, j) + ": " + e.message());
+  }
 }
 
 double ElectricalModel::motor_current(double tau) const {

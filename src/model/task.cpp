@@ -36,13 +36,16 @@ std::vector<double> segment_durations(const TrajectorySpec& spec) {
     return v.size() == 1 ? v[0] : v[j];
   };
   std::vector<double> out;
+  std::size_t holds = 0;
   for (std::size_t s = 0; s + 1 < spec.waypoints.size(); ++s) {
     double T = 0.0;
     for (std::size_t j = 0; j < spec.waypoints[s].size(); ++j)
       T = std::max(
           T, trapezoid_duration(spec.waypoints[s + 1][j] - spec.waypoints[s][j],
                                 limit(spec.max_velocity, j), limit(spec.max_acceleration, j)));
-    out.push_back(T == 0.0 ? 1e-3 : T);
+    if (T == 0.0)  // a hold: no distance for the limits to time
+      T = spec.hold_time.empty() ? kUnstatedHold : limit(spec.hold_time, holds++);
+    out.push_back(T);
   }
   return out;
 }

@@ -33,12 +33,7 @@ PowerResult power_analysis(const Robot& robot_as_named, const Task& task,
     const Actuator& a = *robot.joint(j).actuator;
     JointPower p;
     p.actuator = a.name;
-    try {
-      p.model = ElectricalModel::of(a);
-    } catch (const InputError& e) {
-      throw InputError(catalog.file.empty() ? robot.name() : catalog.file, e.path(),
-                       who + ": " + e.message());
-    }
+    p.model = joint_electrical_model(robot, j, catalog.file);
     out.joints.push_back(p);
     if (!a.no_load_current) without_no_load[a.name].push_back(j + 1);
   }

@@ -49,12 +49,8 @@ std::vector<std::optional<TorqueLimits::Heat>> servo_heat(const Robot& at_supply
     out.emplace_back();
     const auto& a = at_supply.joint(j).actuator;
     if (!a || !a->thermal) continue;
-    try {
-      out.back() = TorqueLimits::Heat{*a->thermal, ElectricalModel::of(*a)};
-    } catch (const InputError& e) {
-      throw InputError(catalog.file.empty() ? at_supply.name() : catalog.file, e.path(),
-                       joint_label(at_supply, j) + ": " + e.message());
-    }
+    out.back() =
+        TorqueLimits::Heat{*a->thermal, joint_electrical_model(at_supply, j, catalog.file)};
   }
   if (std::none_of(out.begin(), out.end(), [](const auto& h) { return h.has_value(); }))
     throw InputError(

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "armcap/model/actuator.hpp"
+#include "armcap/model/robot.hpp"
 
 namespace armcap {
 
@@ -50,5 +51,14 @@ struct ElectricalModel {
   /// motor_current at each of `tau`'s values.
   Eigen::VectorXd motor_currents(const Eigen::VectorXd& tau) const;
 };
+
+/// ElectricalModel::of joint j's actuator, an InputError naming the joint and where its entry is
+/// written: the robot file and the entry's JSON Pointer for an inline one, else `catalog_file`
+/// (the robot's name where no catalog was read).
+ElectricalModel joint_electrical_model(const Robot& robot, int j, const std::string& catalog_file);
+
+/// Where joint j's actuator entry is written, for messages: {file, JSON Pointer}.
+std::pair<std::string, std::string> actuator_entry_place(const Robot& robot, int j,
+                                                         const std::string& catalog_file);
 
 }  // namespace armcap

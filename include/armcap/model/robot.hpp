@@ -104,6 +104,8 @@ struct JointDescription {
   Friction friction;
   std::optional<Actuator> actuator;  // resolved from the catalog or given inline
   bool actuator_inline = false;      // true when the robot file held the object itself
+  /// An inline actuator's robot file and JSON Pointer, for messages about its entry.
+  std::string actuator_file, actuator_pointer;
 };
 
 /// The inertia a joint's servo adds at its output (kg·m²): the actuator's output_inertia when it

@@ -29,6 +29,10 @@ enum class TrajectorySpace { Joint, Cartesian };
 /// near the via points, at rest at both ends).
 enum class TrajectoryProfile { Cubic, Quintic, Trapezoidal, Spline, Blended };
 
+/// The length of a hold in a trapezoid timed by its limits where the task states none
+/// ("hold_time"): a moment, so that the hold is a segment of its own.
+inline constexpr double kUnstatedHold = 1e-3;  // s
+
 struct TrajectorySpec {
   TrajectorySpace space = TrajectorySpace::Joint;
   TrajectoryProfile profile = TrajectoryProfile::Quintic;
@@ -37,6 +41,10 @@ struct TrajectorySpec {
   std::vector<double> durations;         // s, one per segment (empty when limits are given)
   std::vector<double> max_velocity;      // trapezoidal: one value, or one per joint
   std::vector<double> max_acceleration;  // trapezoidal: one value, or one per joint
+  /// Trapezoidal timed by the limits: the length of each hold (a segment between two equal
+  /// waypoints, which the limits would time at 0 s), one value for every hold or one per hold
+  /// in order; empty: kUnstatedHold.
+  std::vector<double> hold_time;  // s
   /// Cubic and quintic: velocities (and, quintic, accelerations) at every waypoint, one list per
   /// waypoint; empty: at rest at every waypoint. Given for time scale 1 (re-timing by k divides
   /// them by k and k²).
