@@ -195,7 +195,7 @@ TEST_CASE("the report's plots draw what its tables judge") {
   CHECK(points.find(">given: operating points</text>") != std::string::npos);
   CHECK(points.find(">chosen: operating points</text>") != std::string::npos);
   const std::string torques = read_file(dir.path("r/torques.svg"));
-  CHECK(torques.find(">RMS over the cycle</text>") != std::string::npos);
+  CHECK(torques.find(">±RMS over the cycle</text>") != std::string::npos);
   CHECK(torques.find(">continuous rating</text>") == std::string::npos);
 }
 

@@ -154,8 +154,7 @@ int run_thermal(const ThermalCommandOptions& o, const GlobalOptions& g) {
   const TrajectorySamples& samples = a.samples;
   std::vector<std::pair<std::string, std::string>> files;
   if (!o.out.empty()) files.emplace_back(o.out, thermal_trace_csv(r));
-  if (!o.svg.empty())
-    files.emplace_back(o.svg, thermal_svg(r, robot, robot.name() + ", " + task.name));
+  if (!o.svg.empty()) files.emplace_back(o.svg, thermal_answer_svg(a));
   write_files_atomically(files);
   if (g.json) {
     print_json(thermal_document(a));

@@ -338,9 +338,7 @@ void add_analyses(py::module_& m) {
               thermal_answer(r->robot, t->task, r->catalog_if_any(), options, c, kg);
           std::vector<std::pair<std::string, std::string>> files;
           if (csv) files.emplace_back(*csv, thermal_trace_csv(a.result));
-          if (plot)
-            files.emplace_back(
-                *plot, thermal_svg(a.result, r->robot, r->robot.name() + ", " + a.task.name));
+          if (plot) files.emplace_back(*plot, thermal_answer_svg(a));
           write_files_atomically(files);
           return thermal_document(a);
         });

@@ -1,6 +1,7 @@
 // Line and point charts: axes with round-number ticks, one panel per quantity.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -16,7 +17,9 @@ namespace {
 using detail::nice_step;
 using detail::tick_text;
 
-constexpr double kWidth = 760, kPanelHeight = 200, kLeft = 80, kRight = 170, kTop = 50, kGap = 60;
+// The frame is kPlot wide; the legend right of it as wide as its longest entry (10 px text,
+// 0.6 of that a character, after a 36 px sample), at least kLegend.
+constexpr double kPlot = 510, kPanelHeight = 200, kLeft = 80, kLegend = 134, kTop = 50, kGap = 60;
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
@@ -49,7 +52,7 @@ const char* dash(const ChartSeries& s) {
 }
 
 void draw_panel(detail::SvgWriter& svg, const ChartPanel& panel, double y0) {
-  const double w = kWidth - kLeft - kRight, h = kPanelHeight;
+  const double w = kPlot, h = kPanelHeight;
   Range xr, yr;
   for (const auto& s : panel.series) {
     for (const double v : s.x) xr.add(v);
@@ -71,23 +74,37 @@ void draw_panel(detail::SvgWriter& svg, const ChartPanel& panel, double y0) {
   svg.text(kLeft + w / 2, y0 + h + 32, panel.x_label, 11, "middle");
   svg.vertical_text(16, y0 + h / 2, panel.y_label, 11);
   double legend_y = y0 + 12;
-  // Point labels that would overlap one already drawn are left out (points that coincide, as
-  // the same design on several fronts, keep the first label).
-  std::vector<std::pair<double, double>> labelled;
-  const auto free_place = [&](double x, double y) {
-    for (const auto& [lx, ly] : labelled)
-      if (std::abs(lx - x) < 24 && std::abs(ly - y) < 9) return false;
-    labelled.emplace_back(x, y);
-    return true;
+  // A point's label goes to the first of eight places around it that overlaps no label drawn
+  // and stays inside the frame; where none is free it is left out (points that coincide, as the
+  // same design on several fronts, keep the first label).
+  std::vector<std::array<double, 4>> labelled;  // x0, y0, x1, y1 of each label's box
+  const auto place_label = [&](double x, double y, double r, const std::string& text) {
+    const double tw = 5.4 * static_cast<double>(text.size()), th = 9;
+    for (const auto& [dx, dy] :
+         {std::pair{1, -1}, {1, 1}, {-1, -1}, {-1, 1}, {0, -1}, {0, 1}, {1, 0}, {-1, 0}}) {
+      const double lx = dx > 0 ? x + r + 2 : dx < 0 ? x - r - 2 - tw : x - tw / 2;
+      const double ly = dy < 0 ? y - r - 1 : dy > 0 ? y + r + th : y + th / 2 - 1;
+      const std::array<double, 4> box{lx, ly - th, lx + tw, ly};
+      if (box[0] < kLeft || box[2] > kLeft + w || box[1] < y0 || box[3] > y0 + h) continue;
+      const bool free = std::none_of(labelled.begin(), labelled.end(), [&](const auto& b) {
+        return box[0] < b[2] && b[0] < box[2] && box[1] < b[3] && b[1] < box[3];
+      });
+      if (!free) continue;
+      labelled.push_back(box);
+      svg.text(lx, ly, text, 9);
+      return;
+    }
   };
   for (const auto& s : panel.series) {
     if (s.points) {
       for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
         if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
-          svg.circle(X(s.x[i]), Y(s.y[i]), s.radius, s.color);
-          const double lx = X(s.x[i]) + s.radius + 2, ly = Y(s.y[i]) - s.radius - 1;
-          if (i < s.point_labels.size() && free_place(lx, ly))
-            svg.text(lx, ly, s.point_labels[i], 9);
+          if (s.hollow)
+            svg.ring(X(s.x[i]), Y(s.y[i]), s.radius, s.color);
+          else
+            svg.circle(X(s.x[i]), Y(s.y[i]), s.radius, s.color);
+          if (i < s.point_labels.size())
+            place_label(X(s.x[i]), Y(s.y[i]), s.radius, s.point_labels[i]);
         }
     } else {
       std::ostringstream pts;
@@ -95,11 +112,13 @@ void draw_panel(detail::SvgWriter& svg, const ChartPanel& panel, double y0) {
       for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
         if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
           pts << X(s.x[i]) << ',' << Y(s.y[i]) << ' ';
-      svg.polyline(pts.str(), s.color, 1.5, dash(s));
+      svg.polyline(pts.str(), s.color, s.width, dash(s));
     }
     if (s.label.empty()) continue;
     const double lx = kLeft + w + 12;
-    if (s.points)
+    if (s.points && s.hollow)
+      svg.ring(lx + 9, legend_y - 4, 3, s.color);
+    else if (s.points)
       svg.circle(lx + 9, legend_y - 4, 3, s.color);
     else
       svg.line(lx, legend_y - 4, lx + 18, legend_y - 4, s.color, 2, dash(s));
@@ -112,8 +131,13 @@ void draw_panel(detail::SvgWriter& svg, const ChartPanel& panel, double y0) {
 
 std::string charts_svg(const std::string& title, const std::vector<ChartPanel>& panels) {
   const double height = kTop + panels.size() * (kPanelHeight + kGap) + 10;
-  detail::SvgWriter svg(kWidth, height);
-  svg.text(kLeft, 28, title, 16, "start", "bold");
+  double legend = kLegend;
+  for (const ChartPanel& panel : panels)
+    for (const ChartSeries& s : panel.series)
+      legend = std::max(legend, 6.0 * static_cast<double>(detail::characters(s.label)) + 10.0);
+  const double width = kLeft + kPlot + 36 + legend;
+  detail::SvgWriter svg(width, height);
+  svg.title(kLeft, 28, title, width - kLeft - 10);
   for (std::size_t p = 0; p < panels.size(); ++p)
     draw_panel(svg, panels[p], kTop + 10 + p * (kPanelHeight + kGap));
   return svg.finish();

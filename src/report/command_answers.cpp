@@ -570,6 +570,12 @@ ThermalAnswer thermal_answer(const Robot& robot, Task task, const ActuatorCatalo
   return a;
 }
 
+std::string thermal_answer_svg(const ThermalAnswer& a) {
+  return thermal_svg(a.result, a.robot,
+                     a.robot.name() + ", " + a.task.name + ": carrying " +
+                         fixed(a.task.payload.body.mass, 4) + " kg");
+}
+
 nlohmann::json thermal_document(const ThermalAnswer& a) {
   nlohmann::json out = thermal_json(a.result, a.robot);
   out["motion_s"] = a.samples.duration;  // the motion alone; cycle_s adds the task's rest

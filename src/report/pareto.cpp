@@ -185,7 +185,10 @@ ParetoResult pareto_of_designs(const std::vector<std::string>& files,
     const std::pair<double, double> point{plotted(d, 1), plotted(d, 0)};
     if (!options.all && !d["feasible"].get<bool>()) {
       ++r.infeasible_left_out;
-      r.infeasible_points.push_back(point);
+      const bool none = std::isnan(point.first) || std::isnan(point.second);
+      r.infeasible_at_zero += none ? 1 : 0;
+      r.infeasible_points.emplace_back(std::isnan(point.first) ? 0.0 : point.first,
+                                       std::isnan(point.second) ? 0.0 : point.second);
       return;
     }
     ++r.considered;
@@ -300,14 +303,23 @@ std::string pareto_svg(const ParetoResult& r) {
     }
     return s;
   };
-  if (!r.infeasible_points.empty())
-    panel.series.push_back(series(r.infeasible_points,
-                                  "infeasible (" + std::to_string(r.infeasible_left_out) + ")",
-                                  "#d62728", 2.2));
   panel.series.push_back(
       series(r.considered_points,
              (r.feasible_only ? "feasible (" : "designs (") + std::to_string(r.considered) + ")",
              "#b0b0b0", 1.6));
+  // Rings over the feasible dots: a design that fails its checks may share a place with one
+  // that passes, and both stay visible.
+  if (!r.infeasible_points.empty()) {
+    ChartSeries infeasible =
+        series(r.infeasible_points,
+               "infeasible (" + std::to_string(r.infeasible_left_out) +
+                   (r.infeasible_at_zero > 0
+                        ? ", " + std::to_string(r.infeasible_at_zero) + " with no figure at 0)"
+                        : ")"),
+               "#d62728", 2.6);
+    infeasible.hollow = true;
+    panel.series.push_back(std::move(infeasible));
+  }
   for (std::size_t g = 0; g < r.groups.size(); ++g) {
     const ParetoGroup& group = r.groups[g];
     std::string label = "front";

@@ -26,7 +26,7 @@ std::string workspace_projections_svg(const WorkspaceResult& ws, const std::stri
   std::ostringstream heading;
   heading << title << " — " << ws.poses << " poses, reach " << meters(ws.reach_from_axis)
           << " from joint 1's axis, " << meters(ws.reach) << " from the base";
-  svg.text(kMargin, 28, heading.str(), 16, "start", "bold");
+  svg.title(kMargin, 28, heading.str(), 3 * kPanel + 2 * kMargin);
   struct Panel {
     const ProjectionRaster* raster;
     const char* h;

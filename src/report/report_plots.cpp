@@ -29,19 +29,18 @@ std::map<std::string, std::string> report_plots(const Report& r) {
     const std::vector<double> lim = row_of(r.peak_limit, j);
     std::vector<double> neg(lim.size());
     for (std::size_t k = 0; k < lim.size(); ++k) neg[k] = -lim[k];
-    // The RMS on the side the torque mostly is, beside the continuous rating it heats against.
-    double mean = 0.0;
-    for (const double v : tau) mean += v;
-    const double rms = std::copysign(r.requirements.joints[static_cast<std::size_t>(j)].rms_torque,
-                                     mean < 0.0 ? -1.0 : 1.0);
+    // The RMS, a magnitude, on both sides as the limits are, beside the continuous rating it
+    // heats against.
+    const double rms = r.requirements.joints[static_cast<std::size_t>(j)].rms_torque;
     ChartPanel panel_t{
         "joint " + name,
-        "t (s)",
-        "τ (N·m)",
+        "time (s)",
+        "torque (N·m)",
         {{t, tau, "torque", "#1f77b4", false, false},
          {t, lim, "limit (" + p.limits.source(j) + ")", "#d62728", true, false},
          {t, neg, "", "#d62728", true, false},
-         {t, std::vector<double>(t.size(), rms), "RMS over the cycle", "#9467bd", true, false}}};
+         {{t.front(), t.back()}, {rms, rms}, "±RMS over the cycle", "#9467bd", true, false},
+         {{t.front(), t.back()}, {-rms, -rms}, "", "#9467bd", true, false}}};
     // A servo judged by its heat has no rating its RMS is held to: the heat is not the RMS's.
     const auto& servo = p.robot.joint(j).actuator;
     if (p.limits.has_rating(j) && !(servo && servo->thermal)) {
@@ -64,7 +63,7 @@ std::map<std::string, std::string> report_plots(const Report& r) {
       for (auto& v : out) v = std::abs(v);
       return out;
     };
-    ChartPanel panel{"joint " + name, "|q̇| (rad/s)", "|τ| (N·m)", {}};
+    ChartPanel panel{"joint " + name, "speed |q̇| (rad/s)", "torque |τ| (N·m)", {}};
     const Actuator* chosen =
         r.sizing.value
             ? r.sizing.value->result.joints[static_cast<std::size_t>(j)].chosen.actuator.get()
@@ -142,13 +141,13 @@ std::map<std::string, std::string> report_plots(const Report& r) {
     out["cycle_time.svg"] = charts_svg(robot + ": minimum cycle time against payload", {cycle});
   }
   if (r.thermal.value)
-    out["winding_temperature.svg"] =
-        thermal_svg(*r.thermal.value, p.robot, robot + ": winding temperatures, the task repeated");
+    out["winding_temperature.svg"] = thermal_svg(
+        *r.thermal.value, p.robot, carrying + ": winding temperatures, the task repeated");
   if (r.power.value) {
     const PowerResult& w = *r.power.value;
     const std::vector<double> pt(w.t.data(), w.t.data() + w.t.size());
     const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2"};
-    ChartPanel bus{"supply current", "t (s)", "current (A)", {}};
+    ChartPanel bus{"supply current", "time (s)", "current (A)", {}};
     const Eigen::VectorXd total = w.bus_current;
     bus.series.push_back({pt, std::vector<double>(total.data(), total.data() + total.size()),
                           "total", "#000000", false, false});

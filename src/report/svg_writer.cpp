@@ -1,6 +1,15 @@
 #include "report/svg_writer.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace armcap::detail {
+
+std::size_t characters(std::string_view text) {
+  return static_cast<std::size_t>(std::count_if(text.begin(), text.end(), [](char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) != 0x80;  // not a continuation byte
+  }));
+}
 
 SvgWriter::SvgWriter(double width, double height) {
   out_.precision(6);
@@ -33,6 +42,12 @@ void SvgWriter::text(double x, double y, std::string_view content, double size,
        << xml_escape(content) << "</text>\n";
 }
 
+void SvgWriter::title(double x, double y, std::string_view content, double room, double size) {
+  const auto n = static_cast<double>(characters(content));
+  const double fitted = std::min(size, room / (0.62 * std::max(n, 1.0)));
+  text(x, y, content, std::floor(fitted * 10.0) / 10.0, "start", "bold");
+}
+
 void SvgWriter::vertical_text(double x, double y, std::string_view content, double size) {
   out_ << "<text x=\"" << x << "\" y=\"" << y << "\" font-size=\"" << size
        << "\" text-anchor=\"middle\" transform=\"rotate(-90 " << x << ' ' << y << ")\">"
@@ -50,6 +65,11 @@ void SvgWriter::polyline(const std::string& points, std::string_view stroke, dou
 void SvgWriter::circle(double cx, double cy, double r, std::string_view fill) {
   out_ << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << r << "\" fill=\""
        << xml_escape(fill) << "\"/>\n";
+}
+
+void SvgWriter::ring(double cx, double cy, double r, std::string_view stroke) {
+  out_ << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << r
+       << "\" fill=\"none\" stroke=\"" << xml_escape(stroke) << "\" stroke-width=\"1\"/>\n";
 }
 
 std::string SvgWriter::finish() {

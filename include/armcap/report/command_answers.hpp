@@ -281,6 +281,9 @@ ThermalAnswer thermal_answer(const Robot& robot, Task task, const ActuatorCatalo
                              const ThermalOptions& options, const MotionChoice& timing,
                              std::optional<double> payload_kg);
 nlohmann::json thermal_document(const ThermalAnswer& a);
+/// The plot of the run (thermal --svg), titled with the payload analysed, which `--payload` may
+/// have put in place of the one the task's name says.
+std::string thermal_answer_svg(const ThermalAnswer& a);
 /// Each cycle's winding temperature at its start and its highest, and the housing's, as CSV
 /// (the trace ThermalOptions::trace keeps).
 std::string thermal_trace_csv(const ThermalResult& r);

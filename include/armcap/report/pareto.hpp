@@ -77,6 +77,9 @@ struct ParetoResult {
   std::vector<ParetoGroup> groups;
   // For the plot: the designs left out as infeasible, those considered, and each group's front.
   std::vector<std::pair<double, double>> infeasible_points, considered_points;
+  /// Infeasible designs with no figure for an objective (a motion too fast for any payload has
+  /// no payload limit), plotted at 0 of it: they carry nothing.
+  std::size_t infeasible_at_zero = 0;
   std::vector<std::vector<std::pair<double, double>>> front_points;
   std::vector<std::vector<long long>> front_indices;  // beside front_points
 };

@@ -26,6 +26,8 @@ struct ChartSeries {
   bool points = false;  // dots instead of a line
   bool dotted = false;  // a dotted line (a rating), apart from the dashed ones (limits)
   double radius = 1.6;  // of a point
+  bool hollow = false;  // points as rings, drawn over what they share a place with
+  double width = 1.5;   // of a line
   std::vector<std::string> point_labels = {};  // beside each point, where given (a design's index)
 };
 
