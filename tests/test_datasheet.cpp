@@ -8,10 +8,15 @@
 #include <map>
 #include <random>
 
+#include <Eigen/SVD>
+
 #include "armcap/capacity/dynamic_payload.hpp"
 #include "armcap/capacity/tool_capability.hpp"
 #include "armcap/dynamics/crba.hpp"
 #include "armcap/dynamics/rnea.hpp"
+#include "armcap/io/catalog_file.hpp"
+#include "armcap/io/robot_file.hpp"
+#include "armcap/kinematics/kinematics.hpp"
 #include "armcap/kinematics/zonotope.hpp"
 #include "armcap/model/torque_limits.hpp"
 #include "armcap/sizing/datasheet.hpp"
@@ -488,4 +493,32 @@ TEST_CASE("spec --payload-definition quotes the makers' definition asked for") {
   CHECK(p["quoted"]["definition"] == "full_reach");
   CHECK(p["quoted"]["kg"].get<double>() == full);
   CHECK(test::run_cli("spec " + robot + " --payload-definition nowhere").exit_code == 2);
+}
+
+TEST_CASE("the guaranteed speed and acceleration leave out the poses near a singularity") {
+  // The SainSmart stretched straight out (Table 1: θ3 = 90° puts the forearm in line with the
+  // upper arm, θ4 = 0 the tool in line with both) cannot move its tool along its own line: there
+  // the speed it reaches in every direction is 0 whatever its servos, so a survey's least would
+  // be the structure's, not the arm's. The sheet takes its worst well-conditioned pose instead.
+  const Robot robot = load_robot(test::source_path("robots/sainsmart_s5.json"));
+  const Datasheet sheet =
+      datasheet(robot, load_catalog(test::source_path("robots/actuators.json")));
+  JointVector speeds(4);
+  for (int j = 0; j < 4; ++j)
+    speeds(j) = *sheet.joints[static_cast<std::size_t>(j)].max_speed.value;
+  JointVector stretched(4);
+  stretched << 0.0, 0.0, kPi / 2, 0.0;
+  CHECK(tool_speed(jacob0(robot, stretched), speeds).guaranteed ==
+        doctest::Approx(0.0).epsilon(1e-12));
+  REQUIRE(sheet.tool_guaranteed_speed.value);
+  CHECK(*sheet.tool_guaranteed_speed.value > 0.0);
+  CHECK(sheet.ill_conditioned_poses > 0);
+  CHECK_FALSE(sheet.guaranteed_near_singular);
+  // Its pose keeps 1 % of the largest singular value in the smallest, and there the figure is
+  // what the zonotope gives.
+  const Jacobian J = jacob0(robot, sheet.tool_guaranteed_speed.pose);
+  const Eigen::Vector3d sigma =
+      Eigen::JacobiSVD<Eigen::MatrixXd>(J.topRows(3)).singularValues().head(3);
+  CHECK(sigma(2) >= kWellConditioned * sigma(0));
+  CHECK(tool_speed(J, speeds).guaranteed == doctest::Approx(*sheet.tool_guaranteed_speed.value));
 }

@@ -191,20 +191,32 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
                        "the largest over the survey, every joint at its max speed at once, each "
                        "in its best direction (its velocity zonotope's farthest vertex: a bound, "
                        "not the speed of a motion)"});
+  // The worst pose away from singularities, where the least over directions would be 0.
+  const std::string worst =
+      s.guaranteed_near_singular
+          ? "at its worst pose (no pose of the survey keeps every direction: a singular one)"
+          : "at its worst well-conditioned pose";
   tool.rows.push_back({"guaranteed speed", figure_text(s.tool_guaranteed_speed, 1.0, 3, "m/s"),
-                       "the speed it reaches in every direction, at its worst pose"});
+                       "the speed it reaches in every direction, " + worst});
   const std::string optimistic = rotorless.empty() ? "" : " (optimistic: no rotor inertia)";
   tool.rows.push_back({"max acceleration", figure_text(s.tool_max_acceleration, 1.0, 2, "m/s²"),
                        "from rest, the largest over the survey" + optimistic});
   tool.rows.push_back({"guaranteed acceleration",
                        figure_text(s.tool_guaranteed_acceleration, 1.0, 2, "m/s²"),
-                       "from rest in every direction, at its worst pose" + optimistic});
+                       "from rest in every direction, " + worst + optimistic});
   if (!rotorless.empty()) tool.notes.push_back("accelerations: " + rotorless);
   tool.notes.push_back("survey: " + std::to_string(s.survey_poses) + " poses" +
                        (s.survey_per_joint > 0
                             ? " (" + std::to_string(s.survey_per_joint) + " per joint) on a grid"
                             : " drawn at random") +
                        " in the joint limits");
+  if (s.ill_conditioned_poses > 0)
+    tool.notes.push_back(
+        "well-conditioned: the position Jacobian's σ_min/σ_max at least " +
+        fixed(100.0 * kWellConditioned, 0) + " %; " + std::to_string(s.ill_conditioned_poses) +
+        " of the " + std::to_string(s.survey_poses) +
+        " poses are nearer a singularity, where the structure, not the servos, decides the least "
+        "speed and acceleration (0), and are left out of the guaranteed figures");
   out.push_back(tool);
 
   const SheetPayload& p = s.payload;
@@ -468,7 +480,11 @@ nlohmann::json datasheet_json(const Datasheet& s) {
                                        : nlohmann::json()},
         {"rms", s.accuracy_rms_m.value ? nlohmann::json(*s.accuracy_rms_m.value * 1000.0)
                                        : nlohmann::json()}}},
-      {"survey", {{"poses", s.survey_poses}, {"per_joint", s.survey_per_joint}}}};
+      {"survey",
+       {{"poses", s.survey_poses},
+        {"per_joint", s.survey_per_joint},
+        {"ill_conditioned_poses", s.ill_conditioned_poses},
+        {"well_conditioned_share", kWellConditioned}}}};
   if (!s.dh_standard.table || !s.dh_modified.table)
     out["dh_reason"] = s.dh_standard.table ? s.dh_modified.reason : s.dh_standard.reason;
   if (!p.rated_peak) out["payload"]["rated"]["reason"] = p.rated_peak_reason;

@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/SVD>
+
 #include "armcap/capacity/dynamic_payload.hpp"
 #include "armcap/capacity/payload_exact.hpp"
 #include "armcap/capacity/payload_optimize.hpp"
@@ -133,6 +135,11 @@ void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
        "held still with the tool within " + percent(kNearBaseFraction) +
            " of the reach from joint 1's axis, at its worst pose there (near the base)"}};
   const AxisLine axis = first_joint_axis(robot);
+  // The guaranteed figures over the well-conditioned poses; over every pose too, for an arm
+  // that has none (a planar arm never moves its tool out of its plane).
+  SheetFigure any_speed = out.tool_guaranteed_speed,
+              any_acceleration = out.tool_guaranteed_acceleration;
+  long long ill_conditioned = 0;
   JointMatrix M;
   DynamicsData data;
   const PoseRegion box = joint_limit_region(robot);
@@ -140,10 +147,15 @@ void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
       visit_region_grid(box, static_cast<double>(s.poses), [&](const JointVector& q) {
         const Jacobian J = jacob0(robot, q);
         const Eigen::Vector3d tip = fkine(robot, q).translation();
+        const Eigen::Vector3d sigma =
+            Eigen::JacobiSVD<Eigen::MatrixXd>(J.topRows(3)).singularValues().head(3);
+        const bool conditioned = sigma(2) >= kWellConditioned * sigma(0) && sigma(0) > 0.0;
+        ill_conditioned += conditioned ? 0 : 1;
         if (speeds_known && enumerable) {
           const ToolRates r = tool_speed(J, speed_box);
           keep_extreme(out.tool_max_speed, r.largest, q, false);
-          keep_extreme(out.tool_guaranteed_speed, r.guaranteed, q, true);
+          keep_extreme(any_speed, r.guaranteed, q, true);
+          if (conditioned) keep_extreme(out.tool_guaranteed_speed, r.guaranteed, q, true);
         }
         if (s.limited) {
           const JointVector g = gravity_torque(s.model, data, q);
@@ -154,7 +166,8 @@ void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
           if (enumerable) {
             const ToolRates r = tool_acceleration_at_rest(J, M, g, s.limits);
             keep_extreme(out.tool_max_acceleration, r.largest, q, false);
-            keep_extreme(out.tool_guaranteed_acceleration, r.guaranteed, q, true);
+            keep_extreme(any_acceleration, r.guaranteed, q, true);
+            if (conditioned) keep_extreme(out.tool_guaranteed_acceleration, r.guaranteed, q, true);
           }
           for (std::size_t k = 0; k < 6; ++k) {
             const DirectionalForce f =
@@ -205,6 +218,13 @@ void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
         ++visited;
       }).per_joint;
   out.survey_poses = visited;
+  if (ill_conditioned == visited) {  // no pose keeps every direction: the survey's least
+    out.tool_guaranteed_speed = any_speed;
+    out.tool_guaranteed_acceleration = any_acceleration;
+    out.guaranteed_near_singular = true;
+  } else {
+    out.ill_conditioned_poses = ill_conditioned;
+  }
   if (accuracy_known) {
     out.accuracy_rms_m.value = std::sqrt(accuracy_sum / static_cast<double>(accuracy_count));
     out.accuracy_basis = errors.basis;

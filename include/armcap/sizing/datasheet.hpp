@@ -17,6 +17,10 @@
 
 namespace armcap {
 
+/// A pose whose position Jacobian keeps at least this share of its largest singular value in its
+/// smallest is well conditioned: the guaranteed speed and acceleration are taken over those.
+inline constexpr double kWellConditioned = 0.01;
+
 struct DatasheetOptions {
   /// The pose of the force table; none: the rated payload's worst pose.
   std::optional<JointVector> force_pose;
@@ -158,6 +162,12 @@ struct Datasheet {
   std::vector<ClaimCheck> claims;
   long long survey_poses = 0;
   int survey_per_joint = 0;
+  /// Survey poses left out of the guaranteed speed and acceleration: near a singularity, where
+  /// the position Jacobian's σ_min/σ_max is below kWellConditioned (there the least over
+  /// directions is 0, which the structure, not the servos, decides). 0 where every pose is, or
+  /// where none is and the figures are the survey's least after all (guaranteed_near_singular).
+  long long ill_conditioned_poses = 0;
+  bool guaranteed_near_singular = false;
   std::vector<std::string> notes;  // what a reader should know about the figures
 };
 
