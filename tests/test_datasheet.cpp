@@ -12,6 +12,7 @@
 
 #include "armcap/capacity/dynamic_payload.hpp"
 #include "armcap/capacity/tool_capability.hpp"
+#include "armcap/core/number_text.hpp"
 #include "armcap/dynamics/crba.hpp"
 #include "armcap/dynamics/rnea.hpp"
 #include "armcap/io/catalog_file.hpp"
@@ -521,4 +522,21 @@ TEST_CASE("the guaranteed speed and acceleration leave out the poses near a sing
       Eigen::JacobiSVD<Eigen::MatrixXd>(J.topRows(3)).singularValues().head(3);
   CHECK(sigma(2) >= kWellConditioned * sigma(0));
   CHECK(tool_speed(J, speeds).guaranteed == doctest::Approx(*sheet.tool_guaranteed_speed.value));
+}
+
+TEST_CASE("spec says once why the definitions an arm without torque limits has no figure for") {
+  // Corke's Puma 560 gives no torque limit: every payload definition has the same reason, one
+  // line naming them; the sag tolerance is still 1 % of its reach, though no sag is computed.
+  const std::string puma = test::source_path("robots/puma560.json");
+  const auto text = test::run_cli("spec " + puma);
+  REQUIRE(text.exit_code == 0);
+  const std::string once =
+      "rated (peak), rated (continuous), maximum, dynamic, within_reach_fraction, full_reach, "
+      "near_base: no joint has a torque limit";
+  CHECK(text.output.find(once) != std::string::npos);
+  CHECK(text.output.find("  rated (continuous): no joint") == std::string::npos);
+  const nlohmann::json sheet = nlohmann::json::parse(test::run_cli("--json spec " + puma).output);
+  const double reach_mm = 1000.0 * sheet["reach_m"].get<double>();
+  CHECK(text.output.find("within " + fixed(0.01 * reach_mm, 1) + " mm of where it is sent") !=
+        std::string::npos);
 }

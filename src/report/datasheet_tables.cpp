@@ -221,7 +221,9 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
 
   const SheetPayload& p = s.payload;
   SheetTable pay{"payload", {"definition", "payload", "pose", "meaning"}, {}, {}};
-  // One row a definition; where it has no figure, the row says "none" and a note says why.
+  // One row a definition; where it has no figure, the row says "none" and a note says why, one
+  // note for the definitions that share a reason (an arm without torque limits has one).
+  std::vector<std::pair<std::string, std::string>> missing;  // reason, the definitions' names
   const auto add = [&](const std::string& name, const std::optional<double>& kg,
                        const std::string& why, const JointVector& pose, int joint,
                        const std::string& meaning) {
@@ -232,7 +234,13 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
                         : given && pose.size() == robot.dof() ? pose_text(robot, pose)
                                                               : std::string(),
                         meaning});
-    if (!given) pay.notes.push_back(name + ": " + why);
+    if (given) return;
+    const auto same =
+        std::find_if(missing.begin(), missing.end(), [&](const auto& m) { return m.first == why; });
+    if (same == missing.end())
+      missing.emplace_back(why, name);
+    else
+      same->second += ", " + name;
   };
   const auto rated = [&](const char* name, const std::optional<RatedPayload>& r,
                          const std::string& reason, const char* meaning) {
@@ -257,6 +265,7 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
       add(d.name, d.figure.value, d.figure.reason, d.figure.pose, d.figure.joint, d.definition);
   add("held_within", p.held_within.value, p.held_within.reason, p.held_within.pose, -1,
       held_within_definition(p));
+  for (const auto& [why, names] : missing) pay.notes.push_back(names + ": " + why);
   const std::string quoted = kg_text(p.quoted.value, p.quoted.reason);
   pay.notes.push_back(!p.quoted.value ? "quoted: none: " + p.quoted.reason
                       : p.quoted_definition == "rated (peak)"

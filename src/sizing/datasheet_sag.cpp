@@ -75,6 +75,8 @@ double payload_within(const SaggingArm& arm, const JointVector& q, double tolera
 void sag_figures(const Robot& robot, const ActuatorCatalog& catalog, const Payload& unit,
                  const DatasheetOptions& o, Datasheet& out) {
   SheetPayload& pay = out.payload;
+  pay.held_within_tolerance_m =
+      o.sag_tolerance.value_or(kSagToleranceOfReach * out.reach_from_axis_m);
   for (int i = 0; i < robot.dof(); ++i) {
     std::string why;
     if (!servo_drive(robot, i, &why)) {
@@ -83,8 +85,6 @@ void sag_figures(const Robot& robot, const ActuatorCatalog& catalog, const Paylo
     }
   }
   const SaggingArm arm(robot, catalog, unit);
-  pay.held_within_tolerance_m =
-      o.sag_tolerance.value_or(kSagToleranceOfReach * out.reach_from_axis_m);
   if (pay.rated_peak) {
     pay.sag.pose = pay.rated_peak->pose;
     const double d = arm.sag(pay.sag.pose, 0.0);
