@@ -540,3 +540,36 @@ TEST_CASE("spec says once why the definitions an arm without torque limits has n
   CHECK(text.output.find("within " + fixed(0.01 * reach_mm, 1) + " mm of where it is sent") !=
         std::string::npos);
 }
+
+TEST_CASE("repeatability: each servo within half its resolution, in closed form on two links") {
+  // Two 10 cm links in a vertical plane, each servo stopping within half a step r/2 of its goal:
+  // stretched out, the tip moves r/2 · 0.2 m for the shoulder's half step and r/2 · 0.1 m for the
+  // elbow's, in the same direction, so the largest spread is 0.15 m · r (to first order). Backlash
+  // (1°) repeats on a return the same way under the same load: it is in the accuracy, not here.
+  test::ScratchDir dir;
+  const std::string servo = R"({"name": "S", "vendor": "test", "voltage": "6 V",
+      "stall_torque": "5 N*m", "no_load_speed": "6 rad/s", "resolution": 0.0015339807878856412,
+      "backlash": "1 deg"})";
+  const std::string robot = R"({"schema": "armcap.robot/1", "name": "two links",
+    "joints": [
+      {"name": "shoulder", "dh": {"a": "10 cm", "alpha": 0, "d": 0},
+       "limits": {"position": ["-90 deg", "90 deg"]},
+       "link": {"mass": "0.1 kg", "com": ["-5 cm", 0, 0]}, "actuator": )" +
+                            servo + R"(},
+      {"name": "elbow", "dh": {"a": "10 cm", "alpha": 0, "d": 0},
+       "limits": {"position": ["-90 deg", "90 deg"]},
+       "link": {"mass": "0.1 kg", "com": ["-5 cm", 0, 0]}, "actuator": )" +
+                            servo + R"(}]})";
+  const auto r = test::run_cli("--json spec " + dir.write("arm.json", robot) + " --poses 441");
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json acc = nlohmann::json::parse(r.output)["accuracy_mm"];
+  // Exactly, both joints turned by δ = r/2: |L1·e^{iδ} + L2·e^{2iδ} − (L1 + L2)|.
+  const double d = 0.5 * 0.0015339807878856412;
+  const double dx = 0.1 * std::cos(d) + 0.1 * std::cos(2 * d) - 0.2;
+  const double dy = 0.1 * std::sin(d) + 0.1 * std::sin(2 * d);
+  CHECK(acc["repeatability"].get<double>() ==
+        doctest::Approx(1000.0 * std::hypot(dx, dy)).epsilon(1e-9));
+  CHECK(acc["repeatability"].get<double>() ==
+        doctest::Approx(1000.0 * 0.15 * 0.0015339807878856412).epsilon(1e-3));
+  CHECK(acc["max"].get<double>() > 10.0 * acc["repeatability"].get<double>());
+}

@@ -318,6 +318,11 @@ std::vector<SheetTable> datasheet_tables(const Datasheet& s, const Robot& robot)
                       "the tool point's largest error over the survey"});
   acc.rows.push_back({"RMS", figure_text(s.accuracy_rms_m, 1000.0, 3, "mm"),
                       "root mean square over the survey and the error box's corners"});
+  acc.rows.push_back({"repeatability", figure_text(s.repeatability_m, 1000.0, 3, "mm"),
+                      "the largest spread on returning to a pose the same way under the same "
+                      "load: each servo within half its resolution of its goal (backlash and sag "
+                      "repeat then; a firmware's deadband, heat drift and the links' flex are not "
+                      "counted)"});
   if (!s.accuracy_basis.empty()) acc.notes.push_back("joint errors: " + s.accuracy_basis);
   out.push_back(acc);
 
@@ -488,7 +493,10 @@ nlohmann::json datasheet_json(const Datasheet& s) {
        {{"max", s.accuracy_max_m.value ? nlohmann::json(*s.accuracy_max_m.value * 1000.0)
                                        : nlohmann::json()},
         {"rms", s.accuracy_rms_m.value ? nlohmann::json(*s.accuracy_rms_m.value * 1000.0)
-                                       : nlohmann::json()}}},
+                                       : nlohmann::json()},
+        {"repeatability", s.repeatability_m.value
+                              ? nlohmann::json(*s.repeatability_m.value * 1000.0)
+                              : nlohmann::json()}}},
       {"survey",
        {{"poses", s.survey_poses},
         {"per_joint", s.survey_per_joint},

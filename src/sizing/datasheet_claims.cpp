@@ -52,7 +52,10 @@ std::vector<Candidate> candidates(const Datasheet& s, const MakerClaim& c) {
       return {{"from the first joint axis", s.reach_from_axis_m},
               {"from the base", s.reach_from_base_m}};
     case ClaimKind::Repeatability:
-      return {{"worst case", s.accuracy_max_m.value}, {"RMS", s.accuracy_rms_m.value}};
+      // Like with like: a maker's repeatability is the spread on returning to one pose.
+      return {{"repeatability", s.repeatability_m.value},
+              {"worst case (accuracy)", s.accuracy_max_m.value},
+              {"RMS (accuracy)", s.accuracy_rms_m.value}};
     case ClaimKind::MaxSpeed: {
       if (!c.angular)
         return {{"tool, largest", s.tool_max_speed.value},

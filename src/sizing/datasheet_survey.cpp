@@ -43,6 +43,7 @@ void keep_extreme(SheetFigure& f, double v, const JointVector& q, bool lowest) {
 // way; zero where the servo gives no resolution (named in `basis`).
 struct JointErrors {
   JointVector error;
+  JointVector resolution;  // the part that varies on every return to a pose: the encoder's step
   JointVector compliance;  // rad per N·m: 1/stiffness, 0 for a rigid gear train
   bool any = false, compliant = false;
   std::string basis;
@@ -51,6 +52,7 @@ JointErrors joint_errors(const Robot& robot) {
   JointErrors e;
   e.error.resize(robot.dof());
   e.error.setZero();
+  e.resolution = e.error;
   e.compliance.resize(robot.dof());
   e.compliance.setZero();
   std::string exact;
@@ -62,6 +64,7 @@ JointErrors joint_errors(const Robot& robot) {
     }
     if (a && a->resolution) {
       e.error(j) = *a->resolution + 0.5 * a->backlash.value_or(0.0);
+      e.resolution(j) = *a->resolution;
       e.any = true;
     } else {
       exact += (exact.empty() ? "" : ", ") + std::to_string(j + 1);
@@ -212,6 +215,11 @@ void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
           const AccuracyResult r = position_accuracy(robot, sagged, errors.error);
           const double sag = (r.nominal - tip).norm();
           keep_extreme(out.accuracy_max_m, sag + r.worst_norm, q, false);
+          // Returning to the pose the same way under the same load, the backlash and the sag
+          // come back alike: what varies is where each servo stops, within half an encoder step
+          // of its goal (ISO 9283's repeatability: the spread about the returns' mean).
+          keep_extreme(out.repeatability_m,
+                       position_accuracy(robot, q, 0.5 * errors.resolution).worst_norm, q, false);
           accuracy_sum += sag * sag + r.rms_norm * r.rms_norm;
           ++accuracy_count;
         }
@@ -229,7 +237,7 @@ void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
     out.accuracy_rms_m.value = std::sqrt(accuracy_sum / static_cast<double>(accuracy_count));
     out.accuracy_basis = errors.basis;
   } else {
-    out.accuracy_max_m.reason = out.accuracy_rms_m.reason =
+    out.accuracy_max_m.reason = out.accuracy_rms_m.reason = out.repeatability_m.reason =
         n > kMaxAccuracyJoints ? "too many joints to enumerate the error box's corners"
                                : "no servo gives its resolution or its stiffness";
   }

@@ -156,6 +156,11 @@ struct Datasheet {
   std::array<JointVector, 6> force_guaranteed_pose;
   std::string force_reason;  // why there is no force table (no joint has a torque limit)
   SheetFigure accuracy_max_m, accuracy_rms_m;
+  /// The largest spread of the tool point on returning to a survey pose the same way under the
+  /// same load: each servo within half its resolution of its goal (their backlash and the sag
+  /// repeat then; ISO 9283's spread about the mean). What it
+  /// leaves out: a firmware's deadband, heat drift, the links' own flex.
+  SheetFigure repeatability_m;
   std::string accuracy_basis;  // the joint errors it counts
   std::optional<SheetPower> power;
   std::string power_reason;
