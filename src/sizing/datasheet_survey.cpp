@@ -150,9 +150,11 @@ void survey_worst_cases(const SheetSetup& s, Datasheet& out) {
       visit_region_grid(box, static_cast<double>(s.poses), [&](const JointVector& q) {
         const Jacobian J = jacob0(robot, q);
         const Eigen::Vector3d tip = fkine(robot, q).translation();
-        const Eigen::Vector3d sigma =
-            Eigen::JacobiSVD<Eigen::MatrixXd>(J.topRows(3)).singularValues().head(3);
-        const bool conditioned = sigma(2) >= kWellConditioned * sigma(0) && sigma(0) > 0.0;
+        // An arm of fewer than three joints spans no volume: never well conditioned.
+        const Eigen::VectorXd sigma =
+            Eigen::JacobiSVD<Eigen::MatrixXd>(J.topRows(3)).singularValues();
+        const bool conditioned =
+            sigma.size() == 3 && sigma(0) > 0.0 && sigma(2) >= kWellConditioned * sigma(0);
         ill_conditioned += conditioned ? 0 : 1;
         if (speeds_known && enumerable) {
           const ToolRates r = tool_speed(J, speed_box);
