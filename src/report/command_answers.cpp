@@ -703,27 +703,27 @@ PayloadAnswer payload_answer(std::shared_ptr<const PayloadProblem> problem,
   a.timing = query.timing;
   a.problem = std::move(problem);
   const PayloadProblem& p = *a.problem;
-  const auto utilization = [&](double kg) {
-    a.utilization_payload_kg = kg;
-    a.utilization = joint_utilization(p, kg);
-  };
+  // The joints' utilization is shown at the mass asked for, else at the limit found (exact,
+  // optimize): worked out once.
+  std::optional<double> at_limit;
   if (query.method == "paper") {
     a.result = paper_method(p);
   } else if (query.method == "increment") {
     a.result = increment_method(p);
   } else if (query.method == "exact") {
     const ExactPayload r = exact_method(p);
-    utilization(r.limit.payload_kg);
+    at_limit = r.limit.payload_kg;
     a.result = r;
   } else if (query.method == "optimize") {
     const OptimizePayload r = optimize_method(p, query.optimize, progress);
-    utilization(r.motion.payload_kg);
+    at_limit = r.motion.payload_kg;
     a.result = r;
   } else {
     throw ArgumentError(
         "method", quoted_value(query.method) + " is not one of exact, increment, paper, optimize");
   }
-  if (query.utilization_at) utilization(*query.utilization_at);
+  a.utilization_payload_kg = query.utilization_at ? query.utilization_at : at_limit;
+  if (a.utilization_payload_kg) a.utilization = joint_utilization(p, *a.utilization_payload_kg);
   return a;
 }
 
